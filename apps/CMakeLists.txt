@@ -1,0 +1,7 @@
+add_library(cli STATIC cli.cpp)
+target_include_directories(cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cli PRIVATE pvr_warnings)
+
+add_executable(hgpart hgpart.cpp)
+target_link_libraries(hgpart PRIVATE partitioner cli pvr_warnings)
+install(TARGETS hgpart RUNTIME DESTINATION bin)

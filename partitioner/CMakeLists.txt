@@ -1,0 +1,40 @@
+# The partitioner library: no rendering concepts, no MPI, installable with a CMake package.
+add_library(partitioner
+  hypergraph.cpp
+  hypergraph_builder.cpp
+  metrics.cpp
+  hmetis_io.cpp
+  options.cpp
+  partitioned_hypergraph.cpp
+  coarsening.cpp
+  initial_partitioning.cpp
+  fm_refiner.cpp
+  multilevel.cpp
+  recursive_bisection.cpp
+  kway_refiner.cpp
+  partitioner.cpp
+)
+add_library(pvr::partitioner ALIAS partitioner)
+target_include_directories(partitioner PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(partitioner PUBLIC cxx_std_20)
+target_link_libraries(partitioner PRIVATE $<BUILD_INTERFACE:pvr_warnings>)
+
+# cmake --install: library, headers and a package so that find_package(hgpartitioner) works.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+file(GLOB partitioner_headers "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+install(FILES ${partitioner_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/partitioner)
+install(TARGETS partitioner EXPORT hgpartitionerTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT hgpartitionerTargets NAMESPACE pvr:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hgpartitioner)
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/hgpartitionerConfig.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/hgpartitionerConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hgpartitioner)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/hgpartitionerConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/hgpartitionerConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/hgpartitionerConfigVersion.cmake"
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hgpartitioner)

@@ -1,0 +1,63 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The public entry point of the partitioner: a balanced K-way partition minimizing km1
+// (connectivity − 1) by multilevel recursive bisection followed by direct K-way refinement.
+// Fixed vertices (including zero-weight ones) always end in their part. Deterministic: the same
+// hypergraph, options and seed give the same partition.
+//
+//   hgp::Hypergraph hg(num_vertices, net_offsets, pins, vertex_weights, net_costs, fixed_parts);
+//   hgp::Options options; options.k = 8; options.epsilon = 0.03;
+//   hgp::Result result = hgp::partition(hg, options);   // result.parts[v] in [0, 8)
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "partitioner/hypergraph.h"
+
+namespace hgp {
+
+enum class Preset { Fast, Default, Quality };
+
+// Parses "fast", "default" or "quality"; std::nullopt otherwise.
+std::optional<Preset> parsePreset(const std::string& name);
+const char* presetName(Preset preset);
+
+struct Options {
+  PartId k = 2;
+  double epsilon = 0.03;
+  std::uint64_t seed = 1;
+  Preset preset = Preset::Default;
+
+  // Knobs set from the preset by applyPreset(); change them afterwards to tune.
+  int initial_tries = 0;         // greedy-growing starts per coarsest bisection
+  int fm_passes = 0;             // FM passes per level (a pass ends early without gain)
+  int fm_stop_moves = 0;         // moves without improvement before a FM pass stops
+  int vcycles = 0;               // extra V-cycles per bisection (0 = plain multilevel)
+  int bisection_runs = 0;        // independent multilevel runs per bisection, best kept
+  int kway_passes = 0;           // direct K-way refinement passes after recursive bisection
+  VertexId contraction_limit = 0; // coarsening stops below this many vertices (per bisection)
+
+  // Fills the knobs above from `preset`; called by partition() for every knob left at 0.
+  void applyPreset();
+  // Throws std::invalid_argument naming the bad option (k < 1, ε < 0, ...).
+  void validate() const;
+};
+
+struct Result {
+  std::vector<PartId> parts;   // part of each vertex, in [0, k)
+  Weight km1 = 0;
+  Weight cut = 0;
+  double imbalance = 0.0;
+  bool feasible = false;
+  // When !feasible: why no partition within ε exists (or was found), for the user.
+  std::string infeasible_reason;
+};
+
+// Throws std::invalid_argument for invalid options or a fixed part outside [0, k).
+Result partition(const Hypergraph& hg, Options options);
+
+}  // namespace hgp

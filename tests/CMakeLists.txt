@@ -1,0 +1,21 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+# One doctest binary per library, so that each area builds and tests on its own.
+# Data paths come from compile definitions, never from the working directory.
+add_executable(partitioner_tests
+  main.cpp
+  hypergraph_test.cpp
+  hmetis_io_test.cpp
+  metrics_test.cpp
+  partitioner_test.cpp
+)
+target_link_libraries(partitioner_tests PRIVATE partitioner doctest::doctest pvr_warnings)
+target_compile_definitions(partitioner_tests PRIVATE
+  PVR_SHARED_DIR="${PVR_SHARED_DIR}"
+  PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+doctest_discover_tests(partitioner_tests)
+
+# End-to-end tests of the hgpart CLI (exit codes, messages, JSON) as a shell script.
+add_test(NAME hgpart_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hgpart_cli_test.sh
+  $<TARGET_FILE:hgpart> ${PVR_SHARED_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
