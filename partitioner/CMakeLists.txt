@@ -4,6 +4,7 @@ add_library(partitioner
   hypergraph_builder.cpp
   metrics.cpp
   hmetis_io.cpp
+  generators.cpp
   options.cpp
   partitioned_hypergraph.cpp
   coarsening.cpp

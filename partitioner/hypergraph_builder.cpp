@@ -6,10 +6,15 @@
 
 namespace hgp {
 
-HypergraphBuilder::HypergraphBuilder(VertexId num_vertices)
-    : _num_vertices(num_vertices), _seen(static_cast<size_t>(num_vertices), 0) {
+namespace {
+VertexId checkedCount(VertexId num_vertices) {
   if (num_vertices < 0) throw std::invalid_argument("hypergraph: negative vertex count");
+  return num_vertices;
 }
+}  // namespace
+
+HypergraphBuilder::HypergraphBuilder(VertexId num_vertices)
+    : _num_vertices(checkedCount(num_vertices)), _seen(static_cast<size_t>(num_vertices), 0) {}
 
 NetId HypergraphBuilder::addNet(std::span<const VertexId> pins, Weight cost) {
   if (pins.empty()) throw std::invalid_argument("net has no pins");

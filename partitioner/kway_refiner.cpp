@@ -1,1 +1,156 @@
-// placeholder
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// For a vertex v in part a, with A(b) = Σ_{n ∋ v, pc(n, b) > 0} c(n) the cost of v's nets that
+// already touch part b, the km1 gain of moving v to b is
+//   g(v, b) = Σ_{n ∋ v, pc(n, a) = 1} c(n) − (Σ_{n ∋ v} c(n) − A(b)),
+// so one sweep over v's nets gives the gains to every adjacent part at once.
+#include "partitioner/kway_refiner.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace hgp {
+
+namespace {
+
+struct Move {
+  PartId to = kInvalidPart;
+  Weight gain = 0;
+};
+
+class MoveFinder {
+ public:
+  explicit MoveFinder(PartId k) : _affinity(k, 0), _stamp(k, kInvalidNet) {}
+
+  // Best target for v among the parts its nets touch (or, with `any_part`, all parts) whose
+  // weight allows it; ties go to the lighter part.
+  Move best(const PartitionedHypergraph& phg, VertexId v, Weight max_part_weight, bool any_part) {
+    const Hypergraph& hg = phg.hypergraph();
+    const PartId from = phg.partOf(v);
+    const PartId k = phg.k();
+    Weight benefit = 0, incident = 0;
+    _touched.clear();
+    for (NetId n : hg.nets(v)) {
+      const Weight c = hg.netCost(n);
+      incident += c;
+      if (phg.pinCount(n, from) == 1) benefit += c;
+      if (phg.connectivity(n) == 1) continue;  // only `from`
+      if (hg.netSize(n) <= k) {
+        for (VertexId u : hg.pins(n)) add(phg.partOf(u), from, n, c);
+      } else {
+        for (PartId b = 0; b < k; ++b)
+          if (phg.pinCount(n, b) > 0) add(b, from, n, c);
+      }
+    }
+    Move best;
+    const Weight w = hg.vertexWeight(v);
+    auto consider = [&](PartId b, Weight affinity) {
+      if (phg.partWeight(b) + w > max_part_weight && w > 0) return;
+      const Weight g = benefit - (incident - affinity);
+      if (best.to == kInvalidPart || g > best.gain || (g == best.gain && phg.partWeight(b) < phg.partWeight(best.to))) {
+        best.to = b;
+        best.gain = g;
+      }
+    };
+    if (any_part)  // parts none of v's nets touch (stamp never set)
+      for (PartId b = 0; b < k; ++b)
+        if (b != from && _stamp[b] == kInvalidNet) consider(b, 0);
+    for (PartId b : _touched) {
+      consider(b, _affinity[b]);
+      _affinity[b] = 0;
+      _stamp[b] = kInvalidNet;
+    }
+    return best;
+  }
+
+ private:
+  void add(PartId b, PartId from, NetId n, Weight c) {
+    if (b == from || _stamp[b] == n) return;
+    if (_stamp[b] == kInvalidNet) _touched.push_back(b);
+    _stamp[b] = n;
+    _affinity[b] += c;
+  }
+  std::vector<Weight> _affinity;
+  std::vector<NetId> _stamp;
+  std::vector<PartId> _touched;
+};
+
+}  // namespace
+
+Weight kwayRefine(PartitionedHypergraph& phg, Weight max_part_weight, int passes, Random& rng) {
+  const Hypergraph& hg = phg.hypergraph();
+  MoveFinder finder(phg.k());
+  Weight total_gain = 0;
+  std::vector<std::uint8_t> queued(hg.numVertices(), 0);
+  std::vector<VertexId> boundary;
+  for (int pass = 0; pass < passes; ++pass) {
+    boundary.clear();
+    for (NetId n = 0; n < hg.numNets(); ++n) {
+      if (phg.connectivity(n) == 1) continue;
+      for (VertexId v : hg.pins(n))
+        if (!queued[v] && !hg.isFixed(v)) {
+          queued[v] = 1;
+          boundary.push_back(v);
+        }
+    }
+    rng.shuffle(std::span<VertexId>(boundary));
+    Weight pass_gain = 0;
+    bool moved_any = false;
+    for (VertexId v : boundary) {
+      queued[v] = 0;
+      const Move m = finder.best(phg, v, max_part_weight, false);
+      if (m.to == kInvalidPart) continue;
+      const PartId from = phg.partOf(v);
+      const Weight w = hg.vertexWeight(v);
+      const bool evens_out = m.gain == 0 && w > 0 && phg.partWeight(m.to) + w < phg.partWeight(from);
+      if (m.gain > 0 || evens_out) {
+        phg.move(v, m.to);
+        pass_gain += m.gain;
+        moved_any = true;
+      }
+    }
+    total_gain += pass_gain;
+    if (pass_gain == 0 && !moved_any) break;
+    if (pass_gain == 0 && pass > 0) break;
+  }
+#ifdef PVR_HEAVY_ASSERTIONS
+  if (const std::string problem = phg.check(); !problem.empty()) throw std::logic_error("k-way refinement: " + problem);
+#endif
+  return total_gain;
+}
+
+bool rebalance(PartitionedHypergraph& phg, Weight max_part_weight) {
+  const Hypergraph& hg = phg.hypergraph();
+  MoveFinder finder(phg.k());
+  auto overloaded = [&] {
+    for (PartId p = 0; p < phg.k(); ++p)
+      if (phg.partWeight(p) > max_part_weight) return true;
+    return false;
+  };
+  // Each round ranks the free vertices of overloaded parts by their best feasible move and
+  // applies the cheapest ones while their part is still too heavy; a few rounds settle it.
+  for (int round = 0; round < 16 && overloaded(); ++round) {
+    struct Candidate {
+      Weight gain;
+      VertexId v;
+    };
+    std::vector<Candidate> candidates;
+    for (VertexId v = 0; v < hg.numVertices(); ++v) {
+      if (hg.isFixed(v) || hg.vertexWeight(v) == 0 || phg.partWeight(phg.partOf(v)) <= max_part_weight) continue;
+      const Move m = finder.best(phg, v, max_part_weight, true);
+      if (m.to != kInvalidPart) candidates.push_back({m.gain, v});
+    }
+    if (candidates.empty()) break;
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.gain > b.gain; });
+    for (const Candidate& c : candidates) {
+      if (phg.partWeight(phg.partOf(c.v)) <= max_part_weight) continue;
+      const Move m = finder.best(phg, c.v, max_part_weight, true);
+      if (m.to != kInvalidPart) phg.move(c.v, m.to);
+    }
+  }
+  return !overloaded();
+}
+
+}  // namespace hgp

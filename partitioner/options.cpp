@@ -1,1 +1,60 @@
-// placeholder
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Presets trade time for quality. `fast` is one cheap multilevel run; `default` adds initial
+// tries and a V-cycle; `quality` adds bisection restarts and more V-cycles.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "partitioner/partitioner.h"
+
+namespace hgp {
+
+std::optional<Preset> parsePreset(const std::string& name) {
+  if (name == "fast") return Preset::Fast;
+  if (name == "default") return Preset::Default;
+  if (name == "quality") return Preset::Quality;
+  return std::nullopt;
+}
+
+const char* presetName(Preset preset) {
+  switch (preset) {
+    case Preset::Fast: return "fast";
+    case Preset::Default: return "default";
+    case Preset::Quality: return "quality";
+  }
+  return "?";
+}
+
+void Options::applyPreset() {
+  struct Knobs {
+    int initial_tries, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes;
+    VertexId contraction_limit;
+  };
+  const Knobs knobs = preset == Preset::Fast      ? Knobs{4, 2, 100, 0, 1, 2, 100}
+                      : preset == Preset::Default ? Knobs{10, 4, 250, 1, 1, 4, 160}
+                                                  : Knobs{20, 8, 500, 2, 3, 8, 200};
+  auto fill = [](auto& knob, auto value) {
+    if (knob == 0) knob = value;
+  };
+  fill(initial_tries, knobs.initial_tries);
+  fill(fm_passes, knobs.fm_passes);
+  fill(fm_stop_moves, knobs.fm_stop_moves);
+  if (vcycles < 0) vcycles = 0;
+  else fill(vcycles, knobs.vcycles);
+  fill(bisection_runs, knobs.bisection_runs);
+  fill(kway_passes, knobs.kway_passes);
+  fill(contraction_limit, knobs.contraction_limit);
+}
+
+void Options::validate() const {
+  if (k < 1) throw std::invalid_argument("k must be at least 1 (got " + std::to_string(k) + ")");
+  if (!(epsilon >= 0.0) || !std::isfinite(epsilon))
+    throw std::invalid_argument("epsilon must be a finite number >= 0 (got " + std::to_string(epsilon) + ")");
+  if (initial_tries < 0 || fm_passes < 0 || fm_stop_moves < 0 || bisection_runs < 0 || kway_passes < 0 ||
+      contraction_limit < 0)
+    throw std::invalid_argument("partitioner knobs must not be negative");
+}
+
+}  // namespace hgp

@@ -1,1 +1,102 @@
-// placeholder
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+#include "partitioner/recursive_bisection.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+#include "partitioner/fm_refiner.h"
+#include "partitioner/multilevel.h"
+
+namespace hgp {
+
+BisectionBounds bisectionBounds(Weight weight, PartId k, PartId first_part, const RecursionTargets& targets) {
+  BisectionBounds b;
+  const PartId k0 = k / 2;
+  const PartId ks[2] = {k0, k - k0};
+  b.split = first_part + k0;
+  if (weight == 0) return b;  // only zero-weight vertices: every move is feasible
+  const int depth = std::bit_width(static_cast<unsigned>(k - 1));  // ⌈log₂ k⌉
+  const long double room = (1.0L + targets.epsilon) * k * static_cast<long double>(targets.perfect_part_weight) /
+                           static_cast<long double>(weight);
+  const long double eps = std::max(0.0L, std::pow(room, 1.0L / depth) - 1.0L);
+  for (int s = 0; s < 2; ++s) {
+    const long double share = static_cast<long double>(weight) * ks[s] / k;
+    Weight bound = static_cast<Weight>(std::floor((1.0L + eps) * share + 1e-9L));
+    bound = std::min<Weight>(bound, static_cast<Weight>(ks[s]) * targets.max_part_weight);
+    bound = std::max<Weight>(bound, static_cast<Weight>(std::ceil(share)));
+    b.max_weight[s] = bound;
+  }
+  return b;
+}
+
+Hypergraph extractSide(const Hypergraph& hg, const std::vector<Side>& side, Side s, std::vector<VertexId>& to_parent) {
+  std::vector<VertexId> local(hg.numVertices(), kInvalidVertex);
+  to_parent.clear();
+  for (VertexId v = 0; v < hg.numVertices(); ++v)
+    if (side[v] == s) {
+      local[v] = static_cast<VertexId>(to_parent.size());
+      to_parent.push_back(v);
+    }
+  const VertexId n = static_cast<VertexId>(to_parent.size());
+  std::vector<Weight> weights(n);
+  std::vector<PartId> fixed;
+  if (hg.hasFixedVertices()) fixed.resize(n);
+  for (VertexId i = 0; i < n; ++i) {
+    weights[i] = hg.vertexWeight(to_parent[i]);
+    if (hg.hasFixedVertices()) fixed[i] = hg.fixedPart(to_parent[i]);
+  }
+  std::vector<std::int64_t> offsets{0};
+  std::vector<VertexId> pins;
+  std::vector<Weight> costs;
+  for (NetId e = 0; e < hg.numNets(); ++e) {
+    const std::size_t start = pins.size();
+    for (VertexId v : hg.pins(e))
+      if (side[v] == s) pins.push_back(local[v]);
+    if (pins.size() - start < 2) {
+      pins.resize(start);
+      continue;
+    }
+    offsets.push_back(static_cast<std::int64_t>(pins.size()));
+    costs.push_back(hg.netCost(e));
+  }
+  return Hypergraph(n, std::move(offsets), std::move(pins), std::move(weights), std::move(costs), std::move(fixed));
+}
+
+void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_original, PartId first_part, PartId k,
+                        const RecursionTargets& targets, const Options& options, Random& rng,
+                        std::vector<PartId>& parts) {
+  if (k == 1 || hg.numVertices() == 0) {
+    for (VertexId v = 0; v < hg.numVertices(); ++v) parts[to_original[v]] = first_part;
+    return;
+  }
+  const BisectionBounds bounds = bisectionBounds(hg.totalVertexWeight(), k, first_part, targets);
+  const PartId k0 = k / 2;
+  const Weight target0 = static_cast<Weight>(static_cast<long double>(hg.totalVertexWeight()) * k0 / k);
+
+  std::vector<Side> side;
+  BisectionQuality best;
+  for (int run = 0; run < std::max(1, options.bisection_runs); ++run) {
+    Random run_rng = rng.split();
+    std::vector<Side> candidate = multilevelBisection(hg, bounds, target0, options, run_rng);
+    Weight weight[2];
+    sideWeights(hg, candidate, weight);
+    const BisectionQuality q = bisectionQuality(bisectionCut(hg, candidate), weight, bounds);
+    if (side.empty() || q < best) {
+      best = q;
+      side = std::move(candidate);
+    }
+  }
+
+  for (Side s = 0; s < 2; ++s) {
+    std::vector<VertexId> to_parent;
+    const Hypergraph sub = extractSide(hg, side, s, to_parent);
+    for (VertexId& v : to_parent) v = to_original[v];
+    Random sub_rng = rng.split();
+    recursiveBisection(sub, to_parent, s == 0 ? first_part : first_part + k0, s == 0 ? k0 : k - k0, targets,
+                       options, sub_rng, parts);
+  }
+}
+
+}  // namespace hgp

@@ -1,1 +1,333 @@
-// placeholder
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Invariants of the partitioner and of each of its phases: every vertex in [0, k), fixed vertices
+// in place, balance within ε whenever it can be met, reported metrics equal to a from-scratch
+// recomputation, determinism, and the extreme cases (all fixed, zero and huge weights, a net with
+// 10^4 pins, k > |V|).
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "partitioner/coarsening.h"
+#include "partitioner/fm_refiner.h"
+#include "partitioner/generators.h"
+#include "partitioner/hmetis_io.h"
+#include "partitioner/hypergraph_builder.h"
+#include "partitioner/kway_refiner.h"
+#include "partitioner/metrics.h"
+#include "partitioner/partitioned_hypergraph.h"
+#include "partitioner/partitioner.h"
+#include "partitioner/recursive_bisection.h"
+
+using namespace hgp;
+
+namespace {
+
+const PartId kKs[] = {1, 2, 3, 7, 8, 64};
+
+// Everything a returned partition must satisfy; `expect_feasible` when a feasible one exists.
+void checkResult(const Hypergraph& hg, const Options& options, const Result& r, bool expect_feasible) {
+  INFO("k = " << options.k << ", eps = " << options.epsilon << ", seed = " << options.seed);
+  REQUIRE(validatePartition(hg, r.parts, options.k) == "");
+  CHECK(r.km1 == km1(hg, r.parts));
+  CHECK(r.cut == cutNets(hg, r.parts));
+  CHECK(r.imbalance == doctest::Approx(imbalance(hg, r.parts, options.k)));
+  CHECK(r.feasible == isFeasible(hg, r.parts, options.k, options.epsilon));
+  if (expect_feasible) CHECK(r.feasible);
+  if (!r.feasible) CHECK(!r.infeasible_reason.empty());
+}
+
+std::string sharedFile(const char* name) { return std::string(PVR_SHARED_DIR) + "/hypergraphs/" + name; }
+
+}  // namespace
+
+TEST_CASE("A partition of random hypergraphs meets every invariant for k in 1, 2, 3, 7, 8, 64") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Hypergraph hg = randomHypergraph(600, 900, 6, seed, 1, 5);
+    for (PartId k : kKs) {
+      Options options;
+      options.k = k;
+      options.seed = seed;
+      checkResult(hg, options, partition(hg, options), true);
+    }
+  }
+}
+
+TEST_CASE("A partition of weighted random hypergraphs stays within epsilon") {
+  const Hypergraph hg = randomHypergraph(2000, 2500, 8, 7, 10, 20);
+  for (PartId k : kKs) {
+    Options options;
+    options.k = k;
+    options.epsilon = 0.05;
+    checkResult(hg, options, partition(hg, options), true);
+  }
+}
+
+TEST_CASE("The same seed gives the same partition and another seed may not") {
+  const Hypergraph hg = randomHypergraph(1500, 2000, 5, 11);
+  Options options;
+  options.k = 7;
+  const Result a = partition(hg, options);
+  const Result b = partition(hg, options);
+  CHECK(a.parts == b.parts);
+  options.seed = 2;
+  checkResult(hg, options, partition(hg, options), true);
+}
+
+TEST_CASE("Fixed vertices stay in their parts, also with zero weight") {
+  for (Weight processor_weight : {Weight{0}, Weight{1}}) {
+    const Hypergraph base = randomHypergraph(800, 1200, 6, 5);
+    for (PartId k : {2, 3, 8}) {
+      // The last k vertices act as processor vertices, each fixed to its own part.
+      std::vector<Weight> weights(base.vertexWeights().begin(), base.vertexWeights().end());
+      std::vector<PartId> fixed(base.numVertices(), kInvalidPart);
+      for (PartId p = 0; p < k; ++p) {
+        fixed[base.numVertices() - 1 - p] = p;
+        weights[base.numVertices() - 1 - p] = processor_weight;
+      }
+      Hypergraph hg(base.numVertices(), {base.netOffsets().begin(), base.netOffsets().end()},
+                    {base.pinArray().begin(), base.pinArray().end()}, weights, {}, fixed);
+      Options options;
+      options.k = k;
+      const Result r = partition(hg, options);
+      checkResult(hg, options, r, true);
+      for (PartId p = 0; p < k; ++p) CHECK(r.parts[base.numVertices() - 1 - p] == p);
+    }
+  }
+}
+
+TEST_CASE("A hypergraph whose vertices are all fixed keeps them all") {
+  const Hypergraph base = randomHypergraph(100, 150, 4, 3);
+  std::vector<PartId> fixed(base.numVertices());
+  for (VertexId v = 0; v < base.numVertices(); ++v) fixed[v] = v % 4;
+  Hypergraph hg = base;
+  hg.setFixedParts(fixed);
+  Options options;
+  options.k = 4;
+  const Result r = partition(hg, options);
+  CHECK(r.parts == fixed);
+  checkResult(hg, options, r, true);
+}
+
+TEST_CASE("Zero-weight vertices and huge weights summing over 2^31 are handled") {
+  HypergraphBuilder b(1000);
+  for (VertexId v = 0; v + 1 < 1000; ++v) {
+    const VertexId pins[] = {v, v + 1};
+    b.addNet(pins, Weight{1} << 40);
+  }
+  std::vector<Weight> weights(1000);
+  for (VertexId v = 0; v < 1000; ++v) weights[v] = v % 3 == 0 ? 0 : (Weight{1} << 33) + v;
+  b.setVertexWeights(weights);
+  const Hypergraph hg = std::move(b).build();
+  CHECK(hg.totalVertexWeight() > (Weight{1} << 31));
+  for (PartId k : {2, 7, 64}) {
+    Options options;
+    options.k = k;
+    // At k = 64 a part holds about 10 heavy vertices, too coarse for 3%: no feasible partition
+    // exists, and the result must say so.
+    checkResult(hg, options, partition(hg, options), k < 64);
+  }
+}
+
+TEST_CASE("A hypergraph whose vertices all weigh zero is partitioned") {
+  const Hypergraph base = randomHypergraph(300, 400, 5, 9);
+  Hypergraph hg(base.numVertices(), {base.netOffsets().begin(), base.netOffsets().end()},
+                {base.pinArray().begin(), base.pinArray().end()}, std::vector<Weight>(base.numVertices(), 0));
+  Options options;
+  options.k = 8;
+  checkResult(hg, options, partition(hg, options), true);
+}
+
+TEST_CASE("A net with 10^4 pins is partitioned") {
+  HypergraphBuilder b(12000);
+  std::vector<VertexId> big(10000);
+  for (VertexId v = 0; v < 10000; ++v) big[v] = v;
+  b.addNet(big, 3);
+  for (VertexId v = 0; v + 1 < 12000; ++v) {
+    const VertexId pins[] = {v, v + 1};
+    b.addNet(pins, 1);
+  }
+  const Hypergraph hg = std::move(b).build();
+  for (PartId k : {2, 8}) {
+    Options options;
+    options.k = k;
+    checkResult(hg, options, partition(hg, options), true);
+  }
+}
+
+TEST_CASE("k larger than the number of vertices gives a valid partition") {
+  const Hypergraph hg = randomHypergraph(10, 12, 3, 1);
+  Options options;
+  options.k = 64;
+  const Result r = partition(hg, options);
+  REQUIRE(validatePartition(hg, r.parts, 64) == "");
+  CHECK(r.km1 == km1(hg, r.parts));
+}
+
+TEST_CASE("A vertex heavier than the part bound is reported as infeasible with the reason") {
+  HypergraphBuilder b(10);
+  for (VertexId v = 0; v + 1 < 10; ++v) {
+    const VertexId pins[] = {v, v + 1};
+    b.addNet(pins);
+  }
+  std::vector<Weight> weights(10, 1);
+  weights[4] = 100;
+  b.setVertexWeights(weights);
+  const Hypergraph hg = std::move(b).build();
+  Options options;
+  options.k = 2;
+  const Result r = partition(hg, options);
+  CHECK_FALSE(r.feasible);
+  CHECK(r.infeasible_reason.find("vertex 5") != std::string::npos);
+}
+
+TEST_CASE("Invalid options and fixed parts outside [0, k) are rejected") {
+  const Hypergraph base = randomHypergraph(20, 20, 3, 1);
+  Options options;
+  options.k = 0;
+  CHECK_THROWS_AS(partition(base, options), std::invalid_argument);
+  options.k = 2;
+  options.epsilon = -0.1;
+  CHECK_THROWS_AS(partition(base, options), std::invalid_argument);
+  Hypergraph hg = base;
+  std::vector<PartId> fixed(20, kInvalidPart);
+  fixed[3] = 5;
+  hg.setFixedParts(fixed);
+  options.epsilon = 0.03;
+  CHECK_THROWS_AS(partition(hg, options), std::invalid_argument);
+}
+
+TEST_CASE("Coarsening conserves weight, keeps fixed parts apart and preserves the cut of projected bisections") {
+  const Hypergraph base = randomHypergraph(3000, 4000, 6, 21);
+  std::vector<PartId> fixed(base.numVertices(), kInvalidPart);
+  for (VertexId v = 0; v < 40; ++v) fixed[v * 7] = v % 4;
+  Hypergraph hg = base;
+  hg.setFixedParts(fixed);
+  Random rng(1);
+  std::vector<VertexId> cluster_of;
+  CoarseningOptions co;
+  co.max_cluster_weight = 20;
+  const VertexId clusters = clusterVertices(hg, co, nullptr, rng, cluster_of);
+  CHECK(clusters < hg.numVertices());
+  const Hypergraph coarse = contract(hg, cluster_of, clusters);
+  CHECK(coarse.totalVertexWeight() == hg.totalVertexWeight());
+  for (VertexId c = 0; c < clusters; ++c) CHECK(coarse.vertexWeight(c) <= 20);
+  for (VertexId v = 0; v < hg.numVertices(); ++v)
+    if (hg.isFixed(v)) CHECK(coarse.fixedPart(cluster_of[v]) == hg.fixedPart(v));
+  // Two vertices fixed to different parts never share a cluster.
+  std::vector<PartId> seen(clusters, kInvalidPart);
+  for (VertexId v = 0; v < hg.numVertices(); ++v) {
+    if (!hg.isFixed(v)) continue;
+    PartId& p = seen[cluster_of[v]];
+    CHECK((p == kInvalidPart || p == hg.fixedPart(v)));
+    p = hg.fixedPart(v);
+  }
+  // km1 of any coarse partition equals km1 of its projection.
+  for (PartId k : {2, 5}) {
+    std::vector<PartId> coarse_parts(clusters);
+    for (VertexId c = 0; c < clusters; ++c) coarse_parts[c] = static_cast<PartId>(rng.below(k));
+    std::vector<PartId> fine_parts(hg.numVertices());
+    for (VertexId v = 0; v < hg.numVertices(); ++v) fine_parts[v] = coarse_parts[cluster_of[v]];
+    CHECK(km1(coarse, coarse_parts) == km1(hg, fine_parts));
+  }
+}
+
+TEST_CASE("FM refinement never worsens a bisection and reports the true cut") {
+  const Hypergraph hg = randomHypergraph(2000, 3000, 5, 4);
+  Random rng(3);
+  std::vector<Side> side(hg.numVertices());
+  for (auto& s : side) s = static_cast<Side>(rng.below(2));
+  BisectionBounds bounds;
+  bounds.max_weight[0] = bounds.max_weight[1] = 1030;
+  Weight weight[2];
+  sideWeights(hg, side, weight);
+  const BisectionQuality before = bisectionQuality(bisectionCut(hg, side), weight, bounds);
+  TwoWayFm fm;
+  FmOptions fm_options;
+  fm_options.verify_gains = true;
+  fm_options.stop_moves = 5000;  // long passes exercise many delta-gain updates
+  const BisectionQuality after = fm.refine(hg, bounds, side, fm_options, rng);
+  sideWeights(hg, side, weight);
+  CHECK(after.cut == bisectionCut(hg, side));
+  CHECK_FALSE(before < after);
+  CHECK(after.cut < before.cut);
+  CHECK(weight[0] <= 1030);
+  CHECK(weight[1] <= 1030);
+}
+
+TEST_CASE("K-way gains equal the km1 change of the move and tracked state matches a recount") {
+  const Hypergraph hg = randomHypergraph(500, 800, 7, 8, 3, 4);
+  Random rng(5);
+  std::vector<PartId> parts(hg.numVertices());
+  for (auto& p : parts) p = static_cast<PartId>(rng.below(6));
+  PartitionedHypergraph phg(hg, 6, parts);
+  for (int i = 0; i < 2000; ++i) {
+    const VertexId v = static_cast<VertexId>(rng.below(hg.numVertices()));
+    const PartId to = static_cast<PartId>(rng.below(6));
+    const Weight before = phg.km1();
+    const Weight g = phg.gain(v, to);
+    phg.move(v, to);
+    REQUIRE(before - phg.km1() == g);
+  }
+  CHECK(phg.check() == "");
+  const Weight before = phg.km1();
+  kwayRefine(phg, maxPartWeight(hg.totalVertexWeight(), 6, 0.5), 4, rng);
+  CHECK(phg.km1() <= before);
+  CHECK(phg.check() == "");
+}
+
+TEST_CASE("Recursive bisection bounds compound to the final part bound") {
+  RecursionTargets targets;
+  targets.epsilon = 0.03;
+  targets.perfect_part_weight = perfectPartWeight(7000, 7);
+  targets.max_part_weight = maxPartWeight(7000, 7, 0.03);
+  const BisectionBounds top = bisectionBounds(7000, 7, 0, targets);
+  CHECK(top.split == 3);
+  CHECK(top.max_weight[0] <= 3 * targets.max_part_weight);
+  CHECK(top.max_weight[0] >= 3000);
+  CHECK(top.max_weight[1] >= 4000);
+  const BisectionBounds last = bisectionBounds(2000, 2, 5, targets);
+  CHECK(last.max_weight[0] == targets.max_part_weight);
+}
+
+TEST_CASE("Shared instances are partitioned feasibly for k in 1, 2, 3, 7, 8, 64") {
+  if (!std::filesystem::exists(sharedFile("test_instance.hgr"))) {
+    MESSAGE("skipped: " << sharedFile("") << " is absent");
+    return;
+  }
+  for (const char* name : {"test_instance.hgr", "karate_club.graph.hgr", "twocenters.hgr", "bad_for_ec.hgr",
+                           "isolated_hns.hgr", "star_like_structure.hgr", "yaim13_example.hgr"}) {
+    const Hypergraph hg = readHgr(sharedFile(name)).hypergraph;
+    for (PartId k : kKs) {
+      INFO(name);
+      Options options;
+      options.k = k;
+      const Result r = partition(hg, options);
+      // Tiny instances may not admit a partition within 3% for large k: then say why.
+      checkResult(hg, options, r, false);
+      if (k <= 2) CHECK(r.feasible);
+    }
+  }
+  const Hypergraph ibm = readHgr(sharedFile("ISPD98_ibm01.hgr")).hypergraph;
+  for (PartId k : {3, 8}) {
+    Options options;
+    options.k = k;
+    checkResult(ibm, options, partition(ibm, options), true);
+  }
+}
+
+TEST_CASE("The fixed-vertex instance ibm01.k4.p1 keeps all 127 fixed vertices") {
+  if (!std::filesystem::exists(sharedFile("ibm01.k4.p1.fix"))) {
+    MESSAGE("skipped: " << sharedFile("") << " is absent");
+    return;
+  }
+  Hypergraph hg = readHgr(sharedFile("ISPD98_ibm01.hgr")).hypergraph;
+  hg.setFixedParts(readFixFile(sharedFile("ibm01.k4.p1.fix"), hg.numVertices(), 4));
+  CHECK(hg.numFixedVertices() == 127);
+  Options options;
+  options.k = 4;
+  const Result r = partition(hg, options);
+  checkResult(hg, options, r, true);
+}

@@ -1,0 +1,22 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Direct K-way refinement of km1 after recursive bisection, and a rebalancer for partitions that
+// exceed the weight bound. Fixed vertices never move.
+#pragma once
+
+#include "partitioner/partitioned_hypergraph.h"
+#include "partitioner/random.h"
+
+namespace hgp {
+
+// Passes over the boundary vertices in random order; each vertex moves to the adjacent part of
+// highest gain when that gain is positive (or zero while it evens out part weights) and the
+// target stays within `max_part_weight`. km1 never increases. Returns the total gain.
+Weight kwayRefine(PartitionedHypergraph& phg, Weight max_part_weight, int passes, Random& rng);
+
+// Moves free vertices out of parts heavier than `max_part_weight` into parts with room, choosing
+// the moves of least km1 loss first. Returns true when every part fits afterwards.
+bool rebalance(PartitionedHypergraph& phg, Weight max_part_weight);
+
+}  // namespace hgp

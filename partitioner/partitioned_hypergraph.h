@@ -1,0 +1,48 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// K-way partition state over an immutable Hypergraph: the part of every vertex, part weights,
+// the pin count of every (net, part) pair and the connectivity λ(n) of every net, kept
+// incrementally under move(), with the km1 objective tracked alongside. check() recomputes all
+// of it from scratch.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "partitioner/hypergraph.h"
+
+namespace hgp {
+
+class PartitionedHypergraph {
+ public:
+  PartitionedHypergraph(const Hypergraph& hg, PartId k, std::vector<PartId> parts);
+
+  const Hypergraph& hypergraph() const { return *_hg; }
+  PartId k() const { return _k; }
+  PartId partOf(VertexId v) const { return _parts[v]; }
+  const std::vector<PartId>& parts() const { return _parts; }
+  Weight partWeight(PartId p) const { return _part_weight[p]; }
+  std::int32_t pinCount(NetId n, PartId p) const { return _pin_count[static_cast<size_t>(n) * _k + p]; }
+  PartId connectivity(NetId n) const { return _connectivity[n]; }
+  Weight km1() const { return _km1; }
+
+  // km1 decrease if v moved to part `to`: Σ c(n)·([pc(n, from) = 1] − [pc(n, to) = 0]).
+  Weight gain(VertexId v, PartId to) const;
+  // Moves v (fixed vertices too: callers keep them in place) and updates everything.
+  void move(VertexId v, PartId to);
+
+  // Empty when the tracked state equals a from-scratch recomputation, else the first mismatch.
+  std::string check() const;
+
+ private:
+  const Hypergraph* _hg;
+  PartId _k;
+  std::vector<PartId> _parts;
+  std::vector<Weight> _part_weight;
+  std::vector<std::int32_t> _pin_count;
+  std::vector<PartId> _connectivity;
+  Weight _km1 = 0;
+};
+
+}  // namespace hgp
