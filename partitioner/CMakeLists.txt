@@ -13,6 +13,7 @@ add_library(partitioner
   multilevel.cpp
   recursive_bisection.cpp
   kway_refiner.cpp
+  kway_vcycle.cpp
   partitioner.cpp
 )
 add_library(pvr::partitioner ALIAS partitioner)

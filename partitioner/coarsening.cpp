@@ -14,7 +14,7 @@
 
 namespace hgp {
 
-VertexId clusterVertices(const Hypergraph& fine, const CoarseningOptions& options, const std::vector<Side>* keep_sides,
+VertexId clusterVertices(const Hypergraph& fine, const CoarseningOptions& options, const std::vector<PartId>* keep_parts,
                          Random& rng, std::vector<VertexId>& cluster_of) {
   const VertexId n = fine.numVertices();
   cluster_of.resize(n);
@@ -57,7 +57,7 @@ VertexId clusterVertices(const Hypergraph& fine, const CoarseningOptions& option
       if (r <= best_rating) continue;
       if (cluster_weight[c] + cluster_weight[u] > options.max_cluster_weight) continue;
       if (fixed_u != kInvalidPart && cluster_fixed[c] != kInvalidPart && cluster_fixed[c] != fixed_u) continue;
-      if (keep_sides && (*keep_sides)[c] != (*keep_sides)[u]) continue;
+      if (keep_parts && (*keep_parts)[c] != (*keep_parts)[u]) continue;
       best = c;
       best_rating = r;
     }
@@ -141,6 +141,41 @@ Hypergraph contract(const Hypergraph& fine, const std::vector<VertexId>& cluster
   }
   return Hypergraph(num_clusters, std::move(offsets), std::move(pins), std::move(weights), std::move(costs),
                     std::move(fixed));
+}
+
+}  // namespace hgp
+
+namespace hgp {
+
+Hierarchy coarsenHierarchy(const Hypergraph& hg, VertexId contraction_limit, Weight max_cluster_weight,
+                           const std::vector<PartId>* parts, Random& rng) {
+  Hierarchy h;
+  CoarseningOptions co;
+  co.max_cluster_weight = max_cluster_weight;
+  const Hypergraph* current = &hg;
+  const std::vector<PartId>* current_parts = parts;
+  while (current->numVertices() > contraction_limit) {
+    std::vector<VertexId> cluster_of;
+    const VertexId clusters = clusterVertices(*current, co, current_parts, rng, cluster_of);
+    if (clusters > current->numVertices() * 0.97) break;  // no real progress: stop here
+    if (parts) {
+      std::vector<PartId> coarse_parts(clusters);
+      for (VertexId v = 0; v < current->numVertices(); ++v) coarse_parts[cluster_of[v]] = (*current_parts)[v];
+      h.level_parts.push_back(std::move(coarse_parts));
+      current_parts = &h.level_parts.back();
+    }
+    h.levels.push_back(contract(*current, cluster_of, clusters));
+    h.fine_to_coarse.push_back(std::move(cluster_of));
+    current = &h.levels.back();
+  }
+  return h;
+}
+
+std::vector<PartId> projectToFiner(const Hierarchy& h, std::size_t i, const std::vector<PartId>& coarse_parts) {
+  const auto& map = h.fine_to_coarse[i];
+  std::vector<PartId> fine(map.size());
+  for (std::size_t v = 0; v < map.size(); ++v) fine[v] = coarse_parts[map[v]];
+  return fine;
 }
 
 }  // namespace hgp

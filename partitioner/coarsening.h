@@ -7,6 +7,7 @@
 // part. Contraction drops nets left with one pin and merges identical nets, adding their costs.
 #pragma once
 
+#include <deque>
 #include <vector>
 
 #include "partitioner/bisection.h"
@@ -25,12 +26,29 @@ struct CoarseLevel {
   std::vector<VertexId> fine_to_coarse;
 };
 
-// Clusters `fine`; when `keep_sides` is given, only vertices on the same side merge (used by
-// V-cycles so the current bisection survives coarsening). Returns the number of clusters.
-VertexId clusterVertices(const Hypergraph& fine, const CoarseningOptions& options, const std::vector<Side>* keep_sides,
+// Clusters `fine`; when `keep_parts` is given, only vertices of the same part merge (used by
+// V-cycles so the current partition survives coarsening). Returns the number of clusters.
+VertexId clusterVertices(const Hypergraph& fine, const CoarseningOptions& options, const std::vector<PartId>* keep_parts,
                          Random& rng, std::vector<VertexId>& cluster_of);
 
 // Builds the coarse hypergraph of a clustering with ids in [0, num_clusters).
 Hypergraph contract(const Hypergraph& fine, const std::vector<VertexId>& cluster_of, VertexId num_clusters);
+
+// All levels of one coarsening run. Deques keep the addresses of levels stable while it grows.
+struct Hierarchy {
+  std::deque<Hypergraph> levels;                      // levels[0] is the first coarse level
+  std::vector<std::vector<VertexId>> fine_to_coarse;  // [i]: level i − 1 (or the input) → level i
+  std::deque<std::vector<PartId>> level_parts;        // the kept partition at each level, if any
+  const Hypergraph& coarsest(const Hypergraph& input) const { return levels.empty() ? input : levels.back(); }
+};
+
+// Coarsens until at most `contraction_limit` vertices remain or a level shrinks by less than 3%.
+// Clusters weigh at most `max_cluster_weight`. With `parts`, clusters never cross parts and
+// level_parts holds the induced partition of every level.
+Hierarchy coarsenHierarchy(const Hypergraph& hg, VertexId contraction_limit, Weight max_cluster_weight,
+                           const std::vector<PartId>* parts, Random& rng);
+
+// Maps a partition of level i of `h` to level i − 1 (or to the input, for i = 0).
+std::vector<PartId> projectToFiner(const Hierarchy& h, std::size_t i, const std::vector<PartId>& coarse_parts);
 
 }  // namespace hgp

@@ -3,10 +3,10 @@
 //
 // hMETIS readers and writers. A reader loads the whole file into memory once and walks it line
 // by line with std::from_chars: no stream extraction per token, so a megabyte reads in
-// milliseconds. The `.hgr` reader is a syntax pass that collects nets into its own CSR (checking
-// every pin against |V| before anything is sized by |V|, so a lying header costs no memory),
-// followed by the semantic pass in HypergraphBuilder (duplicates, single-pin nets), whose counts
-// become warnings that name the first offending line.
+// milliseconds. The `.hgr` reader checks each line (syntax, pins against |V|, overflow) and
+// streams the net into HypergraphBuilder, which removes duplicate pins and single-pin nets; its
+// counts become warnings naming the first offending line. Everything is checked before the
+// hypergraph exists, so a caller never sees a half-valid one.
 #include "partitioner/hmetis_io.h"
 
 #include <cerrno>
@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string_view>
 #include <system_error>
@@ -34,7 +35,15 @@ namespace {
 // Low-level scanning
 // ---------------------------------------------------------------------------------------------
 
-std::string readWholeFile(const std::string& path) {
+// The whole file, in a buffer that is not zero-filled first (on a busy VM, touching fresh pages
+// twice costs more than parsing the megabyte).
+struct FileText {
+  std::unique_ptr<char[]> data;
+  size_t size = 0;
+  std::string_view view() const { return {data.get(), size}; }
+};
+
+FileText readWholeFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw ParseError(path, 0, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
@@ -43,8 +52,8 @@ std::string readWholeFile(const std::string& path) {
   const std::streamoff size = in.tellg();
   if (size < 0) throw ParseError(path, 0, "cannot determine the file size");
   in.seekg(0, std::ios::beg);
-  std::string text(static_cast<size_t>(size), '\0');
-  if (size > 0 && !in.read(text.data(), size)) throw ParseError(path, 0, "cannot read file");
+  FileText text{std::make_unique_for_overwrite<char[]>(static_cast<size_t>(size)), static_cast<size_t>(size)};
+  if (size > 0 && !in.read(text.data.get(), size)) throw ParseError(path, 0, "cannot read file");
   return text;
 }
 
@@ -131,17 +140,35 @@ std::string plural(std::int64_t count, const char* one, const char* many) {
 
 class HgrReader {
  public:
-  HgrReader(const std::string& path, std::string_view text) : _path(path), _lines(text) {}
+  HgrReader(const std::string& path, std::string_view text) : _path(path), _text(text), _lines(text) {}
 
   HgrFile read() {
     readHeader();
-    readNets();
-    if (_has_vertex_weights) readVertexWeights();
-    readTrailer();
-    return build();
+    // The builder allocates per vertex, and a header may claim up to 2^31 - 1 vertices. When |V|
+    // is out of all proportion to the file (only possible without vertex weights, which need a
+    // line per vertex), validate the whole file first so that a lying header fails cheaply.
+    if (static_cast<std::uint64_t>(_num_vertices) > 8 * _text.size() + (1u << 20)) HgrReader(_path, _text).validate();
+    HypergraphBuilder builder(_num_vertices);
+    // Every pin takes at least a digit and a separator, and so does every net line.
+    const auto bound = static_cast<std::int64_t>(_text.size() / 2 + 1);
+    builder.reserve(static_cast<NetId>(std::min<std::int64_t>(_num_nets, bound)), bound);
+    _builder = &builder;
+    readBody();
+    return finish(std::move(builder));
   }
 
  private:
+  void validate() {
+    readHeader();
+    readBody();
+  }
+
+  void readBody() {
+    readNets();
+    if (_has_vertex_weights) readVertexWeights();
+    readTrailer();
+  }
+
   [[noreturn]] void fail(std::int64_t line, const std::string& reason) const { throw ParseError(_path, line, reason); }
 
   // The next line that is not a comment; false at the end of the file.
@@ -165,9 +192,9 @@ class HgrReader {
     fail(_lines.lineNumber(), what + " " + quoted(token) + " is not an integer");
   }
 
-  Weight weight(std::string_view token, const std::string& what) const {
+  Weight weight(std::string_view token, const char* what) const {
     const std::int64_t w = integer(token, what);
-    if (w < 0) fail(_lines.lineNumber(), "negative " + what + " " + std::to_string(w));
+    if (w < 0) fail(_lines.lineNumber(), std::string("negative ") + what + " " + std::to_string(w));
     return w;
   }
 
@@ -175,7 +202,8 @@ class HgrReader {
     std::string_view line;
     do {
       if (!nextContentLine(line))
-        fail(0, _lines.lineNumber() == 0 ? "bad header: the file is empty" : "bad header: no header line (only comments and blank lines)");
+        fail(0, _lines.lineNumber() == 0 ? "bad header: the file is empty"
+                                         : "bad header: no header line (only comments and blank lines)");
     } while (isBlankLine(line));  // blank lines before the header carry no meaning
 
     Tokens tokens(line);
@@ -185,14 +213,15 @@ class HgrReader {
     while (count < 3 && tokens.next(token[count])) ++count;
     if (tokens.next(extra))
       fail(_lines.lineNumber(), "bad header: unexpected token " + quoted(extra) + " after '|E| |V| fmt'");
-    if (count < 2) fail(_lines.lineNumber(), "bad header: expected '|E| |V| [fmt]', found " + plural(count, "number", "numbers"));
+    if (count < 2)
+      fail(_lines.lineNumber(), "bad header: expected '|E| |V| [fmt]', found " + plural(count, "number", "numbers"));
 
-    const auto count_of = [&](std::string_view t, const char* name) {
-      const std::int64_t value = integer(t, std::string("bad header: ") + name);
-      if (value < 0) fail(_lines.lineNumber(), std::string("bad header: ") + name + " = " + std::to_string(value) + " is negative");
+    const auto count_of = [&](std::string_view t, const std::string& name) {
+      const std::int64_t value = integer(t, "bad header: " + name);
+      if (value < 0) fail(_lines.lineNumber(), "bad header: " + name + " = " + std::to_string(value) + " is negative");
       if (value > std::numeric_limits<std::int32_t>::max())
-        fail(_lines.lineNumber(), std::string("bad header: ") + name + " = " + std::to_string(value) +
-                                      " exceeds the supported maximum 2147483647");
+        fail(_lines.lineNumber(),
+             "bad header: " + name + " = " + std::to_string(value) + " exceeds the supported maximum 2147483647");
       return static_cast<std::int32_t>(value);
     };
     _num_nets = count_of(token[0], "|E|");
@@ -209,8 +238,6 @@ class HgrReader {
   }
 
   void readNets() {
-    _offsets.reserve(static_cast<size_t>(std::min<NetId>(_num_nets, 1 << 24)) + 1);
-    _offsets.push_back(0);
     std::string_view line, token;
     for (NetId n = 0; n < _num_nets; ++n) {
       if (!nextContentLine(line))
@@ -225,7 +252,7 @@ class HgrReader {
           fail(_lines.lineNumber(), "total net weight overflows 64 bits (integer overflow)");
         _total_net_cost += cost;
       }
-      const size_t first_pin = _pins.size();
+      _net.clear();
       while (tokens.next(token)) {
         std::int64_t pin = 0;
         const IntStatus status = parseInt(token, pin);
@@ -233,14 +260,22 @@ class HgrReader {
         if (status == IntStatus::Overflow || pin > _num_vertices)
           fail(_lines.lineNumber(), "pin " + std::string(token) + " > |V| = " + std::to_string(_num_vertices));
         if (pin < 1) fail(_lines.lineNumber(), "pin " + std::to_string(pin) + " is invalid: pins are 1-based");
-        _pins.push_back(static_cast<VertexId>(pin - 1));
+        _net.push_back(static_cast<VertexId>(pin - 1));
       }
-      if (_pins.size() == first_pin)
+      if (_net.empty())
         fail(_lines.lineNumber(), emptyNetReason(n, _has_net_weights ? "a net weight but no pins" : "a blank line"));
-      _offsets.push_back(static_cast<std::int64_t>(_pins.size()));
-      _costs.push_back(cost);
-      _net_lines.push_back(_lines.lineNumber());
+      _pins_in_file += static_cast<std::int64_t>(_net.size());
+      if (_builder) addNet(cost);
     }
+  }
+
+  // Hands the net to the builder, remembering the first line whose net lost pins or was dropped.
+  void addNet(Weight cost) {
+    const std::int64_t duplicates_before = _builder->stats().duplicate_pins;
+    const NetId kept = _builder->addNet(_net, cost);
+    if (_first_duplicate_line == 0 && _builder->stats().duplicate_pins > duplicates_before)
+      _first_duplicate_line = _lines.lineNumber();
+    if (_first_single_pin_line == 0 && kept == kInvalidNet) _first_single_pin_line = _lines.lineNumber();
   }
 
   std::string emptyNetReason(NetId n, const char* found) const {
@@ -249,6 +284,7 @@ class HgrReader {
   }
 
   void readVertexWeights() {
+    _vertex_weights.reserve(std::min<size_t>(static_cast<size_t>(_num_vertices), _text.size() / 2 + 1));
     std::string_view line, token;
     for (VertexId v = 0; v < _num_vertices; ++v) {
       if (!nextContentLine(line))
@@ -260,7 +296,8 @@ class HgrReader {
         fail(_lines.lineNumber(), "missing weight of vertex " + std::to_string(v + 1) + " (blank line)");
       const Weight w = weight(token, "vertex weight");
       if (tokens.next(token))
-        fail(_lines.lineNumber(), "unexpected token " + quoted(token) + " after the weight of vertex " + std::to_string(v + 1));
+        fail(_lines.lineNumber(),
+             "unexpected token " + quoted(token) + " after the weight of vertex " + std::to_string(v + 1));
       if (w > kMaxWeight - _total_vertex_weight)
         fail(_lines.lineNumber(), "total vertex weight overflows 64 bits (integer overflow)");
       _total_vertex_weight += w;
@@ -281,52 +318,40 @@ class HgrReader {
                           std::to_string(first) + "); is the header right?");
   }
 
-  HgrFile build() {
-    HypergraphBuilder builder(_num_vertices);
-    std::int64_t first_duplicate_line = 0, first_single_line = 0;
-    for (NetId n = 0; n < _num_nets; ++n) {
-      const std::int64_t duplicates_before = builder.stats().duplicate_pins;
-      const auto begin = _pins.begin() + _offsets[n];
-      const auto end = _pins.begin() + _offsets[n + 1];
-      const NetId kept = builder.addNet(std::span<const VertexId>(&*begin, static_cast<size_t>(end - begin)), _costs[n]);
-      if (first_duplicate_line == 0 && builder.stats().duplicate_pins > duplicates_before) first_duplicate_line = _net_lines[n];
-      if (first_single_line == 0 && kept == kInvalidNet) first_single_line = _net_lines[n];
-    }
+  HgrFile finish(HypergraphBuilder&& builder) {
     if (_has_vertex_weights) builder.setVertexWeights(std::move(_vertex_weights));
-
     HgrFile file;
     file.stats = builder.stats();
     file.nets_in_file = _num_nets;
     file.vertices_in_file = _num_vertices;
-    file.pins_in_file = static_cast<std::int64_t>(_pins.size());
+    file.pins_in_file = _pins_in_file;
     file.fmt = _fmt;
     if (file.stats.duplicate_pins > 0)
       file.warnings.push_back("removed " + plural(file.stats.duplicate_pins, "duplicate pin", "duplicate pins") +
-                              " (first in the net at line " + std::to_string(first_duplicate_line) + ")");
+                              " (first in the net at line " + std::to_string(_first_duplicate_line) + ")");
     if (file.stats.single_pin_nets > 0)
       file.warnings.push_back("dropped " + plural(file.stats.single_pin_nets, "single-pin net", "single-pin nets") +
-                              " (first at line " + std::to_string(first_single_line) + "): |E| = " +
+                              " (first at line " + std::to_string(_first_single_pin_line) + "): |E| = " +
                               std::to_string(_num_nets - file.stats.single_pin_nets) + " instead of " +
                               std::to_string(_num_nets) + " in the file");
     for (std::string& w : _warnings) file.warnings.push_back(std::move(w));
-    // Release the syntax-pass arrays before the hypergraph allocates its own.
-    _pins = {};
-    _offsets = {};
     file.hypergraph = std::move(builder).build();
     return file;
   }
 
   const std::string& _path;
+  std::string_view _text;
   LineReader _lines;
+  HypergraphBuilder* _builder = nullptr;  // null while only validating
   NetId _num_nets = 0;
   VertexId _num_vertices = 0;
   int _fmt = 0;
   bool _has_net_weights = false;
   bool _has_vertex_weights = false;
-  std::vector<std::int64_t> _offsets;
-  std::vector<VertexId> _pins;
-  std::vector<Weight> _costs;
-  std::vector<std::int64_t> _net_lines;  // line of each net, for warnings
+  std::vector<VertexId> _net;  // pins of the current line, reused
+  std::int64_t _pins_in_file = 0;
+  std::int64_t _first_duplicate_line = 0;
+  std::int64_t _first_single_pin_line = 0;
   std::vector<Weight> _vertex_weights;
   Weight _total_net_cost = 0;
   Weight _total_vertex_weight = 0;
@@ -342,8 +367,8 @@ class HgrReader {
 std::vector<PartId> readPartLines(const std::string& path, VertexId n, PartId k, PartId lowest) {
   if (n < 0) throw std::invalid_argument("readPartLines: negative vertex count");
   if (k < 1) throw std::invalid_argument("readPartLines: k = " + std::to_string(k) + " < 1");
-  const std::string text = readWholeFile(path);
-  LineReader lines(text);
+  const FileText text = readWholeFile(path);
+  LineReader lines(text.view());
   std::vector<PartId> parts;
   parts.reserve(static_cast<size_t>(n));
   std::string_view line, token;
@@ -429,8 +454,8 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 }  // namespace
 
 HgrFile readHgr(const std::string& path) {
-  const std::string text = readWholeFile(path);
-  return HgrReader(path, text).read();
+  const FileText text = readWholeFile(path);
+  return HgrReader(path, text.view()).read();
 }
 
 void writeHgr(const Hypergraph& hg, const std::string& path) {

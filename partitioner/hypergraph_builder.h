@@ -29,6 +29,14 @@ class HypergraphBuilder {
   // Returns the id of the net in the built hypergraph, or kInvalidNet when it was dropped.
   NetId addNet(std::span<const VertexId> pins, Weight cost = 1);
 
+  // Capacity for the nets and pins to come (upper bounds are fine: untouched capacity is only
+  // address space). Saves the regrowth copies, which dominate reading a large file.
+  void reserve(NetId nets, std::int64_t pins) {
+    _net_offsets.reserve(static_cast<size_t>(nets) + 1);
+    _net_costs.reserve(static_cast<size_t>(nets));
+    _pins.reserve(static_cast<size_t>(pins));
+  }
+
   void setVertexWeights(std::vector<Weight> weights);
   void setFixedParts(std::vector<PartId> fixed_parts);
 

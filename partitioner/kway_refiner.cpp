@@ -7,6 +7,8 @@
 // so one sweep over v's nets gives the gains to every adjacent part at once.
 #include "partitioner/kway_refiner.h"
 
+#include "partitioner/gain_queue.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -118,6 +120,91 @@ Weight kwayRefine(PartitionedHypergraph& phg, Weight max_part_weight, int passes
   if (const std::string problem = phg.check(); !problem.empty()) throw std::logic_error("k-way refinement: " + problem);
 #endif
   return total_gain;
+}
+
+Weight kwayFm(PartitionedHypergraph& phg, Weight max_part_weight, int passes, int stop_moves, Random& rng) {
+  const Hypergraph& hg = phg.hypergraph();
+  const VertexId n = hg.numVertices();
+  MoveFinder finder(phg.k());
+  GainQueue queue(n);
+  std::vector<PartId> target(n, kInvalidPart);
+  std::vector<std::uint8_t> locked(n, 0);
+  struct Step {
+    VertexId v;
+    PartId from;
+  };
+  std::vector<Step> log;
+  std::vector<VertexId> boundary;
+  const Weight initial = phg.km1();
+  // Neighbours are re-rated after a move only through nets this small; larger nets leave stale
+  // keys that are corrected when the vertex reaches the top of the queue.
+  constexpr VertexId kUpdateNetSize = 64;
+  auto rate = [&](VertexId v) {
+    const Move m = finder.best(phg, v, max_part_weight, false);
+    target[v] = m.to;
+    if (m.to == kInvalidPart) {
+      if (queue.contains(v)) queue.remove(v);
+      return;
+    }
+    if (queue.contains(v)) queue.changeKey(v, m.gain);
+    else queue.insert(v, m.gain);
+  };
+  for (int pass = 0; pass < passes; ++pass) {
+    const Weight start = phg.km1();
+    std::fill(locked.begin(), locked.end(), 0);
+    boundary.clear();
+    for (NetId e = 0; e < hg.numNets(); ++e) {
+      if (phg.connectivity(e) == 1) continue;
+      for (VertexId v : hg.pins(e))
+        if (!locked[v] && !hg.isFixed(v)) {
+          locked[v] = 1;  // reused as "seen" while collecting
+          boundary.push_back(v);
+        }
+    }
+    for (VertexId v : boundary) locked[v] = 0;
+    rng.shuffle(std::span<VertexId>(boundary));
+    for (VertexId v : boundary) rate(v);
+
+    log.clear();
+    Weight best = phg.km1();
+    std::size_t best_prefix = 0;
+    while (!queue.empty()) {
+      const VertexId v = queue.top();
+      const Weight key = queue.topKey();
+      const Move m = finder.best(phg, v, max_part_weight, false);
+      if (m.to == kInvalidPart) {
+        queue.remove(v);
+        continue;
+      }
+      if (m.gain != key) {  // stale: re-rate and look again
+        queue.changeKey(v, m.gain);
+        continue;
+      }
+      queue.remove(v);
+      locked[v] = 1;
+      log.push_back({v, phg.partOf(v)});
+      phg.move(v, m.to);
+      const Weight now = phg.km1();
+      if (now < best) {
+        best = now;
+        best_prefix = log.size();
+      } else if (log.size() - best_prefix > static_cast<std::size_t>(stop_moves)) {
+        break;
+      }
+      for (NetId e : hg.nets(v)) {
+        if (hg.netSize(e) > kUpdateNetSize) continue;
+        for (VertexId u : hg.pins(e))
+          if (!locked[u] && !hg.isFixed(u)) rate(u);
+      }
+    }
+    queue.clear();
+    for (std::size_t i = log.size(); i > best_prefix; --i) phg.move(log[i - 1].v, log[i - 1].from);
+    if (phg.km1() >= start) break;
+  }
+#ifdef PVR_HEAVY_ASSERTIONS
+  if (const std::string problem = phg.check(); !problem.empty()) throw std::logic_error("k-way FM: " + problem);
+#endif
+  return initial - phg.km1();
 }
 
 bool rebalance(PartitionedHypergraph& phg, Weight max_part_weight) {

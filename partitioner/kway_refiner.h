@@ -15,6 +15,11 @@ namespace hgp {
 // target stays within `max_part_weight`. km1 never increases. Returns the total gain.
 Weight kwayRefine(PartitionedHypergraph& phg, Weight max_part_weight, int passes, Random& rng);
 
+// K-way FM: repeatedly applies the best move among the boundary vertices, negative gains
+// included, locks the moved vertex, and rolls back to the best prefix of the pass; a pass stops
+// after `stop_moves` moves without a new best. km1 never increases. Returns the total gain.
+Weight kwayFm(PartitionedHypergraph& phg, Weight max_part_weight, int passes, int stop_moves, Random& rng);
+
 // Moves free vertices out of parts heavier than `max_part_weight` into parts with room, choosing
 // the moves of least km1 loss first. Returns true when every part fits afterwards.
 bool rebalance(PartitionedHypergraph& phg, Weight max_part_weight);

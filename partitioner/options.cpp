@@ -1,8 +1,9 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// Presets trade time for quality. `fast` is one cheap multilevel run; `default` adds initial
-// tries and a V-cycle; `quality` adds bisection restarts and more V-cycles.
+// Presets trade time for quality. `fast` is one multilevel run per bisection with label
+// propagation at the end; `default` adds a V-cycle per bisection and a multilevel K-way
+// refinement cycle; `quality` adds bisection restarts and more cycles of both kinds.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -29,22 +30,22 @@ const char* presetName(Preset preset) {
 
 void Options::applyPreset() {
   struct Knobs {
-    int initial_tries, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes;
+    int initial_tries, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes, kway_vcycles;
     VertexId contraction_limit;
   };
-  const Knobs knobs = preset == Preset::Fast      ? Knobs{4, 2, 100, 0, 1, 2, 100}
-                      : preset == Preset::Default ? Knobs{10, 4, 250, 1, 1, 4, 160}
-                                                  : Knobs{20, 8, 500, 2, 3, 8, 200};
+  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, 200}
+                      : preset == Preset::Default ? Knobs{20, 4, 250, 1, 1, 4, 1, 320}
+                                                  : Knobs{30, 6, 400, 2, 3, 6, 2, 320};
   auto fill = [](auto& knob, auto value) {
     if (knob == 0) knob = value;
   };
   fill(initial_tries, knobs.initial_tries);
   fill(fm_passes, knobs.fm_passes);
   fill(fm_stop_moves, knobs.fm_stop_moves);
-  if (vcycles < 0) vcycles = 0;
-  else fill(vcycles, knobs.vcycles);
+  fill(vcycles, knobs.vcycles);
   fill(bisection_runs, knobs.bisection_runs);
   fill(kway_passes, knobs.kway_passes);
+  fill(kway_vcycles, knobs.kway_vcycles);
   fill(contraction_limit, knobs.contraction_limit);
 }
 

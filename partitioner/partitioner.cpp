@@ -10,6 +10,7 @@
 #include <string>
 
 #include "partitioner/kway_refiner.h"
+#include "partitioner/kway_vcycle.h"
 #include "partitioner/metrics.h"
 #include "partitioner/partitioned_hypergraph.h"
 #include "partitioner/recursive_bisection.h"
@@ -58,10 +59,19 @@ Result partition(const Hypergraph& hg, Options options) {
     for (VertexId v = 0; v < hg.numVertices(); ++v) identity[v] = v;
     recursiveBisection(hg, identity, 0, k, targets, options, rng, result.parts);
 
-    PartitionedHypergraph phg(hg, k, std::move(result.parts));
-    if (!isFeasible(hg, phg.parts(), k, options.epsilon)) rebalance(phg, targets.max_part_weight);
-    kwayRefine(phg, targets.max_part_weight, options.kway_passes, rng);
-    result.parts = phg.parts();
+    if (!isFeasible(hg, result.parts, k, options.epsilon)) {
+      PartitionedHypergraph phg(hg, k, std::move(result.parts));
+      rebalance(phg, targets.max_part_weight);
+      result.parts = phg.parts();
+    }
+    if (options.kway_vcycles > 0) {
+      for (int c = 0; c < options.kway_vcycles; ++c)
+        kwayVcycle(hg, k, result.parts, targets.max_part_weight, options, rng);
+    } else {
+      PartitionedHypergraph phg(hg, k, std::move(result.parts));
+      kwayRefine(phg, targets.max_part_weight, options.kway_passes, rng);
+      result.parts = phg.parts();
+    }
   }
 
   if (const std::string problem = validatePartition(hg, result.parts, k); !problem.empty())

@@ -32,14 +32,16 @@ struct Options {
   std::uint64_t seed = 1;
   Preset preset = Preset::Default;
 
-  // Knobs set from the preset by applyPreset(); change them afterwards to tune.
-  int initial_tries = 0;         // greedy-growing starts per coarsest bisection
-  int fm_passes = 0;             // FM passes per level (a pass ends early without gain)
-  int fm_stop_moves = 0;         // moves without improvement before a FM pass stops
-  int vcycles = 0;               // extra V-cycles per bisection (0 = plain multilevel)
-  int bisection_runs = 0;        // independent multilevel runs per bisection, best kept
-  int kway_passes = 0;           // direct K-way refinement passes after recursive bisection
-  VertexId contraction_limit = 0; // coarsening stops below this many vertices (per bisection)
+  // Knobs set from the preset by applyPreset() wherever they are left at 0; set them before
+  // calling partition() to tune. A negative vcycles / kway_vcycles means none.
+  int initial_tries = 0;          // greedy-growing starts per coarsest bisection
+  int fm_passes = 0;              // FM passes per level (a pass without gain ends refinement)
+  int fm_stop_moves = 0;          // moves without a new best before an FM pass stops
+  int vcycles = 0;                // extra V-cycles per bisection
+  int bisection_runs = 0;         // independent multilevel runs per bisection, best kept
+  int kway_passes = 0;            // passes of K-way label propagation and K-way FM per level
+  int kway_vcycles = 0;           // multilevel K-way refinement cycles after recursive bisection
+  VertexId contraction_limit = 0; // coarsening stops at this many vertices
 
   // Fills the knobs above from `preset`; called by partition() for every knob left at 0.
   void applyPreset();
