@@ -19,3 +19,22 @@ doctest_discover_tests(partitioner_tests)
 # End-to-end tests of the hgpart CLI (exit codes, messages, JSON) as a shell script.
 add_test(NAME hgpart_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hgpart_cli_test.sh
   $<TARGET_FILE:hgpart> ${PVR_SHARED_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Renderer mesh layer: readers, face adjacency, cell splits, generators.
+if(TARGET renderer)
+find_package(ZLIB REQUIRED)
+add_executable(renderer_tests
+  main.cpp
+  renderer_mesh_test.cpp
+  renderer_cell_split_test.cpp
+  renderer_plot3d_test.cpp
+  renderer_vtk_legacy_test.cpp
+  renderer_vtu_test.cpp
+  renderer_real_data_test.cpp
+)
+target_link_libraries(renderer_tests PRIVATE renderer ZLIB::ZLIB doctest::doctest pvr_warnings)
+target_compile_definitions(renderer_tests PRIVATE
+  PVR_SHARED_DIR="${PVR_SHARED_DIR}"
+  PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+doctest_discover_tests(renderer_tests)
+endif()

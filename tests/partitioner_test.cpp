@@ -183,7 +183,7 @@ TEST_CASE("A vertex heavier than the part bound is reported as infeasible with t
   CHECK(r.infeasible_reason.find("vertex 5") != std::string::npos);
 }
 
-TEST_CASE("Invalid options and fixed parts outside [0, k) are rejected") {
+TEST_CASE("Invalid options and fixed parts outside 0..k-1 are rejected") {
   const Hypergraph base = randomHypergraph(20, 20, 3, 1);
   Options options;
   options.k = 0;
