@@ -38,3 +38,7 @@ target_compile_definitions(renderer_tests PRIVATE
   PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(renderer_tests)
 endif()
+
+# cmake --install gives a usable CMake package (library, headers, config files).
+add_test(NAME partitioner_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
+  ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
