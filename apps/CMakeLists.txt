@@ -5,3 +5,7 @@ target_link_libraries(cli PRIVATE pvr_warnings)
 add_executable(hgpart hgpart.cpp)
 target_link_libraries(hgpart PRIVATE partitioner cli pvr_warnings)
 install(TARGETS hgpart RUNTIME DESTINATION bin)
+
+# The sequential renderer CLI.
+add_executable(pvr pvr.cpp)
+target_link_libraries(pvr PRIVATE renderer cli pvr_warnings)

@@ -14,6 +14,9 @@ add_library(partitioner
   recursive_bisection.cpp
   kway_refiner.cpp
   kway_vcycle.cpp
+  community_detection.cpp
+  max_flow.cpp
+  flow_refiner.cpp
   partitioner.cpp
 )
 add_library(pvr::partitioner ALIAS partitioner)

@@ -148,7 +148,7 @@ Hypergraph contract(const Hypergraph& fine, const std::vector<VertexId>& cluster
 namespace hgp {
 
 Hierarchy coarsenHierarchy(const Hypergraph& hg, VertexId contraction_limit, Weight max_cluster_weight,
-                           const std::vector<PartId>* parts, Random& rng) {
+                           const std::vector<PartId>* parts, Random& rng, bool soft_parts) {
   Hierarchy h;
   CoarseningOptions co;
   co.max_cluster_weight = max_cluster_weight;
@@ -157,8 +157,14 @@ Hierarchy coarsenHierarchy(const Hypergraph& hg, VertexId contraction_limit, Wei
   while (current->numVertices() > contraction_limit) {
     std::vector<VertexId> cluster_of;
     const VertexId clusters = clusterVertices(*current, co, current_parts, rng, cluster_of);
-    if (clusters > current->numVertices() * 0.97) break;  // no real progress: stop here
-    if (parts) {
+    if (clusters > current->numVertices() * 0.97) {  // no real progress
+      if (soft_parts && current_parts) {
+        current_parts = nullptr;  // communities exhausted: coarsen across them from here on
+        continue;
+      }
+      break;
+    }
+    if (current_parts) {
       std::vector<PartId> coarse_parts(clusters);
       for (VertexId v = 0; v < current->numVertices(); ++v) coarse_parts[cluster_of[v]] = (*current_parts)[v];
       h.level_parts.push_back(std::move(coarse_parts));

@@ -44,9 +44,10 @@ struct Hierarchy {
 
 // Coarsens until at most `contraction_limit` vertices remain or a level shrinks by less than 3%.
 // Clusters weigh at most `max_cluster_weight`. With `parts`, clusters never cross parts and
-// level_parts holds the induced partition of every level.
+// level_parts holds the induced partition of every level. With `soft_parts` the restriction is
+// a preference (communities): once it stops coarsening from progressing it is dropped.
 Hierarchy coarsenHierarchy(const Hypergraph& hg, VertexId contraction_limit, Weight max_cluster_weight,
-                           const std::vector<PartId>* parts, Random& rng);
+                           const std::vector<PartId>* parts, Random& rng, bool soft_parts = false);
 
 // Maps a partition of level i of `h` to level i − 1 (or to the input, for i = 0).
 std::vector<PartId> projectToFiner(const Hierarchy& h, std::size_t i, const std::vector<PartId>& coarse_parts);

@@ -11,6 +11,7 @@
 #include <algorithm>
 
 #include "partitioner/coarsening.h"
+#include "partitioner/flow_refiner.h"
 #include "partitioner/fm_refiner.h"
 #include "partitioner/initial_partitioning.h"
 
@@ -18,9 +19,19 @@ namespace hgp {
 
 namespace {
 
+// FM, then flows around the cut, then FM again where the flows changed something.
+void refine(const Hypergraph& hg, const BisectionBounds& bounds, std::vector<Side>& side, const FmOptions& fm,
+            const Options& options, TwoWayFm& refiner, Random& rng) {
+  refiner.refine(hg, bounds, side, fm, rng);
+  if (options.flow_rounds <= 0) return;
+  FlowOptions flow;
+  flow.rounds = options.flow_rounds;
+  if (flowRefine(hg, bounds, side, flow, rng) > 0) refiner.refine(hg, bounds, side, fm, rng);
+}
+
 // Projects the sides of the coarsest level to the input, refining at every level on the way.
 void uncoarsen(const Hypergraph& hg, const Hierarchy& h, const BisectionBounds& bounds, std::vector<Side>& side,
-               const FmOptions& fm, Random& rng) {
+               const FmOptions& fm, const Options& options, Random& rng) {
   TwoWayFm refiner;
   for (std::size_t i = h.levels.size(); i-- > 0;) {
     const Hypergraph& finer = i == 0 ? hg : h.levels[i - 1];
@@ -28,7 +39,7 @@ void uncoarsen(const Hypergraph& hg, const Hierarchy& h, const BisectionBounds& 
     std::vector<Side> fine_side(finer.numVertices());
     for (VertexId v = 0; v < finer.numVertices(); ++v) fine_side[v] = side[map[v]];
     side = std::move(fine_side);
-    refiner.refine(finer, bounds, side, fm, rng);
+    refine(finer, bounds, side, fm, options, refiner, rng);
   }
 }
 
@@ -41,19 +52,20 @@ BisectionQuality qualityOf(const Hypergraph& hg, const std::vector<Side>& side, 
 }  // namespace
 
 std::vector<Side> multilevelBisection(const Hypergraph& hg, const BisectionBounds& bounds, Weight target0,
-                                      const Options& options, Random& rng) {
+                                      const std::vector<PartId>& communities, const Options& options, Random& rng) {
   const FmOptions fm{options.fm_passes, options.fm_stop_moves};
   const VertexId limit = std::max<VertexId>(2, options.contraction_limit);
   const Weight max_cluster_weight = std::max<Weight>(1, hg.totalVertexWeight() / limit);
 
-  // 1. coarsening
-  const Hierarchy h = coarsenHierarchy(hg, limit, max_cluster_weight, nullptr, rng);
+  // 1. coarsening, inside communities while that makes progress
+  const Hierarchy h =
+      coarsenHierarchy(hg, limit, max_cluster_weight, communities.empty() ? nullptr : &communities, rng, true);
 
   // 2. initial bisection
   std::vector<Side> side = initialBisection(h.coarsest(hg), bounds, target0, options.initial_tries, fm, rng);
 
   // 3. uncoarsening
-  uncoarsen(hg, h, bounds, side, fm, rng);
+  uncoarsen(hg, h, bounds, side, fm, options, rng);
   BisectionQuality quality = qualityOf(hg, side, bounds);
 
   // 4. V-cycles
@@ -64,7 +76,7 @@ std::vector<Side> multilevelBisection(const Hypergraph& hg, const BisectionBound
     const std::vector<PartId>& coarse = again.level_parts.empty() ? parts : again.level_parts.back();
     std::vector<Side> candidate(coarse.begin(), coarse.end());
     refiner.refine(again.coarsest(hg), bounds, candidate, fm, rng);
-    uncoarsen(hg, again, bounds, candidate, fm, rng);
+    uncoarsen(hg, again, bounds, candidate, fm, options, rng);
     const BisectionQuality q = qualityOf(hg, candidate, bounds);
     if (q < quality) {
       quality = q;

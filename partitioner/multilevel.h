@@ -13,8 +13,9 @@
 
 namespace hgp {
 
-// `target0` is the ideal weight of side 0. Never returns a bisection that breaks a fixed vertex.
+// `target0` is the ideal weight of side 0; `communities` (one id per vertex, or empty) guide the
+// coarsening. Never returns a bisection that breaks a fixed vertex.
 std::vector<Side> multilevelBisection(const Hypergraph& hg, const BisectionBounds& bounds, Weight target0,
-                                      const Options& options, Random& rng);
+                                      const std::vector<PartId>& communities, const Options& options, Random& rng);
 
 }  // namespace hgp

@@ -30,12 +30,13 @@ const char* presetName(Preset preset) {
 
 void Options::applyPreset() {
   struct Knobs {
-    int initial_tries, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes, kway_vcycles;
+    int initial_tries, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes, kway_vcycles, flow_rounds,
+        communities;
     VertexId contraction_limit;
   };
-  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, 200}
-                      : preset == Preset::Default ? Knobs{20, 4, 250, 1, 1, 4, 1, 320}
-                                                  : Knobs{30, 6, 400, 2, 3, 6, 2, 320};
+  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, -1, -1, 200}
+                      : preset == Preset::Default ? Knobs{20, 4, 250, -1, 1, 4, 1, 2, 1, 320}
+                                                  : Knobs{30, 6, 400, 1, 3, 6, 2, 3, 1, 320};
   auto fill = [](auto& knob, auto value) {
     if (knob == 0) knob = value;
   };
@@ -47,6 +48,8 @@ void Options::applyPreset() {
   fill(kway_passes, knobs.kway_passes);
   fill(kway_vcycles, knobs.kway_vcycles);
   fill(contraction_limit, knobs.contraction_limit);
+  fill(flow_rounds, knobs.flow_rounds);
+  fill(communities, knobs.communities);
 }
 
 void Options::validate() const {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "partitioner/community_detection.h"
 #include "partitioner/kway_refiner.h"
 #include "partitioner/kway_vcycle.h"
 #include "partitioner/metrics.h"
@@ -57,7 +58,9 @@ Result partition(const Hypergraph& hg, Options options) {
     Random rng(options.seed);
     std::vector<VertexId> identity(hg.numVertices());
     for (VertexId v = 0; v < hg.numVertices(); ++v) identity[v] = v;
-    recursiveBisection(hg, identity, 0, k, targets, options, rng, result.parts);
+    std::vector<PartId> communities;
+    if (options.communities > 0) communities = detectCommunities(hg, CommunityOptions{}, rng);
+    recursiveBisection(hg, identity, communities, 0, k, targets, options, rng, result.parts);
 
     if (!isFeasible(hg, result.parts, k, options.epsilon)) {
       PartitionedHypergraph phg(hg, k, std::move(result.parts));

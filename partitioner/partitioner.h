@@ -33,7 +33,7 @@ struct Options {
   Preset preset = Preset::Default;
 
   // Knobs set from the preset by applyPreset() wherever they are left at 0; set them before
-  // calling partition() to tune. A negative vcycles / kway_vcycles means none.
+  // calling partition() to tune. A negative value turns a knob off.
   int initial_tries = 0;          // greedy-growing starts per coarsest bisection
   int fm_passes = 0;              // FM passes per level (a pass without gain ends refinement)
   int fm_stop_moves = 0;          // moves without a new best before an FM pass stops
@@ -42,6 +42,8 @@ struct Options {
   int kway_passes = 0;            // passes of K-way label propagation and K-way FM per level
   int kway_vcycles = 0;           // multilevel K-way refinement cycles after recursive bisection
   VertexId contraction_limit = 0; // coarsening stops at this many vertices
+  int communities = 0;            // > 0: coarsen inside Louvain communities first
+  int flow_rounds = 0;            // max-flow refinement rounds per level of each bisection
 
   // Fills the knobs above from `preset`; called by partition() for every knob left at 0.
   void applyPreset();

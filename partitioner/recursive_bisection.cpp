@@ -64,7 +64,8 @@ Hypergraph extractSide(const Hypergraph& hg, const std::vector<Side>& side, Side
   return Hypergraph(n, std::move(offsets), std::move(pins), std::move(weights), std::move(costs), std::move(fixed));
 }
 
-void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_original, PartId first_part, PartId k,
+void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_original,
+                        const std::vector<PartId>& communities, PartId first_part, PartId k,
                         const RecursionTargets& targets, const Options& options, Random& rng,
                         std::vector<PartId>& parts) {
   if (k == 1 || hg.numVertices() == 0) {
@@ -79,7 +80,7 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
   BisectionQuality best;
   for (int run = 0; run < std::max(1, options.bisection_runs); ++run) {
     Random run_rng = rng.split();
-    std::vector<Side> candidate = multilevelBisection(hg, bounds, target0, options, run_rng);
+    std::vector<Side> candidate = multilevelBisection(hg, bounds, target0, communities, options, run_rng);
     Weight weight[2];
     sideWeights(hg, candidate, weight);
     const BisectionQuality q = bisectionQuality(bisectionCut(hg, candidate), weight, bounds);
@@ -92,10 +93,13 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
   for (Side s = 0; s < 2; ++s) {
     std::vector<VertexId> to_parent;
     const Hypergraph sub = extractSide(hg, side, s, to_parent);
+    std::vector<PartId> sub_communities;
+    if (!communities.empty())
+      for (VertexId v : to_parent) sub_communities.push_back(communities[v]);
     for (VertexId& v : to_parent) v = to_original[v];
     Random sub_rng = rng.split();
-    recursiveBisection(sub, to_parent, s == 0 ? first_part : first_part + k0, s == 0 ? k0 : k - k0, targets,
-                       options, sub_rng, parts);
+    recursiveBisection(sub, to_parent, sub_communities, s == 0 ? first_part : first_part + k0, s == 0 ? k0 : k - k0,
+                       targets, options, sub_rng, parts);
   }
 }
 

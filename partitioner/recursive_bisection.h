@@ -33,7 +33,10 @@ BisectionBounds bisectionBounds(Weight weight, PartId k, PartId first_part, cons
 Hypergraph extractSide(const Hypergraph& hg, const std::vector<Side>& side, Side s, std::vector<VertexId>& to_parent);
 
 // Writes parts in [first_part, first_part + k) into parts[to_original[v]] for every vertex v.
-void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_original, PartId first_part, PartId k,
+// `communities` (per vertex of hg, or empty) are detected once on the input and restricted to
+// each sub-hypergraph, which is cheaper than detecting them again at every bisection.
+void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_original,
+                        const std::vector<PartId>& communities, PartId first_part, PartId k,
                         const RecursionTargets& targets, const Options& options, Random& rng,
                         std::vector<PartId>& parts);
 

@@ -1,0 +1,264 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// pvr: the sequential renderer CLI. Loads a mesh (or builds the embedded non-convex default
+// scene), renders one frame per view with Koyamada-style cell-to-cell ray casting and writes the
+// image. With --json, stdout gets exactly one JSON object per frame (frame, width, height, cells,
+// nodes, time_s, samples, segments, lost_rays, steps_per_s, ...); time_s is the render call only,
+// not the mesh reading. Several views ("0,0;90,0") give several frames; their images are named
+// IMG.<frame>.png.
+//
+// Exit codes: 0 ok; 2 bad flag or flag value (reason and usage on stderr); 1 bad input (the mesh,
+// transfer-function or image file; one line naming the file and the field) or an internal error.
+// Exceptions are caught only in main.
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/cli.h"
+#include "renderer/camera.h"
+#include "renderer/generators.h"
+#include "renderer/image.h"
+#include "renderer/mesh_io.h"
+#include "renderer/render.h"
+#include "renderer/transfer_function.h"
+
+namespace {
+
+cli::Parser makeParser() {
+  cli::Parser parser("pvr", {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--tf FILE|PRESET] [--size WxH] [--view AZ,EL[,ZOOM]]",
+                             "    [--integrator midpoint|samples:N|exact] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
+                             "--help"});
+  parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, or a PLOT3D grid with --q", "the built-in non-convex scene");
+  parser.addValue("", "q", "QFILE", "PLOT3D solution file for a PLOT3D --mesh");
+  parser.addValue("", "scalar", "NAME", "point array (or PLOT3D quantity) to render", "the reader's default");
+  parser.addValue("", "tf", "FILE|PRESET", "transfer function: a preset (default) or a file of 't r g b sigma' lines", "default");
+  parser.addValue("", "size", "WxH", "image size in pixels", "800x800");
+  parser.addValue("", "view", "AZ,EL[,ZOOM]", "azimuth, elevation in degrees and zoom; ';' separates frames", "0,0,1");
+  parser.addValue("", "integrator", "KIND", "midpoint, samples:N or exact", "midpoint");
+  parser.addValue("", "ert", "T", "early ray termination opacity threshold in (0, 1]; 1 = off", "1");
+  parser.addValue("", "out", "IMG", "write the image (.png or .pfm)", "no image");
+  parser.addValue("", "counts", "IMG.pfm", "write the ray-cell intersections per pixel as a grey PFM");
+  parser.addSwitch("", "json", "print one JSON object per frame on stdout");
+  parser.addSwitch("h", "help", "print this help and exit");
+  return parser;
+}
+
+struct Settings {
+  std::optional<pvr::MeshSource> mesh;
+  std::string tf = "default";
+  int width = 800, height = 800;
+  std::vector<pvr::ViewAngles> views;
+  pvr::IntegratorSpec integrator;
+  double ert = 1.0;
+  std::optional<std::string> out;
+  std::optional<std::string> counts;
+  bool json = false;
+};
+
+double parseNumber(const std::string& text, const std::string& flag) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value)) throw cli::UsageError(flag + ": not a number: '" + text + "'");
+  return value;
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(text);
+  while (std::getline(in, part, sep)) parts.push_back(part);
+  if (!text.empty() && text.back() == sep) parts.push_back("");
+  return parts;
+}
+
+Settings settingsFrom(const cli::Args& args) {
+  Settings s;
+  if (!args.positional().empty()) throw cli::UsageError("unexpected argument '" + args.positional()[0] + "'");
+  if (args.has("mesh")) {
+    s.mesh = pvr::MeshSource{args.string("mesh", ""), args.string("q", ""), args.string("scalar", "")};
+  } else if (args.has("q") || args.has("scalar")) {
+    throw cli::UsageError(std::string(args.has("q") ? "--q" : "--scalar") + " needs --mesh (the built-in scene has one scalar)");
+  }
+  s.tf = args.string("tf", "default");
+  const std::string size = args.string("size", "800x800");
+  const auto wh = split(size, 'x');
+  if (wh.size() != 2) throw cli::UsageError("--size: expected WxH, got '" + size + "'");
+  const double w = parseNumber(wh[0], "--size"), h = parseNumber(wh[1], "--size");
+  if (w < 1 || h < 1 || w > 32768 || h > 32768 || w != std::floor(w) || h != std::floor(h)) {
+    throw cli::UsageError("--size: W and H must be integers in [1, 32768], got '" + size + "'");
+  }
+  s.width = static_cast<int>(w);
+  s.height = static_cast<int>(h);
+  for (const std::string& view : split(args.string("view", "0,0"), ';')) {
+    const auto parts = split(view, ',');
+    if (parts.size() < 2 || parts.size() > 3) throw cli::UsageError("--view: expected AZ,EL[,ZOOM], got '" + view + "'");
+    pvr::ViewAngles angles{parseNumber(parts[0], "--view"), parseNumber(parts[1], "--view"), 1.0};
+    if (parts.size() == 3) angles.zoom = parseNumber(parts[2], "--view");
+    if (!(angles.zoom > 0.0)) throw cli::UsageError("--view: ZOOM must be > 0, got '" + parts[2] + "'");
+    s.views.push_back(angles);
+  }
+  try {
+    s.integrator = pvr::IntegratorSpec::parse(args.string("integrator", "midpoint"));
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(std::string("--integrator: ") + e.what());
+  }
+  s.ert = args.real("ert", 1.0);
+  if (!(s.ert > 0.0 && s.ert <= 1.0)) throw cli::UsageError("--ert: T must be in (0, 1], got " + *args.value("ert"));
+  if (args.has("out")) {
+    s.out = args.string("out", "");
+    const std::string ext = std::filesystem::path(*s.out).extension().string();
+    if (ext != ".png" && ext != ".pfm") throw cli::UsageError("--out: expected a .png or .pfm name, got '" + *s.out + "'");
+  }
+  if (args.has("counts")) {
+    s.counts = args.string("counts", "");
+    if (std::filesystem::path(*s.counts).extension() != ".pfm") throw cli::UsageError("--counts: expected a .pfm name, got '" + *s.counts + "'");
+  }
+  s.json = args.has("json");
+  return s;
+}
+
+std::string number(double x) {
+  if (!std::isfinite(x)) return "null";
+  char buffer[64];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, end);
+}
+
+std::string jsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::filesystem::path frameName(const std::string& out, size_t frame, size_t frames) {
+  if (frames == 1) return out;
+  std::filesystem::path p(out);
+  const std::string ext = p.extension().string();
+  p.replace_extension();
+  p += "." + std::to_string(frame) + ext;
+  return p;
+}
+
+int run(int argc, char** argv) {
+  const cli::Parser parser = makeParser();
+  const cli::Args args = parser.parse(argc, argv);
+  if (args.has("help")) {
+    std::cout << parser.usage();
+    return cli::kExitOk;
+  }
+  const Settings s = settingsFrom(args);
+
+  // Input: the transfer function first (cheap), then the mesh.
+  const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);
+  pvr::TetMesh mesh;
+  std::string mesh_name = "default-scene";
+  if (s.mesh) {
+    pvr::MeshReport report;
+    mesh = pvr::readMesh(*s.mesh, &report);
+    mesh_name = s.mesh->path.filename().string();
+    for (const std::string& w : report.warnings) std::cerr << "pvr: warning: " << s.mesh->path.string() << ": " << w << "\n";
+    if (!report.conforming()) std::cerr << "pvr: warning: " << s.mesh->path.string() << ": " << report.summary() << "\n";
+  } else {
+    mesh = pvr::makeDefaultScene();
+  }
+
+  std::optional<bool> convex;
+  for (size_t frame = 0; frame < s.views.size(); ++frame) {
+    const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), s.width, s.height, s.views[frame]);
+    pvr::RenderOptions options;
+    options.integrator = s.integrator;
+    options.ert = s.ert;
+    options.convex = convex;
+    options.count_intersections = s.counts.has_value();
+    const auto start = std::chrono::steady_clock::now();
+    const pvr::RenderResult result = pvr::render(mesh, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
+    const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    convex = result.stats.convex;  // decided once per mesh
+    const pvr::RenderStats& st = result.stats;
+    std::string image_name;
+    if (s.out) {
+      const std::filesystem::path path = frameName(*s.out, frame, s.views.size());
+      result.image.write(path);
+      image_name = path.string();
+    }
+    if (s.counts) {
+      pvr::Image counts(s.width, s.height);
+      for (int y = 0; y < s.height; ++y) {
+        for (int x = 0; x < s.width; ++x) {
+          float* p = counts.pixel(x, y);
+          p[0] = p[1] = p[2] = static_cast<float>(result.intersections[static_cast<size_t>(y) * s.width + x]);
+          p[3] = 1.0f;
+        }
+      }
+      counts.writePfm(frameName(*s.counts, frame, s.views.size()));
+    }
+    if (s.json) {
+      std::string o = "{";
+      o += "\"frame\": " + std::to_string(frame);
+      o += ", \"mesh\": " + jsonString(mesh_name);
+      o += ", \"scalar\": " + jsonString(mesh.scalarName());
+      o += ", \"width\": " + std::to_string(s.width) + ", \"height\": " + std::to_string(s.height);
+      o += ", \"view\": [" + number(s.views[frame].azimuth) + ", " + number(s.views[frame].elevation) + ", " +
+           number(s.views[frame].zoom) + "]";
+      o += ", \"integrator\": " + jsonString(s.integrator.name()) + ", \"ert\": " + number(s.ert);
+      o += ", \"cells\": " + std::to_string(mesh.numCells()) + ", \"nodes\": " + std::to_string(mesh.numNodes());
+      o += std::string(", \"convex\": ") + (st.convex ? "true" : "false");
+      o += ", \"time_s\": " + number(time_s) + ", \"setup_s\": " + number(st.setup_s) + ", \"walk_s\": " + number(st.walk_s);
+      o += ", \"rays\": " + std::to_string(st.rays) + ", \"samples\": " + std::to_string(st.samples);
+      o += ", \"segments\": " + std::to_string(st.segments) + ", \"steps\": " + std::to_string(st.steps);
+      o += ", \"lost_rays\": " + std::to_string(st.lost_rays) + ", \"terminated_rays\": " + std::to_string(st.terminated_rays);
+      o += ", \"steps_per_s\": " + number(time_s > 0.0 ? st.steps / time_s : 0.0);
+      o += ", \"image\": " + (image_name.empty() ? std::string("null") : jsonString(image_name));
+      o += "}";
+      std::cout << o << std::endl;
+    } else {
+      std::cout << "frame " << frame << ": " << mesh_name << " " << mesh.numCells() << " cells, " << s.width << "x" << s.height
+                << ", " << s.integrator.name() << ", " << time_s << " s, " << st.samples << " samples, " << st.segments
+                << " segments, " << st.lost_rays << " lost rays" << (image_name.empty() ? "" : ", wrote " + image_name) << "\n";
+    }
+  }
+  return cli::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const cli::UsageError& e) {
+    std::cerr << "pvr: " << e.what() << "\n" << makeParser().usage();
+    return cli::kExitUsage;
+  } catch (const pvr::MeshError& e) {
+    std::cerr << "pvr: " << e.what() << "\n";
+    return cli::kExitFailure;
+  } catch (const pvr::TransferFunctionError& e) {
+    std::cerr << "pvr: " << e.what() << "\n";
+    return cli::kExitFailure;
+  } catch (const pvr::ImageError& e) {
+    std::cerr << "pvr: " << e.what() << "\n";
+    return cli::kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "pvr: internal error: " << e.what() << "\n";
+    return cli::kExitFailure;
+  }
+}

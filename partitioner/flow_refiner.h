@@ -1,0 +1,33 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Max-flow min-cut refinement of a bisection (in the spirit of KaHyPar's flow refinement). A
+// region around the cut is grown on each side, no larger than the other side can absorb
+// without breaking its weight bound; the rest of each side is contracted into the source or the
+// sink. In the Lawler network of that sub-hypergraph a minimum s-t cut is a bisection of least
+// cut among all that only reassign region vertices. Of the two extreme minimum cuts the more
+// balanced feasible one is taken. FM finds local moves; flows find the best global reshaping of
+// the cut within the region.
+#pragma once
+
+#include <vector>
+
+#include "partitioner/bisection.h"
+#include "partitioner/random.h"
+
+namespace hgp {
+
+struct FlowOptions {
+  int rounds = 2;                 // network solves per call; stops early without improvement
+  VertexId max_region = 20000;    // vertices per side of the region
+  VertexId large_net = 1000;      // nets larger than this do not grow the region
+  // A side's region may hold what the other side can absorb plus this many times the slack of
+  // the bounds; larger regions find better cuts, and cuts that then break a bound are rejected.
+  double region_scale = 8.0;
+};
+
+// Improves `side` in place; never returns a worse bisection. Returns the cut reduction.
+Weight flowRefine(const Hypergraph& hg, const BisectionBounds& bounds, std::vector<Side>& side,
+                  const FlowOptions& options, Random& rng);
+
+}  // namespace hgp

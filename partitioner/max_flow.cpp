@@ -1,0 +1,99 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+#include "partitioner/max_flow.h"
+
+#include <algorithm>
+
+namespace hgp {
+
+void MaxFlow::addArc(Node from, Node to, Weight capacity) {
+  _arcs.push_back({to, _first[from], capacity});
+  _first[from] = static_cast<std::int32_t>(_arcs.size()) - 1;
+  _arcs.push_back({from, _first[to], 0});
+  _first[to] = static_cast<std::int32_t>(_arcs.size()) - 1;
+}
+
+bool MaxFlow::buildLevels(Node s, Node t) {
+  std::fill(_level.begin(), _level.end(), -1);
+  _queue.clear();
+  _queue.push_back(s);
+  _level[s] = 0;
+  for (std::size_t head = 0; head < _queue.size(); ++head) {
+    const Node v = _queue[head];
+    if (_level[t] >= 0 && _level[v] >= _level[t]) break;  // deeper nodes cannot be on a shortest path
+    for (std::int32_t a = _first[v]; a >= 0; a = _arcs[a].next)
+      if (_arcs[a].residual > 0 && _level[_arcs[a].to] < 0) {
+        _level[_arcs[a].to] = _level[v] + 1;
+        _queue.push_back(_arcs[a].to);
+      }
+  }
+  return _level[t] >= 0;
+}
+
+// Pushes up to `limit` along level-increasing arcs, many paths per call (a blocking flow from
+// the source in one descent). Recursion depth is the BFS distance of t, a few hundred at most
+// for region networks. A node that cannot pass anything on is cut off for the rest of the phase.
+Weight MaxFlow::push(Node v, Node t, Weight limit) {
+  if (v == t) return limit;
+  Weight total = 0;
+  for (std::int32_t& a = _next_arc[v]; a >= 0; a = _arcs[a].next) {
+    Arc& arc = _arcs[a];
+    if (arc.residual <= 0 || _level[arc.to] != _level[v] + 1) continue;
+    const Weight pushed = push(arc.to, t, std::min(limit - total, arc.residual));
+    if (pushed > 0) {
+      arc.residual -= pushed;
+      _arcs[a ^ 1].residual += pushed;
+      total += pushed;
+      if (total == limit) return total;  // this arc may still carry more: keep it current
+    }
+  }
+  _level[v] = -1;
+  return total;
+}
+
+Weight MaxFlow::solve(Node s, Node t, Weight limit) {
+  Weight flow = 0;
+  while (flow < limit && buildLevels(s, t)) {
+    for (Node v = 0; v < nodes(); ++v) _next_arc[v] = _first[v];
+    flow += push(s, t, kInfinity);
+  }
+  return flow;
+}
+
+std::vector<std::uint8_t> MaxFlow::reachableFromSource(Node s) const {
+  std::vector<std::uint8_t> seen(nodes(), 0);
+  std::vector<Node> stack{s};
+  seen[s] = 1;
+  while (!stack.empty()) {
+    const Node v = stack.back();
+    stack.pop_back();
+    for (std::int32_t a = _first[v]; a >= 0; a = _arcs[a].next)
+      if (_arcs[a].residual > 0 && !seen[_arcs[a].to]) {
+        seen[_arcs[a].to] = 1;
+        stack.push_back(_arcs[a].to);
+      }
+  }
+  return seen;
+}
+
+std::vector<std::uint8_t> MaxFlow::reachingSink(Node t) const {
+  // u can reach t iff some arc u→w with residual > 0 has w reaching t; walk reverse arcs: the
+  // pair partner a^1 of an arc into v starts at v, so arc a^1 is u→v with residual _arcs[a^1].
+  std::vector<std::uint8_t> seen(nodes(), 0);
+  std::vector<Node> stack{t};
+  seen[t] = 1;
+  while (!stack.empty()) {
+    const Node v = stack.back();
+    stack.pop_back();
+    for (std::int32_t a = _first[v]; a >= 0; a = _arcs[a].next) {
+      const Node u = _arcs[a].to;
+      if (!seen[u] && _arcs[a ^ 1].residual > 0) {
+        seen[u] = 1;
+        stack.push_back(u);
+      }
+    }
+  }
+  return seen;
+}
+
+}  // namespace hgp

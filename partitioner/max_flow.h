@@ -1,0 +1,54 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Dinic's maximum flow on a directed graph with 64-bit capacities: BFS levels from the source,
+// then blocking flows by DFS along level-increasing arcs. Arcs are stored in pairs (arc, reverse)
+// so the residual graph needs no extra structure. Used by the flow refiner on networks of a few
+// thousand nodes.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "partitioner/types.h"
+
+namespace hgp {
+
+class MaxFlow {
+ public:
+  using Node = std::int32_t;
+  static constexpr Weight kInfinity = kMaxWeight / 4;
+
+  explicit MaxFlow(Node nodes) : _first(nodes, -1), _level(nodes), _next_arc(nodes) {}
+  Node addNode() {
+    _first.push_back(-1);
+    _level.push_back(0);
+    _next_arc.push_back(0);
+    return static_cast<Node>(_first.size()) - 1;
+  }
+  Node nodes() const { return static_cast<Node>(_first.size()); }
+  void addArc(Node from, Node to, Weight capacity);
+  // Maximum flow from s to t; stops early (returning a value ≥ limit) once the flow reaches
+  // `limit`, since a flow that large cannot improve the cut.
+  Weight solve(Node s, Node t, Weight limit = kMaxWeight);
+  // After solve(): nodes reachable from s in the residual graph (the source side of the
+  // minimum cut closest to s), or nodes that can reach t (the sink side closest to t).
+  std::vector<std::uint8_t> reachableFromSource(Node s) const;
+  std::vector<std::uint8_t> reachingSink(Node t) const;
+
+ private:
+  struct Arc {
+    Node to;
+    std::int32_t next;
+    Weight residual;
+  };
+  bool buildLevels(Node s, Node t);
+  Weight push(Node v, Node t, Weight limit);
+  std::vector<Arc> _arcs;
+  std::vector<std::int32_t> _first;
+  std::vector<std::int32_t> _level;
+  std::vector<std::int32_t> _next_arc;
+  std::vector<Node> _queue;
+};
+
+}  // namespace hgp

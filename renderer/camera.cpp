@@ -1,0 +1,88 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Orthographic camera setup and the fitted (azimuth, elevation, zoom) view.
+#include "renderer/camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace pvr {
+namespace {
+
+constexpr double kFitMargin = 1.02;
+
+Vec3 normalized(const Vec3& a, const char* what) {
+  const double len = length(a);
+  if (!(len > 0.0) || !std::isfinite(len)) throw std::invalid_argument(std::string("Camera: degenerate ") + what);
+  return (1.0 / len) * a;
+}
+
+}  // namespace
+
+Camera::Camera(const Vec3& view_reference_point, const Vec3& view_direction, const Vec3& view_up, double half_width,
+               double half_height, int width, int height, double near)
+    : _vrp(view_reference_point),
+      _half_width(half_width),
+      _half_height(half_height),
+      _width(width),
+      _height(height),
+      _near(near) {
+  if (width < 1 || height < 1) throw std::invalid_argument("Camera: image size must be at least 1x1");
+  if (!(half_width > 0.0) || !(half_height > 0.0) || !std::isfinite(half_width) || !std::isfinite(half_height)) {
+    throw std::invalid_argument("Camera: window size must be positive and finite");
+  }
+  if (!isFinite(view_reference_point) || !std::isfinite(near)) throw std::invalid_argument("Camera: non-finite view reference point");
+  _dir = normalized(view_direction, "view direction");
+  // Gram-Schmidt: keep the direction, make up orthogonal to it.
+  _up = normalized(view_up - dot(view_up, _dir) * _dir, "view-up (parallel to the view direction)");
+  _right = cross(_dir, _up);
+  _du = 2.0 * half_width / width;
+  _dv = 2.0 * half_height / height;
+  _u0 = -half_width;
+  _v0 = half_height;
+}
+
+Ray Camera::ray(int x, int y) const {
+  const ScreenPoint q = pixelCenter(x, y);
+  return {_vrp + q.u * _right + q.v * _up - _near * _dir, _dir};
+}
+
+Camera Camera::fitted(const Bounds& bounds, int width, int height, const ViewAngles& view) {
+  if (bounds.empty()) throw std::invalid_argument("Camera::fitted: empty bounds");
+  if (!(view.zoom > 0.0) || !std::isfinite(view.zoom)) throw std::invalid_argument("Camera::fitted: zoom must be positive");
+  const double az = view.azimuth * std::numbers::pi / 180.0;
+  const double el = view.elevation * std::numbers::pi / 180.0;
+  // Eye direction (from the centre towards the camera) and its derivative along elevation, which
+  // is the view-up: at 0,0 the eye is on +z and up is +y.
+  const Vec3 eye{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+  const Vec3 up{-std::sin(el) * std::sin(az), std::cos(el), -std::sin(el) * std::cos(az)};
+  const Vec3 centre = 0.5 * (bounds.lo + bounds.hi);
+  const Vec3 dir = -1.0 * eye;
+  const Vec3 right = cross(dir, up);
+
+  double hu = 0.0, hv = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 p{(corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y,
+                 (corner & 4) ? bounds.hi.z : bounds.lo.z};
+    hu = std::max(hu, std::abs(dot(p - centre, right)));
+    hv = std::max(hv, std::abs(dot(p - centre, up)));
+  }
+  const double diagonal = bounds.diagonal();
+  const double floor = diagonal > 0.0 ? 1e-9 * diagonal : 1.0;  // a flat or point-like box still gets a window
+  hu = std::max(hu, floor) * kFitMargin;
+  hv = std::max(hv, floor) * kFitMargin;
+  const double aspect = static_cast<double>(width) / height;
+  if (hu / hv > aspect) {
+    hv = hu / aspect;
+  } else {
+    hu = hv * aspect;
+  }
+  const double near = 0.5 * diagonal * kFitMargin + floor;
+  return Camera(centre, dir, up, hu / view.zoom, hv / view.zoom, width, height, near);
+}
+
+}  // namespace pvr

@@ -1,0 +1,108 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Image writers. stb_image_write's implementation comes compiled in Debian's libstb, so this file
+// only includes the header (defining STB_IMAGE_WRITE_IMPLEMENTATION here would duplicate it).
+#include "renderer/image.h"
+
+#include <stb/stb_image_write.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <string>
+
+namespace pvr {
+namespace {
+
+std::filesystem::path temporaryName(const std::filesystem::path& path) {
+  std::filesystem::path tmp = path;
+  tmp += ".tmp" + std::to_string(::getpid());
+  return tmp;
+}
+
+void commit(const std::filesystem::path& tmp, const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw ImageError(path.string() + ": cannot rename the temporary file into place");
+  }
+}
+
+std::uint8_t toByte(float v) {
+  if (!(v > 0.0f)) return 0;
+  if (v >= 1.0f) return 255;
+  return static_cast<std::uint8_t>(std::lround(v * 255.0f));
+}
+
+}  // namespace
+
+void Image::writePng(const std::filesystem::path& path) const {
+  if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
+  std::vector<std::uint8_t> rgb(static_cast<size_t>(_width) * _height * 3);
+  for (size_t i = 0, n = static_cast<size_t>(_width) * _height; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = toByte(_rgba[i * 4 + c]);
+  }
+  const std::filesystem::path tmp = temporaryName(path);
+  if (!stbi_write_png(tmp.c_str(), _width, _height, 3, rgb.data(), _width * 3)) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw ImageError(path.string() + ": cannot write PNG");
+  }
+  commit(tmp, path);
+}
+
+void Image::writePfm(const std::filesystem::path& path) const {
+  if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
+  const std::filesystem::path tmp = temporaryName(path);
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw ImageError(path.string() + ": cannot open for writing");
+    // Negative scale = little-endian samples.
+    out << "PF\n" << _width << " " << _height << "\n-1.0\n";
+    std::vector<float> row(static_cast<size_t>(_width) * 3);
+    for (int y = _height - 1; y >= 0; --y) {
+      for (int x = 0; x < _width; ++x) {
+        for (int c = 0; c < 3; ++c) row[x * 3 + c] = pixel(x, y)[c];
+      }
+      if constexpr (std::endian::native == std::endian::big) {
+        for (float& f : row) {
+          const std::uint32_t u = std::bit_cast<std::uint32_t>(f);
+          f = std::bit_cast<float>((u >> 24) | ((u >> 8) & 0xff00u) | ((u << 8) & 0xff0000u) | (u << 24));
+        }
+      }
+      out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(float)));
+    }
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw ImageError(path.string() + ": write failed");
+    }
+  }
+  commit(tmp, path);
+}
+
+void Image::write(const std::filesystem::path& path) const {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".png") return writePng(path);
+  if (ext == ".pfm") return writePfm(path);
+  throw ImageError(path.string() + ": unknown image format '" + ext + "' (expected .png or .pfm)");
+}
+
+double maxDifference(const Image& a, const Image& b) {
+  if (a.width() != b.width() || a.height() != b.height()) return std::numeric_limits<double>::infinity();
+  double worst = 0.0;
+  for (size_t i = 0; i < a.data().size(); ++i) worst = std::max(worst, std::abs(static_cast<double>(a.data()[i]) - b.data()[i]));
+  return worst;
+}
+
+}  // namespace pvr

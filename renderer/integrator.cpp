@@ -1,0 +1,188 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The three integrators. See integrator.h for the equations.
+#include "renderer/integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace pvr {
+namespace {
+
+constexpr double kMaxOpticalDepth = 50.0;  // exp(-50) ~ 2e-22: nothing behind it shows
+
+// 1 - exp(-tau) without expm1's cost: the Taylor series to tau^7 where it is accurate to a
+// relative 1e-11 or better (tau < 1/16, the common case: thin cells, faint transfer functions),
+// and 1 - exp(-tau) above, where the subtraction loses nothing that matters.
+inline double opacityOf(double tau) {
+  if (tau < 0.0625) {
+    return tau * (1.0 - tau * (1.0 / 2 - tau * (1.0 / 6 - tau * (1.0 / 24 - tau * (1.0 / 120 - tau * (1.0 / 720 - tau * (1.0 / 5040)))))));
+  }
+  return 1.0 - std::exp(-tau);
+}
+
+// Optical depth tau(x) = s0 x + k x^2 / 2 along a piece with sigma(x) = s0 + k x.
+struct LinearSigma {
+  double s0, k;
+  double tau(double x) const { return x * (s0 + 0.5 * k * x); }
+  double transmittance(double x) const { return std::exp(-tau(x)); }
+};
+
+double simpson(const LinearSigma& f, double a, double b, double fa, double fm, double fb, double whole, double tol,
+               int depth) {
+  const double m = 0.5 * (a + b);
+  const double lm = 0.5 * (a + m), rm = 0.5 * (m + b);
+  const double flm = f.transmittance(lm), frm = f.transmittance(rm);
+  const double left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
+  const double right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
+  const double diff = left + right - whole;
+  if (depth <= 0 || std::abs(diff) <= 15.0 * tol) return left + right + diff / 15.0;
+  return simpson(f, a, m, fa, flm, fm, left, 0.5 * tol, depth - 1) + simpson(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1);
+}
+
+// Integral of T over [0, length].
+double integralOfTransmittance(const LinearSigma& f, double length) {
+  if (f.k == 0.0) return f.s0 > 0.0 ? -std::expm1(-f.s0 * length) / f.s0 : length;
+  double end = length;
+  if (f.tau(length) > kMaxOpticalDepth) {
+    // Solve s0 x + k x^2 / 2 = kMaxOpticalDepth for the first x > 0 (tau is increasing there).
+    const double disc = f.s0 * f.s0 + 2.0 * f.k * kMaxOpticalDepth;
+    const double root = 2.0 * kMaxOpticalDepth / (f.s0 + std::sqrt(std::max(disc, 0.0)));
+    end = std::clamp(root, 0.0, length);
+  }
+  const double fa = 1.0, fm = f.transmittance(0.5 * end), fb = f.transmittance(end);
+  const double whole = end / 6.0 * (fa + 4.0 * fm + fb);
+  return simpson(f, 0.0, end, fa, fm, fb, whole, 1e-10 * length, 40);
+}
+
+}  // namespace
+
+IntegratorSpec IntegratorSpec::parse(const std::string& text) {
+  if (text == "midpoint") return {Kind::kMidpoint, 1};
+  if (text == "exact") return {Kind::kExact, 1};
+  if (text.rfind("samples:", 0) == 0) {
+    const std::string n = text.substr(8);
+    size_t used = 0;
+    long value = 0;
+    try {
+      value = std::stol(n, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == n.size() && !n.empty() && value >= 1 && value <= 1000000) return {Kind::kSamples, static_cast<int>(value)};
+    throw std::invalid_argument("integrator '" + text + "': N must be an integer in [1, 1000000]");
+  }
+  throw std::invalid_argument("unknown integrator '" + text + "' (expected midpoint, samples:N or exact)");
+}
+
+std::string IntegratorSpec::name() const {
+  switch (kind) {
+    case Kind::kMidpoint: return "midpoint";
+    case Kind::kSamples: return "samples:" + std::to_string(samples);
+    case Kind::kExact: return "exact";
+  }
+  return "?";
+}
+
+Integrator::Integrator(const ScalarTransfer& transfer, IntegratorSpec spec, double ert)
+    : _transfer(&transfer), _spec(spec), _ert(ert), _ert_on(ert < 1.0) {
+  if (!(ert > 0.0 && ert <= 1.0)) throw std::invalid_argument("early ray termination threshold must be in (0, 1]");
+  if (spec.kind == IntegratorSpec::Kind::kSamples && spec.samples < 1) throw std::invalid_argument("samples:N needs N >= 1");
+}
+
+inline void Integrator::compositePiece(double r, double g, double b, double alpha, RayColor& ray) const {
+  const double w = (1.0 - ray.a) * alpha;
+  ray.r += w * r;
+  ray.g += w * g;
+  ray.b += w * b;
+  ray.a += w;
+}
+
+bool Integrator::add(const Segment& segment, RayColor& ray) const {
+  switch (_spec.kind) {
+    case IntegratorSpec::Kind::kMidpoint: return addMidpoint(segment, ray);
+    case IntegratorSpec::Kind::kSamples: return addSamples(segment, ray);
+    case IntegratorSpec::Kind::kExact: return addExact(segment, ray);
+  }
+  return true;
+}
+
+bool Integrator::addMidpoint(const Segment& seg, RayColor& ray) const {
+  const double dt = seg.t_out - seg.t_in;
+  if (dt > 0.0) {
+    const TfSample c = _transfer->at(0.5 * (seg.s_in + seg.s_out));
+    if (c.sigma > 0.0) compositePiece(c.r, c.g, c.b, opacityOf(c.sigma * dt), ray);
+  }
+  return !(_ert_on && ray.a >= _ert);
+}
+
+bool Integrator::addSamples(const Segment& seg, RayColor& ray) const {
+  const double dt = (seg.t_out - seg.t_in) / _spec.samples;
+  if (!(dt > 0.0)) return !(_ert_on && ray.a >= _ert);
+  const double ds = (seg.s_out - seg.s_in) / _spec.samples;
+  for (int k = 0; k < _spec.samples; ++k) {
+    const TfSample c = _transfer->at(seg.s_in + (k + 0.5) * ds);
+    if (c.sigma > 0.0) compositePiece(c.r, c.g, c.b, opacityOf(c.sigma * dt), ray);
+    if (_ert_on && ray.a >= _ert) return false;
+  }
+  return true;
+}
+
+RayColor Integrator::exactSegment(const Segment& seg) const {
+  RayColor out;
+  const double length = seg.t_out - seg.t_in;
+  if (!(length > 0.0)) return out;
+  // Step 1: the breakpoints strictly inside (s_in, s_out), visited in ray order.
+  const double ds = seg.s_out - seg.s_in;
+  const auto breaks = _transfer->breakpoints();
+  std::ptrdiff_t first = 0, count = 0;
+  if (ds != 0.0) {
+    const double lo = std::min(seg.s_in, seg.s_out), hi = std::max(seg.s_in, seg.s_out);
+    first = std::upper_bound(breaks.begin(), breaks.end(), lo) - breaks.begin();
+    count = std::max<std::ptrdiff_t>(0, (std::lower_bound(breaks.begin(), breaks.end(), hi) - breaks.begin()) - first);
+  }
+  // Step 2: each piece in closed form / quadrature, composited front to back inside the segment.
+  double transmitted = 1.0;
+  double x0 = 0.0;
+  TfSample c0 = _transfer->at(seg.s_in);
+  for (std::ptrdiff_t i = 0; i <= count; ++i) {
+    double x1 = length, s1 = seg.s_out;
+    if (i < count) {
+      s1 = breaks[ds > 0.0 ? first + i : first + count - 1 - i];
+      x1 = std::clamp((s1 - seg.s_in) / ds * length, x0, length);
+    }
+    const double piece = x1 - x0;
+    const TfSample c1 = _transfer->at(s1);
+    if (piece > 0.0 && (c0.sigma > 0.0 || c1.sigma > 0.0)) {
+      const LinearSigma f{c0.sigma, (c1.sigma - c0.sigma) / piece};
+      const double tau = 0.5 * (c0.sigma + c1.sigma) * piece;
+      const double opacity = opacityOf(tau);
+      const double t_end = 1.0 - opacity;
+      const double tail = std::max(0.0, integralOfTransmittance(f, piece) / piece - t_end);  // I / L - T(L)
+      out.r += transmitted * (c0.r * opacity + (c1.r - c0.r) * tail);
+      out.g += transmitted * (c0.g * opacity + (c1.g - c0.g) * tail);
+      out.b += transmitted * (c0.b * opacity + (c1.b - c0.b) * tail);
+      transmitted *= t_end;
+    }
+    c0 = c1;
+    x0 = x1;
+  }
+  out.a = 1.0 - transmitted;
+  return out;
+}
+
+bool Integrator::addExact(const Segment& seg, RayColor& ray) const {
+  const RayColor c = exactSegment(seg);
+  if (c.a > 0.0) {
+    const double w = 1.0 - ray.a;
+    ray.r += w * c.r;
+    ray.g += w * c.g;
+    ray.b += w * c.b;
+    ray.a += w * c.a;
+  }
+  return !(_ert_on && ray.a >= _ert);
+}
+
+}  // namespace pvr

@@ -1,0 +1,31 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The one entry point for loading a mesh from disk: readMesh picks the reader from the source
+// (.vtk legacy, .vtu XML, or a PLOT3D xyz + q pair), reads, splits into tets and builds the face
+// adjacency. Every reader throws MeshError on bad input; the MeshReport says what was skipped,
+// fixed or suspicious, and the caller decides whether that is a warning or a failure.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "renderer/face_adjacency.h"
+#include "renderer/mesh_error.h"
+#include "renderer/tet_mesh.h"
+
+namespace pvr {
+
+struct MeshSource {
+  std::filesystem::path path;    // .vtk, .vtu, or the PLOT3D grid (XYZ) file
+  std::filesystem::path q_path;  // PLOT3D solution file; non-empty selects the PLOT3D reader
+  std::string scalar;            // empty: the reader's default (density; the first point array)
+};
+
+TetMesh readMesh(const MeshSource& source, MeshReport* report = nullptr);
+
+// Throws MeshError naming the file and the first problem when the report shows a mesh that is
+// not a conforming tetrahedralisation (see MeshReport::conforming); for callers that want to fail.
+void requireConforming(const MeshSource& source, const MeshReport& report);
+
+}  // namespace pvr

@@ -1,0 +1,268 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Shared reader helpers: file bytes, number parsing, scalar choice, VTK cell assembly.
+#include "renderer/reader_util.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "renderer/cell_split.h"
+
+namespace pvr::io {
+
+std::string readFileBytes(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec)) {
+    throw MeshError(file, 0, "file", "not a regular file");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw MeshError(file, 0, "file", std::string("cannot open: ") + std::strerror(errno));
+  std::string bytes;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw MeshError(file, 0, "file", "cannot determine the size (not a regular file?)");
+  bytes.resize(static_cast<size_t>(size));
+  in.seekg(0, std::ios::beg);
+  in.read(bytes.data(), size);
+  if (in.gcount() != size) throw MeshError(file, 0, "file", "read error after " + std::to_string(in.gcount()) + " bytes");
+  return bytes;
+}
+
+bool parseDouble(std::string_view token, double& value) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  if (token.empty()) return false;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return ec == std::errc() && end == token.data() + token.size();
+}
+
+bool parseInt64(std::string_view token, std::int64_t& value) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  if (token.empty()) return false;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return ec == std::errc() && end == token.data() + token.size();
+}
+
+namespace {
+
+bool equalNoCase(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+std::optional<size_t> findArray(std::span<const ArrayInfo> arrays, std::string_view name) {
+  for (size_t i = 0; i < arrays.size(); ++i) {
+    if (arrays[i].name == name) return i;
+  }
+  std::optional<size_t> match;
+  for (size_t i = 0; i < arrays.size(); ++i) {
+    if (!equalNoCase(arrays[i].name, name)) continue;
+    if (match) return std::nullopt;  // ambiguous
+    match = i;
+  }
+  return match;
+}
+
+ScalarPick wholeArray(std::span<const ArrayInfo> arrays, size_t i) {
+  const ArrayInfo& a = arrays[i];
+  return {true, i, -1, a.components == 1 ? a.name : "|" + a.name + "|"};
+}
+
+std::string listArrays(std::span<const ArrayInfo> arrays, std::span<const std::string> cell_arrays) {
+  std::ostringstream s;
+  if (arrays.empty()) s << "the file has no point arrays";
+  for (size_t i = 0; i < arrays.size(); ++i) {
+    s << (i == 0 ? "available: " : ", ") << "'" << arrays[i].name << "'";
+    if (arrays[i].components != 1) s << " (" << arrays[i].components << " components: NAME, NAME:magnitude or NAME:k)";
+  }
+  for (size_t i = 0; i < cell_arrays.size(); ++i) {
+    s << (i == 0 ? "; cell data, not usable as a point scalar: " : ", ") << "'" << cell_arrays[i] << "'";
+  }
+  return s.str();
+}
+
+}  // namespace
+
+ScalarPick pickScalar(const std::filesystem::path& file, std::span<const ArrayInfo> arrays, std::string_view request,
+                      std::span<const std::string> cell_arrays, std::string_view preferred) {
+  if (request.empty()) {
+    if (arrays.empty()) return {};
+    if (!preferred.empty()) {
+      if (auto i = findArray(arrays, preferred)) return wholeArray(arrays, *i);
+    }
+    for (size_t i = 0; i < arrays.size(); ++i) {
+      if (arrays[i].floating) return wholeArray(arrays, i);
+    }
+    return wholeArray(arrays, 0);
+  }
+  if (auto i = findArray(arrays, request)) return wholeArray(arrays, *i);
+  const size_t colon = request.rfind(':');
+  if (colon != std::string_view::npos) {
+    const std::string_view base = request.substr(0, colon);
+    const std::string_view suffix = request.substr(colon + 1);
+    if (auto i = findArray(arrays, base)) {
+      const ArrayInfo& a = arrays[*i];
+      if (equalNoCase(suffix, "magnitude") || equalNoCase(suffix, "mag")) return {true, *i, -1, "|" + a.name + "|"};
+      std::int64_t k = -1;
+      if (parseInt64(suffix, k) && k >= 0 && k < a.components) {
+        return {true, *i, static_cast<int>(k), a.name + ":" + std::to_string(k)};
+      }
+      throw MeshError(file, 0, "point data",
+                      "array '" + a.name + "' has " + std::to_string(a.components) + " components; '" +
+                          std::string(suffix) + "' is not 'magnitude' or a component in [0, " +
+                          std::to_string(a.components) + ")");
+    }
+  }
+  throw MeshError(file, 0, "point data", "no point array named '" + std::string(request) + "'; " + listArrays(arrays, cell_arrays));
+}
+
+std::vector<double> extractScalar(std::span<const double> data, int components, int component, size_t tuples) {
+  std::vector<double> out(tuples);
+  for (size_t t = 0; t < tuples; ++t) {
+    const double* v = data.data() + t * static_cast<size_t>(components);
+    if (component >= 0) {
+      out[t] = v[component];
+    } else if (components == 1) {
+      out[t] = v[0];
+    } else {
+      double s = 0.0;
+      for (int c = 0; c < components; ++c) s += v[c] * v[c];
+      out[t] = std::sqrt(s);
+    }
+  }
+  return out;
+}
+
+void finishMesh(TetMesh& mesh, MeshReport& report) {
+  MeshReport adjacency = buildFaceAdjacency(mesh);
+  adjacency.skipped_cells = report.skipped_cells;
+  adjacency.linearized_cells = report.linearized_cells;
+  adjacency.dropped_degenerate_tets = report.dropped_degenerate_tets;
+  adjacency.unused_nodes = report.unused_nodes;
+  adjacency.warnings = std::move(report.warnings);
+  report = std::move(adjacency);
+}
+
+TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, const RawCells& cells,
+                        std::vector<double> scalar, std::string scalar_name, MeshReport& report) {
+  const auto& file = where.file;
+  if (points.size() > static_cast<size_t>(std::numeric_limits<NodeId>::max())) {
+    throw MeshError(file, where.points_line, where.points_field, std::to_string(points.size()) + " points exceed 32-bit node ids");
+  }
+  const auto num_points = static_cast<std::int64_t>(points.size());
+  for (size_t p = 0; p < points.size(); ++p) {
+    if (!isFinite(points[p])) {
+      std::ostringstream s;
+      s << "point " << p << " is (" << points[p].x << ", " << points[p].y << ", " << points[p].z << "), not finite";
+      throw MeshError(file, where.points_line, where.points_field, s.str());
+    }
+  }
+
+  // Structure: one type per cell, offsets non-decreasing inside the connectivity.
+  const size_t num_cells = cells.types.size();
+  if (cells.offsets.size() != num_cells + 1) {
+    throw MeshError(file, where.types_line, where.types_field,
+                    std::to_string(num_cells) + " cell types for " + std::to_string(cells.offsets.size() - 1) + " cells");
+  }
+  if (cells.offsets.front() != 0 || cells.offsets.back() != static_cast<std::int64_t>(cells.connectivity.size())) {
+    throw MeshError(file, where.cells_line, where.cells_field,
+                    "offsets run from " + std::to_string(cells.offsets.front()) + " to " + std::to_string(cells.offsets.back()) +
+                        ", expected 0 to the connectivity size " + std::to_string(cells.connectivity.size()));
+  }
+
+  // Split every volume cell; everything else is counted.
+  std::vector<std::array<NodeId, 4>> tets;
+  tets.reserve(num_cells * 2);
+  std::vector<NodeId> ids;
+  for (size_t c = 0; c < num_cells; ++c) {
+    const std::int64_t begin = cells.offsets[c];
+    const std::int64_t end = cells.offsets[c + 1];
+    if (end < begin) {
+      throw MeshError(file, where.cells_line, where.cells_field, "offsets decrease at cell " + std::to_string(c));
+    }
+    const std::int64_t type = cells.types[c];
+    const VtkCellInfo info = vtkCellInfo(type < 0 || type > 255 ? -1 : static_cast<int>(type));
+    const std::string cell = "cell " + std::to_string(c);
+    switch (info.kind) {
+      case VtkCellKind::kUnknown:
+        throw MeshError(file, where.types_line, where.types_field, cell + " has unknown cell type id " + std::to_string(type));
+      case VtkCellKind::kUnsupported:
+        throw MeshError(file, where.types_line, where.types_field,
+                        cell + " is a " + std::string(info.name) + " (type " + std::to_string(type) +
+                            "), a volume cell this reader cannot split into tetrahedra");
+      case VtkCellKind::kSkipped:
+        ++report.skipped_cells;
+        continue;
+      case VtkCellKind::kLinear:
+      case VtkCellKind::kQuadratic:
+        break;
+    }
+    const std::int64_t count = end - begin;
+    const int corners = vtkCellInfo(info.linear_type).nodes;
+    if ((info.nodes != 0 && count != info.nodes) || count < corners) {
+      throw MeshError(file, where.cells_line, where.cells_field,
+                      cell + " (" + std::string(info.name) + ") has " + std::to_string(count) + " nodes, expected " +
+                          std::to_string(info.nodes != 0 ? info.nodes : corners) + (info.nodes != 0 ? "" : " or more"));
+    }
+    if (info.kind == VtkCellKind::kQuadratic) ++report.linearized_cells;
+    ids.clear();
+    for (int k = 0; k < corners; ++k) {
+      const std::int64_t id = cells.connectivity[static_cast<size_t>(begin + k)];
+      if (id < 0 || id >= num_points) {
+        throw MeshError(file, where.cells_line, where.cells_field,
+                        cell + " (" + std::string(info.name) + ") refers to node " + std::to_string(id) + ", but there are " +
+                            std::to_string(num_points) + " points");
+      }
+      ids.push_back(static_cast<NodeId>(id));
+    }
+    report.dropped_degenerate_tets += splitVtkCell(info.linear_type, ids, points, tets);
+  }
+  if (tets.empty()) {
+    throw MeshError(file, where.cells_line, where.cells_field,
+                    "no volume cells (" + std::to_string(report.skipped_cells) + " cells without volume skipped)");
+  }
+
+  for (size_t p = 0; p < scalar.size(); ++p) {
+    if (!std::isfinite(scalar[p])) {
+      throw MeshError(file, 0, "point data", "scalar '" + scalar_name + "' is not finite at point " + std::to_string(p));
+    }
+  }
+  if (!scalar.empty() && scalar.size() != points.size()) {
+    throw MeshError(file, 0, "point data",
+                    "scalar '" + scalar_name + "' has " + std::to_string(scalar.size()) + " values for " +
+                        std::to_string(points.size()) + " points");
+  }
+  std::vector<char> used(points.size(), 0);
+  for (const auto& t : tets) {
+    for (NodeId n : t) used[n] = 1;
+  }
+  report.unused_nodes = std::count(used.begin(), used.end(), 0);
+  if (scalar.empty()) scalar.assign(points.size(), 0.0);
+  TetMesh mesh(std::move(points), std::move(tets), std::move(scalar), std::move(scalar_name));
+  finishMesh(mesh, report);
+  return mesh;
+}
+
+std::string percentDecode(std::string_view name) {
+  std::string out;
+  for (size_t i = 0; i < name.size(); ++i) {
+    if (name[i] == '%' && i + 2 < name.size() && std::isxdigit(static_cast<unsigned char>(name[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(name[i + 2]))) {
+      out += static_cast<char>(std::stoi(std::string(name.substr(i + 1, 2)), nullptr, 16));
+      i += 2;
+    } else {
+      out += name[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace pvr::io

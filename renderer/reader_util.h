@@ -1,0 +1,100 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// What the three mesh readers share: reading a file into memory, endian-aware loads, number
+// parsing without locale surprises, choosing the point scalar by name, and turning VTK-style
+// cells (CSR offsets, node ids, type ids) into a checked TetMesh with its MeshReport.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "renderer/face_adjacency.h"
+#include "renderer/mesh_error.h"
+#include "renderer/tet_mesh.h"
+
+namespace pvr::io {
+
+// Whole file; MeshError(file, 0, "file", ...) when it cannot be opened or read.
+std::string readFileBytes(const std::filesystem::path& file);
+
+template <class T>
+T loadBytes(const char* p, bool big_endian) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  unsigned char b[sizeof(T)];
+  std::memcpy(b, p, sizeof(T));
+  if (big_endian != (std::endian::native == std::endian::big)) {
+    for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+  }
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return v;
+}
+
+// Full-token parses: false unless the whole token is a number. Accepts a leading '+', "nan",
+// "inf" (the caller decides whether non-finite values are allowed).
+bool parseDouble(std::string_view token, double& value);
+bool parseInt64(std::string_view token, std::int64_t& value);
+
+// A point array as a reader found it; data holds tuples * components values.
+struct ArrayInfo {
+  std::string name;
+  int components = 1;
+  bool floating = true;
+};
+
+// Which array (and how) becomes the mesh scalar.
+struct ScalarPick {
+  bool found = false;   // false: the file has no point arrays; use zeros
+  size_t array = 0;     // index into the arrays given to pickScalar
+  int component = -1;   // -1: the value (1 component) or the magnitude (more)
+  std::string name;     // "Pressure", "|VEL|", "VEL:1"
+};
+
+// request: "" (default), "NAME", "NAME:magnitude" or "NAME:k" (0-based component). Names match
+// exactly, else case-insensitively when unambiguous. The default is `preferred` if given and
+// present, else the first floating-point array, else the first array. A request that matches
+// nothing throws MeshError(file, 0, "point data", ...) listing every available name.
+ScalarPick pickScalar(const std::filesystem::path& file, std::span<const ArrayInfo> arrays, std::string_view request,
+                      std::span<const std::string> cell_arrays = {}, std::string_view preferred = {});
+
+// tuples values from interleaved data per pick (component or magnitude).
+std::vector<double> extractScalar(std::span<const double> data, int components, int component, size_t tuples);
+
+// Cells as VTK stores them: cell c uses connectivity[offsets[c] .. offsets[c+1]).
+struct RawCells {
+  std::vector<std::int64_t> offsets;  // size cells + 1, offsets[0] == 0
+  std::vector<std::int64_t> connectivity;
+  std::vector<std::int64_t> types;
+};
+
+// Where each part came from, for error messages.
+struct SourceLocation {
+  std::filesystem::path file;
+  int points_line = 0;
+  int cells_line = 0;
+  int types_line = 0;
+  std::string points_field = "POINTS";
+  std::string cells_field = "CELLS";
+  std::string types_field = "CELL_TYPES";
+};
+
+// Checks points (finite), cells (structure, ids in range, known types), splits volume cells
+// into tets, builds the TetMesh and its face adjacency. `report` receives the reader counts and
+// the adjacency diagnostics; reader warnings already in it are kept.
+TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, const RawCells& cells,
+                        std::vector<double> scalar, std::string scalar_name, MeshReport& report);
+
+// Builds adjacency and merges its diagnostics into `report`, keeping the reader fields.
+void finishMesh(TetMesh& mesh, MeshReport& report);
+
+// "%20" and friends, as VTK legacy writers escape names.
+std::string percentDecode(std::string_view name);
+
+}  // namespace pvr::io

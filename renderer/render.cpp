@@ -1,0 +1,121 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The frame driver: the steps of Koyamada's algorithm in order, each under its banner.
+#include "renderer/render.h"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "renderer/traversal.h"
+
+namespace pvr {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+PixelSet PixelSet::rectangle(int x0, int y0, int x1, int y1) {
+  std::vector<PixelSpan> spans;
+  if (x1 > x0) {
+    for (int y = y0; y < y1; ++y) spans.push_back({y, x0, x1});
+  }
+  return PixelSet(std::move(spans));
+}
+
+std::int64_t PixelSet::size() const {
+  std::int64_t n = 0;
+  for (const PixelSpan& s : _spans) n += std::max(0, s.x1 - s.x0);
+  return n;
+}
+
+RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf, const RenderOptions& options,
+                    const PixelSet& pixels) {
+  if (!mesh.hasAdjacency()) throw std::invalid_argument("render: the mesh has no face adjacency (run buildFaceAdjacency)");
+  const int width = camera.width(), height = camera.height();
+  RenderResult result;
+  result.image = Image(width, height);
+  RenderStats& stats = result.stats;
+  const auto start = std::chrono::steady_clock::now();
+
+  // ---- 1. the pixels to render --------------------------------------------------------------
+  std::vector<std::uint8_t> mask(static_cast<size_t>(width) * height, 0);
+  for (const PixelSpan& s : pixels.spans()) {
+    if (s.y < 0 || s.y >= height || s.x0 < 0 || s.x1 > width) {
+      throw std::invalid_argument("render: pixel span (row " + std::to_string(s.y) + ", " + std::to_string(s.x0) + ".." +
+                                  std::to_string(s.x1) + ") outside the " + std::to_string(width) + "x" +
+                                  std::to_string(height) + " image");
+    }
+    for (int x = s.x0; x < s.x1; ++x) {
+      std::uint8_t& m = mask[static_cast<size_t>(s.y) * width + x];
+      stats.pixels += m == 0;
+      m = 1;
+    }
+  }
+
+  // ---- 2. nodes in the camera frame, entry faces scan-converted ---------------------------------
+  const ProjectedMesh projected(mesh, camera);
+  stats.convex = options.convex ? *options.convex : boundaryIsConvex(mesh);
+  EntryTable entries;
+  entries.build(projected, mask, stats.convex);
+  const ScalarTransfer transfer(tf, options.range ? *options.range : mesh.valueRange());
+  const Integrator integrator(transfer, options.integrator, options.ert);
+  if (options.count_intersections) {
+    result.intersections.assign(mask.size(), 0);
+    result.segment_counts.assign(mask.size(), 0);
+  }
+  stats.setup_s = secondsSince(start);
+
+  // ---- 3. per pixel: walk from each entry, front to back, and composite ------------------------
+  const auto walk_start = std::chrono::steady_clock::now();
+  // A straight line crosses each convex cell at most once.
+  const std::int64_t max_steps = static_cast<std::int64_t>(mesh.numCells()) + 1;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::int64_t pixel = static_cast<std::int64_t>(y) * width + x;
+      if (!mask[pixel]) continue;
+      const auto hits = entries.at(pixel);
+      if (hits.empty()) continue;
+      ++stats.rays;
+      const ScreenPoint q = camera.pixelCenter(x, y);
+      RayColor colour;
+      std::int64_t crossed = 0, walks = 0;
+      bool going = true;
+      for (const EntryHit& hit : hits) {
+        if (!going) break;
+        ++walks;
+        CellWalker walker(projected, q, hit, max_steps);
+        Segment segment;
+        while (walker.next(segment)) {
+          ++crossed;
+          if (!integrator.add(segment, colour)) {
+            going = false;
+            ++stats.terminated_rays;
+            break;
+          }
+        }
+        stats.steps += walker.steps();
+        stats.lost_rays += walker.lost();
+      }
+      stats.samples += crossed;
+      stats.segments += walks;
+      if (options.count_intersections) {
+        result.intersections[pixel] = static_cast<std::uint32_t>(crossed);
+        result.segment_counts[pixel] = static_cast<std::uint32_t>(walks);
+      }
+      float* out = result.image.pixel(x, y);
+      out[0] = static_cast<float>(colour.r);
+      out[1] = static_cast<float>(colour.g);
+      out[2] = static_cast<float>(colour.b);
+      out[3] = static_cast<float>(colour.a);
+    }
+  }
+  stats.walk_s = secondsSince(walk_start);
+  return result;
+}
+
+}  // namespace pvr

@@ -1,0 +1,79 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The sequential renderer, one call per frame: render() draws a set of pixels of the camera's
+// image from a mesh (all of it, or a chunk's SubMesh) and returns the image with the counters
+// the load balancer and the benchmarks read. Read render.cpp first: it is the outline
+// (project nodes -> scan-convert entry faces -> walk and composite each pixel's ray).
+//
+// Counters: samples = ray-cell intersections (cell segments handed to the integrator);
+// segments = ray segments, i.e. walks started from an entry face (one per pixel for a convex
+// mesh, more where a ray leaves and re-enters); steps = exit-face tests; lost_rays = walks that
+// hit the step bound or found no exit face (0 for a conforming mesh).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "renderer/camera.h"
+#include "renderer/image.h"
+#include "renderer/integrator.h"
+#include "renderer/tet_mesh.h"
+#include "renderer/transfer_function.h"
+
+namespace pvr {
+
+// Pixels [x0, x1) of row y.
+struct PixelSpan {
+  int y = 0, x0 = 0, x1 = 0;
+};
+
+class PixelSet {
+ public:
+  static PixelSet fullFrame(int width, int height) { return rectangle(0, 0, width, height); }
+  // [x0, x1) x [y0, y1).
+  static PixelSet rectangle(int x0, int y0, int x1, int y1);
+  static PixelSet fromSpans(std::vector<PixelSpan> spans) { return PixelSet(std::move(spans)); }
+  std::span<const PixelSpan> spans() const { return _spans; }
+  std::int64_t size() const;
+
+ private:
+  explicit PixelSet(std::vector<PixelSpan> spans) : _spans(std::move(spans)) {}
+  std::vector<PixelSpan> _spans;
+};
+
+struct RenderOptions {
+  IntegratorSpec integrator;
+  double ert = 1.0;                  // early ray termination threshold; 1 = off
+  std::optional<ValueRange> range;   // transfer-function range; default: the mesh's value range
+  bool count_intersections = false;  // fill RenderResult::intersections and ::segment_counts
+  std::optional<bool> convex;        // skip boundaryIsConvex when the caller knows
+};
+
+struct RenderStats {
+  std::int64_t pixels = 0;      // pixels asked for
+  std::int64_t rays = 0;        // pixels with at least one entry
+  std::int64_t samples = 0;
+  std::int64_t segments = 0;
+  std::int64_t steps = 0;
+  std::int64_t lost_rays = 0;
+  std::int64_t terminated_rays = 0;  // stopped by ert
+  bool convex = false;
+  double setup_s = 0.0;  // projection + entry faces
+  double walk_s = 0.0;   // traversal + compositing
+};
+
+struct RenderResult {
+  Image image;  // the camera's full size; pixels outside the set stay zero
+  RenderStats stats;
+  std::vector<std::uint32_t> intersections;   // ray-cell intersections per pixel, when asked for
+  std::vector<std::uint32_t> segment_counts;  // ray segments (walks) per pixel, when asked for
+};
+
+// The mesh needs face adjacency. Throws std::invalid_argument on bad pixels or options.
+RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf, const RenderOptions& options,
+                    const PixelSet& pixels);
+
+}  // namespace pvr

@@ -1,0 +1,149 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// TetMesh construction (validation, orientation, bounds, value range) and sub-mesh extraction.
+#include "renderer/tet_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "renderer/face_adjacency.h"
+
+namespace pvr {
+
+void Bounds::extend(const Vec3& p) {
+  lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+  hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+}
+
+TetMesh::TetMesh(std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>> cells, std::vector<double> values,
+                 std::string scalar_name)
+    : _positions(std::move(positions)), _cells(std::move(cells)) {
+  if (_positions.size() > static_cast<size_t>(std::numeric_limits<NodeId>::max()) ||
+      _cells.size() > static_cast<size_t>(std::numeric_limits<CellId>::max())) {
+    throw std::invalid_argument("TetMesh: more nodes or cells than 32-bit ids can hold");
+  }
+  for (size_t n = 0; n < _positions.size(); ++n) {
+    if (!isFinite(_positions[n])) throw std::invalid_argument("TetMesh: position of node " + std::to_string(n) + " is not finite");
+    _bounds.extend(_positions[n]);
+  }
+  const NodeId num_nodes = numNodes();
+  for (size_t c = 0; c < _cells.size(); ++c) {
+    auto& nodes = _cells[c];
+    for (int i = 0; i < 4; ++i) {
+      if (nodes[i] < 0 || nodes[i] >= num_nodes) {
+        throw std::invalid_argument("TetMesh: cell " + std::to_string(c) + " has node id " + std::to_string(nodes[i]) +
+                                    " outside [0, " + std::to_string(num_nodes) + ")");
+      }
+      for (int j = 0; j < i; ++j) {
+        if (nodes[i] == nodes[j]) {
+          throw std::invalid_argument("TetMesh: cell " + std::to_string(c) + " uses node " + std::to_string(nodes[i]) + " twice");
+        }
+      }
+    }
+    // Swapping two nodes reverses the orientation; faces 2 and 3 trade places with them.
+    if (signedVolume(static_cast<CellId>(c)) < 0.0) {
+      std::swap(nodes[2], nodes[3]);
+      ++_flipped_cells;
+    }
+  }
+  setScalar(std::move(values), std::move(scalar_name));
+}
+
+double TetMesh::signedVolume(CellId c) const {
+  const auto& n = _cells[c];
+  return orient3d(_positions[n[0]], _positions[n[1]], _positions[n[2]], _positions[n[3]]) / 6.0;
+}
+
+void TetMesh::setScalar(std::vector<double> values, std::string name) {
+  if (values.size() != _positions.size()) {
+    throw std::invalid_argument("TetMesh: " + std::to_string(values.size()) + " scalar values for " +
+                                std::to_string(_positions.size()) + " nodes");
+  }
+  ValueRange range{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (size_t n = 0; n < values.size(); ++n) {
+    if (!std::isfinite(values[n])) throw std::invalid_argument("TetMesh: scalar at node " + std::to_string(n) + " is not finite");
+    range.min = std::min(range.min, values[n]);
+    range.max = std::max(range.max, values[n]);
+  }
+  _value_range = values.empty() ? ValueRange{} : range;
+  _values = std::move(values);
+  _scalar_name = std::move(name);
+}
+
+void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
+                           std::vector<CellFace> boundary_faces) {
+  if (neighbors.size() != _cells.size() || neighbor_faces.size() != _cells.size()) {
+    throw std::invalid_argument("TetMesh::setAdjacency: tables do not match the cell count");
+  }
+  _neighbors = std::move(neighbors);
+  _neighbor_faces = std::move(neighbor_faces);
+  _boundary_faces = std::move(boundary_faces);
+}
+
+SubMesh extractSubMesh(const TetMesh& mesh, std::span<const CellId> cells) {
+  // Step 1: global -> local cell map; rejects repeats and out-of-range ids.
+  std::vector<CellId> local_cell(static_cast<size_t>(mesh.numCells()), kNoCell);
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const CellId c = cells[i];
+    if (c < 0 || c >= mesh.numCells()) throw std::invalid_argument("extractSubMesh: cell id " + std::to_string(c) + " out of range");
+    if (local_cell[c] != kNoCell) throw std::invalid_argument("extractSubMesh: cell id " + std::to_string(c) + " listed twice");
+    local_cell[c] = static_cast<CellId>(i);
+  }
+
+  // Step 2: used nodes, numbered in increasing global order so that id-based rules (diagonal
+  // choices, tie breaks) give the same answer on the chunk as on the whole mesh.
+  std::vector<NodeId> local_node(static_cast<size_t>(mesh.numNodes()), kNoNode);
+  for (CellId c : cells) {
+    for (NodeId n : mesh.cellNodes(c)) local_node[n] = 0;
+  }
+  SubMesh sub;
+  for (NodeId n = 0; n < mesh.numNodes(); ++n) {
+    if (local_node[n] == kNoNode) continue;
+    local_node[n] = static_cast<NodeId>(sub.global_nodes.size());
+    sub.global_nodes.push_back(n);
+  }
+
+  // Step 3: copy positions, values and renumbered cells (already positive, so no flips).
+  std::vector<Vec3> positions(sub.global_nodes.size());
+  std::vector<double> values(sub.global_nodes.size());
+  for (size_t i = 0; i < sub.global_nodes.size(); ++i) {
+    positions[i] = mesh.position(sub.global_nodes[i]);
+    values[i] = mesh.value(sub.global_nodes[i]);
+  }
+  std::vector<std::array<NodeId, 4>> local_cells(cells.size());
+  for (size_t i = 0; i < cells.size(); ++i) {
+    for (int k = 0; k < 4; ++k) local_cells[i][k] = local_node[mesh.cellNodes(cells[i])[k]];
+  }
+  sub.global_cells.assign(cells.begin(), cells.end());
+  sub.mesh = TetMesh(std::move(positions), std::move(local_cells), std::move(values), mesh.scalarName());
+  sub.cut_neighbors.assign(cells.size(), {kNoCell, kNoCell, kNoCell, kNoCell});
+
+  // Step 4: adjacency. From the parent's table when it has one (cheap, and it keeps the
+  // parent's decisions on non-manifold faces); otherwise from scratch.
+  if (!mesh.hasAdjacency()) {
+    if (!cells.empty()) buildFaceAdjacency(sub.mesh);
+    return sub;
+  }
+  std::vector<std::array<CellId, 4>> neighbors(cells.size());
+  std::vector<std::array<FaceId, 4>> neighbor_faces(cells.size());
+  std::vector<CellFace> boundary;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    for (int f = 0; f < 4; ++f) {
+      const CellId g = mesh.neighbor(cells[i], f);
+      const CellId local = g == kNoCell ? kNoCell : local_cell[g];
+      neighbors[i][f] = local;
+      neighbor_faces[i][f] = local == kNoCell ? kNoFace : mesh.neighborFace(cells[i], f);
+      if (local == kNoCell) {
+        boundary.push_back({static_cast<CellId>(i), static_cast<FaceId>(f)});
+        sub.cut_neighbors[i][f] = g;
+      }
+    }
+  }
+  sub.mesh.setAdjacency(std::move(neighbors), std::move(neighbor_faces), std::move(boundary));
+  return sub;
+}
+
+}  // namespace pvr

@@ -1,0 +1,141 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The tetrahedral mesh every other renderer part reads: node positions, one scalar per node,
+// four node ids per cell, and (once buildFaceAdjacency has run) the neighbour across each cell
+// face plus the list of boundary faces. Everything is a flat array indexed by id (structure of
+// arrays), so a cell walk touches only the neighbour table and the four nodes it needs.
+//
+// Conventions, relied on by traversal:
+//  * Every cell is positively oriented: the constructor swaps nodes 2 and 3 of any cell with
+//    det[n1-n0, n2-n0, n3-n0] < 0 and counts the swaps (flippedCells()).
+//  * Face f of a cell is the triangle opposite its node f. kFaceNodes[f] lists that triangle's
+//    local nodes counter-clockwise seen from outside, so for a positive cell
+//    cross(p1 - p0, p2 - p0) of the face points out of the cell.
+//  * neighbor(c, f) is the cell across face f, kNoCell on the boundary; neighborFace(c, f) is the
+//    index of the same triangle inside that neighbour, so neighbor(neighbor(c,f), neighborFace(c,f)) == c.
+//
+// A renderer of one chunk never needs the whole mesh: extractSubMesh copies a list of cells with
+// local ids plus the maps back to the global ids and the global neighbours across cut faces.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "renderer/vec3.h"
+
+namespace pvr {
+
+using NodeId = std::int32_t;
+using CellId = std::int32_t;
+// Local face index inside a cell, 0..3.
+using FaceId = std::int8_t;
+
+inline constexpr CellId kNoCell = -1;  // neighbour across a boundary face
+inline constexpr FaceId kNoFace = -1;
+inline constexpr NodeId kNoNode = -1;
+
+// Local node indices of face f (opposite node f), counter-clockwise seen from outside.
+inline constexpr std::array<std::array<int, 3>, 4> kFaceNodes = {{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
+
+struct CellFace {
+  CellId cell = kNoCell;
+  FaceId face = kNoFace;
+  friend bool operator==(const CellFace&, const CellFace&) = default;
+};
+
+struct Bounds {
+  Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+          std::numeric_limits<double>::infinity()};
+  Vec3 hi{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity()};
+
+  bool empty() const { return !(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z); }
+  void extend(const Vec3& p);
+  Vec3 extent() const { return empty() ? Vec3{} : hi - lo; }
+  double diagonal() const { return length(extent()); }
+};
+
+struct ValueRange {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+class TetMesh {
+ public:
+  TetMesh() = default;
+  // Takes ownership of the arrays and orients every cell positively. Throws
+  // std::invalid_argument when values and positions differ in size, a position is not finite, or
+  // a cell has a node id out of range or twice (readers check first and throw MeshError with the
+  // file; this catches programming errors).
+  TetMesh(std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>> cells, std::vector<double> values,
+          std::string scalar_name);
+
+  NodeId numNodes() const { return static_cast<NodeId>(_positions.size()); }
+  CellId numCells() const { return static_cast<CellId>(_cells.size()); }
+
+  const Vec3& position(NodeId n) const { return _positions[n]; }
+  std::span<const Vec3> positions() const { return _positions; }
+  const std::array<NodeId, 4>& cellNodes(CellId c) const { return _cells[c]; }
+  std::span<const std::array<NodeId, 4>> cells() const { return _cells; }
+  std::array<NodeId, 3> faceNodes(CellId c, int f) const {
+    const auto& n = _cells[c];
+    return {n[kFaceNodes[f][0]], n[kFaceNodes[f][1]], n[kFaceNodes[f][2]]};
+  }
+  // det/6 of the cell's four positions; >= 0 after construction (0 for flat cells).
+  double signedVolume(CellId c) const;
+  CellId flippedCells() const { return _flipped_cells; }
+
+  double value(NodeId n) const { return _values[n]; }
+  std::span<const double> values() const { return _values; }
+  const std::string& scalarName() const { return _scalar_name; }
+  const ValueRange& valueRange() const { return _value_range; }
+  // Replaces the scalar field (same size as positions; finite values).
+  void setScalar(std::vector<double> values, std::string name);
+
+  const Bounds& bounds() const { return _bounds; }
+
+  // ---- face connectivity (filled by buildFaceAdjacency or extractSubMesh) ----
+  bool hasAdjacency() const { return _neighbors.size() == _cells.size() && !_cells.empty(); }
+  CellId neighbor(CellId c, int f) const { return _neighbors[c][f]; }
+  FaceId neighborFace(CellId c, int f) const { return _neighbor_faces[c][f]; }
+  std::span<const std::array<CellId, 4>> neighbors() const { return _neighbors; }
+  std::span<const std::array<FaceId, 4>> neighborFaces() const { return _neighbor_faces; }
+  std::span<const CellFace> boundaryFaces() const { return _boundary_faces; }
+  void setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
+                    std::vector<CellFace> boundary_faces);
+
+ private:
+  std::vector<Vec3> _positions;
+  std::vector<std::array<NodeId, 4>> _cells;
+  std::vector<double> _values;
+  std::string _scalar_name;
+  ValueRange _value_range;
+  Bounds _bounds;
+  CellId _flipped_cells = 0;
+
+  std::vector<std::array<CellId, 4>> _neighbors;
+  std::vector<std::array<FaceId, 4>> _neighbor_faces;
+  std::vector<CellFace> _boundary_faces;
+};
+
+// A set of cells cut out of a bigger mesh, renumbered locally (nodes in increasing global order,
+// cells in the order given). Faces whose neighbour lies outside the set are boundary faces of
+// `mesh`; cut_neighbors tells them apart from the outer boundary of the whole mesh.
+struct SubMesh {
+  TetMesh mesh;
+  std::vector<CellId> global_cells;  // local cell -> global cell
+  std::vector<NodeId> global_nodes;  // local node -> global node
+  // 4 per local cell: the global cell across a cut face, kNoCell elsewhere (interior or outer boundary).
+  std::vector<std::array<CellId, 4>> cut_neighbors;
+};
+
+// Copies `cells` (distinct, in range; else std::invalid_argument) out of `mesh`. When `mesh` has
+// face adjacency, the sub-mesh gets it too, derived from the parent's table without re-sorting faces.
+SubMesh extractSubMesh(const TetMesh& mesh, std::span<const CellId> cells);
+
+}  // namespace pvr

@@ -1,0 +1,107 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The transfer function: colour and extinction as piecewise-linear functions of the normalised
+// scalar t = (s - min) / (max - min), clamped to [0, 1] (t = 0 when the range is empty). Opacity is
+// an extinction coefficient sigma per unit world length, not a per-sample alpha, so images do not
+// depend on how finely a ray is sampled: a piece of length dt at constant sigma has
+// alpha = 1 - exp(-sigma dt). Outside its first and last control points the function is constant.
+//
+// Text format (readFile), one control point per line, '#' starts a comment, blank lines ignored:
+//     # t    r    g    b    sigma
+//     0.0   0    0    1    0
+//     1.0   1    0    0    0.6
+// t strictly increasing in [0, 1], r g b in [0, 1], sigma >= 0 and finite; at least one point.
+// Errors throw TransferFunctionError "file:line: what".
+//
+// Presets: "default" is the ramp of datasets/REFERENCE.md (blue, cyan, green, yellow, red at
+// t = 0, .25, .5, .75, 1; sigma 0, .02, .10, .60 at t = 0, .05, .25, 1).
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "renderer/tet_mesh.h"
+
+namespace pvr {
+
+class TransferFunctionError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TfPoint {
+  double t = 0.0;
+  double r = 0.0, g = 0.0, b = 0.0;
+  double sigma = 0.0;
+};
+
+// Colour and extinction at one scalar value.
+struct TfSample {
+  double r = 0.0, g = 0.0, b = 0.0;
+  double sigma = 0.0;
+};
+
+class TransferFunction {
+ public:
+  // Throws std::invalid_argument unless the points satisfy the rules of the text format.
+  explicit TransferFunction(std::vector<TfPoint> points);
+
+  static TransferFunction preset(const std::string& name);  // throws TransferFunctionError on an unknown name
+  static TransferFunction readFile(const std::filesystem::path& path);
+  // A preset name, or else a file path.
+  static TransferFunction load(const std::string& preset_or_path);
+  static std::vector<std::string> presetNames();
+
+  std::span<const TfPoint> points() const { return _points; }
+  TfSample atNormalized(double t) const;
+  // Same function with every sigma multiplied by `factor` (>= 0): the image of a mesh scaled by k
+  // with extinctions scaled by 1/k is the image of the original.
+  TransferFunction scaledExtinction(double factor) const;
+
+ private:
+  std::vector<TfPoint> _points;
+};
+
+// A transfer function bound to a scalar range: what the integrators evaluate, once or more per
+// cell, so evaluation is inline and finds its piece through a table of 64 buckets over t.
+class ScalarTransfer {
+ public:
+  ScalarTransfer(const TransferFunction& tf, ValueRange range);
+
+  double normalize(double s) const {
+    const double t = (s - _range.min) * _scale;
+    return t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  }
+  TfSample at(double s) const {
+    const double t = normalize(s);
+    const TfPoint* p = _points.data();
+    const size_t last = _points.size() - 1;
+    if (t <= p[0].t) return {p[0].r, p[0].g, p[0].b, p[0].sigma};
+    if (t >= p[last].t) return {p[last].r, p[last].g, p[last].b, p[last].sigma};
+    size_t i = _bucket[static_cast<size_t>(t * kBuckets)];
+    while (p[i].t < t) ++i;  // first point at or after t; i >= 1 here
+    const TfPoint& a = p[i - 1];
+    const TfPoint& b = p[i];
+    const double w = (t - a.t) * _inverse_width[i];
+    const double u = 1.0 - w;
+    return {u * a.r + w * b.r, u * a.g + w * b.g, u * a.b + w * b.b, u * a.sigma + w * b.sigma};
+  }
+  // Scalar values where the function has a kink (its control points and the range ends, where
+  // clamping starts), increasing; the exact integrator splits segments there.
+  std::span<const double> breakpoints() const { return _breakpoints; }
+
+ private:
+  static constexpr int kBuckets = 64;
+  std::vector<TfPoint> _points;
+  std::vector<double> _inverse_width;  // 1 / (t_i - t_{i-1}), saves a division per sample
+  std::vector<size_t> _bucket;  // kBuckets + 1 entries: a point index at or before bucket b's first point >= t
+  ValueRange _range;
+  double _scale;  // 1 / (max - min), 0 for an empty range
+  std::vector<double> _breakpoints;
+};
+
+}  // namespace pvr

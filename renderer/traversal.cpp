@@ -1,0 +1,320 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Projection, entry-face scan conversion, the cell walk, the convexity test and the brute-force twin.
+//
+// Sign conventions: a face's nodes are listed counter-clockwise seen from outside its cell
+// (kFaceNodes), and (right, up, direction) is a left-handed screen frame looking along the rays,
+// so a face the ray enters through is counter-clockwise on screen (all orient2d > 0 for a ray
+// inside it) and a face it leaves through is clockwise (all < 0).
+#include "renderer/traversal.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <utility>
+
+#include "renderer/predicates.h"
+
+namespace pvr {
+namespace {
+
+// For a cell entered through face `apex` (opposite node `apex`), each other face f contains the
+// apex; listed counter-clockwise from outside it reads (..., prev, apex, next, ...).
+struct SideNodes {
+  int prev, next;
+};
+constexpr std::array<std::array<SideNodes, 4>, 4> makeSideTable() {
+  std::array<std::array<SideNodes, 4>, 4> table{};
+  for (int apex = 0; apex < 4; ++apex) {
+    for (int f = 0; f < 4; ++f) {
+      if (f == apex) continue;
+      const auto& fn = kFaceNodes[f];
+      const int p = fn[0] == apex ? 0 : (fn[1] == apex ? 1 : 2);
+      table[apex][f] = {fn[(p + 2) % 3], fn[(p + 1) % 3]};
+    }
+  }
+  return table;
+}
+constexpr auto kSide = makeSideTable();
+
+// t and s at q inside a projected face from three non-negative barycentric weights.
+inline void interpolate(const ProjectedNode& a, const ProjectedNode& b, const ProjectedNode& c, double wa, double wb,
+                        double wc, double* t, double* s) {
+  wa = std::max(wa, 0.0);
+  wb = std::max(wb, 0.0);
+  wc = std::max(wc, 0.0);
+  const double sum = wa + wb + wc;
+  if (sum > 0.0) {
+    const double inv = 1.0 / sum;
+    *t = (wa * a.t + wb * b.t + wc * c.t) * inv;
+    *s = (wa * a.s + wb * b.s + wc * c.s) * inv;
+  } else {  // q on a face of (numerically) zero projected area
+    *t = (a.t + b.t + c.t) / 3.0;
+    *s = (a.s + b.s + c.s) / 3.0;
+  }
+}
+
+int clampPixel(double x, int n) { return x < 0.0 ? 0 : (x > n - 1 ? n - 1 : static_cast<int>(x)); }
+
+// Calls emit(pixel, hit) for every (pixel in mask, front-facing boundary face) pair whose ray
+// passes inside the face.
+template <class Emit>
+void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> mask, Emit&& emit) {
+  const TetMesh& mesh = pm.mesh();
+  const Camera& cam = pm.camera();
+  const int width = cam.width(), height = cam.height();
+  for (const CellFace& bf : mesh.boundaryFaces()) {
+    const auto fn = mesh.faceNodes(bf.cell, bf.face);
+    const ProjectedNode& a = pm.node(fn[0]);
+    const ProjectedNode& b = pm.node(fn[1]);
+    const ProjectedNode& c = pm.node(fn[2]);
+    double area;
+    if (orient2dSign(a.u, a.v, b.u, b.v, c.u, c.v, &area) <= 0) continue;  // back-facing or edge-on
+    const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
+    const double vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
+    // One pixel of slack each way: the predicates, not this box, decide.
+    const double fx0 = std::floor(cam.pixelX(umin) - 0.5) - 1.0, fx1 = std::ceil(cam.pixelX(umax) - 0.5) + 1.0;
+    const double fy0 = std::floor(cam.pixelY(vmax) - 0.5) - 1.0, fy1 = std::ceil(cam.pixelY(vmin) - 0.5) + 1.0;
+    if (fx1 < 0.0 || fy1 < 0.0 || fx0 > width - 1 || fy0 > height - 1) continue;
+    const int x0 = clampPixel(fx0, width), x1 = clampPixel(fx1, width);
+    const int y0 = clampPixel(fy0, height), y1 = clampPixel(fy1, height);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const std::int64_t pixel = static_cast<std::int64_t>(y) * width + x;
+        if (!mask[pixel]) continue;
+        const ScreenPoint q = cam.pixelCenter(x, y);
+        double wa, wb, wc;
+        if (orient2dSign(b.u, b.v, c.u, c.v, q.u, q.v, &wa) <= 0) continue;
+        if (orient2dSign(c.u, c.v, a.u, a.v, q.u, q.v, &wb) <= 0) continue;
+        if (orient2dSign(a.u, a.v, b.u, b.v, q.u, q.v, &wc) <= 0) continue;
+        double t, s;
+        interpolate(a, b, c, wa, wb, wc, &t, &s);
+        emit(pixel, EntryHit{bf.cell, static_cast<FaceId>(bf.face), t});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+// ---- projection ----------------------------------------------------------------------------
+
+ProjectedMesh::ProjectedMesh(const TetMesh& mesh, const Camera& camera) : _mesh(&mesh), _camera(&camera) {
+  _nodes.resize(mesh.numNodes());
+  for (NodeId n = 0; n < mesh.numNodes(); ++n) {
+    const Vec3& p = mesh.position(n);
+    const ScreenPoint q = camera.project(p);
+    _nodes[n] = {q.u, q.v, camera.depth(p), mesh.value(n)};
+  }
+}
+
+// ---- convexity -----------------------------------------------------------------------------
+
+bool boundaryIsConvex(const TetMesh& mesh) {
+  const auto faces = mesh.boundaryFaces();
+  if (faces.empty()) return false;
+  struct EdgeUse {
+    std::uint64_t key;
+    std::int64_t face;
+  };
+  std::vector<EdgeUse> uses;
+  uses.reserve(faces.size() * 3);
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const auto v = mesh.faceNodes(faces[i].cell, faces[i].face);
+    for (int e = 0; e < 3; ++e) {
+      const auto lo = static_cast<std::uint64_t>(std::min(v[e], v[(e + 1) % 3]));
+      const auto hi = static_cast<std::uint64_t>(std::max(v[e], v[(e + 1) % 3]));
+      uses.push_back({lo << 32 | hi, static_cast<std::int64_t>(i)});
+    }
+  }
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& a, const EdgeUse& b) { return a.key < b.key; });
+
+  std::vector<std::int64_t> parent(faces.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](std::int64_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  const double tolerance = 1e-9 * mesh.bounds().diagonal();
+  // d lies outside (in front of) the plane of face f by more than the tolerance.
+  auto reflex = [&](std::int64_t f, NodeId d) {
+    const auto v = mesh.faceNodes(faces[f].cell, faces[f].face);
+    const Vec3& a = mesh.position(v[0]);
+    const Vec3 n = cross(mesh.position(v[1]) - a, mesh.position(v[2]) - a);
+    const double len = length(n);
+    return len > 0.0 && dot(n, mesh.position(d) - a) > tolerance * len;
+  };
+  auto opposite = [&](std::int64_t f, std::uint64_t key) {
+    const auto v = mesh.faceNodes(faces[f].cell, faces[f].face);
+    for (NodeId n : v) {
+      if (static_cast<std::uint64_t>(n) != (key >> 32) && static_cast<std::uint64_t>(n) != (key & 0xffffffffu)) return n;
+    }
+    return kNoNode;
+  };
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i != 2) return false;  // open or non-manifold boundary
+    const std::int64_t f = uses[i].face, g = uses[i + 1].face;
+    if (reflex(f, opposite(g, uses[i].key)) || reflex(g, opposite(f, uses[i].key))) return false;
+    parent[root(f)] = root(g);
+    i = j;
+  }
+  const std::int64_t first = root(0);
+  for (size_t i = 1; i < faces.size(); ++i) {
+    if (root(static_cast<std::int64_t>(i)) != first) return false;  // several pieces: rays may hop between them
+  }
+  return true;
+}
+
+// ---- entry faces ---------------------------------------------------------------------------
+
+void EntryTable::build(const ProjectedMesh& pm, std::span<const std::uint8_t> mask, bool convex) {
+  const std::int64_t pixels = static_cast<std::int64_t>(pm.camera().width()) * pm.camera().height();
+  _count = 0;
+  if (convex) {
+    // One slot per pixel. A second hit means the mesh was not convex after all (the tolerance of
+    // boundaryIsConvex): fall through to the general table rather than drop a segment.
+    _dense = true;
+    _hits.assign(pixels, EntryHit{});
+    _offsets.clear();
+    bool collision = false;
+    scanBoundaryFaces(pm, mask, [&](std::int64_t pixel, const EntryHit& hit) {
+      collision |= _hits[pixel].cell != kNoCell;
+      _hits[pixel] = hit;
+      ++_count;
+    });
+    if (!collision) return;
+  }
+  _dense = false;
+  _count = 0;
+  std::vector<std::pair<std::int64_t, EntryHit>> raw;
+  scanBoundaryFaces(pm, mask, [&](std::int64_t pixel, const EntryHit& hit) { raw.emplace_back(pixel, hit); });
+  _count = static_cast<std::int64_t>(raw.size());
+  // Counting sort by pixel, then by depth within a pixel.
+  _offsets.assign(pixels + 1, 0);
+  for (const auto& r : raw) ++_offsets[r.first + 1];
+  for (std::int64_t p = 0; p < pixels; ++p) _offsets[p + 1] += _offsets[p];
+  _hits.assign(raw.size(), EntryHit{});
+  std::vector<std::int64_t> fill(_offsets.begin(), _offsets.end() - 1);
+  for (const auto& r : raw) _hits[fill[r.first]++] = r.second;
+  for (std::int64_t p = 0; p < pixels; ++p) {
+    if (_offsets[p + 1] - _offsets[p] > 1) {
+      std::sort(_hits.begin() + _offsets[p], _hits.begin() + _offsets[p + 1],
+                [](const EntryHit& a, const EntryHit& b) { return a.t < b.t; });
+    }
+  }
+}
+
+// ---- the walk ------------------------------------------------------------------------------
+
+CellWalker::CellWalker(const ProjectedMesh& pm, ScreenPoint q, const EntryHit& entry, std::int64_t max_steps)
+    : _mesh(&pm.mesh()),
+      _nodes(pm.nodes().data()),
+      _qu(q.u),
+      _qv(q.v),
+      _cell(entry.cell),
+      _face(entry.face),
+      _max_steps(max_steps) {
+  const auto fn = _mesh->faceNodes(entry.cell, entry.face);
+  const ProjectedNode& a = _nodes[fn[0]];
+  const ProjectedNode& b = _nodes[fn[1]];
+  const ProjectedNode& c = _nodes[fn[2]];
+  interpolate(a, b, c, orient2dValue(b.u, b.v, c.u, c.v, _qu, _qv), orient2dValue(c.u, c.v, a.u, a.v, _qu, _qv),
+              orient2dValue(a.u, a.v, b.u, b.v, _qu, _qv), &_t, &_s);
+}
+
+bool CellWalker::next(Segment& segment) {
+  if (_done) return false;
+  if (_steps >= _max_steps) {
+    _lost = _done = true;
+    return false;
+  }
+  ++_steps;
+  // Step 1: the three edges from the node opposite the entry face; the entry face's own edges
+  // are known to hold the ray, so these three signs alone pick the exit face.
+  const auto& cn = _mesh->cellNodes(_cell);
+  const int apex = _face;
+  const ProjectedNode& A = _nodes[cn[apex]];
+  int sign[4] = {0, 0, 0, 0};
+  double value[4] = {0, 0, 0, 0};
+  for (int j = 0; j < 4; ++j) {
+    if (j == apex) continue;
+    const ProjectedNode& P = _nodes[cn[j]];
+    sign[j] = orient2dSign(A.u, A.v, P.u, P.v, _qu, _qv, &value[j]);
+  }
+  // Step 2: the exit face is clockwise on screen: orient(prev, apex) < 0 and orient(apex, next) < 0.
+  int exit = -1;
+  for (int f = 0; f < 4; ++f) {
+    if (f == apex) continue;
+    const SideNodes side = kSide[apex][f];
+    if (sign[side.next] < 0 && sign[side.prev] > 0) {
+      exit = f;
+      break;
+    }
+  }
+  if (exit < 0) {  // impossible for a conforming mesh with exact signs; counted by the caller
+    _lost = _done = true;
+    return false;
+  }
+  // Step 3: t and s where the ray leaves, from the exit face's barycentric weights.
+  const SideNodes side = kSide[apex][exit];
+  const ProjectedNode& P = _nodes[cn[side.prev]];
+  const ProjectedNode& N = _nodes[cn[side.next]];
+  double t_out, s_out;
+  interpolate(P, A, N, -value[side.next], -orient2dValue(N.u, N.v, P.u, P.v, _qu, _qv), value[side.prev], &t_out, &s_out);
+  t_out = std::max(t_out, _t);
+  segment = {_cell, _t, t_out, _s, s_out};
+  // Step 4: cross the exit face.
+  const CellId next_cell = _mesh->neighbor(_cell, exit);
+  if (next_cell == kNoCell) {
+    _exit = {_cell, static_cast<FaceId>(exit)};
+    _done = true;
+  } else {
+    _face = _mesh->neighborFace(_cell, exit);
+    _cell = next_cell;
+    _t = t_out;
+    _s = s_out;
+  }
+  return true;
+}
+
+// ---- slow twin -----------------------------------------------------------------------------
+
+std::vector<Segment> bruteForceSegments(const TetMesh& mesh, const Ray& ray) {
+  std::vector<Segment> out;
+  for (CellId c = 0; c < mesh.numCells(); ++c) {
+    double t0 = -INFINITY, t1 = INFINITY;
+    for (int f = 0; f < 4 && t0 < t1; ++f) {
+      const auto v = mesh.faceNodes(c, f);
+      const Vec3& a = mesh.position(v[0]);
+      const Vec3 n = cross(mesh.position(v[1]) - a, mesh.position(v[2]) - a);
+      const double num = -dot(n, ray.origin - a), den = dot(n, ray.direction);
+      if (den > 0.0) {
+        t1 = std::min(t1, num / den);
+      } else if (den < 0.0) {
+        t0 = std::max(t0, num / den);
+      } else if (num < 0.0) {
+        t1 = -INFINITY;
+      }
+    }
+    if (!(t0 < t1)) continue;
+    // Scalar by barycentric coordinates (signed sub-volumes).
+    const auto& n = mesh.cellNodes(c);
+    const Vec3 p[4] = {mesh.position(n[0]), mesh.position(n[1]), mesh.position(n[2]), mesh.position(n[3])};
+    const double volume = orient3d(p[0], p[1], p[2], p[3]);
+    auto scalarAt = [&](double t) {
+      const Vec3 x = ray.origin + t * ray.direction;
+      const double l1 = orient3d(p[0], x, p[2], p[3]) / volume, l2 = orient3d(p[0], p[1], x, p[3]) / volume,
+                   l3 = orient3d(p[0], p[1], p[2], x) / volume;
+      return (1.0 - l1 - l2 - l3) * mesh.value(n[0]) + l1 * mesh.value(n[1]) + l2 * mesh.value(n[2]) + l3 * mesh.value(n[3]);
+    };
+    out.push_back({c, t0, t1, scalarAt(t0), scalarAt(t1)});
+  }
+  std::sort(out.begin(), out.end(), [](const Segment& a, const Segment& b) { return a.t_in < b.t_in; });
+  return out;
+}
+
+}  // namespace pvr

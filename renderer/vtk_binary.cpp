@@ -1,0 +1,139 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Base64 decoding that tolerates padding between streams, VTK's block header, zlib blocks.
+#include "renderer/vtk_binary.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+#include <vector>
+
+#include "renderer/reader_util.h"
+
+namespace pvr::io {
+namespace {
+
+int base64Value(char c) {
+  if (c >= 'A' && c <= 'Z') return c - 'A';
+  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+  if (c >= '0' && c <= '9') return c - '0' + 52;
+  if (c == '+') return 62;
+  if (c == '/') return 63;
+  return -1;
+}
+
+std::uint64_t headerInt(const std::string& bytes, size_t index, const BlockHeader& h) {
+  const char* p = bytes.data() + index * h.header_bytes;
+  return h.header_bytes == 8 ? loadBytes<std::uint64_t>(p, !h.little_endian) : loadBytes<std::uint32_t>(p, !h.little_endian);
+}
+
+}  // namespace
+
+bool RawSource::read(size_t n, std::string& out) {
+  if (_pos > _bytes.size() || _bytes.size() - _pos < n) return false;
+  out.append(_bytes.substr(_pos, n));
+  _pos += n;
+  return true;
+}
+
+bool Base64Source::decodeQuad() {
+  char quad[4];
+  int got = 0;
+  while (got < 4 && _pos < _text.size()) {
+    const char c = _text[_pos++];
+    if (std::isspace(static_cast<unsigned char>(c))) continue;
+    if (c != '=' && base64Value(c) < 0) {
+      throw std::runtime_error(std::string("invalid base64 character '") + c + "' at byte " + std::to_string(_pos - 1));
+    }
+    quad[got++] = c;
+  }
+  if (got < 4) return false;
+  const int pad = (quad[3] == '=') + (quad[2] == '=');
+  if (quad[0] == '=' || quad[1] == '=' || (quad[2] == '=' && quad[3] != '=')) throw std::runtime_error("misplaced base64 padding");
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v = (v << 6) | static_cast<std::uint32_t>(quad[i] == '=' ? 0 : base64Value(quad[i]));
+  _pending += static_cast<char>((v >> 16) & 0xff);
+  if (pad < 2) _pending += static_cast<char>((v >> 8) & 0xff);
+  if (pad < 1) _pending += static_cast<char>(v & 0xff);
+  return true;
+}
+
+bool Base64Source::read(size_t n, std::string& out) {
+  // Reserve no more than the rest of the text can decode to (a corrupt header may claim more).
+  const size_t most = (_text.size() - std::min(_pos, _text.size())) / 4 * 3 + 3;
+  if (_pending.capacity() < std::min(n, most) + 3) _pending.reserve(std::min(n, most) + 3);
+  while (_pending.size() < n) {
+    if (!decodeQuad()) return false;
+  }
+  out.append(_pending, 0, n);
+  _pending.erase(0, n);
+  return true;
+}
+
+std::string readArrayPayload(ByteSource& source, const BlockHeader& h) {
+  std::string head;
+  if (!h.zlib) {
+    if (!source.read(h.header_bytes, head)) throw std::runtime_error("data ends inside the byte-count header");
+    const std::uint64_t n = headerInt(head, 0, h);
+    std::string data;
+    if (n > (std::uint64_t{1} << 40) || !source.read(static_cast<size_t>(n), data)) {
+      throw std::runtime_error("header announces " + std::to_string(n) + " bytes, the data ends before");
+    }
+    return data;
+  }
+  if (!source.read(3 * h.header_bytes, head)) throw std::runtime_error("data ends inside the compression header");
+  const std::uint64_t blocks = headerInt(head, 0, h);
+  const std::uint64_t block_size = headerInt(head, 1, h);
+  const std::uint64_t last_size = headerInt(head, 2, h);
+  if (blocks > (std::uint64_t{1} << 24) || block_size > (std::uint64_t{1} << 32)) {
+    throw std::runtime_error("implausible compression header (" + std::to_string(blocks) + " blocks of " + std::to_string(block_size) + " bytes)");
+  }
+  std::string sizes;
+  if (!source.read(static_cast<size_t>(blocks) * h.header_bytes, sizes)) throw std::runtime_error("data ends inside the block size list");
+  std::string out;
+  std::string compressed;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    const std::uint64_t csize = headerInt(sizes, static_cast<size_t>(b), h);
+    const std::uint64_t usize = (b + 1 == blocks && last_size != 0) ? last_size : block_size;
+    compressed.clear();
+    if (csize > (std::uint64_t{1} << 34) || !source.read(static_cast<size_t>(csize), compressed)) {
+      throw std::runtime_error("data ends inside compressed block " + std::to_string(b));
+    }
+    // zlib cannot expand by more than about 1032:1; a larger claim is a corrupt header.
+    if (usize > 1100 * csize + 1024) {
+      throw std::runtime_error("block " + std::to_string(b) + " claims " + std::to_string(usize) + " bytes from " +
+                               std::to_string(csize) + " compressed bytes");
+    }
+    const size_t at = out.size();
+    out.resize(at + usize);
+    uLongf got = static_cast<uLongf>(usize);
+    const int rc = uncompress(reinterpret_cast<Bytef*>(out.data() + at), &got, reinterpret_cast<const Bytef*>(compressed.data()),
+                              static_cast<uLong>(compressed.size()));
+    if (rc != Z_OK || got != usize) {
+      throw std::runtime_error("zlib block " + std::to_string(b) + " does not inflate to " + std::to_string(usize) +
+                               " bytes (zlib code " + std::to_string(rc) + ")");
+    }
+  }
+  return out;
+}
+
+std::string encodeBase64(std::string_view bytes) {
+  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const size_t n = std::min<size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (size_t k = 0; k < 3; ++k) v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    out += kDigits[(v >> 18) & 63];
+    out += kDigits[(v >> 12) & 63];
+    out += n > 1 ? kDigits[(v >> 6) & 63] : '=';
+    out += n > 2 ? kDigits[v & 63] : '=';
+  }
+  return out;
+}
+
+}  // namespace pvr::io

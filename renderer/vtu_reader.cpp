@@ -1,0 +1,338 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// .vtu reading: scan the XML up to <AppendedData>, describe each DataArray, then decode the few
+// that matter. Assembly into tets is shared with the legacy reader (reader_util).
+#include "renderer/vtu_reader.h"
+
+#include <cctype>
+#include <stdexcept>
+
+#include "renderer/reader_util.h"
+#include "renderer/vtk_binary.h"
+#include "renderer/xml_scanner.h"
+
+namespace pvr {
+namespace {
+
+enum class Place { kPoints, kCells, kPointData, kCellData, kOther };
+
+struct ArrayDesc {
+  std::string name;
+  std::string type;
+  int components = 1;
+  std::string format;
+  std::int64_t offset = -1;
+  std::string text;  // inline content, without child elements
+  int line = 0;
+  Place place = Place::kOther;
+};
+
+struct VtuFile {
+  io::BlockHeader header;
+  std::int64_t points = -1;
+  std::int64_t cells = -1;
+  std::vector<ArrayDesc> arrays;
+  std::string active_scalars;
+  std::string appended_encoding;
+  size_t appended_base = std::string::npos;  // offset just past the '_' marker
+};
+
+size_t typeSize(std::string_view t) {
+  if (t == "Int8" || t == "UInt8") return 1;
+  if (t == "Int16" || t == "UInt16") return 2;
+  if (t == "Int32" || t == "UInt32" || t == "Float32") return 4;
+  if (t == "Int64" || t == "UInt64" || t == "Float64") return 8;
+  return 0;
+}
+
+class Decoder {
+ public:
+  Decoder(const std::filesystem::path& file, std::string_view bytes, const VtuFile& vtu) : _file(file), _bytes(bytes), _vtu(vtu) {}
+
+  [[noreturn]] void fail(const ArrayDesc& a, const std::string& what) const {
+    throw MeshError(_file, a.line, "DataArray '" + a.name + "'", what);
+  }
+
+  // count values (tuples * components), as doubles; integers are converted exactly up to 2^53.
+  std::vector<double> reals(const ArrayDesc& a, size_t count) const {
+    std::vector<double> out;
+    if (a.format == "ascii") {
+      checkAsciiRoom(a, count);
+      out.resize(count);
+      asciiValues(a, count, [&](size_t i, std::string_view t) { return io::parseDouble(t, out[i]); });
+      return out;
+    }
+    const std::string payload = binaryPayload(a, count);
+    const size_t w = typeSize(a.type);
+    out.resize(count);
+    for (size_t i = 0; i < count; ++i) out[i] = load(a.type, payload.data() + i * w);
+    return out;
+  }
+
+  std::vector<std::int64_t> ints(const ArrayDesc& a, size_t count) const {
+    if (a.type == "Float32" || a.type == "Float64") fail(a, "expected an integer type, found " + a.type);
+    std::vector<std::int64_t> out;
+    if (a.format == "ascii") {
+      checkAsciiRoom(a, count);
+      out.resize(count);
+      asciiValues(a, count, [&](size_t i, std::string_view t) { return io::parseInt64(t, out[i]); });
+      return out;
+    }
+    const std::string payload = binaryPayload(a, count);
+    const size_t w = typeSize(a.type);
+    out.resize(count);
+    for (size_t i = 0; i < count; ++i) out[i] = static_cast<std::int64_t>(load(a.type, payload.data() + i * w));
+    return out;
+  }
+
+ private:
+  // Each ASCII value takes at least one character: more values than that cannot be there.
+  void checkAsciiRoom(const ArrayDesc& a, size_t count) const {
+    if (count > a.text.size()) {
+      fail(a, "expected " + std::to_string(count) + " values, the element holds only " + std::to_string(a.text.size()) + " characters");
+    }
+  }
+
+  template <class Parse>
+  void asciiValues(const ArrayDesc& a, size_t count, Parse parse) const {
+    size_t i = 0;
+    size_t p = 0;
+    const std::string& t = a.text;
+    while (true) {
+      while (p < t.size() && std::isspace(static_cast<unsigned char>(t[p]))) ++p;
+      if (p >= t.size()) break;
+      size_t e = p;
+      while (e < t.size() && !std::isspace(static_cast<unsigned char>(t[e]))) ++e;
+      const std::string_view token(t.data() + p, e - p);
+      if (i >= count) fail(a, "more than the expected " + std::to_string(count) + " values");
+      if (!parse(i, token)) fail(a, "expected a number, found '" + std::string(token.substr(0, 40)) + "'");
+      ++i;
+      p = e;
+    }
+    if (i != count) fail(a, "holds " + std::to_string(i) + " values, expected " + std::to_string(count));
+  }
+
+  std::string binaryPayload(const ArrayDesc& a, size_t count) const {
+    const size_t w = typeSize(a.type);
+    if (w == 0) fail(a, "unsupported type '" + a.type + "'");
+    std::string payload;
+    try {
+      if (a.format == "binary") {
+        io::Base64Source source(a.text, 0);
+        payload = io::readArrayPayload(source, _vtu.header);
+      } else if (a.format == "appended") {
+        if (_vtu.appended_base == std::string::npos) fail(a, "format is appended but the file has no <AppendedData> block");
+        if (a.offset < 0) fail(a, "appended array without an offset attribute");
+        const size_t at = _vtu.appended_base + static_cast<size_t>(a.offset);
+        if (at > _bytes.size()) fail(a, "offset " + std::to_string(a.offset) + " lies past the end of the file");
+        if (_vtu.appended_encoding == "base64") {
+          io::Base64Source source(_bytes, at);
+          payload = io::readArrayPayload(source, _vtu.header);
+        } else {
+          io::RawSource source(_bytes, at);
+          payload = io::readArrayPayload(source, _vtu.header);
+        }
+      } else {
+        fail(a, "unknown format '" + a.format + "'");
+      }
+    } catch (const std::runtime_error& e) {
+      if (dynamic_cast<const MeshError*>(&e)) throw;
+      fail(a, e.what());
+    }
+    if (payload.size() / w != count || payload.size() % w != 0) {
+      fail(a, "holds " + std::to_string(payload.size()) + " bytes, expected " + std::to_string(count) + " values of " +
+                  std::to_string(w) + " bytes");
+    }
+    return payload;
+  }
+
+  double load(const std::string& t, const char* p) const {
+    const bool big = !_vtu.header.little_endian;
+    if (t == "Float32") return io::loadBytes<float>(p, big);
+    if (t == "Float64") return io::loadBytes<double>(p, big);
+    if (t == "Int8") return io::loadBytes<std::int8_t>(p, big);
+    if (t == "UInt8") return io::loadBytes<std::uint8_t>(p, big);
+    if (t == "Int16") return io::loadBytes<std::int16_t>(p, big);
+    if (t == "UInt16") return io::loadBytes<std::uint16_t>(p, big);
+    if (t == "Int32") return io::loadBytes<std::int32_t>(p, big);
+    if (t == "UInt32") return io::loadBytes<std::uint32_t>(p, big);
+    if (t == "Int64") return static_cast<double>(io::loadBytes<std::int64_t>(p, big));
+    return static_cast<double>(io::loadBytes<std::uint64_t>(p, big));
+  }
+
+  const std::filesystem::path& _file;
+  std::string_view _bytes;
+  const VtuFile& _vtu;
+};
+
+std::int64_t intAttribute(const std::filesystem::path& file, int line, const io::XmlTag& tag, std::string_view key, std::int64_t fallback) {
+  const std::string* v = tag.attribute(key);
+  if (!v) return fallback;
+  std::int64_t n = 0;
+  if (!io::parseInt64(*v, n) || n < 0) {
+    throw MeshError(file, line, std::string(tag.name), std::string(key) + "=\"" + *v + "\" is not a non-negative integer");
+  }
+  return n;
+}
+
+// Pass 1: the XML structure, up to the appended data.
+VtuFile scan(const std::filesystem::path& file, std::string_view bytes) {
+  VtuFile vtu;
+  io::XmlScanner xml(bytes);
+  std::vector<std::string_view> stack;
+  int pieces = 0;
+  bool saw_root = false;
+  try {
+    while (auto tag = xml.next()) {
+      const int line = xml.lineOf(tag->begin);
+      if (tag->kind == io::XmlTag::Kind::kEnd) {
+        if (!stack.empty()) stack.pop_back();
+        continue;
+      }
+      const std::string_view name = tag->name;
+      if (name == "VTKFile") {
+        saw_root = true;
+        const std::string* type = tag->attribute("type");
+        if (!type || *type != "UnstructuredGrid") {
+          throw MeshError(file, line, "VTKFile", "type is '" + (type ? *type : std::string()) + "', only UnstructuredGrid is supported");
+        }
+        const std::string* order = tag->attribute("byte_order");
+        vtu.header.little_endian = !order || *order != "BigEndian";
+        const std::string* header = tag->attribute("header_type");
+        if (header && *header != "UInt32" && *header != "UInt64") {
+          throw MeshError(file, line, "VTKFile", "header_type '" + *header + "' is not UInt32 or UInt64");
+        }
+        vtu.header.header_bytes = header && *header == "UInt64" ? 8 : 4;
+        if (const std::string* c = tag->attribute("compressor"); c && !c->empty()) {
+          if (*c != "vtkZLibDataCompressor") throw MeshError(file, line, "VTKFile", "compressor '" + *c + "' is not supported (only vtkZLibDataCompressor)");
+          vtu.header.zlib = true;
+        }
+      } else if (name == "Piece") {
+        if (++pieces > 1) throw MeshError(file, line, "Piece", "files with more than one Piece are not supported");
+        vtu.points = intAttribute(file, line, *tag, "NumberOfPoints", -1);
+        vtu.cells = intAttribute(file, line, *tag, "NumberOfCells", -1);
+      } else if (name == "PointData") {
+        if (const std::string* s = tag->attribute("Scalars")) vtu.active_scalars = *s;
+      } else if (name == "AppendedData") {
+        const std::string* enc = tag->attribute("encoding");
+        vtu.appended_encoding = enc ? *enc : "raw";
+        if (vtu.appended_encoding != "raw" && vtu.appended_encoding != "base64") {
+          throw MeshError(file, line, "AppendedData", "encoding '" + vtu.appended_encoding + "' is not raw or base64");
+        }
+        size_t p = tag->end;
+        while (p < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[p]))) ++p;
+        if (p >= bytes.size() || bytes[p] != '_') throw MeshError(file, line, "AppendedData", "missing the '_' that starts the data");
+        vtu.appended_base = p + 1;
+        break;  // binary from here on
+      } else if (name == "DataArray") {
+        ArrayDesc a;
+        a.line = line;
+        a.name = tag->attribute("Name") ? *tag->attribute("Name") : std::string();
+        a.type = tag->attribute("type") ? *tag->attribute("type") : std::string();
+        a.format = tag->attribute("format") ? *tag->attribute("format") : std::string("ascii");
+        a.components = static_cast<int>(intAttribute(file, line, *tag, "NumberOfComponents", 1));
+        a.offset = intAttribute(file, line, *tag, "offset", -1);
+        if (a.components < 1) throw MeshError(file, line, "DataArray '" + a.name + "'", "NumberOfComponents must be at least 1");
+        const std::string_view parent = stack.empty() ? std::string_view() : stack.back();
+        a.place = parent == "Points" ? Place::kPoints : parent == "Cells" ? Place::kCells : parent == "PointData" ? Place::kPointData
+                  : parent == "CellData" ? Place::kCellData : Place::kOther;
+        if (tag->kind == io::XmlTag::Kind::kStart) {
+          // Own text only: children such as <InformationKey> are skipped.
+          int depth = 0;
+          while (true) {
+            auto inner = xml.next(depth == 0 ? &a.text : nullptr);
+            if (!inner) throw MeshError(file, line, "DataArray '" + a.name + "'", "no closing </DataArray>");
+            if (inner->kind == io::XmlTag::Kind::kStart) ++depth;
+            if (inner->kind == io::XmlTag::Kind::kEnd && depth-- == 0) break;
+          }
+        }
+        vtu.arrays.push_back(std::move(a));
+        continue;
+      }
+      if (tag->kind == io::XmlTag::Kind::kStart) stack.push_back(name);
+    }
+  } catch (const MeshError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw MeshError(file, 0, "XML", e.what());
+  }
+  if (!saw_root) throw MeshError(file, 0, "VTKFile", "no <VTKFile> element (not a VTK XML file?)");
+  if (pieces == 0) throw MeshError(file, 0, "Piece", "no <Piece> element");
+  if (vtu.points < 0 || vtu.cells < 0) throw MeshError(file, 0, "Piece", "NumberOfPoints and NumberOfCells are required");
+  return vtu;
+}
+
+const ArrayDesc& findArray(const std::filesystem::path& file, const VtuFile& vtu, Place place, std::string_view name, const char* field) {
+  for (const ArrayDesc& a : vtu.arrays) {
+    if (a.place == place && (name.empty() || a.name == name)) return a;
+  }
+  throw MeshError(file, 0, field, name.empty() ? "missing" : "no DataArray named '" + std::string(name) + "'");
+}
+
+}  // namespace
+
+TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, MeshReport* report_out) {
+  const std::string bytes = io::readFileBytes(file);
+  const VtuFile vtu = scan(file, bytes);
+  const Decoder decode(file, bytes, vtu);
+  const auto num_points = static_cast<size_t>(vtu.points);
+  const auto num_cells = static_cast<size_t>(vtu.cells);
+
+  // ---- points ----
+  const ArrayDesc& pts = findArray(file, vtu, Place::kPoints, {}, "Points");
+  if (pts.components != 3) decode.fail(pts, "points need 3 components, found " + std::to_string(pts.components));
+  const std::vector<double> xyz = decode.reals(pts, 3 * num_points);
+  std::vector<Vec3> points(num_points);
+  for (size_t p = 0; p < num_points; ++p) points[p] = {xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]};
+
+  // ---- cells: XML offsets are the end of each cell ----
+  const ArrayDesc& off = findArray(file, vtu, Place::kCells, "offsets", "Cells");
+  const ArrayDesc& con = findArray(file, vtu, Place::kCells, "connectivity", "Cells");
+  const ArrayDesc& typ = findArray(file, vtu, Place::kCells, "types", "Cells");
+  io::RawCells cells;
+  const std::vector<std::int64_t> ends = decode.ints(off, num_cells);
+  cells.offsets.reserve(num_cells + 1);
+  cells.offsets.push_back(0);
+  cells.offsets.insert(cells.offsets.end(), ends.begin(), ends.end());
+  const std::int64_t total = ends.empty() ? 0 : ends.back();
+  if (total < 0 || total > (std::int64_t{1} << 40)) decode.fail(off, "last offset " + std::to_string(total) + " is implausible");
+  cells.connectivity = decode.ints(con, static_cast<size_t>(total));
+  cells.types = decode.ints(typ, num_cells);
+
+  // ---- scalar ----
+  std::vector<io::ArrayInfo> infos;
+  std::vector<const ArrayDesc*> point_arrays;
+  std::vector<std::string> cell_arrays;
+  for (const ArrayDesc& a : vtu.arrays) {
+    if (a.place == Place::kPointData) {
+      infos.push_back({a.name, a.components, a.type == "Float32" || a.type == "Float64"});
+      point_arrays.push_back(&a);
+    } else if (a.place == Place::kCellData) {
+      cell_arrays.push_back(a.name);
+    }
+  }
+  MeshReport report;
+  const io::ScalarPick pick = io::pickScalar(file, infos, scalar, cell_arrays, vtu.active_scalars);
+  std::vector<double> values;
+  if (pick.found) {
+    const ArrayDesc& a = *point_arrays[pick.array];
+    values = io::extractScalar(decode.reals(a, num_points * a.components), a.components, pick.component, num_points);
+  } else {
+    report.warnings.push_back(file.string() + ": no point data; the scalar is zero everywhere");
+  }
+
+  io::SourceLocation where;
+  where.file = file;
+  where.points_line = pts.line;
+  where.points_field = "Points";
+  where.cells_line = con.line;
+  where.cells_field = "Cells";
+  where.types_line = typ.line;
+  where.types_field = "Cells types";
+  TetMesh mesh = io::assembleVtkMesh(where, std::move(points), cells, std::move(values), pick.name, report);
+  if (report_out) *report_out = std::move(report);
+  return mesh;
+}
+
+}  // namespace pvr

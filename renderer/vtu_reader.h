@@ -1,0 +1,23 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Reader of VTK XML unstructured grids (.vtu), one <Piece>. DataArrays may be ascii, inline
+// base64 ("binary") or appended (raw or base64 encoding), with a UInt32 or UInt64 header_type,
+// either byte order, and vtkZLibDataCompressor compression. Only the arrays needed are decoded:
+// points, connectivity, offsets, types, and the chosen point array.
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+#include "renderer/face_adjacency.h"
+#include "renderer/tet_mesh.h"
+
+namespace pvr {
+
+// scalar: "" for the active point scalars (PointData Scalars="...") or else the first
+// floating-point point array (magnitude when it has several components); otherwise as
+// io::pickScalar takes it ("VEL", "VEL:magnitude", "DISPL:2"). Throws MeshError on bad input.
+TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar = {}, MeshReport* report = nullptr);
+
+}  // namespace pvr

@@ -1,0 +1,422 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The sequential renderer: exact predicates, camera, transfer function, traversal (watertight on
+// axis-aligned rays, re-entry on a non-convex mesh, agreement with the brute-force locator), the
+// integrators against closed forms, scale invariance and the image writers.
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "renderer/camera.h"
+#include "renderer/face_adjacency.h"
+#include "renderer/generators.h"
+#include "renderer/image.h"
+#include "renderer/integrator.h"
+#include "renderer/predicates.h"
+#include "renderer/render.h"
+#include "renderer/transfer_function.h"
+#include "renderer/traversal.h"
+#include "renderer_test_util.h"
+
+using namespace pvr;
+
+namespace {
+
+// The unit corner tetrahedron with s = z, seen from below (rays along +z), so a ray at (x, y)
+// enters at z = 0 with s = 0 and leaves at z = 1 - x - y.
+TetMesh cornerTet() {
+  TetMesh mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2, 3}}, {0.0, 0.0, 0.0, 1.0}, "z");
+  buildFaceAdjacency(mesh);
+  return mesh;
+}
+
+Camera cameraFromBelow(int size) {
+  return Camera({0.5, 0.5, -1.0}, {0, 0, 1}, {0, 1, 0}, 0.5, 0.5, size, size, 1.0);
+}
+
+// r = t, g = 1 - t, b = 1/2, sigma = k t.
+TransferFunction linearTf(double k) { return TransferFunction({{0.0, 0.0, 1.0, 0.5, 0.0}, {1.0, 1.0, 0.0, 0.5, k}}); }
+
+// Closed form along a chord of length L with s = z from 0: T = exp(-k z^2 / 2),
+// C_r = integral z k z T dz = I - L T(L), I = sqrt(pi / 2k) erf(L sqrt(k / 2)).
+RayColor closedForm(double L, double k) {
+  if (L <= 0.0) return {};
+  const double T = std::exp(-0.5 * k * L * L);
+  const double I = std::sqrt(std::numbers::pi / (2.0 * k)) * std::erf(L * std::sqrt(0.5 * k));
+  const double alpha = 1.0 - T;
+  const double r = I - L * T;
+  return {r, alpha - r, 0.5 * alpha, alpha};
+}
+
+double maxErrorAgainstClosedForm(const Image& image, const Camera& camera, double k) {
+  double worst = 0.0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const Ray ray = camera.ray(x, y);
+      const RayColor want = closedForm(1.0 - ray.origin.x - ray.origin.y, k);
+      const float* got = image.pixel(x, y);
+      worst = std::max({worst, std::abs(got[0] - want.r), std::abs(got[1] - want.g), std::abs(got[2] - want.b),
+                        std::abs(got[3] - want.a)});
+    }
+  }
+  return worst;
+}
+
+RenderResult renderAll(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf, const std::string& integrator,
+                       bool counts = false) {
+  RenderOptions options;
+  options.integrator = IntegratorSpec::parse(integrator);
+  options.count_intersections = counts;
+  return render(mesh, camera, tf, options, PixelSet::fullFrame(camera.width(), camera.height()));
+}
+
+bool allFinite(const Image& image) {
+  for (float v : image.data()) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("The exact orientation predicate is antisymmetric and breaks ties consistently") {
+  double det;
+  // Exactly collinear (dyadic) points: the tie-break gives opposite signs for the two edge directions.
+  CHECK(orient2dSign(0.0, 0.0, 1.0, 1.0, 0.5, 0.5, &det) == -orient2dSign(1.0, 1.0, 0.0, 0.0, 0.5, 0.5, &det));
+  CHECK(orient2dSign(0.0, 0.0, 1.0, 1.0, 0.5, 0.5, &det) != 0);
+  // Nearly collinear (0.1, 0.3, 0.7, 0.9 and 0.4, 0.6 are not exact in binary): the filter cannot
+  // decide, the exact sign is still antisymmetric and agrees with the slow path.
+  const int s = orient2dSign(0.1, 0.3, 0.7, 0.9, 0.4, 0.6, &det);
+  CHECK(s == -orient2dSign(0.7, 0.9, 0.1, 0.3, 0.4, 0.6, &det));
+  CHECK(orient2dSlow(0.1, 0.3, 0.7, 0.9, 0.4, 0.6) == s);
+  CHECK(orient2dSlow(0.7, 0.9, 0.4, 0.6, 0.1, 0.3) == s);  // cyclic order keeps the sign
+  // A point-like edge (an edge parallel to the rays) is the only zero.
+  CHECK(orient2dSign(0.25, 0.5, 0.25, 0.5, 0.0, 0.0, &det) == 0);
+  CHECK(orient2dSign(0.0, 0.0, 1.0, 0.0, 0.3, 1.0, &det) == 1);
+}
+
+TEST_CASE("A fitted camera looks down -z at 0,0 and down -x at azimuth 90") {
+  Bounds box;
+  box.extend({-1, -2, -3});
+  box.extend({1, 2, 3});
+  const Camera top = Camera::fitted(box, 100, 50, {0, 0, 1});
+  CHECK(top.direction().z == doctest::Approx(-1.0));
+  CHECK(top.up().y == doctest::Approx(1.0));
+  CHECK(top.right().x == doctest::Approx(1.0));
+  // The box's 2 x 4 face fits a 2:1 window with a thin margin.
+  CHECK(top.halfHeight() == doctest::Approx(2.0 * 1.02));
+  CHECK(top.halfWidth() == doctest::Approx(4.0 * 1.02));
+  const Ray r = top.ray(0, 0);
+  CHECK(length(r.direction) == doctest::Approx(1.0));
+  CHECK(top.depth(r.origin) == doctest::Approx(0.0).epsilon(1e-12));
+  CHECK(top.depth({0, 0, 3}) > 0.0);  // the whole box lies at positive t
+  const Camera side = Camera::fitted(box, 64, 64, {90, 0, 1});
+  CHECK(side.direction().x == doctest::Approx(-1.0));
+  const Camera over = Camera::fitted(box, 64, 64, {0, 90, 1});
+  CHECK(over.direction().y == doctest::Approx(-1.0));
+}
+
+TEST_CASE("The default transfer function is the REFERENCE.md ramp") {
+  const TransferFunction tf = TransferFunction::preset("default");
+  auto at = [&](double t) { return tf.atNormalized(t); };
+  CHECK(at(0.0).b == doctest::Approx(1.0));
+  CHECK(at(0.0).sigma == doctest::Approx(0.0));
+  CHECK(at(0.05).sigma == doctest::Approx(0.02));
+  CHECK(at(0.25).g == doctest::Approx(1.0));
+  CHECK(at(0.25).b == doctest::Approx(1.0));
+  CHECK(at(0.25).sigma == doctest::Approx(0.10));
+  CHECK(at(0.5).g == doctest::Approx(1.0));
+  CHECK(at(0.5).r == doctest::Approx(0.0));
+  CHECK(at(0.75).r == doctest::Approx(1.0));
+  CHECK(at(0.75).g == doctest::Approx(1.0));
+  CHECK(at(1.0).r == doctest::Approx(1.0));
+  CHECK(at(1.0).sigma == doctest::Approx(0.60));
+  CHECK(at(0.625).sigma == doctest::Approx(0.10 + 0.5 * (0.625 - 0.25) / 0.75));
+  CHECK(at(2.0).sigma == doctest::Approx(0.60));  // clamped
+  const ScalarTransfer bound(tf, {10.0, 20.0});
+  CHECK(bound.at(12.5).sigma == doctest::Approx(0.10));
+  CHECK(bound.at(-5.0).sigma == 0.0);
+  CHECK_THROWS_AS(TransferFunction::preset("nope"), TransferFunctionError);
+}
+
+TEST_CASE("A transfer function file reads with comments and CRLF and names file and line on errors") {
+  test::TempDir dir;
+  const auto good = dir.file("good.tf");
+  test::writeFile(good, "# t r g b sigma\r\n0 0 0 1 0\r\n\r\n0.5 0 1 0 2 # middle\r\n1 1 0 0 4\r\n");
+  const TransferFunction tf = TransferFunction::readFile(good);
+  REQUIRE(tf.points().size() == 3);
+  CHECK(tf.atNormalized(0.75).sigma == doctest::Approx(3.0));
+
+  auto messageOf = [&](const std::string& name, const std::string& text) {
+    const auto path = dir.file(name);
+    test::writeFile(path, text);
+    try {
+      TransferFunction::readFile(path);
+    } catch (const TransferFunctionError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string m = messageOf("fields.tf", "0 0 0 1 0\n1 1 0 0\n");
+  CHECK(m.find("fields.tf:2:") != std::string::npos);
+  m = messageOf("order.tf", "0.5 0 0 1 0\n0.5 1 0 0 1\n");
+  CHECK(m.find("order.tf:2:") != std::string::npos);
+  CHECK(m.find("increase") != std::string::npos);
+  m = messageOf("number.tf", "# x\n0 0 0 1 zero\n");
+  CHECK(m.find("number.tf:2:") != std::string::npos);
+  m = messageOf("negative.tf", "0 0 0 1 -1\n");
+  CHECK(m.find("negative.tf:1:") != std::string::npos);
+  m = messageOf("colour.tf", "0 0 0 2 1\n");
+  CHECK(m.find("colour.tf:1:") != std::string::npos);
+  m = messageOf("empty.tf", "# nothing\n");
+  CHECK(m.find("empty.tf") != std::string::npos);
+  CHECK_THROWS_AS(TransferFunction::readFile(dir.file("missing.tf")), TransferFunctionError);
+}
+
+TEST_CASE("Exact integration of a linear field in one tetrahedron matches the closed form") {
+  const TetMesh mesh = cornerTet();
+  const Camera camera = cameraFromBelow(24);
+  for (double k : {0.5, 3.0, 20.0}) {
+    CAPTURE(k);
+    const RenderResult result = renderAll(mesh, camera, linearTf(k), "exact");
+    CHECK(result.stats.lost_rays == 0);
+    CHECK(maxErrorAgainstClosedForm(result.image, camera, k) < 1e-6);
+  }
+}
+
+TEST_CASE("samples:N converges toward the exact result and samples:1 is midpoint") {
+  const TetMesh mesh = cornerTet();
+  const Camera camera = cameraFromBelow(16);
+  const TransferFunction tf = linearTf(3.0);
+  double previous = 1.0;
+  for (int n : {1, 4, 16, 64}) {
+    CAPTURE(n);
+    const double error = maxErrorAgainstClosedForm(renderAll(mesh, camera, tf, "samples:" + std::to_string(n)).image, camera, 3.0);
+    CHECK(error < 0.3 * previous);
+    previous = error;
+  }
+  CHECK(previous < 1e-3);
+  CHECK(maxDifference(renderAll(mesh, camera, tf, "samples:1").image, renderAll(mesh, camera, tf, "midpoint").image) == 0.0);
+}
+
+TEST_CASE("An extinction of 1e6 saturates the opacity at 1 without NaN") {
+  const TetMesh mesh = cornerTet();
+  const Camera camera = cameraFromBelow(16);
+  const TransferFunction tf({{0.0, 0.2, 0.4, 0.6, 1e6}, {1.0, 0.8, 0.6, 0.4, 1e6}});
+  const TransferFunction ramp({{0.0, 0.2, 0.4, 0.6, 0.0}, {1.0, 0.8, 0.6, 0.4, 1e6}});
+  for (const TransferFunction* f : {&tf, &ramp}) {
+    for (const char* integrator : {"midpoint", "samples:8", "exact"}) {
+      CAPTURE(integrator);
+      const RenderResult result = renderAll(mesh, camera, *f, integrator);
+      CHECK(allFinite(result.image));
+      for (int y = 0; y < 16; ++y) {
+        for (int x = 0; x < 16; ++x) {
+          const Ray ray = camera.ray(x, y);
+          const float* p = result.image.pixel(x, y);
+          for (int c = 0; c < 4; ++c) CHECK(p[c] <= 1.0f);
+          if (1.0 - ray.origin.x - ray.origin.y > 0.05) CHECK(p[3] == doctest::Approx(1.0).epsilon(1e-6));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("Rays along the faces and edges of a convex box mesh give one segment per pixel and lose none") {
+  // Pixel centres at multiples of 1/8 (exact doubles) hit every grid line of a 4 x 4 x 4 box.
+  struct View {
+    Vec3 dir, up;
+  };
+  const View views[] = {{{0, 0, -1}, {0, 1, 0}}, {{0, 0, 1}, {0, 1, 0}}, {{1, 0, 0}, {0, 0, 1}},
+                        {{-1, 0, 0}, {0, 1, 0}}, {{0, 1, 0}, {1, 0, 0}}, {{0, -1, 0}, {0, 0, 1}}};
+  const double sigma = 0.7;
+  const TransferFunction tf({{0.0, 1.0, 1.0, 1.0, sigma}});
+  for (HexSplit split : {HexSplit::kFive, HexSplit::kSix}) {
+    BoxMeshOptions o;
+    o.split = split;
+    o.scalar = [](const Vec3& p) { return p.x + 2.0 * p.y + 3.0 * p.z; };
+    const TetMesh mesh = makeBoxMesh(o);
+    CHECK(boundaryIsConvex(mesh));
+    for (const View& view : views) {
+      CAPTURE(view.dir.x);
+      CAPTURE(view.dir.y);
+      CAPTURE(view.dir.z);
+      const Camera camera({0.5, 0.5, 0.5}, view.dir, view.up, 0.5625, 0.5625, 9, 9, 2.0);
+      const RenderResult result = renderAll(mesh, camera, tf, "exact", true);
+      CHECK(result.stats.lost_rays == 0);
+      CHECK(result.stats.convex);
+      for (int y = 0; y < 9; ++y) {
+        for (int x = 0; x < 9; ++x) {
+          const ScreenPoint q = camera.pixelCenter(x, y);
+          const std::uint32_t walks = result.segment_counts[y * 9 + x];
+          const bool inside = std::abs(q.u) < 0.5 && std::abs(q.v) < 0.5;
+          const bool outside = std::abs(q.u) > 0.5 || std::abs(q.v) > 0.5;
+          CAPTURE(x);
+          CAPTURE(y);
+          if (inside) CHECK(walks == 1);
+          if (outside) CHECK(walks == 0);
+          CHECK(walks <= 1);
+          // A full chord of length 1, crossed exactly once, whatever the pixel's edge situation.
+          if (walks == 1) CHECK(result.image.pixel(x, y)[3] == doctest::Approx(-std::expm1(-sigma)).epsilon(1e-6));
+        }
+      }
+    }
+    // Fitted cameras along the axes and a diagonal view.
+    for (ViewAngles v : {ViewAngles{0, 0, 1}, ViewAngles{90, 0, 1}, ViewAngles{0, 90, 1}, ViewAngles{45, 35.264389682754654, 1}}) {
+      const Camera camera = Camera::fitted(mesh.bounds(), 40, 40, v);
+      const RenderResult result = renderAll(mesh, camera, tf, "midpoint", true);
+      CHECK(result.stats.lost_rays == 0);
+      CHECK(result.stats.segments == result.stats.rays);
+      CHECK(result.stats.rays > 0);
+    }
+  }
+}
+
+TEST_CASE("The non-convex default scene renders without losing a ray and re-enters where the ring folds back") {
+  const TetMesh mesh = makeDefaultScene();
+  CHECK_FALSE(boundaryIsConvex(mesh));
+  const TransferFunction tf = TransferFunction::preset("default");
+  for (ViewAngles v : {ViewAngles{0, 0, 1}, ViewAngles{0, 90, 1}, ViewAngles{30, 20, 1}, ViewAngles{90, 0, 1}}) {
+    CAPTURE(v.azimuth);
+    CAPTURE(v.elevation);
+    const Camera camera = Camera::fitted(mesh.bounds(), 64, 64, v);
+    const RenderResult result = renderAll(mesh, camera, tf, "midpoint", true);
+    CHECK(result.stats.lost_rays == 0);
+    CHECK(result.stats.steps == result.stats.samples);
+    if (v.elevation == 90 || v.azimuth == 90) CHECK(result.stats.segments > result.stats.rays);  // through the hole
+    CHECK(allFinite(result.image));
+  }
+}
+
+TEST_CASE("A zero-volume cell between two differently split halves is passed through") {
+  // An octahedron: the upper half splits the middle square along p0-p2, the lower half along
+  // p1-p3, and a flat tet (oriented to match its neighbours' faces) fills the gap between them.
+  const std::vector<Vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}, {0.5, 0.5, -1}};
+  TetMesh mesh(p, {{0, 1, 2, 4}, {0, 2, 3, 4}, {0, 1, 3, 5}, {1, 2, 3, 5}, {0, 2, 1, 3}}, {0, 1, 2, 3, 4, 5}, "id");
+  const MeshReport report = buildFaceAdjacency(mesh);
+  REQUIRE(report.zero_volume_cells == 1);
+  REQUIRE(report.boundary_faces == 8);
+  const double sigma = 0.9;
+  const TransferFunction tf({{0.0, 1.0, 1.0, 1.0, sigma}});
+  for (ViewAngles v : {ViewAngles{0, 0, 1}, ViewAngles{20, 30, 1}, ViewAngles{0, 90, 1}}) {
+    CAPTURE(v.azimuth);
+    CAPTURE(v.elevation);
+    const Camera camera = Camera::fitted(mesh.bounds(), 17, 17, v);
+    const RenderResult result = renderAll(mesh, camera, tf, "exact", true);
+    CHECK(result.stats.lost_rays == 0);
+    CHECK(result.stats.segments == result.stats.rays);
+    int through_flat = 0;
+    for (int y = 0; y < 17; ++y) {
+      for (int x = 0; x < 17; ++x) {
+        double chord = 0.0;
+        for (const Segment& s : bruteForceSegments(mesh, camera.ray(x, y))) chord += s.t_out - s.t_in;
+        CHECK(result.image.pixel(x, y)[3] == doctest::Approx(-std::expm1(-sigma * chord)).epsilon(1e-6));
+        through_flat += result.intersections[y * 17 + x] == 3;  // upper cell, flat cell, lower cell
+      }
+    }
+    if (v.elevation == 0) CHECK(through_flat > 0);
+  }
+}
+
+TEST_CASE("The cell walk agrees with the brute-force locator on the default scene") {
+  const TetMesh mesh = makeDefaultScene({1.0, 4});
+  const Camera camera = Camera::fitted(mesh.bounds(), 24, 24, {20, 70, 1});
+  const ProjectedMesh projected(mesh, camera);
+  std::vector<std::uint8_t> mask(24 * 24, 1);
+  EntryTable entries;
+  entries.build(projected, mask, false);
+  int compared = 0;
+  for (int y = 0; y < 24; ++y) {
+    for (int x = 0; x < 24; ++x) {
+      double walked = 0.0;
+      int cells = 0;
+      for (const EntryHit& hit : entries.at(y * 24 + x)) {
+        CellWalker walker(projected, camera.pixelCenter(x, y), hit, mesh.numCells() + 1);
+        Segment s;
+        while (walker.next(s)) {
+          walked += s.t_out - s.t_in;
+          cells += s.t_out - s.t_in > 1e-9;
+        }
+        CHECK_FALSE(walker.lost());
+      }
+      double brute = 0.0;
+      int brute_cells = 0;
+      for (const Segment& s : bruteForceSegments(mesh, camera.ray(x, y))) {
+        brute += s.t_out - s.t_in;
+        brute_cells += s.t_out - s.t_in > 1e-9;
+      }
+      CAPTURE(x);
+      CAPTURE(y);
+      CHECK(walked == doctest::Approx(brute).epsilon(1e-9));
+      CHECK(cells == brute_cells);
+      compared += brute > 0.0;
+    }
+  }
+  CHECK(compared > 100);
+}
+
+TEST_CASE("Scaling the scene by 1e-6 or 1e6 with extinction scaled back leaves the image unchanged") {
+  const TransferFunction tf = TransferFunction::preset("default").scaledExtinction(10.0);
+  const TetMesh unit = makeDefaultScene({1.0, 4});
+  for (const char* integrator : {"midpoint", "exact"}) {
+    const Image reference = renderAll(unit, Camera::fitted(unit.bounds(), 40, 40, {30, 20, 1}), tf, integrator).image;
+    for (double scale : {1e-6, 1e6}) {
+      CAPTURE(scale);
+      const TetMesh scaled = makeDefaultScene({scale, 4});
+      const RenderResult result =
+          renderAll(scaled, Camera::fitted(scaled.bounds(), 40, 40, {30, 20, 1}), tf.scaledExtinction(1.0 / scale), integrator);
+      CHECK(result.stats.lost_rays == 0);
+      CHECK(maxDifference(reference, result.image) < 1e-5);
+    }
+  }
+}
+
+TEST_CASE("Rendering a rectangle fills exactly its pixels and matches the full frame there") {
+  const TetMesh mesh = makeDefaultScene({1.0, 4});
+  const Camera camera = Camera::fitted(mesh.bounds(), 32, 32, {10, 30, 1});
+  const TransferFunction tf = TransferFunction::preset("default");
+  const RenderResult full = renderAll(mesh, camera, tf, "midpoint");
+  RenderOptions options;
+  const RenderResult part = render(mesh, camera, tf, options, PixelSet::rectangle(8, 4, 20, 30));
+  CHECK(part.stats.pixels == 12 * 26);
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 0; x < 32; ++x) {
+      const bool in = x >= 8 && x < 20 && y >= 4 && y < 30;
+      for (int c = 0; c < 4; ++c) CHECK(part.image.pixel(x, y)[c] == (in ? full.image.pixel(x, y)[c] : 0.0f));
+    }
+  }
+  CHECK_THROWS_AS(render(mesh, camera, tf, options, PixelSet::rectangle(0, 0, 33, 1)), std::invalid_argument);
+}
+
+TEST_CASE("Early ray termination stops rays once opaque enough") {
+  const TetMesh mesh = makeDefaultScene({1.0, 4});
+  const Camera camera = Camera::fitted(mesh.bounds(), 32, 32, {0, 90, 1});
+  const TransferFunction tf = TransferFunction::preset("default").scaledExtinction(50.0);
+  RenderOptions off, on;
+  on.ert = 0.9;
+  const auto pixels = PixelSet::fullFrame(32, 32);
+  const RenderResult a = render(mesh, camera, tf, off, pixels);
+  const RenderResult b = render(mesh, camera, tf, on, pixels);
+  CHECK(b.stats.terminated_rays > 0);
+  CHECK(b.stats.samples < a.stats.samples);
+  CHECK(maxDifference(a.image, b.image) < 0.1 + 1e-6);  // what is left behind at most 1 - ert
+}
+
+TEST_CASE("Images write as PNG and PFM through a temporary name") {
+  test::TempDir dir;
+  Image image(3, 2);
+  image.pixel(0, 0)[0] = 1.0f;
+  image.pixel(2, 1)[2] = 0.5f;
+  image.write(dir.file("a.png"));
+  image.write(dir.file("a.pfm"));
+  const std::string png = test::readText(dir.file("a.png"));
+  CHECK(png.substr(1, 3) == "PNG");
+  const std::string pfm = test::readText(dir.file("a.pfm"));
+  CHECK(pfm.rfind("PF\n3 2\n-1.0\n", 0) == 0);
+  CHECK(pfm.size() == std::string("PF\n3 2\n-1.0\n").size() + 3 * 2 * 3 * sizeof(float));
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.file(""))) files += entry.is_regular_file();
+  CHECK(files == 2);
+  CHECK_THROWS_AS(image.write(dir.file("a.jpg")), ImageError);
+  CHECK_THROWS_AS(image.write(dir.file("missing/a.png")), ImageError);
+}

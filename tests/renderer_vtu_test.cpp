@@ -1,0 +1,337 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// .vtu reader: a hand-written ASCII fixture, every binary flavour (inline base64, appended raw
+// and base64, UInt32/UInt64 headers, zlib in several blocks, big-endian) written by the test, and
+// one fixture per malformed input.
+#include <zlib.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "renderer/mesh_io.h"
+#include "renderer/vtk_binary.h"
+#include "renderer/vtu_reader.h"
+#include "renderer_test_util.h"
+
+using namespace pvr;
+
+namespace {
+
+std::filesystem::path fixture(const char* name) { return test::testDataDir() / name; }
+
+template <class F>
+MeshError meshErrorOf(F f) {
+  try {
+    f();
+  } catch (const MeshError& e) {
+    return e;
+  }
+  FAIL("no MeshError thrown");
+  return MeshError("", 0, "", "");
+}
+
+struct VtuOptions {
+  std::string format = "ascii";  // ascii, binary, appended
+  std::string encoding = "raw";  // appended data: raw or base64
+  bool uint64_header = false;
+  bool zlib = false;
+  size_t block_size = 64;  // small, so arrays span several zlib blocks
+  bool big_endian = false;
+};
+
+struct Array {
+  std::string name;
+  std::string type;  // Float32, Float64, Int32, Int64, UInt8
+  int components = 1;
+  std::vector<double> values;
+};
+
+std::string typedBytes(const Array& a, bool big) {
+  test::Bytes b{{}, big};
+  for (double v : a.values) {
+    if (a.type == "Float32") b.put<float>(static_cast<float>(v));
+    else if (a.type == "Float64") b.put<double>(v);
+    else if (a.type == "Int32") b.put<std::int32_t>(static_cast<std::int32_t>(v));
+    else if (a.type == "Int64") b.put<std::int64_t>(static_cast<std::int64_t>(v));
+    else b.put<std::uint8_t>(static_cast<std::uint8_t>(v));
+  }
+  return b.data;
+}
+
+// Header + data as VTK writes them; `two_streams` base64-encodes header and data separately.
+std::string encodedArray(const Array& a, const VtuOptions& o, bool base64) {
+  const std::string data = typedBytes(a, o.big_endian);
+  test::Bytes header{{}, o.big_endian};
+  auto put = [&](std::uint64_t v) {
+    if (o.uint64_header) header.put<std::uint64_t>(v);
+    else header.put<std::uint32_t>(static_cast<std::uint32_t>(v));
+  };
+  std::string body;
+  if (!o.zlib) {
+    put(data.size());
+    return base64 ? io::encodeBase64(header.data + data) : header.data + data;
+  }
+  const size_t blocks = (data.size() + o.block_size - 1) / o.block_size;
+  std::vector<std::string> compressed;
+  for (size_t b = 0; b < blocks; ++b) {
+    const std::string chunk = data.substr(b * o.block_size, o.block_size);
+    uLongf size = compressBound(static_cast<uLong>(chunk.size()));
+    std::string out(size, '\0');
+    compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(chunk.data()), static_cast<uLong>(chunk.size()), 6);
+    out.resize(size);
+    compressed.push_back(out);
+  }
+  put(blocks);
+  put(o.block_size);
+  put(data.size() % o.block_size);
+  for (const auto& c : compressed) put(c.size());
+  for (const auto& c : compressed) body += c;
+  return base64 ? io::encodeBase64(header.data) + io::encodeBase64(body) : header.data + body;
+}
+
+std::vector<Array> pointArrays() {
+  std::vector<double> stress, vel, ids;
+  for (int n = 0; n < 11; ++n) {
+    stress.push_back(100.0 + n);
+    vel.insert(vel.end(), {3.0 * n, 4.0 * n, 0.5});
+    ids.push_back(n);
+  }
+  return {{"Nodal Stress", "Float64", 1, stress}, {"VEL", "Float32", 3, vel}, {"id&lt;1&gt;", "Int32", 1, ids}};
+}
+
+// The hex + wedge roof + pyramid + quad mesh of hex_wedge_pyramid_v51_ascii.vtk as a .vtu.
+std::string makeVtu(const VtuOptions& o) {
+  const Array points{"Points", "Float32", 3, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1, 0, 0.5, 1.5, 1, 0.5, 1.5, 1.5, 0.5, 0.5}};
+  const Array conn{"connectivity", "Int64", 1, {0, 1, 2, 3, 4, 5, 6, 7, 4, 7, 8, 5, 6, 9, 1, 2, 6, 5, 10, 0, 1, 2, 3}};
+  const Array offsets{"offsets", "Int64", 1, {8, 14, 19, 23}};
+  const Array types{"types", "UInt8", 1, {12, 13, 14, 9}};
+  const Array eqps{"EQPS", "Float64", 1, {0.1, 0.2, 0.3, 0.4}};
+  std::string appended;
+  auto element = [&](const Array& a) {
+    std::string s = "<DataArray type=\"" + a.type + "\" Name=\"" + a.name + "\" NumberOfComponents=\"" + std::to_string(a.components) +
+                    "\" format=\"" + o.format + "\"";
+    if (o.format == "appended") {
+      s += " offset=\"" + std::to_string(appended.size()) + "\"/>\n";
+      appended += encodedArray(a, o, o.encoding == "base64");
+      return s;
+    }
+    s += ">\n<InformationKey name=\"RANGE\" location=\"vtkDataArray\" length=\"1\"><Value index=\"0\">7</Value></InformationKey>\n";
+    if (o.format == "ascii") {
+      for (double v : a.values) {
+        char number[32];
+        std::snprintf(number, sizeof number, "%.17g ", v);
+        s += number;
+      }
+    } else {
+      s += encodedArray(a, o, true);
+    }
+    return s + "\n</DataArray>\n";
+  };
+  std::string x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"" +
+                  std::string(o.big_endian ? "BigEndian" : "LittleEndian") + "\" header_type=\"" + (o.uint64_header ? "UInt64" : "UInt32") + "\"" +
+                  (o.zlib ? " compressor=\"vtkZLibDataCompressor\"" : "") + ">\n<UnstructuredGrid>\n";
+  x += "<FieldData><Array type=\"String\" Name=\"Title\" NumberOfTuples=\"1\" format=\"ascii\">116 0</Array>"
+       "<DataArray type=\"Float64\" Name=\"TIME\" NumberOfTuples=\"1\" format=\"ascii\">0.5</DataArray></FieldData>\n";
+  x += "<Piece NumberOfPoints=\"11\" NumberOfCells=\"4\">\n<PointData>\n";
+  for (const Array& a : pointArrays()) x += element(a);
+  // One element per statement: the appended data must come in this order.
+  x += "</PointData>\n<CellData>\n";
+  x += element(eqps);
+  x += "</CellData>\n<Points>\n";
+  x += element(points);
+  x += "</Points>\n<Cells>\n";
+  x += element(conn);
+  x += element(offsets);
+  x += element(types);
+  x += "</Cells>\n</Piece>\n</UnstructuredGrid>\n";
+  if (o.format == "appended") x += "<AppendedData encoding=\"" + o.encoding + "\">\n   _" + appended + "\n</AppendedData>\n";
+  return x + "</VTKFile>\n";
+}
+
+void checkMixedMesh(const TetMesh& m, const MeshReport& report) {
+  CHECK(m.numNodes() == 11);
+  CHECK(report.skipped_cells == 1);
+  CHECK(report.conforming());
+  CHECK(report.boundary_faces == 18);
+  CHECK(test::totalVolume(m) == doctest::Approx(1.0 + 0.25 + 1.0 / 6.0));
+  CHECK(m.scalarName() == "Nodal Stress");
+  CHECK(m.value(4) == 104.0);
+  CHECK(m.position(10) == Vec3{1.5, 0.5, 0.5});
+}
+
+}  // namespace
+
+TEST_CASE("A hand-written ASCII .vtu loads while skipping child elements and lower-dimensional cells") {
+  MeshReport report;
+  const TetMesh m = readMesh({fixture("two_tets_ascii.vtu"), "", ""}, &report);
+  CHECK(m.numNodes() == 5);
+  CHECK(m.numCells() == 2);
+  CHECK(report.skipped_cells == 1);
+  CHECK(report.interior_faces == 1);
+  CHECK(m.scalarName() == "temperature");  // the active Scalars, not the first array
+  CHECK(m.value(2) == 12.0);
+  CHECK(readVtu(fixture("two_tets_ascii.vtu"), "velocity").value(3) == doctest::Approx(5.0));
+  CHECK(readVtu(fixture("two_tets_ascii.vtu"), "velocity:1").value(1) == 2.0);
+}
+
+TEST_CASE("Every .vtu encoding reads the same mesh") {
+  test::TempDir dir;
+  std::vector<VtuOptions> variants;
+  for (bool u64 : {false, true}) {
+    for (bool zlib : {false, true}) {
+      for (const char* fmt : {"binary", "appended"}) {
+        for (const char* enc : {"raw", "base64"}) {
+          if (std::string(fmt) == "binary" && std::string(enc) == "base64") continue;  // inline is always base64
+          VtuOptions o;
+          o.format = fmt;
+          o.encoding = enc;
+          o.uint64_header = u64;
+          o.zlib = zlib;
+          variants.push_back(o);
+        }
+      }
+    }
+  }
+  variants.push_back({});  // ascii
+  VtuOptions big;
+  big.format = "appended";
+  big.big_endian = true;
+  big.zlib = true;
+  variants.push_back(big);
+  for (const VtuOptions& o : variants) {
+    CAPTURE(o.format);
+    CAPTURE(o.encoding);
+    CAPTURE(o.uint64_header);
+    CAPTURE(o.zlib);
+    CAPTURE(o.big_endian);
+    const auto path = dir.file("mixed.vtu");
+    test::writeFile(path, makeVtu(o));
+    MeshReport report;
+    const TetMesh m = readVtu(path, {}, &report);
+    checkMixedMesh(m, report);
+    CHECK(readVtu(path, "VEL").value(2) == doctest::Approx(std::sqrt(100.25)));
+    CHECK(readVtu(path, "VEL:2").value(7) == 0.5);
+    CHECK(readVtu(path, "id<1>").value(9) == 9.0);
+  }
+}
+
+TEST_CASE("A missing .vtu point array is an error that lists point and cell arrays") {
+  test::TempDir dir;
+  const auto path = dir.file("mixed.vtu");
+  test::writeFile(path, makeVtu({}));
+  const MeshError e = meshErrorOf([&] { readVtu(path, "EQPS"); });
+  const std::string what = e.what();
+  CHECK(e.field() == "point data");
+  CHECK(what.find("'Nodal Stress', 'VEL' (3 components") != std::string::npos);
+  CHECK(what.find("cell data, not usable as a point scalar: 'EQPS'") != std::string::npos);
+}
+
+TEST_CASE("Corrupt binary .vtu data gives a MeshError naming the array") {
+  test::TempDir dir;
+  const auto path = dir.file("bad.vtu");
+  VtuOptions o;
+  o.format = "appended";
+  o.zlib = true;
+  std::string text = makeVtu(o);
+
+  SUBCASE("a damaged zlib block") {
+    const size_t base = text.find('_', text.find("<AppendedData")) + 1;
+    const size_t tail = text.find("\n</AppendedData>");
+    // Flip bytes in the last array's compressed data (types, the last one appended).
+    text[tail - 3] = static_cast<char>(text[tail - 3] ^ 0x5a);
+    text[tail - 4] = static_cast<char>(text[tail - 4] ^ 0x5a);
+    CHECK(base < tail);
+    test::writeFile(path, text);
+    const MeshError e = meshErrorOf([&] { readVtu(path); });
+    CHECK(e.field() == "DataArray 'types'");
+    CHECK(e.file() == path.string());
+  }
+  SUBCASE("appended data cut short") {
+    test::writeFile(path, text.substr(0, text.find('_', text.find("<AppendedData")) + 40));
+    const MeshError e = meshErrorOf([&] { readVtu(path); });
+    CHECK(e.field().find("DataArray") == 0);
+  }
+  SUBCASE("an offset past the end of the file") {
+    const size_t at = text.find("offset=\"", text.find("Name=\"Points\"")) + 8;
+    text.replace(at, text.find('"', at) - at, "999999");
+    test::writeFile(path, text);
+    const MeshError e = meshErrorOf([&] { readVtu(path); });
+    CHECK(e.field() == "DataArray 'Points'");
+    CHECK(std::string(e.what()).find("past the end") != std::string::npos);
+  }
+  SUBCASE("a base64 character that is not base64") {
+    VtuOptions inline_binary;
+    inline_binary.format = "binary";
+    std::string t = makeVtu(inline_binary);
+    const size_t at = t.find("</InformationKey>", t.find("Name=\"Points\"")) + 20;
+    t[at] = '*';
+    test::writeFile(path, t);
+    const MeshError e = meshErrorOf([&] { readVtu(path); });
+    CHECK(e.field() == "DataArray 'Points'");
+    CHECK(std::string(e.what()).find("invalid base64") != std::string::npos);
+  }
+}
+
+TEST_CASE("Each malformed .vtu fixture gives a MeshError naming the file and field") {
+  struct Case {
+    std::string file;
+    const char* field;
+    const char* says;
+  };
+  const Case cases[] = {
+      {"vtu_unterminated_tag.vtu", "XML", "bad character in tag <Points>"},
+      {"vtu_polydata_type.vtu", "VTKFile", "only UnstructuredGrid"},
+      {"vtu_offsets_too_few.vtu", "DataArray 'offsets'", "holds 2 values, expected 3"},
+      {"vtu_connectivity_too_short.vtu", "DataArray 'connectivity'", "holds 10 values, expected 11"},
+      {"vtu_nan_point.vtu", "Points", "point 3 is"},
+      {"vtu_missing_points.vtu", "Points", "missing"},
+      {"vtu_node_id_out_of_range.vtu", "Cells", "refers to node 5, but there are 5 points"},
+      {"vtu_unknown_cell_type.vtu", "Cells types", "unknown cell type id 99"},
+      {"vtu_bad_number.vtu", "DataArray 'temperature'", "found 'twelve'"},
+      {"vtu_unsupported_compressor.vtu", "VTKFile", "vtkLZ4DataCompressor"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.file);
+    const auto path = test::testDataDir() / c.file;
+    const MeshError e = meshErrorOf([&] { readMesh({path, "", ""}); });
+    CHECK(e.file() == path.string());
+    CHECK(e.field() == c.field);
+    CHECK(std::string(e.what()).find(c.says) != std::string::npos);
+    CHECK(std::string(e.what()).find(c.file) != std::string::npos);
+  }
+}
+
+TEST_CASE("Base64 decoding accepts padding between separately encoded streams") {
+  const std::string a = "header";  // 6 bytes: no padding
+  const std::string b = "da";      // 2 bytes: one '='
+  const std::string c = "tablock";
+  const std::string text = io::encodeBase64(b) + "\n  " + io::encodeBase64(a) + io::encodeBase64(c);
+  io::Base64Source source(text, 0);
+  std::string out;
+  REQUIRE(source.read(b.size() + a.size() + c.size(), out));
+  CHECK(out == b + a + c);
+  std::string more;
+  CHECK_FALSE(source.read(1, more));
+}
+
+TEST_CASE("A binary .vtu cut at any byte gives a MeshError and never a crash") {
+  test::TempDir dir;
+  const auto p = dir.file("cut.vtu");
+  VtuOptions appended;
+  appended.format = "appended";
+  appended.zlib = true;
+  VtuOptions inline_binary;
+  inline_binary.format = "binary";
+  inline_binary.uint64_header = true;
+  for (const VtuOptions& o : {appended, inline_binary}) {
+    const std::string full = makeVtu(o);
+    // Everything before the end of the last array's data must be there.
+    const size_t needed = o.format == "appended" ? full.find("\n</AppendedData>") : full.rfind("</DataArray>");
+    for (size_t n = 0; n < needed; n += (n < 2000 ? 1 : 7)) {
+      CAPTURE(n);
+      test::writeFile(p, full.substr(0, n));
+      CHECK_THROWS_AS(readVtu(p), MeshError);
+    }
+  }
+}
