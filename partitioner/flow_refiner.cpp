@@ -49,6 +49,49 @@ void growRegion(const Hypergraph& hg, const std::vector<Side>& side, Side s, Wei
   }
 }
 
+// Among the minimum cuts of the solved network, picks the one that evens out the sides best:
+// the source side must contain everything reachable from s and nothing that reaches t; the
+// residual components in between are added in reverse topological order (each prefix is a
+// minimum cut) and the most balanced prefix within the bounds is kept. Writes the region's sides.
+void mostBalancedMinimumCut(const Hypergraph& hg, const MaxFlow& flow, const std::vector<VertexId>& region,
+                            const BisectionBounds& bounds, const Weight weight[2], std::vector<Side>& side) {
+  const auto from_source = flow.reachableFromSource(0);
+  const auto to_sink = flow.reachingSink(1);
+  const auto component = flow.residualComponents();
+  std::int32_t components = 0;
+  for (std::int32_t c : component) components = std::max(components, c + 1);
+  std::vector<Weight> component_weight(components, 0);
+  Weight side0 = weight[0];  // weight of side 0 with the region at the minimal source side
+  for (std::size_t i = 0; i < region.size(); ++i) {
+    const VertexId v = region[i];
+    const MaxFlow::Node node = 2 + static_cast<MaxFlow::Node>(i);
+    if (side[v] == 0) side0 -= hg.vertexWeight(v);
+    if (from_source[node]) side0 += hg.vertexWeight(v);
+    else if (!to_sink[node]) component_weight[component[node]] += hg.vertexWeight(v);
+  }
+  const Weight total = weight[0] + weight[1];
+  auto quality = [&](Weight w0) {
+    const Weight w[2] = {w0, total - w0};
+    return bisectionQuality(0, w, bounds);
+  };
+  std::int32_t best_prefix = -1;  // components 0..best_prefix join the source side
+  BisectionQuality best = quality(side0);
+  for (std::int32_t c = 0; c < components; ++c) {
+    if (component_weight[c] == 0) continue;
+    side0 += component_weight[c];
+    const BisectionQuality q = quality(side0);
+    if (q < best) {
+      best = q;
+      best_prefix = c;
+    }
+  }
+  for (std::size_t i = 0; i < region.size(); ++i) {
+    const MaxFlow::Node node = 2 + static_cast<MaxFlow::Node>(i);
+    const bool source = from_source[node] || (!to_sink[node] && component[node] <= best_prefix);
+    side[region[i]] = source ? 0 : 1;
+  }
+}
+
 }  // namespace
 
 Weight flowRefine(const Hypergraph& hg, const BisectionBounds& bounds, std::vector<Side>& side,
@@ -129,30 +172,14 @@ Weight flowRefine(const Hypergraph& hg, const BisectionBounds& bounds, std::vect
     const Weight min_cut = flow.solve(source, sink, old_cut);
     bool improved = false;
     if (min_cut < old_cut) {
-      // Of the two extreme minimum cuts, keep the one that leaves the sides more even.
-      const auto source_side = flow.reachableFromSource(source);
-      const auto sink_side = flow.reachingSink(sink);
-      BisectionQuality best;
-      std::vector<Side> best_side;
-      for (int variant = 0; variant < 2; ++variant) {
-        std::vector<Side> candidate = side;
-        for (std::size_t i = 0; i < region.size(); ++i) {
-          const bool on_source = variant == 0 ? source_side[2 + i] != 0 : sink_side[2 + i] == 0;
-          candidate[region[i]] = on_source ? 0 : 1;
-        }
-        Weight w[2];
-        sideWeights(hg, candidate, w);
-        const BisectionQuality q = bisectionQuality(bisectionCut(hg, candidate), w, bounds);
-        if (best_side.empty() || q < best) {
-          best = q;
-          best_side = std::move(candidate);
-        }
-      }
+      std::vector<Side> candidate = side;
+      mostBalancedMinimumCut(hg, flow, region, bounds, weight, candidate);
       Weight w[2];
-      sideWeights(hg, side, w);
-      if (best < bisectionQuality(bisectionCut(hg, side), w, bounds)) {
+      sideWeights(hg, candidate, w);
+      const BisectionQuality q = bisectionQuality(bisectionCut(hg, candidate), w, bounds);
+      if (q < bisectionQuality(bisectionCut(hg, side), weight, bounds)) {
         total_gain += old_cut - min_cut;
-        side = std::move(best_side);
+        side = std::move(candidate);
         improved = true;
       }
     }

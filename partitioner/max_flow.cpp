@@ -96,4 +96,55 @@ std::vector<std::uint8_t> MaxFlow::reachingSink(Node t) const {
   return seen;
 }
 
+std::vector<std::int32_t> MaxFlow::residualComponents() const {
+  // Iterative Tarjan: `index` is the DFS discovery number, `low` the smallest index reachable.
+  const Node n = nodes();
+  std::vector<std::int32_t> index(n, -1), low(n, 0), component(n, -1);
+  std::vector<std::int32_t> arc(n);
+  std::vector<Node> stack, call;
+  std::vector<std::uint8_t> on_stack(n, 0);
+  std::int32_t next_index = 0, next_component = 0;
+  for (Node root = 0; root < n; ++root) {
+    if (index[root] >= 0) continue;
+    call.push_back(root);
+    index[root] = low[root] = next_index++;
+    arc[root] = _first[root];
+    stack.push_back(root);
+    on_stack[root] = 1;
+    while (!call.empty()) {
+      const Node v = call.back();
+      bool descended = false;
+      for (; arc[v] >= 0; arc[v] = _arcs[arc[v]].next) {
+        const Arc& a = _arcs[arc[v]];
+        if (a.residual <= 0) continue;
+        const Node w = a.to;
+        if (index[w] < 0) {
+          index[w] = low[w] = next_index++;
+          arc[w] = _first[w];
+          stack.push_back(w);
+          on_stack[w] = 1;
+          call.push_back(w);
+          descended = true;
+          break;
+        }
+        if (on_stack[w]) low[v] = std::min(low[v], index[w]);
+      }
+      if (descended) continue;
+      call.pop_back();
+      if (!call.empty()) low[call.back()] = std::min(low[call.back()], low[v]);
+      if (low[v] == index[v]) {
+        Node w;
+        do {
+          w = stack.back();
+          stack.pop_back();
+          on_stack[w] = 0;
+          component[w] = next_component;
+        } while (w != v);
+        ++next_component;
+      }
+    }
+  }
+  return component;
+}
+
 }  // namespace hgp

@@ -35,6 +35,11 @@ class MaxFlow {
   // minimum cut closest to s), or nodes that can reach t (the sink side closest to t).
   std::vector<std::uint8_t> reachableFromSource(Node s) const;
   std::vector<std::uint8_t> reachingSink(Node t) const;
+  // After solve(): strongly connected components of the residual graph, numbered in the order
+  // Tarjan's algorithm completes them, which is a reverse topological order: every residual arc
+  // leaving component c enters a component numbered below c. Adding components to the source
+  // side in increasing number therefore keeps it closed, i.e. every such set is a minimum cut.
+  std::vector<std::int32_t> residualComponents() const;
 
  private:
   struct Arc {

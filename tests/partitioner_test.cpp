@@ -7,10 +7,15 @@
 // 10^4 pins, k > |V|).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <string>
 
 #include "partitioner/coarsening.h"
+#include "partitioner/community_detection.h"
+#include "partitioner/flow_refiner.h"
+#include "partitioner/max_flow.h"
 #include "partitioner/fm_refiner.h"
 #include "partitioner/generators.h"
 #include "partitioner/hmetis_io.h"
@@ -330,4 +335,121 @@ TEST_CASE("The fixed-vertex instance ibm01.k4.p1 keeps all 127 fixed vertices") 
   options.k = 4;
   const Result r = partition(hg, options);
   checkResult(hg, options, r, true);
+}
+
+TEST_CASE("Max flow equals the minimum cut found by brute force on small random networks") {
+  Random rng(17);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int nodes = 6;
+    std::vector<std::array<Weight, 3>> arcs;
+    MaxFlow flow(nodes);
+    for (int a = 0; a < 14; ++a) {
+      const int u = static_cast<int>(rng.below(nodes)), v = static_cast<int>(rng.below(nodes));
+      if (u == v) continue;
+      const Weight c = static_cast<Weight>(rng.below(9));
+      arcs.push_back({u, v, c});
+      flow.addArc(u, v, c);
+    }
+    const Weight max_flow = flow.solve(0, nodes - 1);
+    // Minimum over all s-t cuts (sets containing 0 but not nodes - 1) of the capacity leaving.
+    Weight best = kMaxWeight;
+    for (int mask = 0; mask < (1 << nodes); ++mask) {
+      if (!(mask & 1) || (mask & (1 << (nodes - 1)))) continue;
+      Weight cut = 0;
+      for (const auto& a : arcs)
+        if ((mask >> a[0] & 1) && !(mask >> a[1] & 1)) cut += a[2];
+      best = std::min(best, cut);
+    }
+    REQUIRE(max_flow == best);
+    // The source side of the residual graph is a minimum cut too.
+    const auto source_side = flow.reachableFromSource(0);
+    Weight cut = 0;
+    for (const auto& a : arcs)
+      if (source_side[a[0]] && !source_side[a[1]]) cut += a[2];
+    CHECK(cut == best);
+  }
+}
+
+TEST_CASE("Flow refinement never worsens a bisection, keeps the bounds and the fixed vertices") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Hypergraph hg = randomHypergraph(3000, 4500, 4, seed);
+    std::vector<PartId> fixed(hg.numVertices(), kInvalidPart);
+    for (VertexId v = 0; v < 30; ++v) fixed[v * 11] = v % 2;
+    hg.setFixedParts(fixed);
+    Random rng(seed);
+    BisectionBounds bounds;
+    bounds.max_weight[0] = bounds.max_weight[1] = 1545;
+    std::vector<Side> side(hg.numVertices());
+    TwoWayFm fm;
+    fm.grow(hg, bounds, side, 0, 1500, rng);
+    fm.refine(hg, bounds, side, FmOptions{}, rng);
+    Weight weight[2];
+    sideWeights(hg, side, weight);
+    const BisectionQuality before = bisectionQuality(bisectionCut(hg, side), weight, bounds);
+    FlowOptions options;
+    const Weight gain = flowRefine(hg, bounds, side, options, rng);
+    sideWeights(hg, side, weight);
+    const Weight cut = bisectionCut(hg, side);
+    CHECK(cut == before.cut - gain);
+    CHECK(weight[0] <= 1545);
+    CHECK(weight[1] <= 1545);
+    for (VertexId v = 0; v < hg.numVertices(); ++v)
+      if (hg.isFixed(v)) CHECK(side[v] == hg.fixedPart(v));
+  }
+}
+
+TEST_CASE("Community detection labels every vertex and keeps cliques joined by one edge apart") {
+  // Eight 6-cliques (as 2-pin nets) in a ring, joined by single edges.
+  HypergraphBuilder b(48);
+  for (VertexId c = 0; c < 8; ++c) {
+    for (VertexId i = 0; i < 6; ++i)
+      for (VertexId j = i + 1; j < 6; ++j) {
+        const VertexId pins[] = {c * 6 + i, c * 6 + j};
+        b.addNet(pins);
+      }
+    const VertexId bridge[] = {c * 6, ((c + 1) % 8) * 6 + 1};
+    b.addNet(bridge);
+  }
+  const Hypergraph hg = std::move(b).build();
+  Random rng(1);
+  const std::vector<PartId> community = detectCommunities(hg, CommunityOptions{}, rng);
+  REQUIRE(community.size() == 48u);
+  for (VertexId c = 0; c < 8; ++c)
+    for (VertexId i = 1; i < 6; ++i) CHECK(community[c * 6 + i] == community[c * 6]);
+  CHECK(community[0] != community[6]);
+}
+
+TEST_CASE("Flow refinement straightens a jagged cut through a grid") {
+  // A 60 x 60 grid graph; the initial cut zig-zags around x = 30 in steps of 4 columns.
+  const VertexId w = 60;
+  HypergraphBuilder b(w * w);
+  for (VertexId y = 0; y < w; ++y)
+    for (VertexId x = 0; x < w; ++x) {
+      if (x + 1 < w) {
+        const VertexId pins[] = {y * w + x, y * w + x + 1};
+        b.addNet(pins);
+      }
+      if (y + 1 < w) {
+        const VertexId pins[] = {y * w + x, (y + 1) * w + x};
+        b.addNet(pins);
+      }
+    }
+  const Hypergraph hg = std::move(b).build();
+  std::vector<Side> side(hg.numVertices());
+  for (VertexId y = 0; y < w; ++y)
+    for (VertexId x = 0; x < w; ++x) side[y * w + x] = x < 30 + ((y / 5) % 2 == 0 ? 2 : -2) ? 0 : 1;
+  BisectionBounds bounds;
+  bounds.max_weight[0] = bounds.max_weight[1] = 1854;  // 3% over 1800
+  const Weight before = bisectionCut(hg, side);
+  Random rng(1);
+  FlowOptions options;
+  options.rounds = 4;
+  const Weight gain = flowRefine(hg, bounds, side, options, rng);
+  Weight weight[2];
+  sideWeights(hg, side, weight);
+  CHECK(gain > 0);
+  CHECK(bisectionCut(hg, side) == before - gain);
+  CHECK(bisectionCut(hg, side) >= 60);  // no bisection of the grid cuts fewer edges
+  CHECK(weight[0] <= 1854);
+  CHECK(weight[1] <= 1854);
 }
