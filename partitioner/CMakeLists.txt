@@ -14,6 +14,7 @@ add_library(partitioner
   recursive_bisection.cpp
   kway_refiner.cpp
   kway_vcycle.cpp
+  kway_flows.cpp
   community_detection.cpp
   max_flow.cpp
   flow_refiner.cpp

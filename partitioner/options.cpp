@@ -1,9 +1,10 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// Presets trade time for quality. `fast` is one multilevel run per bisection with label
-// propagation at the end; `default` adds a V-cycle per bisection and a multilevel K-way
-// refinement cycle; `quality` adds bisection restarts and more cycles of both kinds.
+// Presets trade time for quality. `fast`: one plain multilevel run per bisection (FM only) and
+// K-way label propagation at the end. `default`: coarsening inside communities, FM plus max-flow
+// refinement at every level of every bisection, and one multilevel K-way refinement cycle.
+// `quality`: three runs per bisection, a V-cycle each, two K-way cycles and pairwise K-way flows.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -31,12 +32,12 @@ const char* presetName(Preset preset) {
 void Options::applyPreset() {
   struct Knobs {
     int initial_tries, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes, kway_vcycles, flow_rounds,
-        communities;
+        communities, kway_flow_rounds;
     VertexId contraction_limit;
   };
-  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, -1, -1, 200}
-                      : preset == Preset::Default ? Knobs{20, 4, 250, -1, 1, 4, 1, 2, 1, 320}
-                                                  : Knobs{30, 6, 400, 1, 3, 6, 2, 3, 1, 320};
+  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, -1, -1, -1, 200}
+                      : preset == Preset::Default ? Knobs{20, 4, 250, -1, 1, 4, 1, 2, 1, -1, 320}
+                                                  : Knobs{30, 6, 400, 1, 3, 6, 2, 3, 1, 2, 320};
   auto fill = [](auto& knob, auto value) {
     if (knob == 0) knob = value;
   };
@@ -50,6 +51,7 @@ void Options::applyPreset() {
   fill(contraction_limit, knobs.contraction_limit);
   fill(flow_rounds, knobs.flow_rounds);
   fill(communities, knobs.communities);
+  fill(kway_flow_rounds, knobs.kway_flow_rounds);
 }
 
 void Options::validate() const {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "partitioner/community_detection.h"
+#include "partitioner/kway_flows.h"
 #include "partitioner/kway_refiner.h"
 #include "partitioner/kway_vcycle.h"
 #include "partitioner/metrics.h"
@@ -75,6 +76,8 @@ Result partition(const Hypergraph& hg, Options options) {
       kwayRefine(phg, targets.max_part_weight, options.kway_passes, rng);
       result.parts = phg.parts();
     }
+    if (options.kway_flow_rounds > 0)
+      kwayFlowRefine(hg, k, result.parts, targets.max_part_weight, options.kway_flow_rounds, rng);
   }
 
   if (const std::string problem = validatePartition(hg, result.parts, k); !problem.empty())

@@ -44,6 +44,7 @@ struct Options {
   VertexId contraction_limit = 0; // coarsening stops at this many vertices
   int communities = 0;            // > 0: coarsen inside Louvain communities first
   int flow_rounds = 0;            // max-flow refinement rounds per level of each bisection
+  int kway_flow_rounds = 0;       // max-flow rounds per pair of parts after recursive bisection
 
   // Fills the knobs above from `preset`; called by partition() for every knob left at 0.
   void applyPreset();

@@ -20,6 +20,7 @@
 #include "partitioner/generators.h"
 #include "partitioner/hmetis_io.h"
 #include "partitioner/hypergraph_builder.h"
+#include "partitioner/kway_flows.h"
 #include "partitioner/kway_refiner.h"
 #include "partitioner/metrics.h"
 #include "partitioner/partitioned_hypergraph.h"
@@ -452,4 +453,40 @@ TEST_CASE("Flow refinement straightens a jagged cut through a grid") {
   CHECK(bisectionCut(hg, side) >= 60);  // no bisection of the grid cuts fewer edges
   CHECK(weight[0] <= 1854);
   CHECK(weight[1] <= 1854);
+}
+
+TEST_CASE("Pairwise K-way flows reduce km1 by exactly the reported gain and keep balance and fixed vertices") {
+  // A 40 x 40 grid cut into four jagged vertical stripes.
+  const VertexId w = 40;
+  HypergraphBuilder b(w * w);
+  for (VertexId y = 0; y < w; ++y)
+    for (VertexId x = 0; x < w; ++x) {
+      if (x + 1 < w) {
+        const VertexId pins[] = {y * w + x, y * w + x + 1};
+        b.addNet(pins);
+      }
+      if (y + 1 < w) {
+        const VertexId pins[] = {y * w + x, (y + 1) * w + x};
+        b.addNet(pins);
+      }
+    }
+  Hypergraph hg = std::move(b).build();
+  std::vector<PartId> parts(hg.numVertices());
+  std::vector<PartId> fixed(hg.numVertices(), kInvalidPart);
+  for (VertexId y = 0; y < w; ++y)
+    for (VertexId x = 0; x < w; ++x) {
+      const VertexId shifted = x + ((y / 4) % 2 == 0 ? 2 : -2);
+      parts[y * w + x] = std::clamp<PartId>(shifted / 10, 0, 3);
+    }
+  for (VertexId y = 0; y < w; y += 8) fixed[y * w] = parts[y * w];
+  hg.setFixedParts(fixed);
+  const Weight bound = maxPartWeight(hg.totalVertexWeight(), 4, 0.03);
+  REQUIRE(isFeasible(hg, parts, 4, 0.03));
+  const Weight before = km1(hg, parts);
+  Random rng(2);
+  const Weight gain = kwayFlowRefine(hg, 4, parts, bound, 4, rng);
+  CHECK(gain > 0);
+  CHECK(km1(hg, parts) == before - gain);
+  CHECK(isFeasible(hg, parts, 4, 0.03));
+  CHECK(validatePartition(hg, parts, 4) == "");
 }
