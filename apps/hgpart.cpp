@@ -73,7 +73,8 @@ Settings settingsFrom(const cli::Args& args) {
   if (demo && args.has("fix")) throw cli::UsageError("-f cannot be used with --demo: the demo fixes its processors itself");
 
   const std::int64_t k = args.integer("k", kDemoK);
-  if (k < 1 || k > std::numeric_limits<hgp::PartId>::max()) throw cli::UsageError("-k: K must be >= 1, got " + std::to_string(k));
+  if (k < 1 || k > hgp::kMaxParts)
+    throw cli::UsageError("-k: K must be in [1, " + std::to_string(hgp::kMaxParts) + "], got " + std::to_string(k));
   s.options.k = static_cast<hgp::PartId>(k);
   s.options.epsilon = args.real("epsilon", 0.03);
   if (s.options.epsilon < 0) throw cli::UsageError("-e: EPS must be >= 0, got " + *args.value("epsilon"));

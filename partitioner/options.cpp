@@ -55,7 +55,8 @@ void Options::applyPreset() {
 }
 
 void Options::validate() const {
-  if (k < 1) throw std::invalid_argument("k must be at least 1 (got " + std::to_string(k) + ")");
+  if (k < 1 || k > kMaxParts)
+    throw std::invalid_argument("k must be in [1, " + std::to_string(kMaxParts) + "] (got " + std::to_string(k) + ")");
   if (!(epsilon >= 0.0) || !std::isfinite(epsilon))
     throw std::invalid_argument("epsilon must be a finite number >= 0 (got " + std::to_string(epsilon) + ")");
   if (initial_tries < 0 || fm_passes < 0 || fm_stop_moves < 0 || bisection_runs < 0 || kway_passes < 0 ||

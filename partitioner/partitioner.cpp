@@ -63,7 +63,12 @@ Result partition(const Hypergraph& hg, Options options) {
     if (options.communities > 0) communities = detectCommunities(hg, CommunityOptions{}, rng);
     recursiveBisection(hg, identity, communities, 0, k, targets, options, rng, result.parts);
 
-    if (!isFeasible(hg, result.parts, k, options.epsilon)) {
+    // K-way state holds a pin count per (net, part); past this size the recursive bisection's
+    // partition is returned as it is (only for K far above |V|, where most parts stay empty).
+    constexpr std::size_t kMaxPinCounts = std::size_t{1} << 27;
+    if (static_cast<std::size_t>(std::max<NetId>(1, hg.numNets())) * static_cast<std::size_t>(k) > kMaxPinCounts) {
+      options.kway_vcycles = options.kway_passes = options.kway_flow_rounds = -1;
+    } else if (!isFeasible(hg, result.parts, k, options.epsilon)) {
       PartitionedHypergraph phg(hg, k, std::move(result.parts));
       rebalance(phg, targets.max_part_weight);
       result.parts = phg.parts();
@@ -71,7 +76,7 @@ Result partition(const Hypergraph& hg, Options options) {
     if (options.kway_vcycles > 0) {
       for (int c = 0; c < options.kway_vcycles; ++c)
         kwayVcycle(hg, k, result.parts, targets.max_part_weight, options, rng);
-    } else {
+    } else if (options.kway_passes > 0) {
       PartitionedHypergraph phg(hg, k, std::move(result.parts));
       kwayRefine(phg, targets.max_part_weight, options.kway_passes, rng);
       result.parts = phg.parts();

@@ -22,6 +22,10 @@ namespace hgp {
 
 enum class Preset { Fast, Default, Quality };
 
+// Part weights and pin counts are kept per part, so K is bounded (a K this large is far beyond
+// any rendering cluster; more parts than vertices are still fine).
+inline constexpr PartId kMaxParts = PartId{1} << 24;
+
 // Parses "fast", "default" or "quality"; std::nullopt otherwise.
 std::optional<Preset> parsePreset(const std::string& name);
 const char* presetName(Preset preset);

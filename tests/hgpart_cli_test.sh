@@ -125,7 +125,8 @@ expect_error "no arguments is a usage error" "no input file"
 expect_error "a missing -k is a usage error" "-k K is required" "$data/comment_between_nets.hgr"
 expect_error "-k without a value is a usage error" "needs a value" "$data/comment_between_nets.hgr" -k
 expect_error "-k abc is a usage error" "expected an integer, got 'abc'" "$data/comment_between_nets.hgr" -k abc
-expect_error "-k 0 is a usage error" "K must be >= 1" "$data/comment_between_nets.hgr" -k 0
+expect_error "-k 0 is a usage error" "K must be in [1, " "$data/comment_between_nets.hgr" -k 0
+expect_error "-k above the part limit is a usage error, not an out-of-memory crash" "K must be in [1, " "$data/comment_between_nets.hgr" -k 100000000
 expect_error "a negative epsilon is a usage error" "EPS must be >= 0" "$data/comment_between_nets.hgr" -k 2 -e -0.5
 expect_error "a non-numeric epsilon is a usage error" "expected a number" "$data/comment_between_nets.hgr" -k 2 -e 3%
 expect_error "a negative seed is a usage error" "non-negative integer" "$data/comment_between_nets.hgr" -k 2 --seed -1
