@@ -29,17 +29,22 @@
 #include "renderer/mesh_io.h"
 #include "renderer/render.h"
 #include "renderer/transfer_function.h"
+#include "renderer/traversal.h"
 
 namespace {
 
 cli::Parser makeParser() {
-  cli::Parser parser("pvr", {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--tf FILE|PRESET] [--size WxH] [--view AZ,EL[,ZOOM]]",
-                             "    [--integrator midpoint|samples:N|exact] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
-                             "--help"});
-  parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, or a PLOT3D grid with --q", "the built-in non-convex scene");
+  cli::Parser parser(
+      "pvr",
+      {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--tf FILE|PRESET] [--size WxH] [--view AZ,EL[,ZOOM]]",
+       "    [--integrator midpoint|samples:N|exact] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
+       "--help"});
+  parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, or a PLOT3D grid with --q",
+                  "the built-in non-convex scene");
   parser.addValue("", "q", "QFILE", "PLOT3D solution file for a PLOT3D --mesh");
   parser.addValue("", "scalar", "NAME", "point array (or PLOT3D quantity) to render", "the reader's default");
-  parser.addValue("", "tf", "FILE|PRESET", "transfer function: a preset (default) or a file of 't r g b sigma' lines", "default");
+  parser.addValue("", "tf", "FILE|PRESET", "transfer function: a preset (default) or a file of 't r g b sigma' lines",
+                  "default");
   parser.addValue("", "size", "WxH", "image size in pixels", "800x800");
   parser.addValue("", "view", "AZ,EL[,ZOOM]", "azimuth, elevation in degrees and zoom; ';' separates frames", "0,0,1");
   parser.addValue("", "integrator", "KIND", "midpoint, samples:N or exact", "midpoint");
@@ -67,7 +72,8 @@ double parseNumber(const std::string& text, const std::string& flag) {
   double value = 0.0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end || !std::isfinite(value)) throw cli::UsageError(flag + ": not a number: '" + text + "'");
+  if (ec != std::errc() || ptr != end || !std::isfinite(value))
+    throw cli::UsageError(flag + ": not a number: '" + text + "'");
   return value;
 }
 
@@ -86,7 +92,8 @@ Settings settingsFrom(const cli::Args& args) {
   if (args.has("mesh")) {
     s.mesh = pvr::MeshSource{args.string("mesh", ""), args.string("q", ""), args.string("scalar", "")};
   } else if (args.has("q") || args.has("scalar")) {
-    throw cli::UsageError(std::string(args.has("q") ? "--q" : "--scalar") + " needs --mesh (the built-in scene has one scalar)");
+    throw cli::UsageError(std::string(args.has("q") ? "--q" : "--scalar") +
+                          " needs --mesh (the built-in scene has one scalar)");
   }
   s.tf = args.string("tf", "default");
   const std::string size = args.string("size", "800x800");
@@ -100,7 +107,8 @@ Settings settingsFrom(const cli::Args& args) {
   s.height = static_cast<int>(h);
   for (const std::string& view : split(args.string("view", "0,0"), ';')) {
     const auto parts = split(view, ',');
-    if (parts.size() < 2 || parts.size() > 3) throw cli::UsageError("--view: expected AZ,EL[,ZOOM], got '" + view + "'");
+    if (parts.size() < 2 || parts.size() > 3)
+      throw cli::UsageError("--view: expected AZ,EL[,ZOOM], got '" + view + "'");
     pvr::ViewAngles angles{parseNumber(parts[0], "--view"), parseNumber(parts[1], "--view"), 1.0};
     if (parts.size() == 3) angles.zoom = parseNumber(parts[2], "--view");
     if (!(angles.zoom > 0.0)) throw cli::UsageError("--view: ZOOM must be > 0, got '" + parts[2] + "'");
@@ -116,11 +124,13 @@ Settings settingsFrom(const cli::Args& args) {
   if (args.has("out")) {
     s.out = args.string("out", "");
     const std::string ext = std::filesystem::path(*s.out).extension().string();
-    if (ext != ".png" && ext != ".pfm") throw cli::UsageError("--out: expected a .png or .pfm name, got '" + *s.out + "'");
+    if (ext != ".png" && ext != ".pfm")
+      throw cli::UsageError("--out: expected a .png or .pfm name, got '" + *s.out + "'");
   }
   if (args.has("counts")) {
     s.counts = args.string("counts", "");
-    if (std::filesystem::path(*s.counts).extension() != ".pfm") throw cli::UsageError("--counts: expected a .pfm name, got '" + *s.counts + "'");
+    if (std::filesystem::path(*s.counts).extension() != ".pfm")
+      throw cli::UsageError("--counts: expected a .pfm name, got '" + *s.counts + "'");
   }
   s.json = args.has("json");
   return s;
@@ -152,11 +162,11 @@ std::string jsonString(const std::string& text) {
 
 std::filesystem::path frameName(const std::string& out, size_t frame, size_t frames) {
   if (frames == 1) return out;
-  std::filesystem::path p(out);
-  const std::string ext = p.extension().string();
-  p.replace_extension();
-  p += "." + std::to_string(frame) + ext;
-  return p;
+  const std::filesystem::path p(out);
+  std::filesystem::path name = p.parent_path() / p.stem();
+  name += std::string(".") + std::to_string(frame);
+  name += p.extension();
+  return name;
 }
 
 int run(int argc, char** argv) {
@@ -176,13 +186,16 @@ int run(int argc, char** argv) {
     pvr::MeshReport report;
     mesh = pvr::readMesh(*s.mesh, &report);
     mesh_name = s.mesh->path.filename().string();
-    for (const std::string& w : report.warnings) std::cerr << "pvr: warning: " << s.mesh->path.string() << ": " << w << "\n";
-    if (!report.conforming()) std::cerr << "pvr: warning: " << s.mesh->path.string() << ": " << report.summary() << "\n";
+    for (const std::string& w : report.warnings)
+      std::cerr << "pvr: warning: " << s.mesh->path.string() << ": " << w << "\n";
+    if (!report.conforming())
+      std::cerr << "pvr: warning: " << s.mesh->path.string() << ": " << report.summary() << "\n";
   } else {
     mesh = pvr::makeDefaultScene();
   }
 
-  std::optional<bool> convex;
+  // A property of the mesh, not of the view: decided once, outside the timed render calls.
+  const bool convex = pvr::boundaryIsConvex(mesh);
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
     const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), s.width, s.height, s.views[frame]);
     pvr::RenderOptions options;
@@ -191,9 +204,9 @@ int run(int argc, char** argv) {
     options.convex = convex;
     options.count_intersections = s.counts.has_value();
     const auto start = std::chrono::steady_clock::now();
-    const pvr::RenderResult result = pvr::render(mesh, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
+    const pvr::RenderResult result =
+        pvr::render(mesh, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
     const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    convex = result.stats.convex;  // decided once per mesh
     const pvr::RenderStats& st = result.stats;
     std::string image_name;
     if (s.out) {
@@ -223,18 +236,21 @@ int run(int argc, char** argv) {
       o += ", \"integrator\": " + jsonString(s.integrator.name()) + ", \"ert\": " + number(s.ert);
       o += ", \"cells\": " + std::to_string(mesh.numCells()) + ", \"nodes\": " + std::to_string(mesh.numNodes());
       o += std::string(", \"convex\": ") + (st.convex ? "true" : "false");
-      o += ", \"time_s\": " + number(time_s) + ", \"setup_s\": " + number(st.setup_s) + ", \"walk_s\": " + number(st.walk_s);
+      o += ", \"time_s\": " + number(time_s) + ", \"setup_s\": " + number(st.setup_s) +
+           ", \"walk_s\": " + number(st.walk_s);
       o += ", \"rays\": " + std::to_string(st.rays) + ", \"samples\": " + std::to_string(st.samples);
       o += ", \"segments\": " + std::to_string(st.segments) + ", \"steps\": " + std::to_string(st.steps);
-      o += ", \"lost_rays\": " + std::to_string(st.lost_rays) + ", \"terminated_rays\": " + std::to_string(st.terminated_rays);
+      o += ", \"lost_rays\": " + std::to_string(st.lost_rays) +
+           ", \"terminated_rays\": " + std::to_string(st.terminated_rays);
       o += ", \"steps_per_s\": " + number(time_s > 0.0 ? st.steps / time_s : 0.0);
       o += ", \"image\": " + (image_name.empty() ? std::string("null") : jsonString(image_name));
       o += "}";
       std::cout << o << std::endl;
     } else {
-      std::cout << "frame " << frame << ": " << mesh_name << " " << mesh.numCells() << " cells, " << s.width << "x" << s.height
-                << ", " << s.integrator.name() << ", " << time_s << " s, " << st.samples << " samples, " << st.segments
-                << " segments, " << st.lost_rays << " lost rays" << (image_name.empty() ? "" : ", wrote " + image_name) << "\n";
+      std::cout << "frame " << frame << ": " << mesh_name << " " << mesh.numCells() << " cells, " << s.width << "x"
+                << s.height << ", " << s.integrator.name() << ", " << time_s << " s, " << st.samples << " samples, "
+                << st.segments << " segments, " << st.lost_rays << " lost rays"
+                << (image_name.empty() ? "" : ", wrote " + image_name) << "\n";
     }
   }
   return cli::kExitOk;

@@ -35,7 +35,8 @@ Camera::Camera(const Vec3& view_reference_point, const Vec3& view_direction, con
   if (!(half_width > 0.0) || !(half_height > 0.0) || !std::isfinite(half_width) || !std::isfinite(half_height)) {
     throw std::invalid_argument("Camera: window size must be positive and finite");
   }
-  if (!isFinite(view_reference_point) || !std::isfinite(near)) throw std::invalid_argument("Camera: non-finite view reference point");
+  if (!isFinite(view_reference_point) || !std::isfinite(near))
+    throw std::invalid_argument("Camera: non-finite view reference point");
   _dir = normalized(view_direction, "view direction");
   // Gram-Schmidt: keep the direction, make up orthogonal to it.
   _up = normalized(view_up - dot(view_up, _dir) * _dir, "view-up (parallel to the view direction)");
@@ -53,7 +54,8 @@ Ray Camera::ray(int x, int y) const {
 
 Camera Camera::fitted(const Bounds& bounds, int width, int height, const ViewAngles& view) {
   if (bounds.empty()) throw std::invalid_argument("Camera::fitted: empty bounds");
-  if (!(view.zoom > 0.0) || !std::isfinite(view.zoom)) throw std::invalid_argument("Camera::fitted: zoom must be positive");
+  if (!(view.zoom > 0.0) || !std::isfinite(view.zoom))
+    throw std::invalid_argument("Camera::fitted: zoom must be positive");
   const double az = view.azimuth * std::numbers::pi / 180.0;
   const double el = view.elevation * std::numbers::pi / 180.0;
   // Eye direction (from the centre towards the camera) and its derivative along elevation, which

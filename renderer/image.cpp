@@ -101,7 +101,8 @@ void Image::write(const std::filesystem::path& path) const {
 double maxDifference(const Image& a, const Image& b) {
   if (a.width() != b.width() || a.height() != b.height()) return std::numeric_limits<double>::infinity();
   double worst = 0.0;
-  for (size_t i = 0; i < a.data().size(); ++i) worst = std::max(worst, std::abs(static_cast<double>(a.data()[i]) - b.data()[i]));
+  for (size_t i = 0; i < a.data().size(); ++i)
+    worst = std::max(worst, std::abs(static_cast<double>(a.data()[i]) - b.data()[i]));
   return worst;
 }
 

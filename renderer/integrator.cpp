@@ -12,13 +12,24 @@ namespace pvr {
 namespace {
 
 constexpr double kMaxOpticalDepth = 50.0;  // exp(-50) ~ 2e-22: nothing behind it shows
+// Absolute error allowed in I / L, and so in each colour channel of a piece: well inside the
+// 1e-7 the exact integrator promises, without refining cells whose T is nearly linear.
+constexpr double kQuadratureTolerance = 1e-8;
 
 // 1 - exp(-tau) without expm1's cost: the Taylor series to tau^7 where it is accurate to a
 // relative 1e-11 or better (tau < 1/16, the common case: thin cells, faint transfer functions),
 // and 1 - exp(-tau) above, where the subtraction loses nothing that matters.
 inline double opacityOf(double tau) {
   if (tau < 0.0625) {
-    return tau * (1.0 - tau * (1.0 / 2 - tau * (1.0 / 6 - tau * (1.0 / 24 - tau * (1.0 / 120 - tau * (1.0 / 720 - tau * (1.0 / 5040)))))));
+    // tau * q(tau), q = sum_k (-tau)^k / (k + 1)!, evaluated in Estrin form: this sits on the
+    // per-cell critical path and a Horner chain of seven dependent steps shows in profiles.
+    const double t2 = tau * tau;
+    const double t4 = t2 * t2;
+    const double a = 1.0 - tau * (1.0 / 2);
+    const double b = 1.0 / 6 - tau * (1.0 / 24);
+    const double c = 1.0 / 120 - tau * (1.0 / 720);
+    const double d = 1.0 / 5040;
+    return tau * ((a + t2 * b) + t4 * (c + t2 * d));
   }
   return 1.0 - std::exp(-tau);
 }
@@ -39,11 +50,12 @@ double simpson(const LinearSigma& f, double a, double b, double fa, double fm, d
   const double right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
   const double diff = left + right - whole;
   if (depth <= 0 || std::abs(diff) <= 15.0 * tol) return left + right + diff / 15.0;
-  return simpson(f, a, m, fa, flm, fm, left, 0.5 * tol, depth - 1) + simpson(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1);
+  return simpson(f, a, m, fa, flm, fm, left, 0.5 * tol, depth - 1) +
+         simpson(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1);
 }
 
-// Integral of T over [0, length].
-double integralOfTransmittance(const LinearSigma& f, double length) {
+// Integral of T over [0, length]; t_end = T(length), which the caller has already.
+double integralOfTransmittance(const LinearSigma& f, double length, double t_end) {
   if (f.k == 0.0) return f.s0 > 0.0 ? -std::expm1(-f.s0 * length) / f.s0 : length;
   double end = length;
   if (f.tau(length) > kMaxOpticalDepth) {
@@ -52,9 +64,9 @@ double integralOfTransmittance(const LinearSigma& f, double length) {
     const double root = 2.0 * kMaxOpticalDepth / (f.s0 + std::sqrt(std::max(disc, 0.0)));
     end = std::clamp(root, 0.0, length);
   }
-  const double fa = 1.0, fm = f.transmittance(0.5 * end), fb = f.transmittance(end);
+  const double fa = 1.0, fm = f.transmittance(0.5 * end), fb = end == length ? t_end : f.transmittance(end);
   const double whole = end / 6.0 * (fa + 4.0 * fm + fb);
-  return simpson(f, 0.0, end, fa, fm, fb, whole, 1e-10 * length, 40);
+  return simpson(f, 0.0, end, fa, fm, fb, whole, kQuadratureTolerance * length, 40);
 }
 
 }  // namespace
@@ -71,7 +83,8 @@ IntegratorSpec IntegratorSpec::parse(const std::string& text) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == n.size() && !n.empty() && value >= 1 && value <= 1000000) return {Kind::kSamples, static_cast<int>(value)};
+    if (used == n.size() && !n.empty() && value >= 1 && value <= 1000000)
+      return {Kind::kSamples, static_cast<int>(value)};
     throw std::invalid_argument("integrator '" + text + "': N must be an integer in [1, 1000000]");
   }
   throw std::invalid_argument("unknown integrator '" + text + "' (expected midpoint, samples:N or exact)");
@@ -79,9 +92,12 @@ IntegratorSpec IntegratorSpec::parse(const std::string& text) {
 
 std::string IntegratorSpec::name() const {
   switch (kind) {
-    case Kind::kMidpoint: return "midpoint";
-    case Kind::kSamples: return "samples:" + std::to_string(samples);
-    case Kind::kExact: return "exact";
+    case Kind::kMidpoint:
+      return "midpoint";
+    case Kind::kSamples:
+      return "samples:" + std::to_string(samples);
+    case Kind::kExact:
+      return "exact";
   }
   return "?";
 }
@@ -89,7 +105,8 @@ std::string IntegratorSpec::name() const {
 Integrator::Integrator(const ScalarTransfer& transfer, IntegratorSpec spec, double ert)
     : _transfer(&transfer), _spec(spec), _ert(ert), _ert_on(ert < 1.0) {
   if (!(ert > 0.0 && ert <= 1.0)) throw std::invalid_argument("early ray termination threshold must be in (0, 1]");
-  if (spec.kind == IntegratorSpec::Kind::kSamples && spec.samples < 1) throw std::invalid_argument("samples:N needs N >= 1");
+  if (spec.kind == IntegratorSpec::Kind::kSamples && spec.samples < 1)
+    throw std::invalid_argument("samples:N needs N >= 1");
 }
 
 inline void Integrator::compositePiece(double r, double g, double b, double alpha, RayColor& ray) const {
@@ -102,9 +119,12 @@ inline void Integrator::compositePiece(double r, double g, double b, double alph
 
 bool Integrator::add(const Segment& segment, RayColor& ray) const {
   switch (_spec.kind) {
-    case IntegratorSpec::Kind::kMidpoint: return addMidpoint(segment, ray);
-    case IntegratorSpec::Kind::kSamples: return addSamples(segment, ray);
-    case IntegratorSpec::Kind::kExact: return addExact(segment, ray);
+    case IntegratorSpec::Kind::kMidpoint:
+      return addMidpoint(segment, ray);
+    case IntegratorSpec::Kind::kSamples:
+      return addSamples(segment, ray);
+    case IntegratorSpec::Kind::kExact:
+      return addExact(segment, ray);
   }
   return true;
 }
@@ -160,7 +180,7 @@ RayColor Integrator::exactSegment(const Segment& seg) const {
       const double tau = 0.5 * (c0.sigma + c1.sigma) * piece;
       const double opacity = opacityOf(tau);
       const double t_end = 1.0 - opacity;
-      const double tail = std::max(0.0, integralOfTransmittance(f, piece) / piece - t_end);  // I / L - T(L)
+      const double tail = std::max(0.0, integralOfTransmittance(f, piece, t_end) / piece - t_end);  // I / L - T(L)
       out.r += transmitted * (c0.r * opacity + (c1.r - c0.r) * tail);
       out.g += transmitted * (c0.g * opacity + (c1.g - c0.g) * tail);
       out.b += transmitted * (c0.b * opacity + (c1.b - c0.b) * tail);

@@ -17,7 +17,8 @@
 //        C = integral c sigma T dx = c0 (1 - T(L)) + (c1 - c0) (I / L - T(L)),
 //        T(x) = exp(-sigma0 x - sigma' x^2 / 2),  I = integral_0^L T(x) dx,
 //    (integration by parts: d/dx T = -sigma T). I is closed form for constant sigma and adaptive
-//    Simpson (absolute tolerance 1e-10 L) otherwise, cut off where the optical depth reaches 50.
+//    Simpson otherwise (absolute error 1e-8 per unit length in I, so per colour channel), cut off
+//    where the optical depth reaches 50.
 #pragma once
 
 #include <string>

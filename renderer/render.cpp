@@ -4,6 +4,7 @@
 // The frame driver: the steps of Koyamada's algorithm in order, each under its banner.
 #include "renderer/render.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,74 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// What the per-pixel loops share.
+struct FrameContext {
+  const Camera& camera;
+  const ProjectedMesh& projected;
+  const EntryTable& entries;
+  const Integrator& integrator;
+  const std::vector<std::uint8_t>& mask;
+  bool count_intersections;
+
+  // A straight line crosses each convex cell at most once.
+  std::int64_t maxSteps() const { return static_cast<std::int64_t>(projected.mesh().numCells()) + 1; }
+};
+
+void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& colour, std::int64_t crossed,
+                 std::int64_t walks, RenderResult& result) {
+  result.stats.samples += crossed;
+  result.stats.segments += walks;
+  if (frame.count_intersections) {
+    result.intersections[pixel] = static_cast<std::uint32_t>(crossed);
+    result.segment_counts[pixel] = static_cast<std::uint32_t>(walks);
+  }
+  const int width = frame.camera.width();
+  float* out = result.image.pixel(static_cast<int>(pixel % width), static_cast<int>(pixel / width));
+  out[0] = static_cast<float>(colour.r);
+  out[1] = static_cast<float>(colour.g);
+  out[2] = static_cast<float>(colour.b);
+  out[3] = static_cast<float>(colour.a);
+}
+
+// One ray at a time, each of its walks to the end, in scanline order so that consecutive rays
+// reuse the cells the previous one brought into cache. (Interleaving several rays to overlap
+// their dependent loads was tried and was slower: the meshes fit in cache and the walker's
+// state then lives in memory instead of registers.)
+void walkOneByOne(const FrameContext& frame, RenderResult& result) {
+  RenderStats& stats = result.stats;
+  const int width = frame.camera.width(), height = frame.camera.height();
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::int64_t pixel = static_cast<std::int64_t>(y) * width + x;
+      if (!frame.mask[pixel]) continue;
+      const auto hits = frame.entries.at(pixel);
+      if (hits.empty()) continue;
+      ++stats.rays;
+      const ScreenPoint q = frame.camera.pixelCenter(x, y);
+      RayColor colour;
+      std::int64_t crossed = 0, walks = 0;
+      bool going = true;
+      for (const EntryHit& hit : hits) {
+        if (!going) break;
+        ++walks;
+        CellWalker walker(frame.projected, q, hit, frame.maxSteps());
+        Segment segment;
+        while (walker.next(segment)) {
+          ++crossed;
+          if (!frame.integrator.add(segment, colour)) {
+            going = false;
+            ++stats.terminated_rays;
+            break;
+          }
+        }
+        stats.steps += walker.steps();
+        stats.lost_rays += walker.lost();
+      }
+      finishPixel(frame, pixel, colour, crossed, walks, result);
+    }
+  }
 }
 
 }  // namespace
@@ -35,7 +104,8 @@ std::int64_t PixelSet::size() const {
 
 RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf, const RenderOptions& options,
                     const PixelSet& pixels) {
-  if (!mesh.hasAdjacency()) throw std::invalid_argument("render: the mesh has no face adjacency (run buildFaceAdjacency)");
+  if (!mesh.hasAdjacency())
+    throw std::invalid_argument("render: the mesh has no face adjacency (run buildFaceAdjacency)");
   const int width = camera.width(), height = camera.height();
   RenderResult result;
   result.image = Image(width, height);
@@ -46,8 +116,8 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
   std::vector<std::uint8_t> mask(static_cast<size_t>(width) * height, 0);
   for (const PixelSpan& s : pixels.spans()) {
     if (s.y < 0 || s.y >= height || s.x0 < 0 || s.x1 > width) {
-      throw std::invalid_argument("render: pixel span (row " + std::to_string(s.y) + ", " + std::to_string(s.x0) + ".." +
-                                  std::to_string(s.x1) + ") outside the " + std::to_string(width) + "x" +
+      throw std::invalid_argument("render: pixel span (row " + std::to_string(s.y) + ", " + std::to_string(s.x0) +
+                                  ".." + std::to_string(s.x1) + ") outside the " + std::to_string(width) + "x" +
                                   std::to_string(height) + " image");
     }
     for (int x = s.x0; x < s.x1; ++x) {
@@ -58,7 +128,7 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
   }
 
   // ---- 2. nodes in the camera frame, entry faces scan-converted ---------------------------------
-  const ProjectedMesh projected(mesh, camera);
+  const ProjectedMesh projected(mesh, camera, invertedCells(mesh));
   stats.convex = options.convex ? *options.convex : boundaryIsConvex(mesh);
   EntryTable entries;
   entries.build(projected, mask, stats.convex);
@@ -72,48 +142,8 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
 
   // ---- 3. per pixel: walk from each entry, front to back, and composite ------------------------
   const auto walk_start = std::chrono::steady_clock::now();
-  // A straight line crosses each convex cell at most once.
-  const std::int64_t max_steps = static_cast<std::int64_t>(mesh.numCells()) + 1;
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const std::int64_t pixel = static_cast<std::int64_t>(y) * width + x;
-      if (!mask[pixel]) continue;
-      const auto hits = entries.at(pixel);
-      if (hits.empty()) continue;
-      ++stats.rays;
-      const ScreenPoint q = camera.pixelCenter(x, y);
-      RayColor colour;
-      std::int64_t crossed = 0, walks = 0;
-      bool going = true;
-      for (const EntryHit& hit : hits) {
-        if (!going) break;
-        ++walks;
-        CellWalker walker(projected, q, hit, max_steps);
-        Segment segment;
-        while (walker.next(segment)) {
-          ++crossed;
-          if (!integrator.add(segment, colour)) {
-            going = false;
-            ++stats.terminated_rays;
-            break;
-          }
-        }
-        stats.steps += walker.steps();
-        stats.lost_rays += walker.lost();
-      }
-      stats.samples += crossed;
-      stats.segments += walks;
-      if (options.count_intersections) {
-        result.intersections[pixel] = static_cast<std::uint32_t>(crossed);
-        result.segment_counts[pixel] = static_cast<std::uint32_t>(walks);
-      }
-      float* out = result.image.pixel(x, y);
-      out[0] = static_cast<float>(colour.r);
-      out[1] = static_cast<float>(colour.g);
-      out[2] = static_cast<float>(colour.b);
-      out[3] = static_cast<float>(colour.a);
-    }
-  }
+  const FrameContext frame{camera, projected, entries, integrator, mask, options.count_intersections};
+  walkOneByOne(frame, result);
   stats.walk_s = secondsSince(walk_start);
   return result;
 }

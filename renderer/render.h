@@ -53,8 +53,8 @@ struct RenderOptions {
 };
 
 struct RenderStats {
-  std::int64_t pixels = 0;      // pixels asked for
-  std::int64_t rays = 0;        // pixels with at least one entry
+  std::int64_t pixels = 0;  // pixels asked for
+  std::int64_t rays = 0;    // pixels with at least one entry
   std::int64_t samples = 0;
   std::int64_t segments = 0;
   std::int64_t steps = 0;

@@ -22,8 +22,10 @@ std::string checkPoints(const std::vector<TfPoint>& points) {
     for (double c : {p.r, p.g, p.b}) {
       if (!(c >= 0.0 && c <= 1.0)) return at + "colour components must be in [0, 1], got " + std::to_string(c);
     }
-    if (!(p.sigma >= 0.0) || !std::isfinite(p.sigma)) return at + "sigma must be finite and >= 0, got " + std::to_string(p.sigma);
-    if (i > 0 && !(p.t > points[i - 1].t)) return at + "t must increase strictly (previous " + std::to_string(points[i - 1].t) + ")";
+    if (!(p.sigma >= 0.0) || !std::isfinite(p.sigma))
+      return at + "sigma must be finite and >= 0, got " + std::to_string(p.sigma);
+    if (i > 0 && !(p.t > points[i - 1].t))
+      return at + "t must increase strictly (previous " + std::to_string(points[i - 1].t) + ")";
   }
   return "";
 }
@@ -99,7 +101,8 @@ TransferFunction TransferFunction::readFile(const std::filesystem::path& path) {
     std::vector<std::string> tokens;
     for (std::string token; fields >> token;) tokens.push_back(token);  // '\r' of CRLF counts as space
     if (tokens.empty()) continue;
-    if (tokens.size() != 5) fail("expected 5 numbers 't r g b sigma', found " + std::to_string(tokens.size()) + " fields");
+    if (tokens.size() != 5)
+      fail("expected 5 numbers 't r g b sigma', found " + std::to_string(tokens.size()) + " fields");
     double v[5];
     for (int i = 0; i < 5; ++i) {
       size_t used = 0;
@@ -108,7 +111,8 @@ TransferFunction TransferFunction::readFile(const std::filesystem::path& path) {
       } catch (const std::exception&) {
         used = 0;
       }
-      if (used != tokens[i].size() || !std::isfinite(v[i])) fail("field " + std::to_string(i + 1) + ": not a finite number: '" + tokens[i] + "'");
+      if (used != tokens[i].size() || !std::isfinite(v[i]))
+        fail("field " + std::to_string(i + 1) + ": not a finite number: '" + tokens[i] + "'");
     }
     const TfPoint p{v[0], v[1], v[2], v[3], v[4]};
     std::vector<TfPoint> with = points;

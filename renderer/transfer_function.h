@@ -74,7 +74,7 @@ class ScalarTransfer {
 
   double normalize(double s) const {
     const double t = (s - _range.min) * _scale;
-    return t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    return !(t > 0.0) ? 0.0 : (t > 1.0 ? 1.0 : t);  // NaN maps to 0, never to a bad bucket
   }
   TfSample at(double s) const {
     const double t = normalize(s);
@@ -98,7 +98,7 @@ class ScalarTransfer {
   static constexpr int kBuckets = 64;
   std::vector<TfPoint> _points;
   std::vector<double> _inverse_width;  // 1 / (t_i - t_{i-1}), saves a division per sample
-  std::vector<size_t> _bucket;  // kBuckets + 1 entries: a point index at or before bucket b's first point >= t
+  std::vector<size_t> _bucket;         // kBuckets + 1 entries: a point index at or before bucket b's first point >= t
   ValueRange _range;
   double _scale;  // 1 / (max - min), 0 for an empty range
   std::vector<double> _breakpoints;

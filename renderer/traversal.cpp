@@ -12,7 +12,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 
 #include "renderer/predicates.h"
@@ -65,11 +67,13 @@ void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
   const TetMesh& mesh = pm.mesh();
   const Camera& cam = pm.camera();
   const int width = cam.width(), height = cam.height();
+  const std::uint8_t* inverted = pm.inverted();
   for (const CellFace& bf : mesh.boundaryFaces()) {
     const auto fn = mesh.faceNodes(bf.cell, bf.face);
+    const bool flip = inverted && inverted[bf.cell];  // clockwise listing: read it backwards
     const ProjectedNode& a = pm.node(fn[0]);
-    const ProjectedNode& b = pm.node(fn[1]);
-    const ProjectedNode& c = pm.node(fn[2]);
+    const ProjectedNode& b = pm.node(fn[flip ? 2 : 1]);
+    const ProjectedNode& c = pm.node(fn[flip ? 1 : 2]);
     double area;
     if (orient2dSign(a.u, a.v, b.u, b.v, c.u, c.v, &area) <= 0) continue;  // back-facing or edge-on
     const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
@@ -101,7 +105,48 @@ void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
 
 // ---- projection ----------------------------------------------------------------------------
 
-ProjectedMesh::ProjectedMesh(const TetMesh& mesh, const Camera& camera) : _mesh(&mesh), _camera(&camera) {
+std::vector<std::uint8_t> invertedCells(const TetMesh& mesh) {
+  std::vector<std::uint8_t> inverted;
+  for (CellId c = 0; c < mesh.numCells(); ++c) {
+    // Only (nearly) flat cells can be misoriented; a solid cell's volume sign is reliable.
+    const auto& n = mesh.cellNodes(c);
+    double longest = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = i + 1; j < 4; ++j) longest = std::max(longest, length(mesh.position(n[i]) - mesh.position(n[j])));
+    }
+    if (6.0 * std::abs(mesh.signedVolume(c)) > 1e-9 * longest * longest * longest) continue;
+    int agree = 0, disagree = 0;
+    for (int f = 0; f < 4; ++f) {
+      const CellId d = mesh.neighbor(c, f);
+      if (d == kNoCell) continue;
+      const auto mine = mesh.faceNodes(c, f);
+      const auto theirs = mesh.faceNodes(d, mesh.neighborFace(c, f));
+      // Opposite direction: theirs is a rotation of (mine[0], mine[2], mine[1]).
+      const int i = theirs[0] == mine[0] ? 0 : (theirs[1] == mine[0] ? 1 : 2);
+      (theirs[(i + 1) % 3] == mine[2] ? agree : disagree) += 1;
+    }
+    if (disagree > agree) {
+      if (inverted.empty()) inverted.assign(mesh.numCells(), 0);
+      inverted[c] = 1;
+    }
+  }
+  return inverted;
+}
+
+ProjectedMesh::ProjectedMesh(const TetMesh& mesh, const Camera& camera, std::vector<std::uint8_t> inverted)
+    : _mesh(&mesh), _camera(&camera), _inverted(std::move(inverted)) {
+  if (mesh.numCells() > (std::numeric_limits<std::int32_t>::max() >> 2)) {
+    throw std::invalid_argument("ProjectedMesh: too many cells to pack neighbour links in 32 bits");
+  }
+  _cells.resize(mesh.numCells());
+  for (CellId c = 0; c < mesh.numCells(); ++c) {
+    WalkCell& w = _cells[c];
+    w.nodes = mesh.cellNodes(c);
+    for (int f = 0; f < 4; ++f) {
+      const CellId d = mesh.neighbor(c, f);
+      w.links[f] = d == kNoCell ? WalkCell::kNoLink : d * 4 + mesh.neighborFace(c, f);
+    }
+  }
   _nodes.resize(mesh.numNodes());
   for (NodeId n = 0; n < mesh.numNodes(); ++n) {
     const Vec3& p = mesh.position(n);
@@ -149,7 +194,8 @@ bool boundaryIsConvex(const TetMesh& mesh) {
   auto opposite = [&](std::int64_t f, std::uint64_t key) {
     const auto v = mesh.faceNodes(faces[f].cell, faces[f].face);
     for (NodeId n : v) {
-      if (static_cast<std::uint64_t>(n) != (key >> 32) && static_cast<std::uint64_t>(n) != (key & 0xffffffffu)) return n;
+      if (static_cast<std::uint64_t>(n) != (key >> 32) && static_cast<std::uint64_t>(n) != (key & 0xffffffffu))
+        return n;
     }
     return kNoNode;
   };
@@ -213,15 +259,19 @@ void EntryTable::build(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
 CellWalker::CellWalker(const ProjectedMesh& pm, ScreenPoint q, const EntryHit& entry, std::int64_t max_steps)
     : _mesh(&pm.mesh()),
       _nodes(pm.nodes().data()),
+      _cells(pm.cells()),
+      _inverted(pm.inverted()),
       _qu(q.u),
       _qv(q.v),
       _cell(entry.cell),
       _face(entry.face),
-      _max_steps(max_steps) {
+      _max_steps(max_steps),
+      _done(false) {
   const auto fn = _mesh->faceNodes(entry.cell, entry.face);
+  const bool flip = _inverted && _inverted[entry.cell];
   const ProjectedNode& a = _nodes[fn[0]];
-  const ProjectedNode& b = _nodes[fn[1]];
-  const ProjectedNode& c = _nodes[fn[2]];
+  const ProjectedNode& b = _nodes[fn[flip ? 2 : 1]];
+  const ProjectedNode& c = _nodes[fn[flip ? 1 : 2]];
   interpolate(a, b, c, orient2dValue(b.u, b.v, c.u, c.v, _qu, _qv), orient2dValue(c.u, c.v, a.u, a.v, _qu, _qv),
               orient2dValue(a.u, a.v, b.u, b.v, _qu, _qv), &_t, &_s);
 }
@@ -235,7 +285,8 @@ bool CellWalker::next(Segment& segment) {
   ++_steps;
   // Step 1: the three edges from the node opposite the entry face; the entry face's own edges
   // are known to hold the ray, so these three signs alone pick the exit face.
-  const auto& cn = _mesh->cellNodes(_cell);
+  const WalkCell& cell = _cells[_cell];
+  const auto& cn = cell.nodes;
   const int apex = _face;
   const ProjectedNode& A = _nodes[cn[apex]];
   int sign[4] = {0, 0, 0, 0};
@@ -246,10 +297,14 @@ bool CellWalker::next(Segment& segment) {
     sign[j] = orient2dSign(A.u, A.v, P.u, P.v, _qu, _qv, &value[j]);
   }
   // Step 2: the exit face is clockwise on screen: orient(prev, apex) < 0 and orient(apex, next) < 0.
+  // A cell marked inverted lists its faces clockwise: swap prev and next.
+  const bool flip = _inverted && _inverted[_cell];
   int exit = -1;
+  SideNodes side{};
   for (int f = 0; f < 4; ++f) {
     if (f == apex) continue;
-    const SideNodes side = kSide[apex][f];
+    side = kSide[apex][f];
+    if (flip) std::swap(side.prev, side.next);
     if (sign[side.next] < 0 && sign[side.prev] > 0) {
       exit = f;
       break;
@@ -260,21 +315,21 @@ bool CellWalker::next(Segment& segment) {
     return false;
   }
   // Step 3: t and s where the ray leaves, from the exit face's barycentric weights.
-  const SideNodes side = kSide[apex][exit];
   const ProjectedNode& P = _nodes[cn[side.prev]];
   const ProjectedNode& N = _nodes[cn[side.next]];
   double t_out, s_out;
-  interpolate(P, A, N, -value[side.next], -orient2dValue(N.u, N.v, P.u, P.v, _qu, _qv), value[side.prev], &t_out, &s_out);
+  interpolate(P, A, N, -value[side.next], -orient2dValue(N.u, N.v, P.u, P.v, _qu, _qv), value[side.prev], &t_out,
+              &s_out);
   t_out = std::max(t_out, _t);
   segment = {_cell, _t, t_out, _s, s_out};
   // Step 4: cross the exit face.
-  const CellId next_cell = _mesh->neighbor(_cell, exit);
-  if (next_cell == kNoCell) {
+  const std::int32_t link = cell.links[exit];
+  if (link == WalkCell::kNoLink) {
     _exit = {_cell, static_cast<FaceId>(exit)};
     _done = true;
   } else {
-    _face = _mesh->neighborFace(_cell, exit);
-    _cell = next_cell;
+    _face = link & 3;
+    _cell = link >> 2;
     _t = t_out;
     _s = s_out;
   }
@@ -309,7 +364,8 @@ std::vector<Segment> bruteForceSegments(const TetMesh& mesh, const Ray& ray) {
       const Vec3 x = ray.origin + t * ray.direction;
       const double l1 = orient3d(p[0], x, p[2], p[3]) / volume, l2 = orient3d(p[0], p[1], x, p[3]) / volume,
                    l3 = orient3d(p[0], p[1], p[2], x) / volume;
-      return (1.0 - l1 - l2 - l3) * mesh.value(n[0]) + l1 * mesh.value(n[1]) + l2 * mesh.value(n[2]) + l3 * mesh.value(n[3]);
+      return (1.0 - l1 - l2 - l3) * mesh.value(n[0]) + l1 * mesh.value(n[1]) + l2 * mesh.value(n[2]) +
+             l3 * mesh.value(n[3]);
     };
     out.push_back({c, t0, t1, scalarAt(t0), scalarAt(t1)});
   }

@@ -24,6 +24,7 @@
 // bruteForceSegments is the slow twin: it clips the ray against every cell's four planes.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -43,18 +44,40 @@ struct ProjectedNode {
   double u, v, t, s;
 };
 
+// What the walk reads of a cell, in one 32-byte record (half a cache line) instead of three
+// arrays: its nodes and, per face, the neighbour and the face's index in it packed as
+// neighbour * 4 + face (kNoLink on the boundary).
+struct WalkCell {
+  static constexpr std::int32_t kNoLink = -1;
+  std::array<NodeId, 4> nodes;
+  std::array<std::int32_t, 4> links;
+};
+static_assert(sizeof(WalkCell) == 32);
+
+// Cells whose node order disagrees with their neighbours' (each shared face must be listed in
+// opposite directions by its two cells). TetMesh orients cells by the sign of their volume, which
+// says nothing for a flat cell (det = 0) and may be wrong for a nearly flat one (det rounded to
+// the wrong sign); such a cell is marked when most of its interior faces disagree, and the walk
+// then reads its faces the other way round. Empty when no cell needs it.
+std::vector<std::uint8_t> invertedCells(const TetMesh& mesh);
+
 class ProjectedMesh {
  public:
-  ProjectedMesh(const TetMesh& mesh, const Camera& camera);
+  // inverted: invertedCells(mesh), or empty.
+  ProjectedMesh(const TetMesh& mesh, const Camera& camera, std::vector<std::uint8_t> inverted = {});
   const TetMesh& mesh() const { return *_mesh; }
   const Camera& camera() const { return *_camera; }
   const ProjectedNode& node(NodeId n) const { return _nodes[n]; }
   std::span<const ProjectedNode> nodes() const { return _nodes; }
+  const std::uint8_t* inverted() const { return _inverted.empty() ? nullptr : _inverted.data(); }
+  const WalkCell* cells() const { return _cells.data(); }
 
  private:
   const TetMesh* _mesh;
   const Camera* _camera;
   std::vector<ProjectedNode> _nodes;
+  std::vector<WalkCell> _cells;
+  std::vector<std::uint8_t> _inverted;
 };
 
 // Closed, connected boundary surface with no reflex edge (adjacent boundary faces never fold
@@ -72,7 +95,8 @@ class EntryTable {
   // mask: width * height bytes of the camera's image, non-zero for the pixels to render.
   void build(const ProjectedMesh& projected, std::span<const std::uint8_t> mask, bool convex);
   std::span<const EntryHit> at(std::int64_t pixel) const {
-    if (_dense) return _hits[pixel].cell == kNoCell ? std::span<const EntryHit>() : std::span<const EntryHit>(&_hits[pixel], 1);
+    if (_dense)
+      return _hits[pixel].cell == kNoCell ? std::span<const EntryHit>() : std::span<const EntryHit>(&_hits[pixel], 1);
     return {_hits.data() + _offsets[pixel], _hits.data() + _offsets[pixel + 1]};
   }
   bool dense() const { return _dense; }
@@ -87,6 +111,7 @@ class EntryTable {
 
 class CellWalker {
  public:
+  CellWalker() = default;  // an ended walk; assign a real one
   CellWalker(const ProjectedMesh& projected, ScreenPoint q, const EntryHit& entry, std::int64_t max_steps);
 
   // The next cell's segment; false once the ray has left the mesh or is lost.
@@ -97,15 +122,17 @@ class CellWalker {
   CellFace exitFace() const { return _exit; }
 
  private:
-  const TetMesh* _mesh;
-  const ProjectedNode* _nodes;
-  double _qu, _qv;
-  CellId _cell;
-  int _face;  // entry face of _cell
-  double _t, _s;
+  const TetMesh* _mesh = nullptr;
+  const ProjectedNode* _nodes = nullptr;
+  const WalkCell* _cells = nullptr;
+  const std::uint8_t* _inverted = nullptr;
+  double _qu = 0.0, _qv = 0.0;
+  CellId _cell = kNoCell;
+  int _face = 0;  // entry face of _cell
+  double _t = 0.0, _s = 0.0;
   std::int64_t _steps = 0;
-  std::int64_t _max_steps;
-  bool _done = false;
+  std::int64_t _max_steps = 0;
+  bool _done = true;
   bool _lost = false;
   CellFace _exit;
 };

@@ -43,3 +43,20 @@ endif()
 # cmake --install gives a usable CMake package (library, headers, config files).
 add_test(NAME partitioner_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
   ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# Remap layer: clusters, work load, remapping hypergraph, models, simulation.
+if(TARGET remap)
+add_executable(remap_tests
+  main.cpp
+  remap_test.cpp
+)
+target_link_libraries(remap_tests PRIVATE remap doctest::doctest pvr_warnings)
+target_compile_definitions(remap_tests PRIVATE
+  PVR_SHARED_DIR="${PVR_SHARED_DIR}"
+  PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+doctest_discover_tests(remap_tests)
+# Stop-gap simulation driver (JSON lines) until pvr --simulate is wired up; not a test.
+add_executable(remap_simulate remap_simulate.cpp)
+target_link_libraries(remap_simulate PRIVATE remap pvr_warnings)
+target_compile_definitions(remap_simulate PRIVATE PVR_SHARED_DIR="${PVR_SHARED_DIR}")
+endif()

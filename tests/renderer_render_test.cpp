@@ -4,6 +4,8 @@
 // The sequential renderer: exact predicates, camera, transfer function, traversal (watertight on
 // axis-aligned rays, re-entry on a non-convex mesh, agreement with the brute-force locator), the
 // integrators against closed forms, scale invariance and the image writers.
+#include "renderer/render.h"
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -14,7 +16,6 @@
 #include "renderer/image.h"
 #include "renderer/integrator.h"
 #include "renderer/predicates.h"
-#include "renderer/render.h"
 #include "renderer/transfer_function.h"
 #include "renderer/traversal.h"
 #include "renderer_test_util.h"
@@ -31,9 +32,7 @@ TetMesh cornerTet() {
   return mesh;
 }
 
-Camera cameraFromBelow(int size) {
-  return Camera({0.5, 0.5, -1.0}, {0, 0, 1}, {0, 1, 0}, 0.5, 0.5, size, size, 1.0);
-}
+Camera cameraFromBelow(int size) { return Camera({0.5, 0.5, -1.0}, {0, 0, 1}, {0, 1, 0}, 0.5, 0.5, size, size, 1.0); }
 
 // r = t, g = 1 - t, b = 1/2, sigma = k t.
 TransferFunction linearTf(double k) { return TransferFunction({{0.0, 0.0, 1.0, 0.5, 0.0}, {1.0, 1.0, 0.0, 0.5, k}}); }
@@ -63,8 +62,8 @@ double maxErrorAgainstClosedForm(const Image& image, const Camera& camera, doubl
   return worst;
 }
 
-RenderResult renderAll(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf, const std::string& integrator,
-                       bool counts = false) {
+RenderResult renderAll(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf,
+                       const std::string& integrator, bool counts = false) {
   RenderOptions options;
   options.integrator = IntegratorSpec::parse(integrator);
   options.count_intersections = counts;
@@ -141,37 +140,42 @@ TEST_CASE("The default transfer function is the REFERENCE.md ramp") {
 }
 
 TEST_CASE("A transfer function file reads with comments and CRLF and names file and line on errors") {
-  test::TempDir dir;
-  const auto good = dir.file("good.tf");
-  test::writeFile(good, "# t r g b sigma\r\n0 0 0 1 0\r\n\r\n0.5 0 1 0 2 # middle\r\n1 1 0 0 4\r\n");
-  const TransferFunction tf = TransferFunction::readFile(good);
+  const std::filesystem::path dir = std::filesystem::path(PVR_TEST_DATA_DIR) / "tf";
+  const TransferFunction tf = TransferFunction::readFile(dir / "crlf_and_comments.tf");
   REQUIRE(tf.points().size() == 3);
   CHECK(tf.atNormalized(0.75).sigma == doctest::Approx(3.0));
 
-  auto messageOf = [&](const std::string& name, const std::string& text) {
-    const auto path = dir.file(name);
-    test::writeFile(path, text);
+  auto messageOf = [&](const std::string& name) {
     try {
-      TransferFunction::readFile(path);
+      TransferFunction::readFile(dir / name);
     } catch (const TransferFunctionError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
-  std::string m = messageOf("fields.tf", "0 0 0 1 0\n1 1 0 0\n");
-  CHECK(m.find("fields.tf:2:") != std::string::npos);
-  m = messageOf("order.tf", "0.5 0 0 1 0\n0.5 1 0 0 1\n");
-  CHECK(m.find("order.tf:2:") != std::string::npos);
-  CHECK(m.find("increase") != std::string::npos);
-  m = messageOf("number.tf", "# x\n0 0 0 1 zero\n");
-  CHECK(m.find("number.tf:2:") != std::string::npos);
-  m = messageOf("negative.tf", "0 0 0 1 -1\n");
-  CHECK(m.find("negative.tf:1:") != std::string::npos);
-  m = messageOf("colour.tf", "0 0 0 2 1\n");
-  CHECK(m.find("colour.tf:1:") != std::string::npos);
-  m = messageOf("empty.tf", "# nothing\n");
-  CHECK(m.find("empty.tf") != std::string::npos);
-  CHECK_THROWS_AS(TransferFunction::readFile(dir.file("missing.tf")), TransferFunctionError);
+  struct Case {
+    const char* file;
+    const char* where;  // file:line
+    const char* what;
+  };
+  const Case cases[] = {{"missing_sigma.tf", "missing_sigma.tf:2:", "found 4 fields"},
+                        {"extra_field.tf", "extra_field.tf:2:", "found 6 fields"},
+                        {"t_not_increasing.tf", "t_not_increasing.tf:2:", "increase"},
+                        {"sigma_not_a_number.tf", "sigma_not_a_number.tf:2:", "'zero'"},
+                        {"sigma_infinite.tf", "sigma_infinite.tf:1:", "finite"},
+                        {"negative_sigma.tf", "negative_sigma.tf:1:", "sigma"},
+                        {"colour_above_one.tf", "colour_above_one.tf:1:", "colour"},
+                        {"t_above_one.tf", "t_above_one.tf:2:", "[0, 1]"},
+                        {"no_points.tf", "no_points.tf", "no control points"}};
+  for (const Case& c : cases) {
+    CAPTURE(c.file);
+    const std::string m = messageOf(c.file);
+    CHECK(m.find(c.where) != std::string::npos);
+    CHECK(m.find(c.what) != std::string::npos);
+  }
+  CHECK_THROWS_AS(TransferFunction::readFile(dir / "missing.tf"), TransferFunctionError);
+  CHECK_THROWS_AS(TransferFunction::load("no_such_preset_or_file"), TransferFunctionError);
+  CHECK(TransferFunction::load("default").points().size() == 6);
 }
 
 TEST_CASE("Exact integration of a linear field in one tetrahedron matches the closed form") {
@@ -192,12 +196,14 @@ TEST_CASE("samples:N converges toward the exact result and samples:1 is midpoint
   double previous = 1.0;
   for (int n : {1, 4, 16, 64}) {
     CAPTURE(n);
-    const double error = maxErrorAgainstClosedForm(renderAll(mesh, camera, tf, "samples:" + std::to_string(n)).image, camera, 3.0);
+    const double error =
+        maxErrorAgainstClosedForm(renderAll(mesh, camera, tf, "samples:" + std::to_string(n)).image, camera, 3.0);
     CHECK(error < 0.3 * previous);
     previous = error;
   }
   CHECK(previous < 1e-3);
-  CHECK(maxDifference(renderAll(mesh, camera, tf, "samples:1").image, renderAll(mesh, camera, tf, "midpoint").image) == 0.0);
+  CHECK(maxDifference(renderAll(mesh, camera, tf, "samples:1").image, renderAll(mesh, camera, tf, "midpoint").image) ==
+        0.0);
 }
 
 TEST_CASE("An extinction of 1e6 saturates the opacity at 1 without NaN") {
@@ -262,7 +268,8 @@ TEST_CASE("Rays along the faces and edges of a convex box mesh give one segment 
       }
     }
     // Fitted cameras along the axes and a diagonal view.
-    for (ViewAngles v : {ViewAngles{0, 0, 1}, ViewAngles{90, 0, 1}, ViewAngles{0, 90, 1}, ViewAngles{45, 35.264389682754654, 1}}) {
+    for (ViewAngles v :
+         {ViewAngles{0, 0, 1}, ViewAngles{90, 0, 1}, ViewAngles{0, 90, 1}, ViewAngles{45, 35.264389682754654, 1}}) {
       const Camera camera = Camera::fitted(mesh.bounds(), 40, 40, v);
       const RenderResult result = renderAll(mesh, camera, tf, "midpoint", true);
       CHECK(result.stats.lost_rays == 0);
@@ -288,33 +295,42 @@ TEST_CASE("The non-convex default scene renders without losing a ray and re-ente
   }
 }
 
-TEST_CASE("A zero-volume cell between two differently split halves is passed through") {
+TEST_CASE("A zero-volume cell between two differently split halves is passed through, whatever its node order") {
   // An octahedron: the upper half splits the middle square along p0-p2, the lower half along
-  // p1-p3, and a flat tet (oriented to match its neighbours' faces) fills the gap between them.
+  // p1-p3, and a flat tet fills the gap between them. Its volume cannot tell its orientation:
+  // {0, 2, 1, 3} matches its neighbours' faces, {0, 1, 2, 3} is the mirror image (invertedCells).
   const std::vector<Vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}, {0.5, 0.5, -1}};
-  TetMesh mesh(p, {{0, 1, 2, 4}, {0, 2, 3, 4}, {0, 1, 3, 5}, {1, 2, 3, 5}, {0, 2, 1, 3}}, {0, 1, 2, 3, 4, 5}, "id");
-  const MeshReport report = buildFaceAdjacency(mesh);
-  REQUIRE(report.zero_volume_cells == 1);
-  REQUIRE(report.boundary_faces == 8);
-  const double sigma = 0.9;
-  const TransferFunction tf({{0.0, 1.0, 1.0, 1.0, sigma}});
-  for (ViewAngles v : {ViewAngles{0, 0, 1}, ViewAngles{20, 30, 1}, ViewAngles{0, 90, 1}}) {
-    CAPTURE(v.azimuth);
-    CAPTURE(v.elevation);
-    const Camera camera = Camera::fitted(mesh.bounds(), 17, 17, v);
-    const RenderResult result = renderAll(mesh, camera, tf, "exact", true);
-    CHECK(result.stats.lost_rays == 0);
-    CHECK(result.stats.segments == result.stats.rays);
-    int through_flat = 0;
-    for (int y = 0; y < 17; ++y) {
-      for (int x = 0; x < 17; ++x) {
-        double chord = 0.0;
-        for (const Segment& s : bruteForceSegments(mesh, camera.ray(x, y))) chord += s.t_out - s.t_in;
-        CHECK(result.image.pixel(x, y)[3] == doctest::Approx(-std::expm1(-sigma * chord)).epsilon(1e-6));
-        through_flat += result.intersections[y * 17 + x] == 3;  // upper cell, flat cell, lower cell
+  for (const bool mirrored : {false, true}) {
+    CAPTURE(mirrored);
+    const std::array<NodeId, 4> flat = mirrored ? std::array<NodeId, 4>{0, 1, 2, 3} : std::array<NodeId, 4>{0, 2, 1, 3};
+    TetMesh mesh(p, {{0, 1, 2, 4}, {0, 2, 3, 4}, {0, 1, 3, 5}, {1, 2, 3, 5}, flat}, {0, 1, 2, 3, 4, 5}, "id");
+    const MeshReport report = buildFaceAdjacency(mesh);
+    CHECK(invertedCells(mesh).size() == (mirrored ? 5u : 0u));
+    REQUIRE(report.zero_volume_cells == 1);
+    REQUIRE(report.boundary_faces == 8);
+    const double sigma = 0.9;
+    const TransferFunction tf({{0.0, 1.0, 1.0, 1.0, sigma}});
+    // Rays in general position: the brute-force twin counts a ray lying in a shared face twice.
+    const Camera cameras[] = {Camera({0.5123, 0.5371, 2.0}, {0, 0, -1}, {0, 1, 0}, 0.6, 0.6, 17, 17, 3.0),
+                              Camera::fitted(mesh.bounds(), 17, 17, {20, 30, 1}),
+                              Camera::fitted(mesh.bounds(), 16, 16, {0, 90, 1})};
+    for (const Camera& camera : cameras) {
+      CAPTURE(camera.direction().y);
+      const RenderResult result = renderAll(mesh, camera, tf, "exact", true);
+      CHECK(result.stats.lost_rays == 0);
+      CHECK(result.stats.segments == result.stats.rays);
+      const int w = camera.width();
+      int through_flat = 0;
+      for (int y = 0; y < camera.height(); ++y) {
+        for (int x = 0; x < w; ++x) {
+          double chord = 0.0;
+          for (const Segment& s : bruteForceSegments(mesh, camera.ray(x, y))) chord += s.t_out - s.t_in;
+          CHECK(result.image.pixel(x, y)[3] == doctest::Approx(-std::expm1(-sigma * chord)).epsilon(1e-6));
+          through_flat += result.intersections[y * w + x] == 3;  // upper cell, flat cell, lower cell
+        }
       }
+      if (camera.direction().z == -1.0) CHECK(through_flat > 0);
     }
-    if (v.elevation == 0) CHECK(through_flat > 0);
   }
 }
 
@@ -363,8 +379,8 @@ TEST_CASE("Scaling the scene by 1e-6 or 1e6 with extinction scaled back leaves t
     for (double scale : {1e-6, 1e6}) {
       CAPTURE(scale);
       const TetMesh scaled = makeDefaultScene({scale, 4});
-      const RenderResult result =
-          renderAll(scaled, Camera::fitted(scaled.bounds(), 40, 40, {30, 20, 1}), tf.scaledExtinction(1.0 / scale), integrator);
+      const RenderResult result = renderAll(scaled, Camera::fitted(scaled.bounds(), 40, 40, {30, 20, 1}),
+                                            tf.scaledExtinction(1.0 / scale), integrator);
       CHECK(result.stats.lost_rays == 0);
       CHECK(maxDifference(reference, result.image) < 1e-5);
     }
