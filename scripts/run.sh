@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Sets up (dependencies + build) and runs the main job on the embedded default scene.
-# Until the parallel renderer lands, the main job is the remap step it will run every frame:
-# partitioning a generated one-phase remapping hypergraph (screen cells + cluster nets + K
-# zero-weight processor vertices fixed to their parts) with our partitioner.
+# Sets up (dependencies + build) and runs the main job on the embedded default scene (a generated,
+# non-convex tetrahedral mesh with a scalar field; no external files):
+#   1. pvr renders four views of it (sequential ray casting for now; the MPI run with per-frame
+#      remapping is the next step) and writes out/default_scene.<frame>.png, one JSON line each;
+#   2. hgpart partitions a generated one-phase remapping hypergraph (screen cells, cluster nets,
+#      K zero-weight processor vertices fixed to their parts), the step pvr will run per frame.
+# Extra arguments go to pvr, e.g. scripts/run.sh --integrator exact --size 400x400
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
 "$root/scripts/setup.sh" "$build"
-exec "$build/apps/hgpart" --demo "$@"
+mkdir -p "$root/out"
+"$build/apps/pvr" --view "0,20;90,20;180,20;270,20" --out "$root/out/default_scene.png" --json "$@"
+"$build/apps/hgpart" --demo
