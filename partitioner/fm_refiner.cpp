@@ -49,7 +49,6 @@ BisectionQuality bisectionQuality(Weight cut, const Weight weight[2], const Bise
 }
 
 void TwoWayFm::initialize(const Hypergraph& hg, const std::vector<Side>& side) {
-  _hg = &hg;
   _side = side;
   const VertexId n = hg.numVertices();
   _pin_count.assign(2 * static_cast<size_t>(hg.numNets()), 0);
@@ -194,7 +193,6 @@ int TwoWayFm::pass(const Hypergraph& hg, const BisectionBounds& bounds, const Fm
 BisectionQuality TwoWayFm::refine(const Hypergraph& hg, const BisectionBounds& bounds, std::vector<Side>& side,
                                   const FmOptions& options, Random& rng) {
   initialize(hg, side);
-  _split = bounds.split;
   for (int p = 0; p < options.passes; ++p)
     if (pass(hg, bounds, options, rng) == 0) break;
 #ifdef PVR_HEAVY_ASSERTIONS

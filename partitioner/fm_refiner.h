@@ -49,8 +49,6 @@ class TwoWayFm {
   GainQueue _queue[2];                   // _queue[s]: vertices on side s, keyed by gain of leaving
   Weight _weight[2] = {0, 0};
   Weight _cut = 0;
-  const Hypergraph* _hg = nullptr;
-  PartId _split = 1;
 };
 
 }  // namespace hgp
