@@ -60,3 +60,19 @@ add_executable(remap_simulate remap_simulate.cpp)
 target_link_libraries(remap_simulate PRIVATE remap pvr_warnings)
 target_compile_definitions(remap_simulate PRIVATE PVR_SHARED_DIR="${PVR_SHARED_DIR}")
 endif()
+
+# MPI layer, run under mpiexec with several rank counts (oversubscribing the two cores is fine).
+if(TARGET parallel)
+add_executable(mpi_tests mpi_main.cpp mpi_render_test.cpp)
+target_link_libraries(mpi_tests PRIVATE parallel renderer doctest::doctest pvr_warnings)
+foreach(ranks 1 2 3 4)
+  add_test(NAME mpi_render_np${ranks} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+    $<TARGET_FILE:mpi_tests>)
+  set_tests_properties(mpi_render_np${ranks} PROPERTIES TIMEOUT 120)
+endforeach()
+add_executable(mpi_abort_probe mpi_abort_probe.cpp)
+target_link_libraries(mpi_abort_probe PRIVATE parallel pvr_warnings)
+add_test(NAME mpi_failure_aborts_all_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_abort_test.sh
+  ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpi_abort_probe>)
+set_tests_properties(mpi_failure_aborts_all_ranks PROPERTIES TIMEOUT 90)
+endif()

@@ -1,0 +1,8 @@
+# The MPI layer: the only place (with apps/) that knows about MPI. Partitioner, renderer and
+# remap stay MPI-free.
+add_library(parallel
+  mpi_session.cpp
+  image_exchange.cpp
+)
+target_include_directories(parallel PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(parallel PUBLIC renderer MPI::MPI_CXX PRIVATE pvr_warnings)

@@ -1,0 +1,80 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+#include "parallel/image_exchange.h"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+namespace par {
+
+pvr::PixelSet rowBlock(Rank rank, int ranks, int width, int height) {
+  const int y0 = static_cast<int>(static_cast<long long>(height) * rank / ranks);
+  const int y1 = static_cast<int>(static_cast<long long>(height) * (rank + 1) / ranks);
+  return pvr::PixelSet::rectangle(0, y0, width, y1);
+}
+
+namespace {
+
+void check(int code, const char* what) {
+  if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI error in ") + what);
+}
+
+}  // namespace
+
+pvr::Image gatherImage(MPI_Comm comm, const pvr::Image& local, const pvr::PixelSet& mine) {
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
+  const bool root = rank == 0;
+  // Pack: 3 ints per span, 4 floats per pixel.
+  std::vector<int> spans;
+  std::vector<float> pixels;
+  for (const pvr::PixelSpan& s : mine.spans()) {
+    spans.insert(spans.end(), {s.y, s.x0, s.x1});
+    if (s.x1 > s.x0) {
+      const float* first = local.pixel(s.x0, s.y);
+      pixels.insert(pixels.end(), first, first + 4 * static_cast<size_t>(s.x1 - s.x0));
+    }
+  }
+  const int counts[2] = {static_cast<int>(spans.size()), static_cast<int>(pixels.size())};
+  std::vector<int> all_counts(root ? 2 * ranks : 0);
+  check(MPI_Gather(counts, 2, MPI_INT, all_counts.data(), 2, MPI_INT, 0, comm), "MPI_Gather");
+
+  std::vector<int> span_counts, span_offsets, pixel_counts, pixel_offsets;
+  std::vector<int> all_spans;
+  std::vector<float> all_pixels;
+  if (root) {
+    int span_total = 0, pixel_total = 0;
+    for (int r = 0; r < ranks; ++r) {
+      span_counts.push_back(all_counts[2 * r]);
+      span_offsets.push_back(span_total);
+      span_total += all_counts[2 * r];
+      pixel_counts.push_back(all_counts[2 * r + 1]);
+      pixel_offsets.push_back(pixel_total);
+      pixel_total += all_counts[2 * r + 1];
+    }
+    all_spans.resize(span_total);
+    all_pixels.resize(pixel_total);
+  }
+  check(MPI_Gatherv(spans.data(), counts[0], MPI_INT, all_spans.data(), span_counts.data(), span_offsets.data(),
+                    MPI_INT, 0, comm),
+        "MPI_Gatherv (spans)");
+  check(MPI_Gatherv(pixels.data(), counts[1], MPI_FLOAT, all_pixels.data(), pixel_counts.data(), pixel_offsets.data(),
+                    MPI_FLOAT, 0, comm),
+        "MPI_Gatherv (pixels)");
+  if (!root) return {};
+
+  pvr::Image image(local.width(), local.height());
+  std::size_t p = 0;
+  for (std::size_t i = 0; i + 2 < all_spans.size(); i += 3) {
+    const int y = all_spans[i], x0 = all_spans[i + 1], x1 = all_spans[i + 2];
+    if (x1 <= x0) continue;
+    std::memcpy(image.pixel(x0, y), all_pixels.data() + p, sizeof(float) * 4 * static_cast<size_t>(x1 - x0));
+    p += 4 * static_cast<size_t>(x1 - x0);
+  }
+  return image;
+}
+
+}  // namespace par

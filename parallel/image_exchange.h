@@ -1,0 +1,23 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Moving pixels between ranks: the static screen split used before any remapping (contiguous
+// row blocks, one per rank), and the gather of every rank's rendered pixels into the full image
+// on rank 0. Each rank sends only its own spans (row, first and past-last column) and their RGBA
+// values, so the volume sent is the rank's screen region, not the whole image.
+#pragma once
+
+#include "parallel/mpi_session.h"
+#include "renderer/image.h"
+#include "renderer/render.h"
+
+namespace par {
+
+// Rows [rank·H/K, (rank+1)·H/K) of a width × height screen, K = ranks.
+pvr::PixelSet rowBlock(Rank rank, int ranks, int width, int height);
+
+// Every rank passes the image it rendered (full size, only `mine` filled) and its pixel set;
+// rank 0 returns the assembled image (the pixel sets must not overlap), other ranks an empty one.
+pvr::Image gatherImage(MPI_Comm comm, const pvr::Image& local, const pvr::PixelSet& mine);
+
+}  // namespace par

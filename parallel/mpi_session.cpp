@@ -1,0 +1,38 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+#include "parallel/mpi_session.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace par {
+
+MpiSession::MpiSession(int* argc, char*** argv) {
+  MPI_Init(argc, argv);
+  // Errors in MPI calls come back as codes we can report, instead of MPICH's own abort.
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  MPI_Comm_rank(MPI_COMM_WORLD, &_rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &_size);
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+void MpiSession::abort(const std::string& program, const std::string& message, int code) const {
+  // One write per message so that lines of different ranks do not interleave mid-line.
+  const std::string line = program + ": rank " + std::to_string(_rank) + ": " + message + "\n";
+  std::fwrite(line.data(), 1, line.size(), stderr);
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::_Exit(code);  // MPI_Abort does not return; this keeps the compiler and a broken MPI honest
+}
+
+int runOnAllRanks(const MpiSession& session, const std::string& program, const std::function<int()>& body,
+                  const std::function<int(const std::exception&)>& code_for) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    session.abort(program, e.what(), code_for(e));
+  }
+}
+
+}  // namespace par
