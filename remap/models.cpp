@@ -1,0 +1,246 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// hp1, hp2 and jagged. All three end in a pixel → rank image so that one metrics code measures
+// them alike.
+#include "remap/models.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "partitioner/kway_refiner.h"
+#include "partitioner/metrics.h"
+#include "partitioner/partitioned_hypergraph.h"
+#include "partitioner/random.h"
+#include "remap/matching.h"
+#include "remap/metrics.h"
+
+namespace remap {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+hgp::Options partitionerOptions(Rank k, const ModelOptions& options) {
+  hgp::Options o;
+  o.k = k;
+  o.epsilon = options.epsilon;
+  o.seed = options.seed;
+  o.preset = options.preset;
+  o.initial_tries = options.initial_tries;
+  o.fm_passes = options.bisection_fm_passes;
+  o.kway_passes = options.kway_passes;
+  return o;
+}
+
+std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, const std::vector<Rank>& cell_rank) {
+  std::vector<Rank> pixel_rank(static_cast<size_t>(grid.width) * grid.height, kNoRank);
+  for (int y = 0; y < grid.height; ++y)
+    for (int x = 0; x < grid.width; ++x) pixel_rank[static_cast<size_t>(y) * grid.width + x] = cell_rank[grid.cellOf(x, y)];
+  return pixel_rank;
+}
+
+// W(i, j) = Σ bytes of clusters owned by i that cover part j, from per-cluster part lists.
+std::vector<std::vector<std::int64_t>> matchingWeights(const ClusterRanks& parts_of, std::span<const ClusterId> clusters,
+                                                       std::span<const std::int64_t> bytes,
+                                                       std::span<const Rank> owner, Rank k) {
+  std::vector<std::vector<std::int64_t>> w(k, std::vector<std::int64_t>(k, 0));
+  for (size_t i = 0; i < clusters.size(); ++i)
+    for (Rank part : parts_of.of(static_cast<ClusterId>(i))) w[owner[clusters[i]]][part] += bytes[i];
+  return w;
+}
+
+}  // namespace
+
+Model parseModel(const std::string& name) {
+  if (name == "hp1") return Model::kHp1;
+  if (name == "hp2") return Model::kHp2;
+  if (name == "jagged") return Model::kJagged;
+  if (name == "jagged-grid") return Model::kJaggedGrid;
+  throw std::invalid_argument("unknown model '" + name + "' (expected hp1, hp2 or jagged)");
+}
+
+const char* modelName(Model m) {
+  switch (m) {
+    case Model::kHp1: return "hp1";
+    case Model::kHp2: return "hp2";
+    case Model::kJagged: return "jagged";
+    case Model::kJaggedGrid: return "jagged-grid";
+  }
+  return "?";
+}
+
+ScreenAssignment runHp1(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ModelOptions& options,
+                        std::span<const std::vector<Rank>> warm_starts) {
+  ScreenAssignment a;
+  a.model = Model::kHp1;
+  a.k = k;
+  const auto start = std::chrono::steady_clock::now();
+  const hgp::Hypergraph hg = toOnePhaseHypergraph(rh, owner, k);
+  const hgp::VertexId v0 = rh.numScreenVertices();
+  const hgp::Result result = hgp::partition(hg, partitionerOptions(k, options));
+  std::vector<hgp::PartId> best = result.parts;
+  hgp::Weight best_km1 = result.km1;
+  bool best_feasible = result.feasible;
+  // ---- polish the partitioner's result and every warm start under the one-phase objective ----
+  if (options.lp_passes > 0 || options.fm_passes > 0) {
+    const hgp::Weight max_weight = hgp::maxPartWeight(hg.totalVertexWeight(), k, options.epsilon);
+    std::vector<std::vector<hgp::PartId>> candidates{result.parts};
+    for (const std::vector<Rank>& cell_rank : warm_starts) {
+      std::vector<hgp::PartId> parts(hg.numVertices());
+      for (hgp::VertexId v = 0; v < v0; ++v) parts[v] = cell_rank[rh.vertex_cell[v]];
+      for (Rank p = 0; p < k; ++p) parts[v0 + p] = p;
+      candidates.push_back(std::move(parts));
+    }
+    hgp::Random rng(options.seed);
+    for (auto& parts : candidates) {
+      hgp::PartitionedHypergraph phg(hg, k, std::move(parts));
+      const bool feasible = hgp::rebalance(phg, max_weight);
+      if (options.lp_passes > 0) hgp::kwayRefine(phg, max_weight, options.lp_passes, rng);
+      if (options.fm_passes > 0) hgp::kwayFm(phg, max_weight, options.fm_passes, 250, rng);
+      const hgp::Weight km1 = phg.km1();
+      if ((feasible && !best_feasible) || (feasible == best_feasible && km1 < best_km1)) {
+        best = phg.parts();
+        best_km1 = km1;
+        best_feasible = feasible;
+      }
+    }
+  }
+  a.t_hp = secondsSince(start);
+  a.km1 = best_km1;
+  a.cell_rank.assign(rh.grid.numCells(), kNoRank);
+  for (hgp::VertexId v = 0; v < v0; ++v) a.cell_rank[rh.vertex_cell[v]] = best[v];
+  a.pixel_rank = pixelsFromCells(rh.grid, a.cell_rank);
+  return a;
+}
+
+std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel_rank,
+                             std::span<const double> pixel_load, Rank k) {
+  // Per cell and rank: (load, pixels); k is small next to the pixel count of a cell.
+  std::vector<double> load(static_cast<size_t>(grid.numCells()) * k, 0.0);
+  std::vector<std::int32_t> pixels(load.size(), 0);
+  for (int y = 0; y < grid.height; ++y) {
+    for (int x = 0; x < grid.width; ++x) {
+      const size_t i = static_cast<size_t>(y) * grid.width + x;
+      if (pixel_rank[i] == kNoRank) continue;
+      const size_t slot = static_cast<size_t>(grid.cellOf(x, y)) * k + pixel_rank[i];
+      load[slot] += pixel_load[i];
+      ++pixels[slot];
+    }
+  }
+  std::vector<Rank> cell_rank(grid.numCells(), kNoRank);
+  for (ScreenCellId s = 0; s < grid.numCells(); ++s) {
+    for (Rank r = 0; r < k; ++r) {
+      const size_t slot = static_cast<size_t>(s) * k + r;
+      if (pixels[slot] == 0) continue;
+      const Rank b = cell_rank[s];
+      const size_t bs = static_cast<size_t>(s) * k + b;
+      if (b == kNoRank || load[slot] > load[bs] || (load[slot] == load[bs] && pixels[slot] > pixels[bs]))
+        cell_rank[s] = r;
+    }
+  }
+  return cell_rank;
+}
+
+ScreenAssignment runHp2(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ModelOptions& options) {
+  ScreenAssignment a;
+  a.model = Model::kHp2;
+  a.k = k;
+  const auto start = std::chrono::steady_clock::now();
+  const hgp::Hypergraph hg = toHypergraph(rh);
+  const hgp::Result result = hgp::partition(hg, partitionerOptions(k, options));
+  a.km1 = result.km1;
+  // ---- parts each net covers → W → matching ----
+  ClusterRanks parts_of;
+  std::vector<ClusterId> stamp(k, kNoCluster);
+  for (hgp::NetId n = 0; n < rh.numNets(); ++n) {
+    for (hgp::VertexId v : rh.netPins(n)) {
+      const Rank part = result.parts[v];
+      if (stamp[part] != n) {
+        stamp[part] = n;
+        parts_of.ranks.push_back(part);
+      }
+    }
+    parts_of.offsets.push_back(static_cast<std::int64_t>(parts_of.ranks.size()));
+  }
+  const auto w = matchingWeights(parts_of, rh.net_cluster, rh.net_costs, owner, k);
+  const std::vector<Rank> processor_of_part = maxWeightMatching(w);
+  a.t_hp = secondsSince(start);
+  a.cell_rank.assign(rh.grid.numCells(), kNoRank);
+  for (hgp::VertexId v = 0; v < rh.numScreenVertices(); ++v)
+    a.cell_rank[rh.vertex_cell[v]] = processor_of_part[result.parts[v]];
+  a.pixel_rank = pixelsFromCells(rh.grid, a.cell_rank);
+  return a;
+}
+
+Rank jaggedStripes(Rank k) {
+  Rank p = 1;
+  for (Rank d = 1; static_cast<std::int64_t>(d) * d <= k; ++d)
+    if (k % d == 0) p = d;
+  return p;
+}
+
+std::vector<int> cutByLoad(std::span<const double> load, int parts) {
+  const int n = static_cast<int>(load.size());
+  std::vector<double> prefix(static_cast<size_t>(n) + 1, 0.0);
+  for (int i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + load[i];
+  std::vector<int> cuts(static_cast<size_t>(parts) + 1, 0);
+  cuts[parts] = n;
+  int i = 0;
+  for (int t = 1; t < parts; ++t) {
+    const double target = prefix[n] * t / parts;
+    while (i < n && prefix[i + 1] < target) ++i;
+    // prefix[i] < target <= prefix[i + 1]: cut at whichever boundary is closer.
+    int cut = (i < n && prefix[i + 1] - target < target - prefix[i]) ? i + 1 : i;
+    cuts[t] = std::max(cut, cuts[t - 1]);
+  }
+  return cuts;
+}
+
+ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, std::span<const Rank> owner,
+                           Rank k, int granularity) {
+  if (granularity < 1) throw std::invalid_argument("runJagged: granularity must be >= 1");
+  ScreenAssignment a;
+  a.model = granularity == 1 ? Model::kJagged : Model::kJaggedGrid;
+  a.k = k;
+  const int width = workload.width, height = workload.height;
+  const auto start = std::chrono::steady_clock::now();
+  const Rank p = jaggedStripes(k), q = k / p;
+  // ---- p stripes of rows, then q pieces of columns per stripe ----
+  // Loads of bands of `granularity` rows (columns); cuts are made in bands, then scaled to pixels.
+  const int bands_y = (height + granularity - 1) / granularity, bands_x = (width + granularity - 1) / granularity;
+  auto toPixels = [&](std::vector<int> cuts, int limit) {
+    for (int& c : cuts) c = std::min(limit, c * granularity);
+    return cuts;
+  };
+  std::vector<double> row_load(bands_y, 0.0);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) row_load[y / granularity] += workload.pixel_load[static_cast<size_t>(y) * width + x];
+  const std::vector<int> row_cuts = toPixels(cutByLoad(row_load, p), height);
+  std::vector<Rank> pixel_part(static_cast<size_t>(width) * height, kNoRank);
+  std::vector<double> col_load(bands_x);
+  for (Rank s = 0; s < p; ++s) {
+    std::fill(col_load.begin(), col_load.end(), 0.0);
+    for (int y = row_cuts[s]; y < row_cuts[s + 1]; ++y)
+      for (int x = 0; x < width; ++x) col_load[x / granularity] += workload.pixel_load[static_cast<size_t>(y) * width + x];
+    const std::vector<int> col_cuts = toPixels(cutByLoad(col_load, q), width);
+    for (Rank j = 0; j < q; ++j)
+      for (int y = row_cuts[s]; y < row_cuts[s + 1]; ++y)
+        for (int x = col_cuts[j]; x < col_cuts[j + 1]; ++x) pixel_part[static_cast<size_t>(y) * width + x] = s * q + j;
+  }
+  // ---- matching on the parts each cluster covers ----
+  const ClusterRanks parts_of = clusterCoverage(workload, pixel_part, k);
+  std::vector<ClusterId> all(clustering.numClusters());
+  std::vector<std::int64_t> bytes(clustering.numClusters());
+  for (ClusterId c = 0; c < clustering.numClusters(); ++c) all[c] = c, bytes[c] = clustering.clusters[c].bytes;
+  const std::vector<Rank> processor_of_part = maxWeightMatching(matchingWeights(parts_of, all, bytes, owner, k));
+  a.pixel_rank.resize(pixel_part.size());
+  for (size_t i = 0; i < pixel_part.size(); ++i) a.pixel_rank[i] = processor_of_part[pixel_part[i]];
+  a.t_hp = secondsSince(start);
+  return a;
+}
+
+}  // namespace remap

@@ -1,0 +1,79 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The three remapping models; each turns one frame's work load into a screen → processor map.
+//  * hp1 (one-phase, §5.1.2): partition the hypergraph with the K fixed processor vertices; the
+//    part of a screen cell is its processor, and km1 is the migration volume. Warm starts: the
+//    caller may hand in other screen-cell → processor maps (the two-phase and the grid-snapped
+//    jagged solutions); each, and the partitioner's own result, is rebalanced to ε and improved by
+//    K-way label propagation (and optionally K-way FM) on the one-phase hypergraph, and the lowest
+//    km1 wins. Why: the partitioner's screen cut gets 10-17% worse when the K processor vertices
+//    (hubs pinned to ~C nets all over the screen) are present, so hp1 alone loses to hp2. It
+//    stays a one-phase solution: the objective optimized and reported is the migration volume.
+//  * hp2 (two-phase, §5.1.1): partition the screen vertices alone, then match parts to processors
+//    by maximum-weight bipartite matching (matching.h).
+//  * jagged (§5.3): K = p × q with p the largest divisor of K not above √K; p horizontal stripes of
+//    equal load at pixel-row granularity, then each stripe cut into q pieces of equal load at
+//    pixel-column granularity; then the same matching. Cuts sit where the running load sum is
+//    closest to t/p (t/q) of the total.
+//  * jagged-grid: the same with cuts only on screen-grid lines (rows and columns of g pixels),
+//    i.e. jagged partitioning of the screen cells the hypergraph models see.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "partitioner/partitioner.h"
+#include "remap/remap_hypergraph.h"
+
+namespace remap {
+
+enum class Model { kHp1, kHp2, kJagged, kJaggedGrid };
+
+// "hp1", "hp2", "jagged", "jagged-grid"; throws std::invalid_argument.
+Model parseModel(const std::string& name);
+const char* modelName(Model m);
+
+struct ModelOptions {
+  double epsilon = 0.05;
+  std::uint64_t seed = 1;
+  // Fast: on ~450-cell remap hypergraphs default/quality took 10-25x longer for no lower km1.
+  // The three knobs below override the preset (0 = the preset's value); measured on Combustion
+  // chamber at K = 24, 450 cells: 4 / 1 / 2 partitions in 13-22 ms instead of 21-36 ms, km1 within
+  // about 3% of the Fast preset's either way.
+  hgp::Preset preset = hgp::Preset::Fast;
+  int initial_tries = 4;
+  int bisection_fm_passes = 1;
+  int kway_passes = 2;
+  int lp_passes = 4;                        // K-way label-propagation passes of the hp1 polish
+  int fm_passes = 0;                        // K-way FM passes after them (~0.2 s a pass at K = 24, 450 cells)
+};
+
+struct ScreenAssignment {
+  Model model = Model::kHp1;
+  Rank k = 0;
+  std::vector<Rank> cell_rank;   // screen cell → rank (hp models; kNoRank for unloaded cells)
+  std::vector<Rank> pixel_rank;  // width × height → rank, kNoRank where nobody renders
+  hgp::Weight km1 = -1;          // hp1: of the one-phase partition; hp2: of the screen partition; jagged: -1
+  double t_hp = 0.0;             // seconds: partitioning or stripe cutting, plus matching
+};
+
+ScreenAssignment runHp1(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ModelOptions& options,
+                        std::span<const std::vector<Rank>> warm_starts = {});
+ScreenAssignment runHp2(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ModelOptions& options);
+// granularity: cuts on multiples of this many pixels (1 = jagged, grid.g = jagged-grid).
+ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, std::span<const Rank> owner,
+                           Rank k, int granularity = 1);
+
+// Screen cell → the rank holding most of its load (ties and load-free cells: most pixels), for
+// turning a pixel-level assignment (jagged) into a warm start of hp1.
+std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel_rank,
+                             std::span<const double> pixel_load, Rank k);
+
+// p of the p × q jagged decomposition.
+Rank jaggedStripes(Rank k);
+// Cut positions of `load` into `parts` contiguous pieces: returns parts + 1 offsets, first 0, last n.
+std::vector<int> cutByLoad(std::span<const double> load, int parts);
+
+}  // namespace remap

@@ -1,0 +1,74 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Row-by-row triangle coverage: on the row through pixel centres y + 1/2 the triangle is the
+// interval between its leftmost and rightmost edge crossings, and pixel x is inside when
+// x + 1/2 lies in it, i.e. x ∈ [⌈x_l − 1/2⌉, ⌊x_r − 1/2⌋].
+#include "remap/raster.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace remap {
+namespace {
+
+void pushSpan(int y, double x_l, double x_r, int width, std::vector<pvr::PixelSpan>& out) {
+  const double lo = std::ceil(x_l - 0.5), hi = std::floor(x_r - 0.5);
+  const int x0 = static_cast<int>(std::max(0.0, lo));
+  const int x1 = static_cast<int>(std::min(static_cast<double>(width - 1), hi)) + 1;
+  if (x1 > x0) out.push_back({y, x0, x1});
+}
+
+}  // namespace
+
+void rasterTriangle(const PixelPoint& a, const PixelPoint& b, const PixelPoint& c, int width, int height,
+                    std::vector<pvr::PixelSpan>& out) {
+  const double y_lo = std::min({a.y, b.y, c.y}), y_hi = std::max({a.y, b.y, c.y});
+  const int row0 = std::max(0, static_cast<int>(std::ceil(y_lo - 0.5)));
+  const int row1 = std::min(height - 1, static_cast<int>(std::floor(y_hi - 0.5)));
+  const PixelPoint v[3] = {a, b, c};
+  for (int y = row0; y <= row1; ++y) {
+    const double py = y + 0.5;
+    double x_l = INFINITY, x_r = -INFINITY;
+    for (int e = 0; e < 3; ++e) {
+      const PixelPoint& p = v[e];
+      const PixelPoint& q = v[(e + 1) % 3];
+      if ((p.y <= py && py <= q.y) || (q.y <= py && py <= p.y)) {
+        if (p.y == q.y) {  // horizontal edge on the row: both ends count
+          x_l = std::min({x_l, p.x, q.x});
+          x_r = std::max({x_r, p.x, q.x});
+        } else {
+          const double x = p.x + (py - p.y) / (q.y - p.y) * (q.x - p.x);
+          x_l = std::min(x_l, x);
+          x_r = std::max(x_r, x);
+        }
+      }
+    }
+    if (x_l <= x_r) pushSpan(y, x_l, x_r, width, out);
+  }
+}
+
+void rasterBox(double x_lo, double y_lo, double x_hi, double y_hi, int width, int height,
+               std::vector<pvr::PixelSpan>& out) {
+  const int row0 = std::max(0, static_cast<int>(std::ceil(y_lo - 0.5)));
+  const int row1 = std::min(height - 1, static_cast<int>(std::floor(y_hi - 0.5)));
+  for (int y = row0; y <= row1; ++y) pushSpan(y, x_lo, x_hi, width, out);
+}
+
+void mergeSpans(std::vector<pvr::PixelSpan>& spans) {
+  std::sort(spans.begin(), spans.end(), [](const pvr::PixelSpan& a, const pvr::PixelSpan& b) {
+    return a.y != b.y ? a.y < b.y : a.x0 < b.x0;
+  });
+  size_t out = 0;
+  for (const pvr::PixelSpan& s : spans) {
+    if (s.x1 <= s.x0) continue;
+    if (out > 0 && spans[out - 1].y == s.y && s.x0 <= spans[out - 1].x1) {
+      spans[out - 1].x1 = std::max(spans[out - 1].x1, s.x1);
+    } else {
+      spans[out++] = s;
+    }
+  }
+  spans.resize(out);
+}
+
+}  // namespace remap

@@ -1,0 +1,167 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The simulation loop, in the order of thesis chapter 6: view-independent preprocessing once,
+// then per frame work load, hypergraph, partition, and the metrics of the resulting plan.
+#include "remap/simulate.h"
+
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <map>
+#include <stdexcept>
+
+#include "remap/chunks.h"
+#include "remap/metrics.h"
+#include "remap/remap_hypergraph.h"
+#include "remap/screen_grid.h"
+#include "renderer/render.h"
+#include "renderer/transfer_function.h"
+
+namespace remap {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+SimulationSetup prepareSimulation(const pvr::TetMesh& mesh, const SimulationOptions& options) {
+  if (options.k < 1) throw std::invalid_argument("simulate: K must be >= 1");
+  const auto start = std::chrono::steady_clock::now();
+  SimulationSetup setup;
+  const Chunks chunks(mesh.numCells(), options.k);
+  setup.clustering = buildClusters(mesh, chunks, options.clusters);
+  setup.owner = distributeClusters(setup.clustering, options.k, options.distribution);
+  setup.t_cluster = secondsSince(start);
+  return setup;
+}
+
+std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const SimulationOptions& options) {
+  return simulate(mesh, options, prepareSimulation(mesh, options));
+}
+
+std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const SimulationOptions& options,
+                                       const SimulationSetup& setup) {
+  if (options.frames < 1) throw std::invalid_argument("simulate: frames must be >= 1");
+  const Rank k = options.k;
+  std::vector<SimulationRecord> records;
+  bool need_render = options.true_load;
+  for (WorkloadScheme s : options.schemes) need_render |= s == WorkloadScheme::kExact;
+  const pvr::TransferFunction tf = pvr::TransferFunction::preset("default");
+
+  for (int f = 0; f < options.frames; ++f) {
+    pvr::ViewAngles view = options.view;
+    view.azimuth += f * options.rotate_deg;
+    const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), options.width, options.height, view);
+    std::vector<std::uint32_t> intersections;
+    if (need_render) {
+      pvr::RenderOptions ro;
+      ro.count_intersections = true;
+      intersections = pvr::render(mesh, camera, tf, ro, pvr::PixelSet::fullFrame(options.width, options.height))
+                          .intersections;
+    }
+    for (WorkloadScheme scheme : options.schemes) {
+      // ---- work load ----
+      auto start = std::chrono::steady_clock::now();
+      const Workload workload = computeWorkload(mesh, setup.clustering, camera, scheme, intersections);
+      const double t_wlc = secondsSince(start);
+      // ---- screen grid and remapping hypergraph ----
+      start = std::chrono::steady_clock::now();
+      const ScreenGrid grid =
+          adaptiveGrid(options.width, options.height, workload.pixel_load, options.target_cells, options.refine_grid);
+      const RemapHypergraph rh = buildRemapHypergraph(workload, grid, setup.clustering);
+      const double t_hf = secondsSince(start);
+
+      // ---- the models: hp2 and jagged first, since with warm starts they seed hp1 ----
+      // hp1's warm starts are always hp2 and grid-snapped jagged, whether or not those are
+      // requested, so that hp1's result does not depend on the model list; hp1 is charged their time.
+      const bool want_hp1 = std::find(options.models.begin(), options.models.end(), Model::kHp1) != options.models.end();
+      std::map<Model, ScreenAssignment> done;
+      auto get = [&](Model m) -> const ScreenAssignment& {
+        auto it = done.find(m);
+        if (it != done.end()) return it->second;
+        ScreenAssignment a;
+        switch (m) {
+          case Model::kHp2: a = runHp2(rh, setup.owner, k, options.model); break;
+          case Model::kJagged: a = runJagged(workload, setup.clustering, setup.owner, k); break;
+          case Model::kJaggedGrid: a = runJagged(workload, setup.clustering, setup.owner, k, grid.g); break;
+          case Model::kHp1: break;
+        }
+        return done.emplace(m, std::move(a)).first->second;
+      };
+      if (want_hp1) {
+        std::vector<std::vector<Rank>> starts;
+        double t_starts = 0.0;
+        if (options.warm_starts) {
+          const ScreenAssignment& two = get(Model::kHp2);
+          const ScreenAssignment& jag = get(Model::kJagged);
+          starts = {two.cell_rank, snapToGrid(grid, jag.pixel_rank, workload.pixel_load, k)};
+          t_starts = two.t_hp + jag.t_hp;
+        }
+        ScreenAssignment one = runHp1(rh, setup.owner, k, options.model, starts);
+        one.t_hp += t_starts;
+        done.emplace(Model::kHp1, std::move(one));
+      }
+      for (size_t m = 0; m < options.models.size(); ++m) {
+        const Model model = options.models[m];
+        const ScreenAssignment& a = get(model);
+        // ---- metrics from scratch ----
+        const ClusterRanks coverage = clusterCoverage(workload, a.pixel_rank, k);
+        const ClusterRanks plan = migrationPlan(coverage, setup.owner);
+        SimulationRecord r;
+        r.frame = f;
+        r.k = k;
+        r.model = model;
+        r.scheme = scheme;
+        r.azimuth = view.azimuth;
+        r.g = grid.g;
+        r.screen_cells = rh.numScreenVertices();
+        r.nets = rh.numNets();
+        r.pins = static_cast<std::int64_t>(rh.pins.size());
+        r.li_est = loadImbalance(rankLoads(workload.pixel_load, a.pixel_rank, k));
+        if (!intersections.empty()) {
+          double lost = 0.0;
+          r.li_true = loadImbalance(rankLoads(intersections, a.pixel_rank, k, &lost));
+          r.lost_samples = static_cast<std::int64_t>(lost);
+        }
+        r.tvoc_bytes = totalVolumeOfCommunication(plan, setup.clustering);
+        for (ClusterId c = 0; c < setup.clustering.numClusters(); ++c) {
+          const auto covered = coverage.of(c);
+          if (covered.empty()) continue;
+          r.visible_bytes += setup.clustering.clusters[c].bytes;
+          if (std::find(covered.begin(), covered.end(), setup.owner[c]) != covered.end())
+            r.local_bytes += setup.clustering.clusters[c].bytes;
+        }
+        r.km1 = a.km1;
+        r.t_wlc = t_wlc;
+        r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid ? 0.0 : t_hf;
+        r.t_hp = a.t_hp;
+        records.push_back(r);
+      }
+    }
+  }
+  return records;
+}
+
+void printJson(std::ostream& out, const SimulationRecord& r) {
+  const auto flags = out.flags();
+  const auto precision = out.precision();
+  out << std::setprecision(6);
+  out << "{\"frame\":" << r.frame << ",\"K\":" << r.k << ",\"model\":\"" << modelName(r.model) << "\",\"scheme\":\""
+      << workloadSchemeName(r.scheme) << "\",\"azimuth\":" << r.azimuth << ",\"g\":" << r.g
+      << ",\"screen_cells\":" << r.screen_cells << ",\"nets\":" << r.nets << ",\"pins\":" << r.pins
+      << ",\"li_est\":" << r.li_est << ",\"li_true\":";
+  if (r.li_true >= 0.0) out << r.li_true;
+  else out << "null";
+  out << ",\"lost_samples\":" << r.lost_samples << ",\"tvoc_bytes\":" << r.tvoc_bytes << ",\"visible_bytes\":" << r.visible_bytes
+      << ",\"local_bytes\":" << r.local_bytes << ",\"km1\":";
+  if (r.km1 >= 0) out << r.km1;
+  else out << "null";
+  out << ",\"t_wlc\":" << r.t_wlc << ",\"t_hf\":" << r.t_hf << ",\"t_hp\":" << r.t_hp << "}\n";
+  out.flags(flags);
+  out.precision(precision);
+}
+
+}  // namespace remap

@@ -1,0 +1,78 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The remap for K virtual processors in one process, no MPI: the engine behind `pvr --simulate K`.
+// Once: K chunks → clusters → static distribution. Per frame f (camera fitted at azimuth
+// AZ + f·DEG, the given elevation and zoom): optionally one full render counting ray-cell
+// intersections (the true load and the exact scheme's input); then per scheme the work load, the
+// screen grid and the remapping hypergraph; then per model the screen assignment and its metrics.
+// Records carry the per-frame cost of each step: t_wlc (work load), t_hf (grid + hypergraph
+// formation), t_hp (partitioning / stripes + matching).
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <vector>
+
+#include "remap/clusters.h"
+#include "remap/distribution.h"
+#include "remap/models.h"
+#include "remap/workload.h"
+#include "renderer/camera.h"
+
+namespace remap {
+
+struct SimulationOptions {
+  Rank k = 4;
+  int frames = 1;
+  double rotate_deg = 30.0;
+  pvr::ViewAngles view;  // frame 0
+  int width = 800, height = 800;
+  std::vector<Model> models{Model::kHp1, Model::kHp2, Model::kJagged};
+  std::vector<WorkloadScheme> schemes{WorkloadScheme::kInsideOutside};
+  int target_cells = 450;
+  bool refine_grid = true;
+  ClusterOptions clusters;
+  Distribution distribution = Distribution::kSca;
+  ModelOptions model;
+  bool true_load = true;   // render each frame for li_true (needed by the exact scheme)
+  bool warm_starts = true;  // hp1 also refines hp2's and the grid-snapped jagged solution (models.h),
+                            // computed even when not requested; its t_hp then includes their time
+};
+
+struct SimulationRecord {
+  int frame = 0;
+  Rank k = 0;
+  Model model = Model::kHp1;
+  WorkloadScheme scheme = WorkloadScheme::kInsideOutside;
+  double azimuth = 0.0;
+  int g = 0;                       // screen-cell side in pixels
+  std::int64_t screen_cells = 0;   // loaded screen cells (hypergraph vertices without processors)
+  std::int64_t nets = 0;
+  std::int64_t pins = 0;           // screen pins; hp1 adds one processor pin per net on top
+  double li_est = 0.0;
+  double li_true = -1.0;           // < 0: not measured
+  std::int64_t lost_samples = 0;   // true intersections on pixels no rank renders (estimate missed them)
+  std::int64_t tvoc_bytes = 0;
+  std::int64_t visible_bytes = 0;  // Σ bytes of the clusters some rank needs (the nets' costs)
+  std::int64_t local_bytes = 0;    // Σ bytes of the clusters whose owner renders part of them
+  std::int64_t km1 = -1;           // < 0: the model has none (jagged)
+  double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0;
+};
+
+struct SimulationSetup {
+  Clustering clustering;
+  std::vector<Rank> owner;
+  double t_cluster = 0.0;
+};
+
+// The view-independent part alone (for callers that run many simulations on one clustering).
+SimulationSetup prepareSimulation(const pvr::TetMesh& mesh, const SimulationOptions& options);
+std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const SimulationOptions& options,
+                                       const SimulationSetup& setup);
+std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const SimulationOptions& options);
+
+// One JSON object on one line; li_true and km1 are null when not measured.
+void printJson(std::ostream& out, const SimulationRecord& record);
+
+}  // namespace remap

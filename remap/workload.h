@@ -1,0 +1,56 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The view-dependent work load (thesis §3.3.2, equation 3.2). The load of a cluster C is the
+// screen area, in pixels, of the front-facing faces of its cells:
+//   Load(C) = Σ_{cells c ∈ C} Σ_{faces f of c, n_f · d < 0} area_px(f)
+// which is Σ_c (projected area of c) = the expected number of ray-cell intersections of C when one
+// ray goes through each pixel centre, i.e. what the renderer's sample counter measures. The load is
+// spread uniformly over the cluster's footprint, which each scheme estimates differently:
+//   kClusterBox    the box around the projection of all the cluster's nodes;
+//   kCellBox       the union of the boxes of its external front-facing faces (faces whose
+//                  neighbour is in another cluster or outside the mesh);
+//   kInsideOutside the exact pixel coverage of those faces (the cluster's true projection);
+//   kExact         the inside-outside footprint for the pins, but the load image is the renderer's
+//                  true per-pixel ray-cell intersection count (the reference).
+// A cluster whose footprint holds no pixel centre puts its load on the pixel under its projected
+// centroid (when on screen), so that Σ pixel load = Σ Load(C) for the estimating schemes.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "remap/clusters.h"
+#include "renderer/camera.h"
+#include "renderer/render.h"
+
+namespace remap {
+
+enum class WorkloadScheme { kClusterBox, kCellBox, kInsideOutside, kExact };
+
+// "cluster-box", "cell-box", "inside-outside", "exact"; throws std::invalid_argument.
+WorkloadScheme parseWorkloadScheme(const std::string& name);
+const char* workloadSchemeName(WorkloadScheme s);
+
+struct Workload {
+  int width = 0, height = 0;
+  WorkloadScheme scheme = WorkloadScheme::kInsideOutside;
+  std::vector<double> cluster_load;           // Load(C), pixels
+  std::vector<std::int64_t> span_offsets{0};  // footprint of cluster c: spans[span_offsets[c] .. [c+1])
+  std::vector<pvr::PixelSpan> spans;          // sorted, disjoint per cluster
+  std::vector<double> pixel_load;             // width × height, row-major, row 0 at the top
+
+  std::span<const pvr::PixelSpan> footprint(ClusterId c) const {
+    return {spans.data() + span_offsets[c], static_cast<size_t>(span_offsets[c + 1] - span_offsets[c])};
+  }
+  double totalPixelLoad() const;
+};
+
+// `intersections` (width × height, from pvr::render with count_intersections) is needed by kExact
+// only. Throws std::invalid_argument when kExact has no or wrongly sized intersections.
+Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering, const pvr::Camera& camera,
+                         WorkloadScheme scheme, std::span<const std::uint32_t> intersections = {});
+
+}  // namespace remap

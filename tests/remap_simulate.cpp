@@ -1,0 +1,108 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// A stop-gap driver for remap::simulate until `pvr --simulate K` is wired up: runs the remap for K
+// virtual processors on the default scene or a PLOT3D dataset and prints one JSON line per frame
+// and model, then the per-model averages on stderr. Arguments are key=value:
+//   mesh=default|comb|bluntfin  k=4  frames=12  rotate=30  az=0  el=0  size=800
+//   models=hp1,hp2,jagged,jagged-grid  scheme=inside-outside  cells=450  clusters=100  dist=sca  eps=0.05
+//   truth=1  refine=1  vw=1  ew=FA  preset=default|fast|quality  seed=1  fm=0  lp=4  warm=1
+//   tries=4 kp=2 bfm=1 (partitioner knobs, 0 = preset)
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "remap/simulate.h"
+#include "renderer/generators.h"
+#include "renderer/mesh_io.h"
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::map<std::string, std::string> a{{"mesh", "default"}, {"k", "4"}, {"frames", "12"}, {"rotate", "30"},
+                                         {"az", "0"}, {"el", "0"}, {"size", "800"}, {"models", "hp1,hp2,jagged"},
+                                         {"scheme", "inside-outside"}, {"cells", "450"}, {"clusters", "100"},
+                                         {"dist", "sca"}, {"eps", "0.05"}, {"truth", "1"}, {"refine", "1"},
+                                         {"vw", "1"}, {"ew", "FA"}, {"preset", "fast"}, {"seed", "1"}, {"fm", "0"}, {"lp", "4"}, {"tries", "4"}, {"kp", "2"}, {"bfm", "1"}, {"warm", "1"}};
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      const auto eq = arg.find('=');
+      if (eq == std::string::npos || !a.count(arg.substr(0, eq))) {
+        std::cerr << "remap_simulate: bad argument '" << arg << "' (key=value, keys as in the source header)\n";
+        return 2;
+      }
+      a[arg.substr(0, eq)] = arg.substr(eq + 1);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    pvr::TetMesh mesh;
+    const std::filesystem::path dir = std::filesystem::path(PVR_SHARED_DIR) / "datasets" / "plot3d";
+    if (a["mesh"] == "default") mesh = pvr::makeDefaultScene();
+    else if (a["mesh"] == "comb") mesh = pvr::readMesh({dir / "combxyz.bin", dir / "combq.bin", ""});
+    else if (a["mesh"] == "bluntfin") mesh = pvr::readMesh({dir / "bluntfinxyz.bin", dir / "bluntfinq.bin", ""});
+    else mesh = pvr::readMesh({a["mesh"], "", ""});
+    remap::SimulationOptions o;
+    o.k = std::stoi(a["k"]);
+    o.frames = std::stoi(a["frames"]);
+    o.rotate_deg = std::stod(a["rotate"]);
+    o.view.azimuth = std::stod(a["az"]);
+    o.view.elevation = std::stod(a["el"]);
+    o.width = o.height = std::stoi(a["size"]);
+    o.models.clear();
+    for (const auto& m : split(a["models"])) o.models.push_back(remap::parseModel(m));
+    o.schemes.clear();
+    for (const auto& s : split(a["scheme"])) o.schemes.push_back(remap::parseWorkloadScheme(s));
+    o.target_cells = std::stoi(a["cells"]);
+    o.clusters.clusters_per_chunk = std::stoi(a["clusters"]);
+    o.clusters.vertex = remap::parseVertexWeighting(a["vw"]);
+    o.clusters.edge = remap::parseEdgeWeighting(a["ew"]);
+    o.distribution = remap::parseDistribution(a["dist"]);
+    o.model.epsilon = std::stod(a["eps"]);
+    o.true_load = a["truth"] != "0";
+    o.model.preset = hgp::parsePreset(a["preset"]).value_or(hgp::Preset::Default);
+    o.model.seed = std::stoull(a["seed"]);
+    o.model.fm_passes = std::stoi(a["fm"]);
+    o.model.lp_passes = std::stoi(a["lp"]);
+    o.model.initial_tries = std::stoi(a["tries"]);
+    o.model.kway_passes = std::stoi(a["kp"]);
+    o.model.bisection_fm_passes = std::stoi(a["bfm"]);
+    o.warm_starts = a["warm"] != "0";
+    o.refine_grid = a["refine"] != "0";
+    const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
+    std::cerr << "mesh " << mesh.numCells() << " cells (load " << t_load << " s), " << setup.clustering.numClusters()
+              << " clusters (" << setup.clustering.disconnected_found << " disconnected, "
+              << setup.clustering.gathered_clusters << " gathered) in " << setup.t_cluster << " s\n";
+    const auto records = remap::simulate(mesh, o, setup);
+    struct Sum { double li_est = 0, li_true = 0, tvoc = 0, vis = 0, local = 0, t_hp = 0, t_wlc = 0, t_hf = 0, cells = 0, nets = 0; int n = 0; };
+    std::map<std::string, Sum> sums;
+    for (const auto& r : records) {
+      remap::printJson(std::cout, r);
+      Sum& s = sums[std::string(remap::modelName(r.model)) + "/" + remap::workloadSchemeName(r.scheme)];
+      s.vis += r.visible_bytes, s.local += r.local_bytes, s.li_est += r.li_est, s.li_true += r.li_true, s.tvoc += r.tvoc_bytes, s.t_hp += r.t_hp;
+      s.t_wlc += r.t_wlc, s.t_hf += r.t_hf, s.cells += r.screen_cells, s.nets += r.nets, ++s.n;
+    }
+    for (const auto& [name, s] : sums) {
+      std::cerr << name << " K=" << o.k << ": li_est " << s.li_est / s.n << " li_true " << s.li_true / s.n
+                << " tvoc_MB " << s.tvoc / s.n / 1e6 << " visible_MB " << s.vis / s.n / 1e6
+                << " local_MB " << s.local / s.n / 1e6 << " t_wlc " << s.t_wlc / s.n << " t_hf " << s.t_hf / s.n
+                << " t_hp " << s.t_hp / s.n << " cells " << s.cells / s.n << " nets " << s.nets / s.n << "\n";
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "remap_simulate: " << e.what() << "\n";
+    return 1;
+  }
+}

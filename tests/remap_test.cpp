@@ -1,0 +1,375 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The remap layer: clusters partition the mesh, disconnected clusters are split, the Hungarian
+// matching is optimal, the one-phase km1 equals the migration volume measured from the pixels,
+// every cluster reaches every processor whose region it covers, jagged regions are balanced, and
+// the simulation runs end to end on the default scene (and on the Combustion chamber when the
+// shared datasets are present).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "partitioner/metrics.h"
+#include "remap/chunks.h"
+#include "remap/cluster_data.h"
+#include "remap/clusters.h"
+#include "remap/distribution.h"
+#include "remap/matching.h"
+#include "remap/metrics.h"
+#include "remap/models.h"
+#include "remap/remap_hypergraph.h"
+#include "remap/screen_grid.h"
+#include "remap/simulate.h"
+#include "remap/workload.h"
+#include "renderer/generators.h"
+#include "renderer/mesh_io.h"
+
+using namespace remap;
+
+namespace {
+
+const pvr::TetMesh& scene() {
+  static const pvr::TetMesh mesh = pvr::makeDefaultScene({1.0, 6});
+  return mesh;
+}
+
+struct Frame {
+  Clustering clustering;
+  std::vector<Rank> owner;
+  Workload workload;
+  ScreenGrid grid;
+  RemapHypergraph rh;
+};
+
+Frame makeFrame(const pvr::TetMesh& mesh, Rank k, WorkloadScheme scheme, int size, int clusters_per_chunk,
+                Distribution distribution = Distribution::kSca, pvr::ViewAngles view = {30, 20, 1}) {
+  Frame f;
+  ClusterOptions co;
+  co.clusters_per_chunk = clusters_per_chunk;
+  f.clustering = buildClusters(mesh, Chunks(mesh.numCells(), k), co);
+  f.owner = distributeClusters(f.clustering, k, distribution);
+  const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), size, size, view);
+  f.workload = computeWorkload(mesh, f.clustering, camera, scheme);
+  f.grid = adaptiveGrid(size, size, f.workload.pixel_load, 450, true);
+  f.rh = buildRemapHypergraph(f.workload, f.grid, f.clustering);
+  return f;
+}
+
+pvr::Vec3 centroid(const pvr::TetMesh& mesh, pvr::CellId c) {
+  pvr::Vec3 s;
+  for (pvr::NodeId v : mesh.cellNodes(c)) s = s + mesh.position(v);
+  return 0.25 * s;
+}
+
+}  // namespace
+
+TEST_CASE("Chunks are contiguous cell ranges of almost equal size") {
+  const Chunks chunks(10, 4);
+  CHECK(chunks.count() == 4);
+  CHECK(chunks.begin(0) == 0);
+  CHECK(chunks.end(3) == 10);
+  for (Rank p = 0; p < 4; ++p) {
+    CHECK(chunks.size(p) >= 2);
+    CHECK(chunks.size(p) <= 3);
+    for (pvr::CellId c = chunks.begin(p); c < chunks.end(p); ++c) CHECK(chunks.chunkOf(c) == p);
+  }
+  CHECK_THROWS_AS(Chunks(10, 0), std::invalid_argument);
+}
+
+TEST_CASE("Clusters cover every cell exactly once under all six weighting schemes") {
+  const pvr::TetMesh& mesh = scene();
+  const Chunks chunks(mesh.numCells(), 3);
+  for (VertexWeighting vw : {VertexWeighting::kUnit, VertexWeighting::kCellArea, VertexWeighting::kCellVolume}) {
+    for (EdgeWeighting ew : {EdgeWeighting::kUnit, EdgeWeighting::kFaceArea}) {
+      CAPTURE(vertexWeightingName(vw));
+      CAPTURE(edgeWeightingName(ew));
+      ClusterOptions co;
+      co.clusters_per_chunk = 20;
+      co.vertex = vw;
+      co.edge = ew;
+      const Clustering cl = buildClusters(mesh, chunks, co);
+      CHECK(checkClustering(mesh, chunks, cl) == "");
+      CHECK(cl.numClusters() >= 3 * 20);
+      CHECK(cl.numClusters() <= 3 * 20 + 3);
+      // After elimination at most the one gathered cluster per chunk may be disconnected.
+      std::vector<int> disconnected(3, 0);
+      for (ClusterId c = 0; c < cl.numClusters(); ++c)
+        if (componentCount(mesh, cl, c) > 1) ++disconnected[cl.clusters[c].chunk];
+      for (int d : disconnected) CHECK(d <= 1);
+    }
+  }
+}
+
+TEST_CASE("Disconnected clusters are split and their smaller components gathered into one cluster per chunk") {
+  pvr::BoxMeshOptions bo;
+  bo.nx = 8;
+  bo.ny = 2;
+  bo.nz = 2;
+  const pvr::TetMesh mesh = pvr::makeBoxMesh(bo);
+  const Chunks chunks(mesh.numCells(), 1);
+  // Label by the parity of the x slab: two clusters of four slabs each, none of them touching.
+  std::vector<ClusterId> labels(mesh.numCells());
+  for (pvr::CellId c = 0; c < mesh.numCells(); ++c)
+    labels[c] = static_cast<int>(std::floor(centroid(mesh, c).x * 8)) % 2;
+  const Clustering unsplit = finishClustering(mesh, chunks, labels, false);
+  REQUIRE(unsplit.numClusters() == 2);
+  CHECK(componentCount(mesh, unsplit, 0) == 4);
+
+  const Clustering cl = finishClustering(mesh, chunks, labels, true);
+  CHECK(checkClustering(mesh, chunks, cl) == "");
+  CHECK(cl.disconnected_found == 2);
+  CHECK(cl.gathered_clusters == 1);
+  REQUIRE(cl.numClusters() == 3);
+  CHECK(componentCount(mesh, cl, 0) == 1);
+  CHECK(componentCount(mesh, cl, 1) == 1);
+  // The gathered cluster holds the six smaller slabs (here they touch, so it is even connected).
+  CHECK(cl.clusters[2].cells.size() == 6 * cl.clusters[0].cells.size());
+  // Bytes follow the documented formula.
+  CHECK(cl.clusters[0].bytes == kNodeBytes * cl.clusters[0].nodes + kCellBytes * 20);
+}
+
+TEST_CASE("NCA keeps clusters with their chunk and SCA respects the cap and balances face area") {
+  const pvr::TetMesh& mesh = scene();
+  const Rank k = 5;
+  ClusterOptions co;
+  co.clusters_per_chunk = 12;
+  const Clustering cl = buildClusters(mesh, Chunks(mesh.numCells(), k), co);
+  const auto nca = distributeClusters(cl, k, Distribution::kNca);
+  for (ClusterId c = 0; c < cl.numClusters(); ++c) CHECK(nca[c] == cl.clusters[c].chunk);
+  const auto sca = distributeClusters(cl, k, Distribution::kSca);
+  std::vector<int> count(k, 0);
+  std::vector<double> area(k, 0.0);
+  for (ClusterId c = 0; c < cl.numClusters(); ++c) ++count[sca[c]], area[sca[c]] += cl.clusters[c].face_area_sum;
+  const int cap = (cl.numClusters() + k - 1) / k;
+  for (Rank p = 0; p < k; ++p) CHECK(count[p] <= cap);
+  CHECK(loadImbalance(area) < 0.1);
+}
+
+TEST_CASE("Equation 6.1 puts the mean of the best and worst screen-cell counts of a square at the target") {
+  for (double n : {100.0, 300.0, 750.0}) {
+    for (int c : {50, 450, 10000}) {
+      const double g = granularity(n * n, c);
+      const double best = n * n / (g * g), worst = (n - 2) * (n - 2) / (g * g) + (4 * n - 8) / g + 4;
+      CAPTURE(n);
+      CAPTURE(c);
+      CHECK((best + worst) / 2 == doctest::Approx(c).epsilon(1e-9));
+    }
+  }
+}
+
+TEST_CASE("The adaptive grid aims at the target number of loaded screen cells") {
+  for (int target : {100, 450, 10000}) {
+    const Frame f = makeFrame(scene(), 4, WorkloadScheme::kInsideOutside, 400, 20);
+    const ScreenGrid grid = adaptiveGrid(400, 400, f.workload.pixel_load, target, true);
+    const double loaded = loadedCells(grid, f.workload.pixel_load);
+    CAPTURE(target);
+    CHECK(loaded > 0.7 * target);
+    CHECK(loaded < 1.3 * target);
+  }
+}
+
+TEST_CASE("The Hungarian matching agrees with brute force on small random matrices") {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + trial % 6;
+    std::vector<std::vector<std::int64_t>> w(n, std::vector<std::int64_t>(n));
+    for (auto& row : w)
+      for (auto& x : row) x = static_cast<std::int64_t>(rng() % (trial % 2 ? 5 : 1000));
+    std::vector<Rank> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    std::int64_t best = -1;
+    do best = std::max(best, matchingWeight(w, perm));
+    while (std::next_permutation(perm.begin(), perm.end()));
+    const std::vector<Rank> m = maxWeightMatching(w);
+    std::vector<Rank> sorted = m;
+    std::sort(sorted.begin(), sorted.end());
+    for (int i = 0; i < n; ++i) CHECK(sorted[i] == i);
+    CHECK(matchingWeight(w, m) == best);
+  }
+}
+
+TEST_CASE("The one-phase km1 equals the total volume of communication measured from the pixels") {
+  for (WorkloadScheme scheme : {WorkloadScheme::kInsideOutside, WorkloadScheme::kClusterBox, WorkloadScheme::kCellBox}) {
+    for (Rank k : {4, 7}) {
+      CAPTURE(workloadSchemeName(scheme));
+      CAPTURE(k);
+      const Frame f = makeFrame(scene(), k, scheme, 200, 20);
+      const ScreenAssignment a = runHp1(f.rh, f.owner, k, {});
+      const auto plan = migrationPlan(clusterCoverage(f.workload, a.pixel_rank, k), f.owner);
+      CHECK(a.km1 == totalVolumeOfCommunication(plan, f.clustering));
+      // and the partitioner's figure is the from-scratch km1 of the one-phase hypergraph
+      const hgp::Hypergraph hg = toOnePhaseHypergraph(f.rh, f.owner, k);
+      std::vector<hgp::PartId> parts(hg.numVertices());
+      for (hgp::VertexId v = 0; v < f.rh.numScreenVertices(); ++v) parts[v] = a.cell_rank[f.rh.vertex_cell[v]];
+      for (Rank p = 0; p < k; ++p) parts[f.rh.numScreenVertices() + p] = p;
+      CHECK(hgp::km1(hg, parts) == a.km1);
+      CHECK(loadImbalance(rankLoads(f.workload.pixel_load, a.pixel_rank, k)) < 0.15);
+    }
+  }
+}
+
+TEST_CASE("Every cluster covering a screen cell is sent to that cell's processor") {
+  const Rank k = 6;
+  const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, 20);
+  for (Model model : {Model::kHp1, Model::kHp2, Model::kJagged}) {
+    CAPTURE(modelName(model));
+    const ScreenAssignment a = model == Model::kHp1   ? runHp1(f.rh, f.owner, k, {})
+                               : model == Model::kHp2 ? runHp2(f.rh, f.owner, k, {})
+                                                      : runJagged(f.workload, f.clustering, f.owner, k);
+    const auto plan = migrationPlan(clusterCoverage(f.workload, a.pixel_rank, k), f.owner);
+    int missing = 0;
+    for (ClusterId c = 0; c < f.clustering.numClusters(); ++c) {
+      const auto to = plan.of(c);
+      auto holds = [&](Rank r) { return r == f.owner[c] || std::find(to.begin(), to.end(), r) != to.end(); };
+      for (const pvr::PixelSpan& s : f.workload.footprint(c)) {
+        for (int x = s.x0; x < s.x1; ++x) {
+          const Rank r = a.pixel_rank[static_cast<size_t>(s.y) * 200 + x];
+          if (r != kNoRank && !holds(r)) ++missing;
+          // a footprint pixel with load must belong to somebody
+          if (f.workload.pixel_load[static_cast<size_t>(s.y) * 200 + x] > 0.0 && r == kNoRank) ++missing;
+        }
+      }
+    }
+    CHECK(missing == 0);
+    if (model != Model::kJagged) {
+      // and at screen-cell level, through the hypergraph's pins
+      for (hgp::NetId n = 0; n < f.rh.numNets(); ++n) {
+        const ClusterId c = f.rh.net_cluster[n];
+        const auto to = plan.of(c);
+        for (hgp::VertexId v : f.rh.netPins(n)) {
+          const Rank r = a.cell_rank[f.rh.vertex_cell[v]];
+          CHECK((r == f.owner[c] || std::find(to.begin(), to.end(), r) != to.end()));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("Jagged partitioning gives K regions with balanced load") {
+  for (Rank k : {4, 12}) {
+    CAPTURE(k);
+    const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 256, 10);
+    const ScreenAssignment a = runJagged(f.workload, f.clustering, f.owner, k);
+    std::set<Rank> ranks(a.pixel_rank.begin(), a.pixel_rank.end());
+    CHECK(ranks.size() == static_cast<size_t>(k));
+    CHECK(*ranks.begin() == 0);
+    const auto loads = rankLoads(f.workload.pixel_load, a.pixel_rank, k);
+    for (double l : loads) CHECK(l > 0.0);
+    CHECK(loadImbalance(loads) < 0.25);
+  }
+  CHECK(jaggedStripes(12) == 3);
+  CHECK(jaggedStripes(7) == 1);
+  const std::vector<double> load{1, 1, 1, 1, 4};
+  CHECK(cutByLoad(load, 2) == std::vector<int>{0, 4, 5});
+}
+
+TEST_CASE("The simulation runs on the default scene with every model and the exact scheme") {
+  SimulationOptions o;
+  o.k = 4;
+  o.frames = 2;
+  o.width = o.height = 128;
+  o.target_cells = 200;
+  o.clusters.clusters_per_chunk = 20;
+  o.schemes = {WorkloadScheme::kInsideOutside, WorkloadScheme::kExact};
+  const auto records = simulate(scene(), o);
+  REQUIRE(records.size() == 2 * 2 * 3);
+  std::ostringstream json;
+  for (const auto& r : records) {
+    printJson(json, r);
+    CHECK(r.li_true >= 0.0);
+    CHECK(r.screen_cells > 0);
+    if (r.model == Model::kHp1) CHECK(r.km1 == r.tvoc_bytes);
+    if (r.model == Model::kJagged) CHECK(r.km1 < 0);
+  }
+  const std::string text = json.str();
+  CHECK(text.find("\"model\":\"jagged\"") != std::string::npos);
+  CHECK(text.find("\"li_true\":null") == std::string::npos);
+  CHECK(std::count(text.begin(), text.end(), '\n') == 12);
+}
+
+TEST_CASE("On the Combustion chamber one-phase km1 equals TVoC and the load is balanced") {
+  const std::filesystem::path dir = std::filesystem::path(PVR_SHARED_DIR) / "datasets" / "plot3d";
+  if (!std::filesystem::exists(dir / "combxyz.bin")) {
+    MESSAGE("no Combustion chamber in " << dir.string() << ": skipped");
+    return;
+  }
+  const pvr::TetMesh mesh = pvr::readMesh({dir / "combxyz.bin", dir / "combq.bin", ""});
+  SimulationOptions o;
+  o.k = 8;
+  o.width = o.height = 400;
+  o.models = {Model::kHp1, Model::kJagged};
+  const auto records = simulate(mesh, o);
+  REQUIRE(records.size() == 2);
+  for (const auto& r : records) {
+    CAPTURE(modelName(r.model));
+    CHECK(r.li_est < 0.1);
+    CHECK(r.li_true >= 0.0);
+    CHECK(r.li_true < 0.3);
+    if (r.model == Model::kHp1) CHECK(r.km1 == r.tvoc_bytes);
+  }
+}
+
+TEST_CASE("Warm-started one-phase TVoC is at most the two-phase TVoC at equal epsilon") {
+  for (Rank k : {4, 8}) {
+    CAPTURE(k);
+    const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, 20);
+    const ScreenAssignment two = runHp2(f.rh, f.owner, k, {});
+    const ScreenAssignment jag = runJagged(f.workload, f.clustering, f.owner, k);
+    const std::vector<std::vector<Rank>> starts{two.cell_rank,
+                                                snapToGrid(f.grid, jag.pixel_rank, f.workload.pixel_load, k)};
+    const ScreenAssignment one = runHp1(f.rh, f.owner, k, {}, starts);
+    auto tvoc = [&](const ScreenAssignment& a) {
+      return totalVolumeOfCommunication(migrationPlan(clusterCoverage(f.workload, a.pixel_rank, k), f.owner),
+                                        f.clustering);
+    };
+    CHECK(one.km1 == tvoc(one));
+    CHECK(tvoc(one) <= tvoc(two));
+    // both within the same balance bound on the hypergraph's integer loads
+    const hgp::Hypergraph hg = toOnePhaseHypergraph(f.rh, f.owner, k);
+    std::vector<hgp::PartId> parts(hg.numVertices());
+    for (hgp::VertexId v = 0; v < f.rh.numScreenVertices(); ++v) parts[v] = one.cell_rank[f.rh.vertex_cell[v]];
+    for (Rank p = 0; p < k; ++p) parts[f.rh.numScreenVertices() + p] = p;
+    CHECK(hgp::isFeasible(hg, parts, k, ModelOptions{}.epsilon));
+  }
+}
+
+TEST_CASE("Jagged-grid cuts only on screen-grid lines") {
+  const Rank k = 6;
+  const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, 10);
+  const ScreenAssignment a = runJagged(f.workload, f.clustering, f.owner, k, f.grid.g);
+  CHECK(a.model == Model::kJaggedGrid);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 1; x < 200; ++x)
+      if (a.pixel_rank[y * 200 + x] != a.pixel_rank[y * 200 + x - 1]) CHECK(x % f.grid.g == 0);
+}
+
+TEST_CASE("Cluster data holds local nodes and cells, the neighbour cluster of every face, and its byte count") {
+  const pvr::TetMesh& mesh = scene();
+  const Chunks chunks(mesh.numCells(), 2);
+  ClusterOptions co;
+  co.clusters_per_chunk = 8;
+  const Clustering cl = buildClusters(mesh, chunks, co);
+  for (ClusterId c = 0; c < cl.numClusters(); c += 3) {
+    const ClusterData d = extractClusterData(mesh, cl, c);
+    CHECK(d.bytes() == cl.clusters[c].bytes);
+    CHECK(d.cells.mesh.numCells() == static_cast<pvr::CellId>(cl.clusters[c].cells.size()));
+    for (pvr::CellId l = 0; l < d.cells.mesh.numCells(); ++l) {
+      for (int f = 0; f < 4; ++f) {
+        const ClusterId across = d.neighbor_cluster[l][f];
+        const bool local_neighbor = d.cells.mesh.neighbor(l, f) != pvr::kNoCell;
+        // a face inside the cluster names the cluster; a cut face names another one
+        CHECK((local_neighbor ? across == c : across != c));
+        if (d.cells.cut_neighbors[l][f] != pvr::kNoCell) CHECK(across == cl.cluster_of_cell[d.cells.cut_neighbors[l][f]]);
+      }
+    }
+  }
+  CHECK_THROWS_AS(extractClusterData(mesh, cl, cl.numClusters()), std::invalid_argument);
+}
