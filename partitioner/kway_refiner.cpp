@@ -135,6 +135,8 @@ Weight kwayFm(PartitionedHypergraph& phg, Weight max_part_weight, int passes, in
   };
   std::vector<Step> log;
   std::vector<VertexId> boundary;
+  std::vector<std::uint32_t> rated_at(n, 0);
+  std::uint32_t move_stamp = 0;
   const Weight initial = phg.km1();
   // Neighbours are re-rated after a move only through nets this small; larger nets leave stale
   // keys that are corrected when the vertex reaches the top of the queue.
@@ -191,10 +193,18 @@ Weight kwayFm(PartitionedHypergraph& phg, Weight max_part_weight, int passes, in
       } else if (log.size() - best_prefix > static_cast<std::size_t>(stop_moves)) {
         break;
       }
+      // Only nets whose pin count in `from` fell to 0 or 1, or in `to` rose to 1 or 2, change a
+      // neighbour's gains; each neighbour is re-rated once per move.
+      const PartId from = log.back().from;
+      ++move_stamp;
       for (NetId e : hg.nets(v)) {
         if (hg.netSize(e) > kUpdateNetSize) continue;
+        if (phg.pinCount(e, from) > 1 && phg.pinCount(e, m.to) > 2) continue;
         for (VertexId u : hg.pins(e))
-          if (!locked[u] && !hg.isFixed(u)) rate(u);
+          if (!locked[u] && !hg.isFixed(u) && rated_at[u] != move_stamp) {
+            rated_at[u] = move_stamp;
+            rate(u);
+          }
       }
     }
     queue.clear();
