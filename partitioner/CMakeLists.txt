@@ -18,6 +18,7 @@ add_library(partitioner
   community_detection.cpp
   max_flow.cpp
   flow_refiner.cpp
+  assignment.cpp
   partitioner.cpp
 )
 add_library(pvr::partitioner ALIAS partitioner)

@@ -32,12 +32,12 @@ const char* presetName(Preset preset) {
 void Options::applyPreset() {
   struct Knobs {
     int initial_tries, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes, kway_vcycles, flow_rounds,
-        communities, kway_flow_rounds;
+        communities, kway_flow_rounds, relabel_start;
     VertexId contraction_limit;
   };
-  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, -1, -1, -1, 200}
-                      : preset == Preset::Default ? Knobs{20, 4, 250, -1, 1, 4, 1, 2, 1, -1, 320}
-                                                  : Knobs{30, 6, 400, 1, 3, 6, 2, 3, 1, 2, 320};
+  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, -1, -1, -1, -1, 200}
+                      : preset == Preset::Default ? Knobs{20, 4, 250, -1, 1, 4, 1, 2, 1, -1, 1, 320}
+                                                  : Knobs{30, 6, 400, 1, 3, 6, 2, 3, 1, 2, 1, 320};
   auto fill = [](auto& knob, auto value) {
     if (knob == 0) knob = value;
   };
@@ -52,6 +52,7 @@ void Options::applyPreset() {
   fill(flow_rounds, knobs.flow_rounds);
   fill(communities, knobs.communities);
   fill(kway_flow_rounds, knobs.kway_flow_rounds);
+  fill(relabel_start, knobs.relabel_start);
 }
 
 void Options::validate() const {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "partitioner/assignment.h"
 #include "partitioner/community_detection.h"
 #include "partitioner/kway_flows.h"
 #include "partitioner/kway_refiner.h"
@@ -37,6 +38,80 @@ std::string provablyInfeasible(const Hypergraph& hg, PartId k, Weight bound) {
   return {};
 }
 
+constexpr std::size_t kMaxPinCounts = std::size_t{1} << 27;
+
+bool kwayStateFits(const Hypergraph& hg, PartId k) {
+  return static_cast<std::size_t>(std::max<NetId>(1, hg.numNets())) * static_cast<std::size_t>(k) <= kMaxPinCounts;
+}
+
+// Rebalancing when needed, then multilevel K-way cycles (or plain label propagation), then
+// pairwise flows, as the options say.
+void refineKway(const Hypergraph& hg, const Options& options, const RecursionTargets& targets, Random& rng,
+                std::vector<PartId>& parts) {
+  const PartId k = options.k;
+  if (!isFeasible(hg, parts, k, options.epsilon)) {
+    PartitionedHypergraph phg(hg, k, std::move(parts));
+    rebalance(phg, targets.max_part_weight);
+    parts = phg.parts();
+  }
+  if (options.kway_vcycles > 0) {
+    for (int c = 0; c < options.kway_vcycles; ++c) kwayVcycle(hg, k, parts, targets.max_part_weight, options, rng);
+  } else if (options.kway_passes > 0) {
+    PartitionedHypergraph phg(hg, k, std::move(parts));
+    kwayRefine(phg, targets.max_part_weight, options.kway_passes, rng);
+    parts = phg.parts();
+  }
+  if (options.kway_flow_rounds > 0)
+    kwayFlowRefine(hg, k, parts, targets.max_part_weight, options.kway_flow_rounds, rng);
+}
+
+// Recursive bisection, then the K-way refinement the options ask for.
+std::vector<PartId> partitionKway(const Hypergraph& hg, Options options, const RecursionTargets& targets,
+                                  Random& rng) {
+  const PartId k = options.k;
+  std::vector<PartId> parts(hg.numVertices(), 0);
+  std::vector<VertexId> identity(hg.numVertices());
+  for (VertexId v = 0; v < hg.numVertices(); ++v) identity[v] = v;
+  std::vector<PartId> communities;
+  if (options.communities > 0) communities = detectCommunities(hg, CommunityOptions{}, rng);
+  recursiveBisection(hg, identity, communities, 0, k, targets, options, rng, parts);
+
+  // K-way state holds a pin count per (net, part); past this size the recursive bisection's
+  // partition is returned as it is (only for K far above |V|, where most parts stay empty).
+  if (!kwayStateFits(hg, k)) return parts;
+  refineKway(hg, options, targets, rng, parts);
+  return parts;
+}
+
+// A second start for hypergraphs with fixed vertices. Recursive bisection must put the parts
+// below ⌊K/2⌋ on one side, so which fixed labels share a side is decided by their numbers, not by
+// the hypergraph. Here every vertex is first partitioned as if free; then each fixed label f is
+// given the part j that maximizes W(f, j) = Σ c(n) over nets n of f's vertices that part j
+// already touches (an exact maximum-weight assignment), the fixed vertices are moved home, and
+// the K-way refinement repairs the rest. This is the two-phase model's matching, applied inside
+// a one-phase partitioner.
+std::vector<PartId> relabeledFreeStart(const Hypergraph& hg, const Options& options, const RecursionTargets& targets,
+                                       Random& rng) {
+  const PartId k = options.k;
+  Hypergraph free = hg;
+  free.setFixedParts({});
+  std::vector<PartId> parts = partitionKway(free, options, targets, rng);
+  const PartitionedHypergraph phg(free, k, parts);
+  std::vector<std::vector<Weight>> affinity(k, std::vector<Weight>(k, 0));
+  for (VertexId v = 0; v < hg.numVertices(); ++v) {
+    const PartId f = hg.fixedPart(v);
+    if (f == kInvalidPart) continue;
+    for (NetId n : hg.nets(v))
+      for (PartId j = 0; j < k; ++j)
+        if (phg.pinCount(n, j) - (parts[v] == j ? 1 : 0) > 0) affinity[f][j] += hg.netCost(n);
+  }
+  const std::vector<PartId> label_of_part = maxWeightAssignment(affinity);
+  for (VertexId v = 0; v < hg.numVertices(); ++v)
+    parts[v] = hg.isFixed(v) ? hg.fixedPart(v) : label_of_part[parts[v]];
+  refineKway(hg, options, targets, rng, parts);
+  return parts;
+}
+
 }  // namespace
 
 Result partition(const Hypergraph& hg, Options options) {
@@ -57,34 +132,17 @@ Result partition(const Hypergraph& hg, Options options) {
   result.parts.assign(hg.numVertices(), 0);
   if (k > 1) {
     Random rng(options.seed);
-    std::vector<VertexId> identity(hg.numVertices());
-    for (VertexId v = 0; v < hg.numVertices(); ++v) identity[v] = v;
-    std::vector<PartId> communities;
-    if (options.communities > 0) communities = detectCommunities(hg, CommunityOptions{}, rng);
-    recursiveBisection(hg, identity, communities, 0, k, targets, options, rng, result.parts);
-
-    // K-way state holds a pin count per (net, part); past this size the recursive bisection's
-    // partition is returned as it is (only for K far above |V|, where most parts stay empty).
-    constexpr std::size_t kMaxPinCounts = std::size_t{1} << 27;
-    if (static_cast<std::size_t>(std::max<NetId>(1, hg.numNets())) * static_cast<std::size_t>(k) > kMaxPinCounts) {
-      options.kway_vcycles = options.kway_passes = options.kway_flow_rounds = -1;
-    } else if (!isFeasible(hg, result.parts, k, options.epsilon)) {
-      PartitionedHypergraph phg(hg, k, std::move(result.parts));
-      rebalance(phg, targets.max_part_weight);
-      result.parts = phg.parts();
+    result.parts = partitionKway(hg, options, targets, rng);
+    if (options.relabel_start > 0 && hg.hasFixedVertices() && kwayStateFits(hg, k)) {
+      Random relabel_rng = rng.split();
+      std::vector<PartId> candidate = relabeledFreeStart(hg, options, targets, relabel_rng);
+      const bool feasible = isFeasible(hg, result.parts, k, options.epsilon);
+      const bool candidate_feasible = isFeasible(hg, candidate, k, options.epsilon);
+      if (candidate_feasible > feasible ||
+          (candidate_feasible == feasible && km1(hg, candidate) < km1(hg, result.parts)))
+        result.parts = std::move(candidate);
     }
-    if (options.kway_vcycles > 0) {
-      for (int c = 0; c < options.kway_vcycles; ++c)
-        kwayVcycle(hg, k, result.parts, targets.max_part_weight, options, rng);
-    } else if (options.kway_passes > 0) {
-      PartitionedHypergraph phg(hg, k, std::move(result.parts));
-      kwayRefine(phg, targets.max_part_weight, options.kway_passes, rng);
-      result.parts = phg.parts();
-    }
-    if (options.kway_flow_rounds > 0)
-      kwayFlowRefine(hg, k, result.parts, targets.max_part_weight, options.kway_flow_rounds, rng);
   }
-
   if (const std::string problem = validatePartition(hg, result.parts, k); !problem.empty())
     throw std::logic_error("partitioner produced an invalid partition: " + problem);
   result.km1 = km1(hg, result.parts);

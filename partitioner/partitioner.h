@@ -49,6 +49,7 @@ struct Options {
   int communities = 0;            // > 0: coarsen inside Louvain communities first
   int flow_rounds = 0;            // max-flow refinement rounds per level of each bisection
   int kway_flow_rounds = 0;       // max-flow rounds per pair of parts after recursive bisection
+  int relabel_start = 0;          // > 0: with fixed vertices, also try a free partition relabelled to them
 
   // Fills the knobs above from `preset`; called by partition() for every knob left at 0.
   void applyPreset();

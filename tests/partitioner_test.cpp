@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <string>
 
+#include "partitioner/assignment.h"
 #include "partitioner/coarsening.h"
 #include "partitioner/community_detection.h"
 #include "partitioner/flow_refiner.h"
@@ -489,4 +490,51 @@ TEST_CASE("Pairwise K-way flows reduce km1 by exactly the reported gain and keep
   CHECK(km1(hg, parts) == before - gain);
   CHECK(isFeasible(hg, parts, 4, 0.03));
   CHECK(validatePartition(hg, parts, 4) == "");
+}
+
+TEST_CASE("The relabelled free start helps when fixed labels are scattered against the recursion order") {
+  // The remap demo with its processors renamed, p -> (5p + 3) mod 8: processors that hold
+  // neighbouring clusters no longer have neighbouring part numbers.
+  const Hypergraph demo = remapDemoHypergraph(48, 32, 8, 2026);
+  std::vector<PartId> fixed(demo.fixedParts().begin(), demo.fixedParts().end());
+  for (PartId& f : fixed)
+    if (f != kInvalidPart) f = (5 * f + 3) % 8;
+  Hypergraph hg = demo;
+  hg.setFixedParts(fixed);
+  Options options;
+  options.k = 8;
+  options.relabel_start = -1;
+  const Result without = partition(hg, options);
+  options.relabel_start = 1;
+  const Result with = partition(hg, options);
+  checkResult(hg, options, with, true);
+  MESSAGE("km1 without relabelling " << without.km1 << ", with " << with.km1);
+  CHECK(with.km1 < without.km1);
+}
+
+TEST_CASE("The maximum-weight assignment equals brute force on small matrices") {
+  Random rng(4);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 1 + static_cast<int>(rng.below(6));
+    std::vector<std::vector<Weight>> w(n, std::vector<Weight>(n));
+    for (auto& row : w)
+      for (Weight& x : row) x = static_cast<Weight>(rng.below(100));
+    const std::vector<PartId> row_of_column = maxWeightAssignment(w);
+    Weight got = 0;
+    std::vector<int> used(n, 0);
+    for (int c = 0; c < n; ++c) {
+      got += w[row_of_column[c]][c];
+      ++used[row_of_column[c]];
+    }
+    for (int u : used) CHECK(u == 1);
+    std::vector<int> perm(n);
+    for (int i = 0; i < n; ++i) perm[i] = i;
+    Weight best = 0;
+    do {
+      Weight sum = 0;
+      for (int c = 0; c < n; ++c) sum += w[perm[c]][c];
+      best = std::max(best, sum);
+    } while (std::next_permutation(perm.begin(), perm.end()));
+    CHECK(got == best);
+  }
 }
