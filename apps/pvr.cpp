@@ -11,11 +11,14 @@
 // Exit codes: 0 ok; 2 bad flag or flag value (reason and usage on stderr); 1 bad input (the mesh,
 // transfer-function or image file; one line naming the file and the field) or an internal error.
 // Exceptions are caught only in main.
+#include <malloc.h>
+
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -24,6 +27,7 @@
 
 #include "apps/cli.h"
 #include "renderer/camera.h"
+#include "renderer/error_report.h"
 #include "renderer/generators.h"
 #include "renderer/image.h"
 #include "renderer/mesh_io.h"
@@ -38,6 +42,7 @@ cli::Parser makeParser() {
       "pvr",
       {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--tf FILE|PRESET] [--size WxH] [--view AZ,EL[,ZOOM]]",
        "    [--integrator midpoint|samples:N|exact] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
+       "--error-report [--report-csv FILE.csv] [--report-repeats N] [--report-ert T] (same mesh/view/size flags)",
        "--help"});
   parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, or a PLOT3D grid with --q",
                   "the built-in non-convex scene");
@@ -52,6 +57,13 @@ cli::Parser makeParser() {
   parser.addValue("", "out", "IMG", "write the image (.png or .pfm)", "no image");
   parser.addValue("", "counts", "IMG.pfm", "write the ray-cell intersections per pixel as a grey PFM");
   parser.addSwitch("", "json", "print one JSON object per frame on stdout");
+  parser.addSwitch("", "error-report",
+                   "render the first view with every integrator setting and print time and error against the "
+                   "exact-reference image (also as CSV and a log-log PNG plot beside it)");
+  parser.addValue("", "report-csv", "FILE.csv", "where --error-report writes its CSV; the plot goes to FILE.png",
+                  "beside --out, else ./error_report.csv");
+  parser.addValue("", "report-repeats", "N", "renders per setting in --error-report; the time is their median", "3");
+  parser.addValue("", "report-ert", "T", "the early-termination threshold --error-report compares with ert 1", "0.99");
   parser.addSwitch("h", "help", "print this help and exit");
   return parser;
 }
@@ -66,6 +78,10 @@ struct Settings {
   std::optional<std::string> out;
   std::optional<std::string> counts;
   bool json = false;
+  bool error_report = false;
+  std::filesystem::path report_csv = "error_report.csv";
+  int report_repeats = 3;
+  double report_ert = 0.99;
 };
 
 double parseNumber(const std::string& text, const std::string& flag) {
@@ -133,6 +149,22 @@ Settings settingsFrom(const cli::Args& args) {
       throw cli::UsageError("--counts: expected a .pfm name, got '" + *s.counts + "'");
   }
   s.json = args.has("json");
+  s.error_report = args.has("error-report");
+  if (!s.error_report && (args.has("report-csv") || args.has("report-repeats") || args.has("report-ert")))
+    throw cli::UsageError("--report-csv, --report-repeats and --report-ert need --error-report");
+  if (args.has("report-csv")) {
+    s.report_csv = args.string("report-csv", "");
+    if (s.report_csv.extension() != ".csv")
+      throw cli::UsageError("--report-csv: expected a .csv name, got '" + s.report_csv.string() + "'");
+  } else if (s.out) {
+    s.report_csv = std::filesystem::path(*s.out).parent_path() / "error_report.csv";
+  }
+  const std::int64_t repeats = args.integer("report-repeats", 3);
+  if (repeats < 1 || repeats > 100) throw cli::UsageError("--report-repeats: N must be in [1, 100]");
+  s.report_repeats = static_cast<int>(repeats);
+  s.report_ert = args.real("report-ert", 0.99);
+  if (!(s.report_ert > 0.0 && s.report_ert < 1.0)) throw cli::UsageError("--report-ert: T must be in (0, 1)");
+  if (s.error_report && s.views.size() > 1) std::cerr << "pvr: warning: --error-report renders the first view only\n";
   return s;
 }
 
@@ -169,6 +201,29 @@ std::filesystem::path frameName(const std::string& out, size_t frame, size_t fra
   return name;
 }
 
+// --error-report: table on stdout, CSV and plot beside each other.
+int errorReport(const Settings& s, const pvr::TetMesh& mesh, const std::string& mesh_name,
+                const pvr::TransferFunction& tf, bool convex) {
+  const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), s.width, s.height, s.views.front());
+  const auto settings = pvr::defaultErrorSettings(s.report_ert);
+  const pvr::ErrorReport report = pvr::runErrorReport(mesh, camera, tf, settings, s.report_repeats, convex);
+  std::filesystem::path plot = s.report_csv;
+  plot.replace_extension(".png");
+  const std::string tmp = s.report_csv.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << pvr::errorReportCsv(report);
+    if (!out.flush()) throw pvr::ImageError(s.report_csv.string() + ": cannot write the CSV");
+  }
+  std::filesystem::rename(tmp, s.report_csv);
+  pvr::errorReportPlot(report).writePng(plot);
+  std::cout << "error report: " << mesh_name << " " << mesh.numCells() << " cells, " << s.width << "x" << s.height
+            << ", view " << s.views.front().azimuth << "," << s.views.front().elevation << ", median of "
+            << s.report_repeats << " renders; errors against " << report.reference.setting.name() << "\n"
+            << pvr::errorReportTable(report) << "wrote " << s.report_csv.string() << " and " << plot.string() << "\n";
+  return cli::kExitOk;
+}
+
 int run(int argc, char** argv) {
   const cli::Parser parser = makeParser();
   const cli::Args args = parser.parse(argc, argv);
@@ -196,6 +251,7 @@ int run(int argc, char** argv) {
 
   // A property of the mesh, not of the view: decided once, outside the timed render calls.
   const bool convex = pvr::boundaryIsConvex(mesh);
+  if (s.error_report) return errorReport(s, mesh, mesh_name, tf, convex);
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
     const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), s.width, s.height, s.views[frame]);
     pvr::RenderOptions options;
@@ -259,6 +315,12 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the heap instead of returning it to the kernel: the frame's buffers
+  // (image, entry table, projected nodes) then reuse what reading the mesh freed. On the shared
+  // virtual machines we measure on a first-touch page fault costs 15-40 us, and a 800x800 frame
+  // touches some 15 MB, which was a tenth of a midpoint frame.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   try {
     return run(argc, argv);
   } catch (const cli::UsageError& e) {

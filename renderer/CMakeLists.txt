@@ -21,6 +21,8 @@ add_library(renderer
   integrator.cpp
   image.cpp
   render.cpp
+  plot.cpp
+  error_report.cpp
 )
 add_library(pvr::renderer ALIAS renderer)
 target_include_directories(renderer PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -5,6 +5,7 @@
 #include "renderer/integrator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,24 +16,10 @@ constexpr double kMaxOpticalDepth = 50.0;  // exp(-50) ~ 2e-22: nothing behind i
 // Absolute error allowed in I / L, and so in each colour channel of a piece: well inside the
 // 1e-7 the exact integrator promises, without refining cells whose T is nearly linear.
 constexpr double kQuadratureTolerance = 1e-8;
+constexpr double kReferenceTolerance = 1e-12;  // exact-reference
 
-// 1 - exp(-tau) without expm1's cost: the Taylor series to tau^7 where it is accurate to a
-// relative 1e-11 or better (tau < 1/16, the common case: thin cells, faint transfer functions),
-// and 1 - exp(-tau) above, where the subtraction loses nothing that matters.
-inline double opacityOf(double tau) {
-  if (tau < 0.0625) {
-    // tau * q(tau), q = sum_k (-tau)^k / (k + 1)!, evaluated in Estrin form: this sits on the
-    // per-cell critical path and a Horner chain of seven dependent steps shows in profiles.
-    const double t2 = tau * tau;
-    const double t4 = t2 * t2;
-    const double a = 1.0 - tau * (1.0 / 2);
-    const double b = 1.0 / 6 - tau * (1.0 / 24);
-    const double c = 1.0 / 120 - tau * (1.0 / 720);
-    const double d = 1.0 / 5040;
-    return tau * ((a + t2 * b) + t4 * (c + t2 * d));
-  }
-  return 1.0 - std::exp(-tau);
-}
+using detail::opacityOf;
+using detail::pieceOptics;
 
 // Optical depth tau(x) = s0 x + k x^2 / 2 along a piece with sigma(x) = s0 + k x.
 struct LinearSigma {
@@ -54,8 +41,9 @@ double simpson(const LinearSigma& f, double a, double b, double fa, double fm, d
          simpson(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1);
 }
 
-// Integral of T over [0, length]; t_end = T(length), which the caller has already.
-double integralOfTransmittance(const LinearSigma& f, double length, double t_end) {
+// Integral of T over [0, length] to an absolute tolerance tol per unit length; t_end = T(length),
+// which the caller has already.
+double integralOfTransmittance(const LinearSigma& f, double length, double t_end, double tol) {
   if (f.k == 0.0) return f.s0 > 0.0 ? -std::expm1(-f.s0 * length) / f.s0 : length;
   double end = length;
   if (f.tau(length) > kMaxOpticalDepth) {
@@ -66,14 +54,24 @@ double integralOfTransmittance(const LinearSigma& f, double length, double t_end
   }
   const double fa = 1.0, fm = f.transmittance(0.5 * end), fb = end == length ? t_end : f.transmittance(end);
   const double whole = end / 6.0 * (fa + 4.0 * fm + fb);
-  return simpson(f, 0.0, end, fa, fm, fb, whole, kQuadratureTolerance * length, 40);
+  return simpson(f, 0.0, end, fa, fm, fb, whole, tol * length, 40);
 }
 
 }  // namespace
 
+// The quadrature branch of pieceOptics, out of line so that the series branch inlines.
+double detail::quadratureTail(double sigma0, double sigma1, double piece, double opacity, bool reference) {
+  const LinearSigma f{sigma0, (sigma1 - sigma0) / piece};
+  const double t_end = 1.0 - opacity;
+  const double tol = reference ? kReferenceTolerance : kQuadratureTolerance;
+  return std::max(0.0, integralOfTransmittance(f, piece, t_end, tol) / piece - t_end);
+}
+
+
 IntegratorSpec IntegratorSpec::parse(const std::string& text) {
   if (text == "midpoint") return {Kind::kMidpoint, 1};
   if (text == "exact") return {Kind::kExact, 1};
+  if (text == "exact-reference") return {Kind::kExact, 1, true};
   if (text.rfind("samples:", 0) == 0) {
     const std::string n = text.substr(8);
     size_t used = 0;
@@ -87,7 +85,8 @@ IntegratorSpec IntegratorSpec::parse(const std::string& text) {
       return {Kind::kSamples, static_cast<int>(value)};
     throw std::invalid_argument("integrator '" + text + "': N must be an integer in [1, 1000000]");
   }
-  throw std::invalid_argument("unknown integrator '" + text + "' (expected midpoint, samples:N or exact)");
+  throw std::invalid_argument("unknown integrator '" + text +
+                              "' (expected midpoint, samples:N, exact or exact-reference)");
 }
 
 std::string IntegratorSpec::name() const {
@@ -97,7 +96,7 @@ std::string IntegratorSpec::name() const {
     case Kind::kSamples:
       return "samples:" + std::to_string(samples);
     case Kind::kExact:
-      return "exact";
+      return reference ? "exact-reference" : "exact";
   }
   return "?";
 }
@@ -109,52 +108,12 @@ Integrator::Integrator(const ScalarTransfer& transfer, IntegratorSpec spec, doub
     throw std::invalid_argument("samples:N needs N >= 1");
 }
 
-inline void Integrator::compositePiece(double r, double g, double b, double alpha, RayColor& ray) const {
-  const double w = (1.0 - ray.a) * alpha;
-  ray.r += w * r;
-  ray.g += w * g;
-  ray.b += w * b;
-  ray.a += w;
-}
-
-bool Integrator::add(const Segment& segment, RayColor& ray) const {
-  switch (_spec.kind) {
-    case IntegratorSpec::Kind::kMidpoint:
-      return addMidpoint(segment, ray);
-    case IntegratorSpec::Kind::kSamples:
-      return addSamples(segment, ray);
-    case IntegratorSpec::Kind::kExact:
-      return addExact(segment, ray);
-  }
-  return true;
-}
-
-bool Integrator::addMidpoint(const Segment& seg, RayColor& ray) const {
-  const double dt = seg.t_out - seg.t_in;
-  if (dt > 0.0) {
-    const TfSample c = _transfer->at(0.5 * (seg.s_in + seg.s_out));
-    if (c.sigma > 0.0) compositePiece(c.r, c.g, c.b, opacityOf(c.sigma * dt), ray);
-  }
-  return !(_ert_on && ray.a >= _ert);
-}
-
-bool Integrator::addSamples(const Segment& seg, RayColor& ray) const {
-  const double dt = (seg.t_out - seg.t_in) / _spec.samples;
-  if (!(dt > 0.0)) return !(_ert_on && ray.a >= _ert);
-  const double ds = (seg.s_out - seg.s_in) / _spec.samples;
-  for (int k = 0; k < _spec.samples; ++k) {
-    const TfSample c = _transfer->at(seg.s_in + (k + 0.5) * ds);
-    if (c.sigma > 0.0) compositePiece(c.r, c.g, c.b, opacityOf(c.sigma * dt), ray);
-    if (_ert_on && ray.a >= _ert) return false;
-  }
-  return true;
-}
-
-RayColor Integrator::exactSegment(const Segment& seg) const {
+RayColor Integrator::exactSegmentSplit(const Segment& seg, const TfSample& entry) const {
   RayColor out;
   const double length = seg.t_out - seg.t_in;
-  if (!(length > 0.0)) return out;
-  // Step 1: the breakpoints strictly inside (s_in, s_out), visited in ray order.
+  TfSample c0 = entry;
+  // Step 3, otherwise: the breakpoints strictly inside (s_in, s_out), visited in ray order; each
+  // piece in closed form / series / quadrature, composited front to back inside the segment.
   const double ds = seg.s_out - seg.s_in;
   const auto breaks = _transfer->breakpoints();
   std::ptrdiff_t first = 0, count = 0;
@@ -163,10 +122,8 @@ RayColor Integrator::exactSegment(const Segment& seg) const {
     first = std::upper_bound(breaks.begin(), breaks.end(), lo) - breaks.begin();
     count = std::max<std::ptrdiff_t>(0, (std::lower_bound(breaks.begin(), breaks.end(), hi) - breaks.begin()) - first);
   }
-  // Step 2: each piece in closed form / quadrature, composited front to back inside the segment.
   double transmitted = 1.0;
   double x0 = 0.0;
-  TfSample c0 = _transfer->at(seg.s_in);
   for (std::ptrdiff_t i = 0; i <= count; ++i) {
     double x1 = length, s1 = seg.s_out;
     if (i < count) {
@@ -176,11 +133,8 @@ RayColor Integrator::exactSegment(const Segment& seg) const {
     const double piece = x1 - x0;
     const TfSample c1 = _transfer->at(s1);
     if (piece > 0.0 && (c0.sigma > 0.0 || c1.sigma > 0.0)) {
-      const LinearSigma f{c0.sigma, (c1.sigma - c0.sigma) / piece};
-      const double tau = 0.5 * (c0.sigma + c1.sigma) * piece;
-      const double opacity = opacityOf(tau);
+      const auto [opacity, tail] = pieceOptics(c0.sigma, c1.sigma, piece, _spec.reference);  // tail = I / L - T(L)
       const double t_end = 1.0 - opacity;
-      const double tail = std::max(0.0, integralOfTransmittance(f, piece, t_end) / piece - t_end);  // I / L - T(L)
       out.r += transmitted * (c0.r * opacity + (c1.r - c0.r) * tail);
       out.g += transmitted * (c0.g * opacity + (c1.g - c0.g) * tail);
       out.b += transmitted * (c0.b * opacity + (c1.b - c0.b) * tail);
@@ -191,18 +145,6 @@ RayColor Integrator::exactSegment(const Segment& seg) const {
   }
   out.a = 1.0 - transmitted;
   return out;
-}
-
-bool Integrator::addExact(const Segment& seg, RayColor& ray) const {
-  const RayColor c = exactSegment(seg);
-  if (c.a > 0.0) {
-    const double w = 1.0 - ray.a;
-    ray.r += w * c.r;
-    ray.g += w * c.g;
-    ray.b += w * c.b;
-    ray.a += w * c.a;
-  }
-  return !(_ert_on && ray.a >= _ert);
 }
 
 }  // namespace pvr

@@ -16,13 +16,19 @@
 //    and c(x) are linear on each piece of length L, and uses
 //        C = integral c sigma T dx = c0 (1 - T(L)) + (c1 - c0) (I / L - T(L)),
 //        T(x) = exp(-sigma0 x - sigma' x^2 / 2),  I = integral_0^L T(x) dx,
-//    (integration by parts: d/dx T = -sigma T). I is closed form for constant sigma and adaptive
-//    Simpson otherwise (absolute error 1e-8 per unit length in I, so per colour channel), cut off
-//    where the optical depth reaches 50.
+//    (integration by parts: d/dx T = -sigma T). I is closed form for constant sigma; for a thin
+//    piece (sigma0 L + |sigma1 - sigma0| L / 2 <= 1/4, nearly every cell of the data sets) I / L - T(L)
+//    is a double power series in sigma0 L and (sigma1 - sigma0) L / 2 truncated at degree 7 (error
+//    < 4e-10); otherwise adaptive Simpson (absolute error 1e-8 per unit length in I, so per colour
+//    channel), cut off where the optical depth reaches 50. exact-reference always takes the
+//    quadrature, to 1e-12.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <string>
 
+#include "renderer/exact_series.h"
 #include "renderer/transfer_function.h"
 #include "renderer/traversal.h"
 
@@ -32,14 +38,24 @@ struct IntegratorSpec {
   enum class Kind { kMidpoint, kSamples, kExact };
   Kind kind = Kind::kMidpoint;
   int samples = 1;  // for kSamples, >= 1
+  // kExact only: the converged reference, adaptive quadrature to 1e-12 on every piece with no
+  // series shortcut ("exact-reference"; slow, for error reports and tests).
+  bool reference = false;
 
-  // "midpoint", "samples:N", "exact"; throws std::invalid_argument naming the text.
+  // "midpoint", "samples:N", "exact", "exact-reference"; throws std::invalid_argument naming the text.
   static IntegratorSpec parse(const std::string& text);
   std::string name() const;
 };
 
 struct RayColor {
   double r = 0.0, g = 0.0, b = 0.0, a = 0.0;  // premultiplied
+};
+
+// What the exact integrator remembers from one segment to the next along a walk: the exit of a
+// cell is the entry of the next, so the transfer function there is looked up once.
+struct ExactCarry {
+  double s = std::numeric_limits<double>::quiet_NaN();
+  ScalarTransfer::Lookup at;
 };
 
 class Integrator {
@@ -49,22 +65,109 @@ class Integrator {
 
   // Composites one segment behind `ray`. Returns false once the ray is opaque enough to stop.
   bool add(const Segment& segment, RayColor& ray) const;
+  // The same for a kind known at compile time (the render loop dispatches once per frame).
+  template <IntegratorSpec::Kind K>
+  bool addAs(const Segment& segment, RayColor& ray, ExactCarry& carry) const {
+    if constexpr (K == IntegratorSpec::Kind::kMidpoint) return addMidpoint(segment, ray);
+    if constexpr (K == IntegratorSpec::Kind::kSamples) return addSamples(segment, ray);
+    if constexpr (K == IntegratorSpec::Kind::kExact) return addExact(segment, ray, &carry);
+  }
+  IntegratorSpec::Kind kind() const { return _spec.kind; }
   bool terminated(const RayColor& ray) const { return ray.a >= _ert; }
 
   // Colour and opacity of one segment on its own (exact integrator; for tests and callers that
   // composite themselves).
-  RayColor exactSegment(const Segment& segment) const;
+  // carry: the previous segment's exit along the same walk, or null.
+  RayColor exactSegment(const Segment& segment, ExactCarry* carry = nullptr) const;
+  // The general case of exactSegment: breakpoints inside the segment (out of line).
+  RayColor exactSegmentSplit(const Segment& segment, const TfSample& entry) const;
 
  private:
   void compositePiece(double r, double g, double b, double alpha, RayColor& ray) const;
   bool addMidpoint(const Segment& segment, RayColor& ray) const;
   bool addSamples(const Segment& segment, RayColor& ray) const;
-  bool addExact(const Segment& segment, RayColor& ray) const;
+  bool addExact(const Segment& segment, RayColor& ray, ExactCarry* carry = nullptr) const;
 
   const ScalarTransfer* _transfer;
   IntegratorSpec _spec;
   double _ert;
   bool _ert_on;
 };
+
+
+inline void Integrator::compositePiece(double r, double g, double b, double alpha, RayColor& ray) const {
+  const double w = (1.0 - ray.a) * alpha;
+  ray.r += w * r;
+  ray.g += w * g;
+  ray.b += w * b;
+  ray.a += w;
+}
+
+inline bool Integrator::add(const Segment& segment, RayColor& ray) const {
+  switch (_spec.kind) {
+    case IntegratorSpec::Kind::kMidpoint:
+      return addMidpoint(segment, ray);
+    case IntegratorSpec::Kind::kSamples:
+      return addSamples(segment, ray);
+    case IntegratorSpec::Kind::kExact:
+      return addExact(segment, ray);
+  }
+  return true;
+}
+
+inline bool Integrator::addMidpoint(const Segment& seg, RayColor& ray) const {
+  const double dt = seg.t_out - seg.t_in;
+  if (dt > 0.0) {
+    const TfSample c = _transfer->at(0.5 * (seg.s_in + seg.s_out));
+    if (c.sigma > 0.0) compositePiece(c.r, c.g, c.b, detail::opacityOf(c.sigma * dt), ray);
+  }
+  return !(_ert_on && ray.a >= _ert);
+}
+
+inline bool Integrator::addSamples(const Segment& seg, RayColor& ray) const {
+  const double dt = (seg.t_out - seg.t_in) / _spec.samples;
+  if (!(dt > 0.0)) return !(_ert_on && ray.a >= _ert);
+  const double ds = (seg.s_out - seg.s_in) / _spec.samples;
+  for (int k = 0; k < _spec.samples; ++k) {
+    const TfSample c = _transfer->at(seg.s_in + (k + 0.5) * ds);
+    if (c.sigma > 0.0) compositePiece(c.r, c.g, c.b, detail::opacityOf(c.sigma * dt), ray);
+    if (_ert_on && ray.a >= _ert) return false;
+  }
+  return true;
+}
+
+inline RayColor Integrator::exactSegment(const Segment& seg, ExactCarry* carry) const {
+  RayColor out;
+  // Step 1: the transfer function at both ends (the entry usually carried over from the last cell).
+  const ScalarTransfer::Lookup in = carry && carry->s == seg.s_in ? carry->at : _transfer->lookup(seg.s_in);
+  const ScalarTransfer::Lookup exit = _transfer->lookup(seg.s_out);
+  if (carry) *carry = {seg.s_out, exit};
+  const double length = seg.t_out - seg.t_in;
+  if (!(length > 0.0)) return out;
+  // Step 2, the common case: both ends in the same clean stretch between breakpoints, one piece.
+  if (in.below >= 0 && in.below == exit.below) [[likely]] {
+    const TfSample& c0 = in.c;
+    const TfSample& c1 = exit.c;
+    if (c0.sigma > 0.0 || c1.sigma > 0.0) {
+      const auto [opacity, tail] = detail::pieceOptics(c0.sigma, c1.sigma, length, _spec.reference);
+      out = {c0.r * opacity + (c1.r - c0.r) * tail, c0.g * opacity + (c1.g - c0.g) * tail,
+             c0.b * opacity + (c1.b - c0.b) * tail, 1.0 - (1.0 - opacity)};
+    }
+    return out;
+  }
+  return exactSegmentSplit(seg, in.c);
+}
+
+inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* carry) const {
+  const RayColor c = exactSegment(seg, carry);
+  if (c.a > 0.0) {
+    const double w = 1.0 - ray.a;
+    ray.r += w * c.r;
+    ray.g += w * c.g;
+    ray.b += w * c.b;
+    ray.a += w * c.a;
+  }
+  return !(_ert_on && ray.a >= _ert);
+}
 
 }  // namespace pvr

@@ -51,6 +51,7 @@ void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& 
 // reuse the cells the previous one brought into cache. (Interleaving several rays to overlap
 // their dependent loads was tried and was slower: the meshes fit in cache and the walker's
 // state then lives in memory instead of registers.)
+template <IntegratorSpec::Kind kKind>
 void walkOneByOne(const FrameContext& frame, RenderResult& result) {
   RenderStats& stats = result.stats;
   const int width = frame.camera.width(), height = frame.camera.height();
@@ -70,9 +71,10 @@ void walkOneByOne(const FrameContext& frame, RenderResult& result) {
         ++walks;
         CellWalker walker(frame.projected, q, hit, frame.maxSteps());
         Segment segment;
+        ExactCarry carry;
         while (walker.next(segment)) {
           ++crossed;
-          if (!frame.integrator.add(segment, colour)) {
+          if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
             going = false;
             ++stats.terminated_rays;
             break;
@@ -143,7 +145,17 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
   // ---- 3. per pixel: walk from each entry, front to back, and composite ------------------------
   const auto walk_start = std::chrono::steady_clock::now();
   const FrameContext frame{camera, projected, entries, integrator, mask, options.count_intersections};
-  walkOneByOne(frame, result);
+  switch (integrator.kind()) {
+    case IntegratorSpec::Kind::kMidpoint:
+      walkOneByOne<IntegratorSpec::Kind::kMidpoint>(frame, result);
+      break;
+    case IntegratorSpec::Kind::kSamples:
+      walkOneByOne<IntegratorSpec::Kind::kSamples>(frame, result);
+      break;
+    case IntegratorSpec::Kind::kExact:
+      walkOneByOne<IntegratorSpec::Kind::kExact>(frame, result);
+      break;
+  }
   stats.walk_s = secondsSince(walk_start);
   return result;
 }

@@ -81,6 +81,18 @@ void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::ve
   _neighbors = std::move(neighbors);
   _neighbor_faces = std::move(neighbor_faces);
   _boundary_faces = std::move(boundary_faces);
+  if (_cells.size() > static_cast<size_t>(std::numeric_limits<std::int32_t>::max() >> 2)) {
+    throw std::invalid_argument("TetMesh::setAdjacency: too many cells to pack neighbour links in 32 bits");
+  }
+  _walk_cells.resize(_cells.size());
+  for (size_t c = 0; c < _cells.size(); ++c) {
+    WalkCell& w = _walk_cells[c];
+    w.nodes = _cells[c];
+    for (int f = 0; f < 4; ++f) {
+      const CellId d = _neighbors[c][f];
+      w.links[f] = d == kNoCell ? WalkCell::kNoLink : d * 4 + _neighbor_faces[c][f];
+    }
+  }
 }
 
 SubMesh extractSubMesh(const TetMesh& mesh, std::span<const CellId> cells) {

@@ -48,6 +48,16 @@ struct CellFace {
   friend bool operator==(const CellFace&, const CellFace&) = default;
 };
 
+// What the cell walk (traversal.h) reads of a cell, in one 32-byte record (half a cache line) instead of three
+// arrays: its nodes and, per face, the neighbour and the face's index in it packed as
+// neighbour * 4 + face (kNoLink on the boundary).
+struct WalkCell {
+  static constexpr std::int32_t kNoLink = -1;
+  std::array<NodeId, 4> nodes;
+  std::array<std::int32_t, 4> links;
+};
+static_assert(sizeof(WalkCell) == 32);
+
 struct Bounds {
   Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
           std::numeric_limits<double>::infinity()};
@@ -106,6 +116,9 @@ class TetMesh {
   std::span<const std::array<CellId, 4>> neighbors() const { return _neighbors; }
   std::span<const std::array<FaceId, 4>> neighborFaces() const { return _neighbor_faces; }
   std::span<const CellFace> boundaryFaces() const { return _boundary_faces; }
+  // Nodes and packed neighbour links per cell, built with the adjacency: the same for every view,
+  // so a frame does not copy it.
+  std::span<const WalkCell> walkCells() const { return _walk_cells; }
   void setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                     std::vector<CellFace> boundary_faces);
 
@@ -121,6 +134,7 @@ class TetMesh {
   std::vector<std::array<CellId, 4>> _neighbors;
   std::vector<std::array<FaceId, 4>> _neighbor_faces;
   std::vector<CellFace> _boundary_faces;
+  std::vector<WalkCell> _walk_cells;
 };
 
 // A set of cells cut out of a bigger mesh, renumbered locally (nodes in increasing global order,

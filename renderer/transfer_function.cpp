@@ -168,6 +168,25 @@ ScalarTransfer::ScalarTransfer(const TransferFunction& tf, ValueRange range)
     }
     _breakpoints.push_back(range.max);
   }
+  // Fine buckets: clean when no control point (nor range end) lies in the bucket or within a
+  // margin of it, which absorbs the rounding of s -> t.
+  _fine_piece.assign(kFineBuckets, 0);
+  _fine_breaks.assign(kFineBuckets, -1);
+  if (span > 0.0 && _points.size() < 100) {
+    constexpr double kMargin = 1e-9;
+    for (int k = 1; k + 1 < kFineBuckets; ++k) {
+      const double t0 = static_cast<double>(k) / kFineBuckets, t1 = static_cast<double>(k + 1) / kFineBuckets;
+      bool clean = t0 > _points.front().t + kMargin && t1 < _points.back().t - kMargin;
+      for (const TfPoint& p : _points) clean &= !(p.t >= t0 - kMargin && p.t <= t1 + kMargin);
+      if (!clean) continue;
+      size_t i = 1;
+      while (_points[i].t < t0) ++i;
+      _fine_piece[k] = static_cast<std::int16_t>(i);
+      int below = 0;
+      for (double b : _breakpoints) below += (b - range.min) * _scale < t0;
+      _fine_breaks[k] = static_cast<std::int8_t>(below);
+    }
+  }
 }
 
 }  // namespace pvr

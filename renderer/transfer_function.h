@@ -18,6 +18,8 @@
 // t = 0, .25, .5, .75, 1; sigma 0, .02, .10, .60 at t = 0, .05, .25, 1).
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <stdexcept>
@@ -78,24 +80,53 @@ class ScalarTransfer {
   }
   TfSample at(double s) const {
     const double t = normalize(s);
-    const TfPoint* p = _points.data();
-    const size_t last = _points.size() - 1;
-    if (t <= p[0].t) return {p[0].r, p[0].g, p[0].b, p[0].sigma};
-    if (t >= p[last].t) return {p[last].r, p[last].g, p[last].b, p[last].sigma};
-    size_t i = _bucket[static_cast<size_t>(t * kBuckets)];
-    while (p[i].t < t) ++i;  // first point at or after t; i >= 1 here
-    const TfPoint& a = p[i - 1];
-    const TfPoint& b = p[i];
-    const double w = (t - a.t) * _inverse_width[i];
-    const double u = 1.0 - w;
-    return {u * a.r + w * b.r, u * a.g + w * b.g, u * a.b + w * b.b, u * a.sigma + w * b.sigma};
+    const std::int16_t piece = _fine_piece[fineBucket(t)];
+    if (piece > 0) [[likely]]
+      return lerp(static_cast<size_t>(piece), t);
+    return atSlow(t);
   }
+  // at(s) together with breakpointsBelow(s), sharing the bucket look-up.
+  struct Lookup {
+    TfSample c;
+    int below = -1;
+  };
+  Lookup lookup(double s) const {
+    const double t = normalize(s);
+    const size_t k = fineBucket(t);
+    const std::int16_t piece = _fine_piece[k];
+    return {piece > 0 ? lerp(static_cast<size_t>(piece), t) : atSlow(t), _fine_breaks[k]};
+  }
+  // The number of breakpoints below s when the fine bucket of s holds none (so that it is the same
+  // for every value of the bucket and no breakpoint equals s); -1 when unsure.
+  int breakpointsBelow(double s) const { return _fine_breaks[fineBucket(normalize(s))]; }
   // Scalar values where the function has a kink (its control points and the range ends, where
   // clamping starts), increasing; the exact integrator splits segments there.
   std::span<const double> breakpoints() const { return _breakpoints; }
 
  private:
   static constexpr int kBuckets = 64;
+  // Fine buckets over t: most hold no control point, and then the piece of every t in them is
+  // known without a search (the same arithmetic as atSlow, so the same bits).
+  static constexpr int kFineBuckets = 256;
+  static size_t fineBucket(double t) { return std::min(static_cast<size_t>(t * kFineBuckets), size_t{kFineBuckets - 1}); }
+  TfSample lerp(size_t i, double t) const {  // between points i - 1 and i
+    const TfPoint& a = _points[i - 1];
+    const TfPoint& b = _points[i];
+    const double w = (t - a.t) * _inverse_width[i];
+    const double u = 1.0 - w;
+    return {u * a.r + w * b.r, u * a.g + w * b.g, u * a.b + w * b.b, u * a.sigma + w * b.sigma};
+  }
+  TfSample atSlow(double t) const {
+    const TfPoint* p = _points.data();
+    const size_t last = _points.size() - 1;
+    if (t <= p[0].t) return {p[0].r, p[0].g, p[0].b, p[0].sigma};
+    if (t >= p[last].t) return {p[last].r, p[last].g, p[last].b, p[last].sigma};
+    size_t i = _bucket[static_cast<size_t>(t * kBuckets)];
+    while (p[i].t < t) ++i;  // first point at or after t; i >= 1 here
+    return lerp(i, t);
+  }
+  std::vector<std::int16_t> _fine_piece;  // the i of lerp for the whole bucket, or 0: use atSlow
+  std::vector<std::int8_t> _fine_breaks;  // breakpointsBelow for the whole bucket, or -1
   std::vector<TfPoint> _points;
   std::vector<double> _inverse_width;  // 1 / (t_i - t_{i-1}), saves a division per sample
   std::vector<size_t> _bucket;         // kBuckets + 1 entries: a point index at or before bucket b's first point >= t

@@ -22,46 +22,14 @@
 namespace pvr {
 namespace {
 
-// For a cell entered through face `apex` (opposite node `apex`), each other face f contains the
-// apex; listed counter-clockwise from outside it reads (..., prev, apex, next, ...).
-struct SideNodes {
-  int prev, next;
-};
-constexpr std::array<std::array<SideNodes, 4>, 4> makeSideTable() {
-  std::array<std::array<SideNodes, 4>, 4> table{};
-  for (int apex = 0; apex < 4; ++apex) {
-    for (int f = 0; f < 4; ++f) {
-      if (f == apex) continue;
-      const auto& fn = kFaceNodes[f];
-      const int p = fn[0] == apex ? 0 : (fn[1] == apex ? 1 : 2);
-      table[apex][f] = {fn[(p + 2) % 3], fn[(p + 1) % 3]};
-    }
-  }
-  return table;
-}
-constexpr auto kSide = makeSideTable();
-
-// t and s at q inside a projected face from three non-negative barycentric weights.
-inline void interpolate(const ProjectedNode& a, const ProjectedNode& b, const ProjectedNode& c, double wa, double wb,
-                        double wc, double* t, double* s) {
-  wa = std::max(wa, 0.0);
-  wb = std::max(wb, 0.0);
-  wc = std::max(wc, 0.0);
-  const double sum = wa + wb + wc;
-  if (sum > 0.0) {
-    const double inv = 1.0 / sum;
-    *t = (wa * a.t + wb * b.t + wc * c.t) * inv;
-    *s = (wa * a.s + wb * b.s + wc * c.s) * inv;
-  } else {  // q on a face of (numerically) zero projected area
-    *t = (a.t + b.t + c.t) / 3.0;
-    *s = (a.s + b.s + c.s) / 3.0;
-  }
-}
+using detail::interpolate;
+using detail::kSide;
+using detail::SideNodes;
 
 int clampPixel(double x, int n) { return x < 0.0 ? 0 : (x > n - 1 ? n - 1 : static_cast<int>(x)); }
 
 // Calls emit(pixel, hit) for every (pixel in mask, front-facing boundary face) pair whose ray
-// passes inside the face.
+// passes inside the face, until emit returns false.
 template <class Emit>
 void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> mask, Emit&& emit) {
   const TetMesh& mesh = pm.mesh();
@@ -95,7 +63,7 @@ void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
         if (orient2dSign(a.u, a.v, b.u, b.v, q.u, q.v, &wc) <= 0) continue;
         double t, s;
         interpolate(a, b, c, wa, wb, wc, &t, &s);
-        emit(pixel, EntryHit{bf.cell, static_cast<FaceId>(bf.face), t});
+        if (!emit(pixel, EntryHit{bf.cell, static_cast<FaceId>(bf.face), t})) return;
       }
     }
   }
@@ -135,18 +103,8 @@ std::vector<std::uint8_t> invertedCells(const TetMesh& mesh) {
 
 ProjectedMesh::ProjectedMesh(const TetMesh& mesh, const Camera& camera, std::vector<std::uint8_t> inverted)
     : _mesh(&mesh), _camera(&camera), _inverted(std::move(inverted)) {
-  if (mesh.numCells() > (std::numeric_limits<std::int32_t>::max() >> 2)) {
-    throw std::invalid_argument("ProjectedMesh: too many cells to pack neighbour links in 32 bits");
-  }
-  _cells.resize(mesh.numCells());
-  for (CellId c = 0; c < mesh.numCells(); ++c) {
-    WalkCell& w = _cells[c];
-    w.nodes = mesh.cellNodes(c);
-    for (int f = 0; f < 4; ++f) {
-      const CellId d = mesh.neighbor(c, f);
-      w.links[f] = d == kNoCell ? WalkCell::kNoLink : d * 4 + mesh.neighborFace(c, f);
-    }
-  }
+  if (mesh.walkCells().size() != static_cast<size_t>(mesh.numCells()))
+    throw std::invalid_argument("ProjectedMesh: the mesh has no face adjacency");
   _nodes.resize(mesh.numNodes());
   for (NodeId n = 0; n < mesh.numNodes(); ++n) {
     const Vec3& p = mesh.position(n);
@@ -220,24 +178,38 @@ bool boundaryIsConvex(const TetMesh& mesh) {
 void EntryTable::build(const ProjectedMesh& pm, std::span<const std::uint8_t> mask, bool convex) {
   const std::int64_t pixels = static_cast<std::int64_t>(pm.camera().width()) * pm.camera().height();
   _count = 0;
-  if (convex) {
-    // One slot per pixel. A second hit means the mesh was not convex after all (the tolerance of
-    // boundaryIsConvex): fall through to the general table rather than drop a segment.
+  // One slot per pixel first, whether or not the boundary is convex: many non-convex meshes
+  // (Blunt Fin, or the Combustion chamber within boundaryIsConvex's tolerance) still give no pixel
+  // two entries in a given view, and the dense table costs a fraction of the general one. A
+  // second hit in a pixel stops the scan and falls through to the general table (for a mesh
+  // that was called convex that is the tolerance of boundaryIsConvex at work).
+  (void)convex;
+  {
     _dense = true;
-    _hits.assign(pixels, EntryHit{});
+    _packed.assign(pixels, -1);
+    _hits.clear();
     _offsets.clear();
     bool collision = false;
     scanBoundaryFaces(pm, mask, [&](std::int64_t pixel, const EntryHit& hit) {
-      collision |= _hits[pixel].cell != kNoCell;
-      _hits[pixel] = hit;
+      if (_packed[pixel] >= 0) {
+        collision = true;
+        return false;
+      }
+      _packed[pixel] = hit.cell * 4 + hit.face;
       ++_count;
+      return true;
     });
     if (!collision) return;
   }
   _dense = false;
   _count = 0;
+  _packed.clear();
+  _packed.shrink_to_fit();
   std::vector<std::pair<std::int64_t, EntryHit>> raw;
-  scanBoundaryFaces(pm, mask, [&](std::int64_t pixel, const EntryHit& hit) { raw.emplace_back(pixel, hit); });
+  scanBoundaryFaces(pm, mask, [&](std::int64_t pixel, const EntryHit& hit) {
+    raw.emplace_back(pixel, hit);
+    return true;
+  });
   _count = static_cast<std::int64_t>(raw.size());
   // Counting sort by pixel, then by depth within a pixel.
   _offsets.assign(pixels + 1, 0);
@@ -274,66 +246,6 @@ CellWalker::CellWalker(const ProjectedMesh& pm, ScreenPoint q, const EntryHit& e
   const ProjectedNode& c = _nodes[fn[flip ? 1 : 2]];
   interpolate(a, b, c, orient2dValue(b.u, b.v, c.u, c.v, _qu, _qv), orient2dValue(c.u, c.v, a.u, a.v, _qu, _qv),
               orient2dValue(a.u, a.v, b.u, b.v, _qu, _qv), &_t, &_s);
-}
-
-bool CellWalker::next(Segment& segment) {
-  if (_done) return false;
-  if (_steps >= _max_steps) {
-    _lost = _done = true;
-    return false;
-  }
-  ++_steps;
-  // Step 1: the three edges from the node opposite the entry face; the entry face's own edges
-  // are known to hold the ray, so these three signs alone pick the exit face.
-  const WalkCell& cell = _cells[_cell];
-  const auto& cn = cell.nodes;
-  const int apex = _face;
-  const ProjectedNode& A = _nodes[cn[apex]];
-  int sign[4] = {0, 0, 0, 0};
-  double value[4] = {0, 0, 0, 0};
-  for (int j = 0; j < 4; ++j) {
-    if (j == apex) continue;
-    const ProjectedNode& P = _nodes[cn[j]];
-    sign[j] = orient2dSign(A.u, A.v, P.u, P.v, _qu, _qv, &value[j]);
-  }
-  // Step 2: the exit face is clockwise on screen: orient(prev, apex) < 0 and orient(apex, next) < 0.
-  // A cell marked inverted lists its faces clockwise: swap prev and next.
-  const bool flip = _inverted && _inverted[_cell];
-  int exit = -1;
-  SideNodes side{};
-  for (int f = 0; f < 4; ++f) {
-    if (f == apex) continue;
-    side = kSide[apex][f];
-    if (flip) std::swap(side.prev, side.next);
-    if (sign[side.next] < 0 && sign[side.prev] > 0) {
-      exit = f;
-      break;
-    }
-  }
-  if (exit < 0) {  // impossible for a conforming mesh with exact signs; counted by the caller
-    _lost = _done = true;
-    return false;
-  }
-  // Step 3: t and s where the ray leaves, from the exit face's barycentric weights.
-  const ProjectedNode& P = _nodes[cn[side.prev]];
-  const ProjectedNode& N = _nodes[cn[side.next]];
-  double t_out, s_out;
-  interpolate(P, A, N, -value[side.next], -orient2dValue(N.u, N.v, P.u, P.v, _qu, _qv), value[side.prev], &t_out,
-              &s_out);
-  t_out = std::max(t_out, _t);
-  segment = {_cell, _t, t_out, _s, s_out};
-  // Step 4: cross the exit face.
-  const std::int32_t link = cell.links[exit];
-  if (link == WalkCell::kNoLink) {
-    _exit = {_cell, static_cast<FaceId>(exit)};
-    _done = true;
-  } else {
-    _face = link & 3;
-    _cell = link >> 2;
-    _t = t_out;
-    _s = s_out;
-  }
-  return true;
 }
 
 // ---- slow twin -----------------------------------------------------------------------------

@@ -9,8 +9,9 @@
 //  2. EntryTable: the front-facing boundary faces are scan-converted; each pixel whose ray
 //     centre falls inside one gets an EntryHit (cell, face, t). A non-convex mesh can give a pixel
 //     several hits, kept sorted by t: the ray leaves and re-enters and every entry starts a walk.
-//     When the boundary is convex (boundaryIsConvex, decided once per mesh) a pixel has at most one
-//     hit and a dense one-slot-per-pixel table is used.
+//     A dense one-slot-per-pixel table is tried first (always right when the boundary is convex,
+//     boundaryIsConvex, and often for non-convex meshes in a given view); a pixel with a second hit
+//     stops it and the general table is built instead.
 //  3. CellWalker, the iterator the integrator consumes: from the entry face it yields one Segment
 //     (cell, t_in, t_out, s_in, s_out) per cell, crossing to neighbor(c, f) through
 //     neighborFace(c, f). Each cell costs one exit-face test: the entry face is known, only the
@@ -24,12 +25,14 @@
 // bruteForceSegments is the slow twin: it clips the ray against every cell's four planes.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "renderer/camera.h"
+#include "renderer/predicates.h"
 #include "renderer/tet_mesh.h"
 
 namespace pvr {
@@ -44,15 +47,7 @@ struct ProjectedNode {
   double u, v, t, s;
 };
 
-// What the walk reads of a cell, in one 32-byte record (half a cache line) instead of three
-// arrays: its nodes and, per face, the neighbour and the face's index in it packed as
-// neighbour * 4 + face (kNoLink on the boundary).
-struct WalkCell {
-  static constexpr std::int32_t kNoLink = -1;
-  std::array<NodeId, 4> nodes;
-  std::array<std::int32_t, 4> links;
-};
-static_assert(sizeof(WalkCell) == 32);
+// WalkCell (tet_mesh.h) is what the walk reads of a cell; the mesh keeps the table.
 
 // Cells whose node order disagrees with their neighbours' (each shared face must be listed in
 // opposite directions by its two cells). TetMesh orients cells by the sign of their volume, which
@@ -70,13 +65,12 @@ class ProjectedMesh {
   const ProjectedNode& node(NodeId n) const { return _nodes[n]; }
   std::span<const ProjectedNode> nodes() const { return _nodes; }
   const std::uint8_t* inverted() const { return _inverted.empty() ? nullptr : _inverted.data(); }
-  const WalkCell* cells() const { return _cells.data(); }
+  const WalkCell* cells() const { return _mesh->walkCells().data(); }
 
  private:
   const TetMesh* _mesh;
   const Camera* _camera;
   std::vector<ProjectedNode> _nodes;
-  std::vector<WalkCell> _cells;
   std::vector<std::uint8_t> _inverted;
 };
 
@@ -90,14 +84,38 @@ struct EntryHit {
   double t = 0.0;
 };
 
+// The hits of one pixel in depth order: a view into the general table, or the one hit of the
+// dense table held by value.
+class EntryHits {
+ public:
+  EntryHits() = default;
+  explicit EntryHits(const EntryHit& one) : _one(one), _n(1) {}
+  EntryHits(const EntryHit* first, size_t n) : _first(first), _n(n) {}
+  const EntryHit* begin() const { return _first ? _first : &_one; }
+  const EntryHit* end() const { return begin() + _n; }
+  bool empty() const { return _n == 0; }
+  size_t size() const { return _n; }
+
+ private:
+  EntryHit _one{};
+  const EntryHit* _first = nullptr;
+  size_t _n = 0;
+};
+
 class EntryTable {
  public:
   // mask: width * height bytes of the camera's image, non-zero for the pixels to render.
+  // convex (boundaryIsConvex) no longer changes what is built: the dense table is tried for every
+  // mesh and given up at the first pixel with two entries.
   void build(const ProjectedMesh& projected, std::span<const std::uint8_t> mask, bool convex);
-  std::span<const EntryHit> at(std::int64_t pixel) const {
-    if (_dense)
-      return _hits[pixel].cell == kNoCell ? std::span<const EntryHit>() : std::span<const EntryHit>(&_hits[pixel], 1);
-    return {_hits.data() + _offsets[pixel], _hits.data() + _offsets[pixel + 1]};
+  // The dense table keeps cell * 4 + face only (a quarter of the memory, which a frame pays for in
+  // page faults); its hits have t = 0, as CellWalker recomputes t and s at the entry anyway.
+  EntryHits at(std::int64_t pixel) const {
+    if (_dense) {
+      const std::int32_t packed = _packed[pixel];
+      return packed < 0 ? EntryHits() : EntryHits(EntryHit{packed >> 2, static_cast<FaceId>(packed & 3), 0.0});
+    }
+    return {_hits.data() + _offsets[pixel], static_cast<size_t>(_offsets[pixel + 1] - _offsets[pixel])};
   }
   bool dense() const { return _dense; }
   std::int64_t hits() const { return _count; }
@@ -105,6 +123,7 @@ class EntryTable {
  private:
   bool _dense = false;
   std::int64_t _count = 0;
+  std::vector<std::int32_t> _packed;  // dense table: cell * 4 + face, -1 for none
   std::vector<EntryHit> _hits;
   std::vector<std::int64_t> _offsets;  // general table: hits of pixel p are [_offsets[p], _offsets[p+1])
 };
@@ -136,6 +155,108 @@ class CellWalker {
   bool _lost = false;
   CellFace _exit;
 };
+
+// ---- the walk's inner step, inline so that the render loop keeps the walker in registers ----
+
+namespace detail {
+
+// For a cell entered through face `apex` (opposite node `apex`), each other face f contains the
+// apex; listed counter-clockwise from outside it reads (..., prev, apex, next, ...).
+struct SideNodes {
+  int prev, next;
+};
+constexpr std::array<std::array<SideNodes, 4>, 4> makeSideTable() {
+  std::array<std::array<SideNodes, 4>, 4> table{};
+  for (int apex = 0; apex < 4; ++apex) {
+    for (int f = 0; f < 4; ++f) {
+      if (f == apex) continue;
+      const auto& fn = kFaceNodes[f];
+      const int p = fn[0] == apex ? 0 : (fn[1] == apex ? 1 : 2);
+      table[apex][f] = {fn[(p + 2) % 3], fn[(p + 1) % 3]};
+    }
+  }
+  return table;
+}
+inline constexpr auto kSide = makeSideTable();
+
+// t and s at q inside a projected face from three non-negative barycentric weights.
+inline void interpolate(const ProjectedNode& a, const ProjectedNode& b, const ProjectedNode& c, double wa, double wb,
+                        double wc, double* t, double* s) {
+  wa = std::max(wa, 0.0);
+  wb = std::max(wb, 0.0);
+  wc = std::max(wc, 0.0);
+  const double sum = wa + wb + wc;
+  if (sum > 0.0) {
+    const double inv = 1.0 / sum;
+    *t = (wa * a.t + wb * b.t + wc * c.t) * inv;
+    *s = (wa * a.s + wb * b.s + wc * c.s) * inv;
+  } else {  // q on a face of (numerically) zero projected area
+    *t = (a.t + b.t + c.t) / 3.0;
+    *s = (a.s + b.s + c.s) / 3.0;
+  }
+}
+
+}  // namespace detail
+
+inline bool CellWalker::next(Segment& segment) {
+  if (_done) return false;
+  if (_steps >= _max_steps) {
+    _lost = _done = true;
+    return false;
+  }
+  ++_steps;
+  // Step 1: the three edges from the node opposite the entry face; the entry face's own edges
+  // are known to hold the ray, so these three signs alone pick the exit face.
+  const WalkCell& cell = _cells[_cell];
+  const auto& cn = cell.nodes;
+  const int apex = _face;
+  const ProjectedNode& A = _nodes[cn[apex]];
+  int sign[4] = {0, 0, 0, 0};
+  double value[4] = {0, 0, 0, 0};
+  for (int j = 0; j < 4; ++j) {
+    if (j == apex) continue;
+    const ProjectedNode& P = _nodes[cn[j]];
+    sign[j] = orient2dSign(A.u, A.v, P.u, P.v, _qu, _qv, &value[j]);
+  }
+  // Step 2: the exit face is clockwise on screen: orient(prev, apex) < 0 and orient(apex, next) < 0.
+  // A cell marked inverted lists its faces clockwise: swap prev and next.
+  const bool flip = _inverted && _inverted[_cell];
+  int exit = -1;
+  detail::SideNodes side{};
+  for (int f = 0; f < 4; ++f) {
+    if (f == apex) continue;
+    side = detail::kSide[apex][f];
+    if (flip) std::swap(side.prev, side.next);
+    if (sign[side.next] < 0 && sign[side.prev] > 0) {
+      exit = f;
+      break;
+    }
+  }
+  if (exit < 0) {  // impossible for a conforming mesh with exact signs; counted by the caller
+    _lost = _done = true;
+    return false;
+  }
+  // Step 3: t and s where the ray leaves, from the exit face's barycentric weights.
+  const ProjectedNode& P = _nodes[cn[side.prev]];
+  const ProjectedNode& N = _nodes[cn[side.next]];
+  double t_out, s_out;
+  detail::interpolate(P, A, N, -value[side.next], -orient2dValue(N.u, N.v, P.u, P.v, _qu, _qv), value[side.prev], &t_out,
+              &s_out);
+  t_out = std::max(t_out, _t);
+  segment = {_cell, _t, t_out, _s, s_out};
+  // Step 4: cross the exit face.
+  const std::int32_t link = cell.links[exit];
+  if (link == WalkCell::kNoLink) {
+    _exit = {_cell, static_cast<FaceId>(exit)};
+    _done = true;
+  } else {
+    _face = link & 3;
+    _cell = link >> 2;
+    _t = t_out;
+    _s = s_out;
+  }
+  return true;
+}
 
 // Every cell the ray crosses with positive length, by clipping against each cell (slow; tests).
 std::vector<Segment> bruteForceSegments(const TetMesh& mesh, const Ray& ray);

@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+# Copyright 2026 The pvr authors.
+# SPDX-License-Identifier: Apache-2.0
+#
+# Render benchmark for the issue's targets (python3 standard library only): runs `pvr --json`
+# several times per setting on Blunt Fin and Combustion chamber at 800x800 and 1200x1200, one core,
+# and prints per setting the median render time, samples (sum of I_xy) and steps per second, and
+# the ratio to the reference times of datasets/REFERENCE.md, which is parsed at run time:
+#   * vtk: VTK's software ray caster, 1 thread, same data set and image size (target for exact: <= 1/3)
+#   * pv:  ParaView's projected tetra at 800x800 (target for midpoint: < 1)
+# Several binaries (--pvr A --pvr B) are run interleaved, run by run, so that a before/after
+# comparison sees the same machine load. Timing on a shared machine is noisy: take the medians.
+#
+#   bench/render_bench.py [--pvr BUILD/apps/pvr ...] [--runs 5] [--sizes 800x800,1200x1200]
+#                         [--integrators midpoint,exact] [--datasets bluntfin,comb] [--csv FILE]
+import argparse
+import csv
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+DEFAULT_SHARED = os.path.join(os.path.dirname(ROOT), "shared")
+
+DATASETS = {  # key: (REFERENCE.md name, grid file, Q file)
+    "bluntfin": ("Blunt Fin", "bluntfinxyz.bin", "bluntfinq.bin"),
+    "comb": ("Combustion chamber", "combxyz.bin", "combq.bin"),
+}
+
+
+def parse_reference(path):
+    """Returns ({(dataset, 'WxH'): vtk 1-thread seconds}, {dataset: ParaView projected tetra seconds})."""
+    vtk, paraview = {}, {}
+    header = None
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            line = line.strip()
+            if not line.startswith("|"):
+                header = None
+                continue
+            cells = [c.strip() for c in line.strip("|").split("|")]
+            if header is None:
+                header = [c.lower() for c in cells]
+                continue
+            if all(re.fullmatch(r":?-+:?", c) for c in cells):
+                continue
+            row = dict(zip(header, cells))
+            name = row.get("data set")
+            if name is None:
+                continue
+            if "image" in row and "1 thread [s]" in row:
+                size = row["image"].replace("×", "x").replace(" ", "")
+                vtk[(name, size)] = float(row["1 thread [s]"])
+            for key, value in row.items():
+                if key.startswith("projected tetra (paraview"):
+                    paraview[name] = float(value)
+    return vtk, paraview
+
+
+def run_once(pvr, shared, dataset, size, integrator):
+    _, xyz, q = DATASETS[dataset]
+    d = os.path.join(shared, "datasets", "plot3d")
+    cmd = [pvr, "--mesh", os.path.join(d, xyz), "--q", os.path.join(d, q), "--size", size,
+           "--integrator", integrator, "--json"]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--pvr", action="append", help="pvr binary (repeat to compare several)")
+    ap.add_argument("--shared", default=DEFAULT_SHARED)
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--sizes", default="800x800,1200x1200")
+    ap.add_argument("--integrators", default="midpoint,exact")
+    ap.add_argument("--datasets", default="bluntfin,comb")
+    ap.add_argument("--csv", help="also write the table as CSV")
+    args = ap.parse_args()
+    pvrs = args.pvr or [os.path.join(ROOT, "build", "apps", "pvr")]
+    vtk, paraview = parse_reference(os.path.join(args.shared, "datasets", "REFERENCE.md"))
+
+    rows = []
+    for dataset in args.datasets.split(","):
+        name = DATASETS[dataset][0]
+        for size in args.sizes.split(","):
+            for integrator in args.integrators.split(","):
+                frames = {p: [] for p in pvrs}
+                for _ in range(args.runs):
+                    for p in pvrs:  # interleaved: every binary sees the same load
+                        frames[p].append(run_once(p, args.shared, dataset, size, integrator))
+                for p in pvrs:
+                    fs = frames[p]
+                    t = statistics.median(f["time_s"] for f in fs)
+                    samples = fs[0]["samples"]
+                    steps = fs[0]["steps"]
+                    ref_vtk = vtk.get((name, size))
+                    ref_pv = paraview.get(name) if size == "800x800" else None
+                    rows.append({
+                        "pvr": p, "dataset": name, "size": size, "integrator": integrator, "runs": len(fs),
+                        "median_s": t, "min_s": min(f["time_s"] for f in fs),
+                        "setup_s": statistics.median(f["setup_s"] for f in fs),
+                        "samples": samples, "samples_per_s": samples / t, "steps_per_s": steps / t,
+                        "lost_rays": max(f["lost_rays"] for f in fs),
+                        "vs_vtk": t / ref_vtk if ref_vtk else None, "vs_paraview": t / ref_pv if ref_pv else None,
+                    })
+                    print_row(rows[-1], len(pvrs) > 1)
+                    sys.stdout.flush()
+    if args.csv:
+        with open(args.csv, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            w.writeheader()
+            w.writerows(rows)
+
+
+HEADER_PRINTED = []
+
+
+def print_row(r, show_binary):
+    if not HEADER_PRINTED:
+        print(f"{'data set':19s} {'size':9s} {'integrator':10s} {'median s':>8s} {'min s':>7s} {'setup s':>7s} "
+              f"{'samples':>10s} {'Msamples/s':>10s} {'Msteps/s':>8s} {'/VTK':>6s} {'/PV':>6s} lost"
+              + ("  binary" if show_binary else ""))
+        HEADER_PRINTED.append(True)
+    fmt = lambda x: f"{x:6.2f}" if x is not None else "     -"
+    print(f"{r['dataset']:19s} {r['size']:9s} {r['integrator']:10s} {r['median_s']:8.3f} {r['min_s']:7.3f} "
+          f"{r['setup_s']:7.3f} {r['samples']:10d} {r['samples_per_s'] / 1e6:10.2f} {r['steps_per_s'] / 1e6:8.2f} "
+          f"{fmt(r['vs_vtk'])} {fmt(r['vs_paraview'])} {r['lost_rays']}" + (f"  {r['pvr']}" if show_binary else ""))
+
+
+if __name__ == "__main__":
+    main()
