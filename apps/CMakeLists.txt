@@ -6,6 +6,6 @@ add_executable(hgpart hgpart.cpp)
 target_link_libraries(hgpart PRIVATE partitioner cli pvr_warnings)
 install(TARGETS hgpart RUNTIME DESTINATION bin)
 
-# The sequential renderer CLI.
-add_executable(pvr pvr.cpp)
-target_link_libraries(pvr PRIVATE renderer cli pvr_warnings)
+# The renderer CLI: sequential, --simulate K, and under mpirun.
+add_executable(pvr pvr.cpp simulate_command.cpp)
+target_link_libraries(pvr PRIVATE renderer remap parallel cli pvr_warnings)

@@ -26,6 +26,9 @@
 #include <vector>
 
 #include "apps/cli.h"
+#include "apps/simulate_command.h"
+#include "parallel/frame_render.h"
+#include "parallel/mpi_session.h"
 #include "renderer/camera.h"
 #include "renderer/error_report.h"
 #include "renderer/generators.h"
@@ -43,6 +46,9 @@ cli::Parser makeParser() {
       {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--tf FILE|PRESET] [--size WxH] [--view AZ,EL[,ZOOM]]",
        "    [--integrator midpoint|samples:N|exact] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
        "--error-report [--report-csv FILE.csv] [--report-repeats N] [--report-ert T] (same mesh/view/size flags)",
+       "--simulate K [--frames F] [--rotate DEG] [--model LIST] [--scheme LIST] [--cells N] [--clusters C]",
+       "    [--distribution nca|sca] [--eps E] [--no-true-load] (same mesh/view/size flags)",
+       "... under mpirun -np K: each frame rendered on K ranks (static row blocks for now), written by rank 0",
        "--help"});
   parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, or a PLOT3D grid with --q",
                   "the built-in non-convex scene");
@@ -64,6 +70,7 @@ cli::Parser makeParser() {
                   "beside --out, else ./error_report.csv");
   parser.addValue("", "report-repeats", "N", "renders per setting in --error-report; the time is their median", "3");
   parser.addValue("", "report-ert", "T", "the early-termination threshold --error-report compares with ert 1", "0.99");
+  simulate_command::addFlags(parser);
   parser.addSwitch("h", "help", "print this help and exit");
   return parser;
 }
@@ -224,14 +231,17 @@ int errorReport(const Settings& s, const pvr::TetMesh& mesh, const std::string& 
   return cli::kExitOk;
 }
 
-int run(int argc, char** argv) {
+int run(int argc, char** argv, const par::MpiSession& session) {
   const cli::Parser parser = makeParser();
   const cli::Args args = parser.parse(argc, argv);
   if (args.has("help")) {
-    std::cout << parser.usage();
+    if (session.isRoot()) std::cout << parser.usage();
     return cli::kExitOk;
   }
   const Settings s = settingsFrom(args);
+  const bool parallel = session.size() > 1;
+  if (parallel && (s.error_report || simulate_command::requested(args) || s.counts))
+    throw cli::UsageError("--error-report, --simulate and --counts run in one process: start pvr without mpirun");
 
   // Input: the transfer function first (cheap), then the mesh.
   const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);
@@ -249,6 +259,9 @@ int run(int argc, char** argv) {
     mesh = pvr::makeDefaultScene();
   }
 
+  if (simulate_command::requested(args))
+    return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json);
+
   // A property of the mesh, not of the view: decided once, outside the timed render calls.
   const bool convex = pvr::boundaryIsConvex(mesh);
   if (s.error_report) return errorReport(s, mesh, mesh_name, tf, convex);
@@ -260,9 +273,20 @@ int run(int argc, char** argv) {
     options.convex = convex;
     options.count_intersections = s.counts.has_value();
     const auto start = std::chrono::steady_clock::now();
-    const pvr::RenderResult result =
-        pvr::render(mesh, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
+    pvr::RenderResult result;
+    double t_lr = 0.0, t_gather = 0.0;
+    if (parallel) {
+      par::FrameResult frame_result = par::renderFrame(session.comm(), mesh, camera, tf, options);
+      if (!session.isRoot()) continue;
+      result.image = std::move(frame_result.image);
+      result.stats = frame_result.totals;
+      t_lr = frame_result.t_lr_max;
+      t_gather = frame_result.t_gather;
+    } else {
+      result = pvr::render(mesh, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
+    }
     const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!parallel) t_lr = time_s;
     const pvr::RenderStats& st = result.stats;
     std::string image_name;
     if (s.out) {
@@ -283,7 +307,7 @@ int run(int argc, char** argv) {
     }
     if (s.json) {
       std::string o = "{";
-      o += "\"frame\": " + std::to_string(frame);
+      o += "\"frame\": " + std::to_string(frame) + ", \"K\": " + std::to_string(session.size());
       o += ", \"mesh\": " + jsonString(mesh_name);
       o += ", \"scalar\": " + jsonString(mesh.scalarName());
       o += ", \"width\": " + std::to_string(s.width) + ", \"height\": " + std::to_string(s.height);
@@ -299,6 +323,7 @@ int run(int argc, char** argv) {
       o += ", \"lost_rays\": " + std::to_string(st.lost_rays) +
            ", \"terminated_rays\": " + std::to_string(st.terminated_rays);
       o += ", \"steps_per_s\": " + number(time_s > 0.0 ? st.steps / time_s : 0.0);
+      o += ", \"t_lr\": " + number(t_lr) + ", \"t_gather\": " + number(t_gather);
       o += ", \"image\": " + (image_name.empty() ? std::string("null") : jsonString(image_name));
       o += "}";
       std::cout << o << std::endl;
@@ -321,22 +346,25 @@ int main(int argc, char** argv) {
   // touches some 15 MB, which was a tenth of a midpoint frame.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  par::MpiSession session(&argc, &argv);
+  // Under mpirun a failure on any rank ends every rank (no rank is left in a collective).
+  auto fail = [&](const std::string& message, int code) {
+    if (session.size() > 1) session.abort("pvr", message, code);
+    std::cerr << "pvr: " << message << "\n";
+    return code;
+  };
   try {
-    return run(argc, argv);
+    return run(argc, argv, session);
   } catch (const cli::UsageError& e) {
-    std::cerr << "pvr: " << e.what() << "\n" << makeParser().usage();
-    return cli::kExitUsage;
+    if (session.size() == 1) std::cerr << "pvr: " << e.what() << "\n" << makeParser().usage();
+    return session.size() > 1 ? fail(e.what(), cli::kExitUsage) : cli::kExitUsage;
   } catch (const pvr::MeshError& e) {
-    std::cerr << "pvr: " << e.what() << "\n";
-    return cli::kExitFailure;
+    return fail(e.what(), cli::kExitFailure);
   } catch (const pvr::TransferFunctionError& e) {
-    std::cerr << "pvr: " << e.what() << "\n";
-    return cli::kExitFailure;
+    return fail(e.what(), cli::kExitFailure);
   } catch (const pvr::ImageError& e) {
-    std::cerr << "pvr: " << e.what() << "\n";
-    return cli::kExitFailure;
+    return fail(e.what(), cli::kExitFailure);
   } catch (const std::exception& e) {
-    std::cerr << "pvr: internal error: " << e.what() << "\n";
-    return cli::kExitFailure;
+    return fail(std::string("internal error: ") + e.what(), cli::kExitFailure);
   }
 }

@@ -3,6 +3,7 @@
 add_library(parallel
   mpi_session.cpp
   image_exchange.cpp
+  frame_render.cpp
 )
 target_include_directories(parallel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(parallel PUBLIC renderer MPI::MPI_CXX PRIVATE pvr_warnings)

@@ -77,3 +77,7 @@ add_test(NAME mpi_failure_aborts_all_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_D
   ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpi_abort_probe>)
 set_tests_properties(mpi_failure_aborts_all_ranks PROPERTIES TIMEOUT 90)
 endif()
+
+# pvr end to end: mpiexec images equal the sequential image, failures end all ranks, --simulate.
+add_test(NAME pvr_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pvr_cli_test.sh $<TARGET_FILE:pvr> ${MPIEXEC_EXECUTABLE})
+set_tests_properties(pvr_cli PROPERTIES TIMEOUT 300)

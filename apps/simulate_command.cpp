@@ -1,0 +1,99 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+#include "apps/simulate_command.h"
+
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "remap/simulate.h"
+
+namespace simulate_command {
+
+namespace {
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// The remap parsers throw std::invalid_argument on unknown names; say which flag was wrong.
+template <typename F>
+auto parseFlag(const std::string& flag, const std::string& text, F&& parse) {
+  try {
+    return parse(text);
+  } catch (const std::exception& e) {
+    throw cli::UsageError("--" + flag + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+void addFlags(cli::Parser& parser) {
+  parser.addValue("", "simulate", "K", "run the remap for K virtual processors in one process (no MPI)");
+  parser.addValue("", "frames", "F", "frames of the view sequence (--simulate)", "12");
+  parser.addValue("", "rotate", "DEG", "azimuth step per frame about the view-up axis (--simulate)", "30");
+  parser.addValue("", "model", "LIST", "remap models: hp1, hp2, jagged, jagged-grid (--simulate)", "hp1,hp2,jagged");
+  parser.addValue("", "scheme", "LIST",
+                  "work-load schemes: cluster-box, cell-box, inside-outside, exact (--simulate)", "inside-outside");
+  parser.addValue("", "cells", "N", "target number of loaded screen cells (--simulate)", "450");
+  parser.addValue("", "clusters", "C", "clusters per processor (--simulate)", "100");
+  parser.addValue("", "distribution", "nca|sca", "static cluster distribution (--simulate)", "sca");
+  parser.addValue("", "eps", "E", "allowed load imbalance of the partition (--simulate)", "0.05");
+  parser.addSwitch("", "no-true-load", "skip the per-frame render that measures li_true (--simulate)");
+}
+
+bool requested(const cli::Args& args) { return args.has("simulate"); }
+
+int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,
+        bool json) {
+  remap::SimulationOptions o;
+  const std::int64_t k = args.integer("simulate", 0);
+  if (k < 1 || k > 1 << 20) throw cli::UsageError("--simulate: K must be in [1, 1048576], got " + std::to_string(k));
+  o.k = static_cast<remap::Rank>(k);
+  o.frames = static_cast<int>(args.integer("frames", 12));
+  if (o.frames < 1) throw cli::UsageError("--frames: F must be at least 1");
+  o.rotate_deg = args.real("rotate", 30.0);
+  o.view = view;
+  o.width = width;
+  o.height = height;
+  o.models.clear();
+  for (const auto& m : splitList(args.string("model", "hp1,hp2,jagged")))
+    o.models.push_back(parseFlag("model", m, remap::parseModel));
+  o.schemes.clear();
+  for (const auto& s : splitList(args.string("scheme", "inside-outside")))
+    o.schemes.push_back(parseFlag("scheme", s, remap::parseWorkloadScheme));
+  o.target_cells = static_cast<int>(args.integer("cells", 450));
+  if (o.target_cells < 1) throw cli::UsageError("--cells: N must be at least 1");
+  o.clusters.clusters_per_chunk = static_cast<int>(args.integer("clusters", 100));
+  if (o.clusters.clusters_per_chunk < 1) throw cli::UsageError("--clusters: C must be at least 1");
+  o.distribution = parseFlag("distribution", args.string("distribution", "sca"), remap::parseDistribution);
+  o.model.epsilon = args.real("eps", 0.05);
+  if (!(o.model.epsilon >= 0.0)) throw cli::UsageError("--eps: E must be >= 0");
+  o.true_load = !args.has("no-true-load");
+
+  const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
+  const auto records = remap::simulate(mesh, o, setup);
+  if (json) {
+    for (const auto& r : records) remap::printJson(std::cout, r);
+    return cli::kExitOk;
+  }
+  std::cout << "simulate: K = " << o.k << ", " << setup.clustering.numClusters() << " clusters ("
+            << setup.t_cluster << " s), " << o.frames << " frames of " << o.rotate_deg << " deg\n";
+  std::cout << "frame  model        scheme          cells   nets  li_est  li_true  tvoc_MB   t_wlc    t_hf    t_hp\n";
+  for (const auto& r : records) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%5d  %-11s  %-14s %6lld %6lld  %6.3f  %7.3f  %7.2f  %6.3f  %6.3f  %6.3f\n",
+                  r.frame, remap::modelName(r.model), remap::workloadSchemeName(r.scheme),
+                  static_cast<long long>(r.screen_cells), static_cast<long long>(r.nets), r.li_est, r.li_true,
+                  r.tvoc_bytes / 1e6, r.t_wlc, r.t_hf, r.t_hp);
+    std::cout << line;
+  }
+  return cli::kExitOk;
+}
+
+}  // namespace simulate_command
