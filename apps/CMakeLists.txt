@@ -1,4 +1,4 @@
-add_library(cli STATIC cli.cpp)
+add_library(cli STATIC cli.cpp json.cpp)
 target_include_directories(cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cli PRIVATE pvr_warnings)
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "apps/cli.h"
+#include "apps/json.h"
 #include "partitioner/generators.h"
 #include "partitioner/hmetis_io.h"
 #include "partitioner/metrics.h"
@@ -111,35 +112,7 @@ Instance load(const Settings& s) {
   return inst;
 }
 
-// Shortest text that reads back as the same double; JSON has no NaN or infinity.
-std::string number(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, end);
-}
 
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char escaped[8];
-          std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-          out += escaped;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
 
 struct Report {
   hgp::Weight km1 = 0, cut = 0;
@@ -152,24 +125,24 @@ struct Report {
 void printJson(const Settings& s, const Instance& inst, const Report& r) {
   const hgp::Hypergraph& hg = inst.hg;
   std::string out = "{";
-  out += "\"instance\": " + jsonString(inst.name);
+  out += "\"instance\": " + cli::jsonString(inst.name);
   out += ", \"vertices\": " + std::to_string(hg.numVertices());
   out += ", \"nets\": " + std::to_string(hg.numNets());
   out += ", \"pins\": " + std::to_string(hg.numPins());
   out += ", \"k\": " + std::to_string(s.options.k);
-  out += ", \"eps\": " + number(s.options.epsilon);
+  out += ", \"eps\": " + cli::jsonNumber(s.options.epsilon);
   out += ", \"seed\": " + std::to_string(s.options.seed);
-  out += ", \"preset\": " + jsonString(hgp::presetName(s.options.preset));
+  out += ", \"preset\": " + cli::jsonString(hgp::presetName(s.options.preset));
   out += ", \"km1\": " + std::to_string(r.km1);
   out += ", \"cut\": " + std::to_string(r.cut);
-  out += ", \"imbalance\": " + number(r.imbalance);
+  out += ", \"imbalance\": " + cli::jsonNumber(r.imbalance);
   out += std::string(", \"feasible\": ") + (r.feasible ? "true" : "false");
-  out += ", \"infeasible_reason\": " + jsonString(r.infeasible_reason);
-  out += ", \"time_s\": " + number(r.time_s);
-  out += ", \"read_s\": " + number(r.read_s);
+  out += ", \"infeasible_reason\": " + cli::jsonString(r.infeasible_reason);
+  out += ", \"time_s\": " + cli::jsonNumber(r.time_s);
+  out += ", \"read_s\": " + cli::jsonNumber(r.read_s);
   out += ", \"fixed_vertices\": " + std::to_string(hg.numFixedVertices());
   out += ", \"warnings\": [";
-  for (size_t i = 0; i < inst.warnings.size(); ++i) out += (i ? ", " : "") + jsonString(inst.warnings[i]);
+  for (size_t i = 0; i < inst.warnings.size(); ++i) out += (i ? ", " : "") + cli::jsonString(inst.warnings[i]);
   out += "]}\n";
   std::fputs(out.c_str(), stdout);
 }
@@ -178,7 +151,7 @@ void printSummary(const Settings& s, const Instance& inst, const Report& r) {
   const hgp::Hypergraph& hg = inst.hg;
   std::printf("instance   %s: |V| = %d, |E| = %d, pins = %lld, fixed vertices = %d\n", inst.name.c_str(),
               hg.numVertices(), hg.numNets(), static_cast<long long>(hg.numPins()), hg.numFixedVertices());
-  std::printf("options    k = %d, eps = %s, seed = %llu, preset = %s\n", s.options.k, number(s.options.epsilon).c_str(),
+  std::printf("options    k = %d, eps = %s, seed = %llu, preset = %s\n", s.options.k, cli::jsonNumber(s.options.epsilon).c_str(),
               static_cast<unsigned long long>(s.options.seed), hgp::presetName(s.options.preset));
   std::printf("km1        %lld\ncut        %lld\n", static_cast<long long>(r.km1), static_cast<long long>(r.cut));
   std::printf("imbalance  %.4f (%s)\n", r.imbalance, r.feasible ? "feasible" : "INFEASIBLE");
@@ -221,7 +194,7 @@ int run(int argc, const char* const* argv) {
   if (!report.feasible) {
     report.infeasible_reason = result.infeasible_reason;
     if (report.infeasible_reason.empty())
-      report.infeasible_reason = "imbalance " + number(report.imbalance) + " exceeds eps = " + number(s.options.epsilon);
+      report.infeasible_reason = "imbalance " + cli::jsonNumber(report.imbalance) + " exceeds eps = " + cli::jsonNumber(s.options.epsilon);
   }
 
   if (s.output) hgp::writePartition(*s.output, result.parts);

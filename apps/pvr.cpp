@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "apps/cli.h"
+#include "apps/json.h"
 #include "apps/simulate_command.h"
 #include "parallel/frame_render.h"
 #include "parallel/mpi_session.h"
@@ -175,29 +176,7 @@ Settings settingsFrom(const cli::Args& args) {
   return s;
 }
 
-std::string number(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, end);
-}
 
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 std::filesystem::path frameName(const std::string& out, size_t frame, size_t frames) {
   if (frames == 1) return out;
@@ -308,23 +287,23 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     if (s.json) {
       std::string o = "{";
       o += "\"frame\": " + std::to_string(frame) + ", \"K\": " + std::to_string(session.size());
-      o += ", \"mesh\": " + jsonString(mesh_name);
-      o += ", \"scalar\": " + jsonString(mesh.scalarName());
+      o += ", \"mesh\": " + cli::jsonString(mesh_name);
+      o += ", \"scalar\": " + cli::jsonString(mesh.scalarName());
       o += ", \"width\": " + std::to_string(s.width) + ", \"height\": " + std::to_string(s.height);
-      o += ", \"view\": [" + number(s.views[frame].azimuth) + ", " + number(s.views[frame].elevation) + ", " +
-           number(s.views[frame].zoom) + "]";
-      o += ", \"integrator\": " + jsonString(s.integrator.name()) + ", \"ert\": " + number(s.ert);
+      o += ", \"view\": [" + cli::jsonNumber(s.views[frame].azimuth) + ", " + cli::jsonNumber(s.views[frame].elevation) + ", " +
+           cli::jsonNumber(s.views[frame].zoom) + "]";
+      o += ", \"integrator\": " + cli::jsonString(s.integrator.name()) + ", \"ert\": " + cli::jsonNumber(s.ert);
       o += ", \"cells\": " + std::to_string(mesh.numCells()) + ", \"nodes\": " + std::to_string(mesh.numNodes());
       o += std::string(", \"convex\": ") + (st.convex ? "true" : "false");
-      o += ", \"time_s\": " + number(time_s) + ", \"setup_s\": " + number(st.setup_s) +
-           ", \"walk_s\": " + number(st.walk_s);
+      o += ", \"time_s\": " + cli::jsonNumber(time_s) + ", \"setup_s\": " + cli::jsonNumber(st.setup_s) +
+           ", \"walk_s\": " + cli::jsonNumber(st.walk_s);
       o += ", \"rays\": " + std::to_string(st.rays) + ", \"samples\": " + std::to_string(st.samples);
       o += ", \"segments\": " + std::to_string(st.segments) + ", \"steps\": " + std::to_string(st.steps);
       o += ", \"lost_rays\": " + std::to_string(st.lost_rays) +
            ", \"terminated_rays\": " + std::to_string(st.terminated_rays);
-      o += ", \"steps_per_s\": " + number(time_s > 0.0 ? st.steps / time_s : 0.0);
-      o += ", \"t_lr\": " + number(t_lr) + ", \"t_gather\": " + number(t_gather);
-      o += ", \"image\": " + (image_name.empty() ? std::string("null") : jsonString(image_name));
+      o += ", \"steps_per_s\": " + cli::jsonNumber(time_s > 0.0 ? st.steps / time_s : 0.0);
+      o += ", \"t_lr\": " + cli::jsonNumber(t_lr) + ", \"t_gather\": " + cli::jsonNumber(t_gather);
+      o += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));
       o += "}";
       std::cout << o << std::endl;
     } else {

@@ -48,6 +48,23 @@ void checkResult(const Hypergraph& hg, const Options& options, const Result& r, 
 
 std::string sharedFile(const char* name) { return std::string(PVR_SHARED_DIR) + "/hypergraphs/" + name; }
 
+// The w × w grid graph as 2-pin nets; vertex y·w + x.
+Hypergraph gridGraph(VertexId w) {
+  HypergraphBuilder b(w * w);
+  for (VertexId y = 0; y < w; ++y)
+    for (VertexId x = 0; x < w; ++x) {
+      if (x + 1 < w) {
+        const VertexId pins[] = {y * w + x, y * w + x + 1};
+        b.addNet(pins);
+      }
+      if (y + 1 < w) {
+        const VertexId pins[] = {y * w + x, (y + 1) * w + x};
+        b.addNet(pins);
+      }
+    }
+  return std::move(b).build();
+}
+
 }  // namespace
 
 TEST_CASE("A partition of random hypergraphs meets every invariant for k in 1, 2, 3, 7, 8, 64") {
@@ -424,19 +441,7 @@ TEST_CASE("Community detection labels every vertex and keeps cliques joined by o
 TEST_CASE("Flow refinement straightens a jagged cut through a grid") {
   // A 60 x 60 grid graph; the initial cut zig-zags around x = 30 in steps of 4 columns.
   const VertexId w = 60;
-  HypergraphBuilder b(w * w);
-  for (VertexId y = 0; y < w; ++y)
-    for (VertexId x = 0; x < w; ++x) {
-      if (x + 1 < w) {
-        const VertexId pins[] = {y * w + x, y * w + x + 1};
-        b.addNet(pins);
-      }
-      if (y + 1 < w) {
-        const VertexId pins[] = {y * w + x, (y + 1) * w + x};
-        b.addNet(pins);
-      }
-    }
-  const Hypergraph hg = std::move(b).build();
+  const Hypergraph hg = gridGraph(w);
   std::vector<Side> side(hg.numVertices());
   for (VertexId y = 0; y < w; ++y)
     for (VertexId x = 0; x < w; ++x) side[y * w + x] = x < 30 + ((y / 5) % 2 == 0 ? 2 : -2) ? 0 : 1;
@@ -459,19 +464,7 @@ TEST_CASE("Flow refinement straightens a jagged cut through a grid") {
 TEST_CASE("Pairwise K-way flows reduce km1 by exactly the reported gain and keep balance and fixed vertices") {
   // A 40 x 40 grid cut into four jagged vertical stripes.
   const VertexId w = 40;
-  HypergraphBuilder b(w * w);
-  for (VertexId y = 0; y < w; ++y)
-    for (VertexId x = 0; x < w; ++x) {
-      if (x + 1 < w) {
-        const VertexId pins[] = {y * w + x, y * w + x + 1};
-        b.addNet(pins);
-      }
-      if (y + 1 < w) {
-        const VertexId pins[] = {y * w + x, (y + 1) * w + x};
-        b.addNet(pins);
-      }
-    }
-  Hypergraph hg = std::move(b).build();
+  Hypergraph hg = gridGraph(w);
   std::vector<PartId> parts(hg.numVertices());
   std::vector<PartId> fixed(hg.numVertices(), kInvalidPart);
   for (VertexId y = 0; y < w; ++y)
