@@ -33,6 +33,7 @@ add_executable(renderer_tests
   renderer_real_data_test.cpp
   renderer_render_test.cpp
   renderer_error_report_test.cpp
+  renderer_stability_test.cpp
 )
 target_link_libraries(renderer_tests PRIVATE renderer ZLIB::ZLIB doctest::doctest pvr_warnings)
 target_compile_definitions(renderer_tests PRIVATE
