@@ -49,7 +49,7 @@ cli::Parser makeParser() {
        "--error-report [--report-csv FILE.csv] [--report-repeats N] [--report-ert T] (same mesh/view/size flags)",
        "--simulate K [--frames F] [--rotate DEG] [--model LIST] [--scheme LIST] [--cells N] [--clusters C]",
        "    [--distribution nca|sca] [--eps E] [--no-true-load] (same mesh/view/size flags)",
-       "... under mpirun -np K: each frame rendered on K ranks (static row blocks for now), written by rank 0",
+       "... under mpirun -np K: each frame rendered on K ranks (interleaved rows for now), written by rank 0",
        "--help"});
   parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, or a PLOT3D grid with --q",
                   "the built-in non-convex scene");

@@ -11,7 +11,7 @@ FrameResult renderFrame(MPI_Comm comm, const pvr::TetMesh& mesh, const pvr::Came
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
-  const pvr::PixelSet mine = rowBlock(rank, ranks, camera.width(), camera.height());
+  const pvr::PixelSet mine = interleavedRows(rank, ranks, camera.width(), camera.height());
   const auto start = std::chrono::steady_clock::now();
   const pvr::RenderResult local = pvr::render(mesh, camera, tf, options, mine);
   const double t_lr = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -3,7 +3,7 @@
 //
 // One frame rendered by all ranks together: every rank renders its own screen region from the
 // mesh it holds and rank 0 assembles the image. Until the remap pipeline lands, the regions are
-// the static row blocks of image_exchange.h and every rank holds the whole mesh; the image is
+// the interleaved rows of image_exchange.h and every rank holds the whole mesh; the image is
 // bitwise identical to the sequential one for any number of ranks, because a pixel's ray does
 // not depend on which rank casts it.
 #pragma once

@@ -15,6 +15,12 @@ pvr::PixelSet rowBlock(Rank rank, int ranks, int width, int height) {
   return pvr::PixelSet::rectangle(0, y0, width, y1);
 }
 
+pvr::PixelSet interleavedRows(Rank rank, int ranks, int width, int height) {
+  std::vector<pvr::PixelSpan> spans;
+  for (int y = rank; y < height; y += ranks) spans.push_back({y, 0, width});
+  return pvr::PixelSet::fromSpans(std::move(spans));
+}
+
 namespace {
 
 void check(int code, const char* what) {

@@ -1,8 +1,8 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// Moving pixels between ranks: the static screen split used before any remapping (contiguous
-// row blocks, one per rank), and the gather of every rank's rendered pixels into the full image
+// Moving pixels between ranks: the static screen splits used before any remapping (contiguous
+// row blocks, or interleaved rows), and the gather of every rank's rendered pixels into the full image
 // on rank 0. Each rank sends only its own spans (row, first and past-last column) and their RGBA
 // values, so the volume sent is the rank's screen region, not the whole image.
 #pragma once
@@ -15,6 +15,9 @@ namespace par {
 
 // Rows [rank·H/K, (rank+1)·H/K) of a width × height screen, K = ranks.
 pvr::PixelSet rowBlock(Rank rank, int ranks, int width, int height);
+// Rows rank, rank + K, rank + 2K, ...: every rank gets a share of every part of the image, which
+// balances the load statistically without any estimate (the static split used until the remap).
+pvr::PixelSet interleavedRows(Rank rank, int ranks, int width, int height);
 
 // Every rank passes the image it rendered (full size, only `mine` filled) and its pixel set;
 // rank 0 returns the assembled image (the pixel sets must not overlap), other ranks an empty one.

@@ -44,9 +44,23 @@ TEST_CASE("Row blocks of all ranks cover every row exactly once") {
   }
 }
 
+TEST_CASE("Interleaved rows of all ranks cover every row exactly once") {
+  for (int ranks : {1, 2, 3, 7}) {
+    std::vector<int> covered(101, 0);
+    for (int r = 0; r < ranks; ++r) {
+      const pvr::PixelSet rows = par::interleavedRows(r, ranks, 64, 101);
+      for (const auto& s : rows.spans()) {
+        CHECK(s.y % ranks == r);
+        ++covered[s.y];
+      }
+    }
+    for (int c : covered) CHECK(c == 1);
+  }
+}
+
 TEST_CASE("The image gather puts every rank's pixels in place on rank 0") {
   const int width = 37, height = 23;
-  const pvr::PixelSet mine = par::rowBlock(worldRank(), worldSize(), width, height);
+  const pvr::PixelSet mine = par::interleavedRows(worldRank(), worldSize(), width, height);
   pvr::Image local(width, height);
   for (const auto& s : mine.spans())
     for (int x = s.x0; x < s.x1; ++x) {
