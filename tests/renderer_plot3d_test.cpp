@@ -52,16 +52,7 @@ Pair writePair(const test::TempDir& dir, bool big_endian = true, bool zero_energ
   return p;
 }
 
-template <class F>
-MeshError meshErrorOf(F f) {
-  try {
-    f();
-  } catch (const MeshError& e) {
-    return e;
-  }
-  FAIL("no MeshError thrown");
-  return MeshError("", 0, "", "");
-}
+using test::meshErrorOf;
 
 }  // namespace
 

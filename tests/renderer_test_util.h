@@ -19,6 +19,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "renderer/mesh_error.h"
 #include "renderer/tet_mesh.h"
 
 namespace pvr::test {
@@ -127,5 +128,19 @@ inline bool insideAnyCell(const TetMesh& m, const Vec3& p) {
   }
   return false;
 }
+
+// The MeshError that f() throws; fails the test when it throws none.
+template <class F>
+MeshError meshErrorOf(F f) {
+  try {
+    f();
+  } catch (const MeshError& e) {
+    return e;
+  }
+  FAIL("no MeshError thrown");
+  return MeshError("", 0, "", "");
+}
+
+inline std::filesystem::path fixture(const char* name) { return testDataDir() / name; }
 
 }  // namespace pvr::test

@@ -18,18 +18,9 @@ using namespace pvr;
 
 namespace {
 
-std::filesystem::path fixture(const char* name) { return test::testDataDir() / name; }
+using test::fixture;
 
-template <class F>
-MeshError meshErrorOf(F f) {
-  try {
-    f();
-  } catch (const MeshError& e) {
-    return e;
-  }
-  FAIL("no MeshError thrown");
-  return MeshError("", 0, "", "");
-}
+using test::meshErrorOf;
 
 struct VtuOptions {
   std::string format = "ascii";  // ascii, binary, appended
