@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "parallel/mpi_session.h"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 
 namespace par {
 
@@ -22,6 +24,9 @@ void MpiSession::abort(const std::string& program, const std::string& message, i
   const std::string line = program + ": rank " + std::to_string(_rank) + ": " + message + "\n";
   std::fwrite(line.data(), 1, line.size(), stderr);
   std::fflush(stderr);
+  // mpiexec relays stderr through its proxies and tears them down on MPI_Abort; a short pause
+  // lets the message through first (without it, it was lost in about one run of twenty).
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
   MPI_Abort(MPI_COMM_WORLD, code);
   std::_Exit(code);  // MPI_Abort does not return; this keeps the compiler and a broken MPI honest
 }
