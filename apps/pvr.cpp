@@ -55,8 +55,8 @@ cli::Parser makeParser() {
                   "the built-in non-convex scene");
   parser.addValue("", "q", "QFILE", "PLOT3D solution file for a PLOT3D --mesh");
   parser.addValue("", "scalar", "NAME", "point array (or PLOT3D quantity) to render", "the reader's default");
-  parser.addValue("", "tf", "FILE|PRESET", "transfer function: a preset (default) or a file of 't r g b sigma' lines",
-                  "default");
+  parser.addValue("", "tf", "FILE|PRESET", "transfer function: a preset (default, scene) or a file of 't r g b sigma' lines",
+                  "default with --mesh, scene for the built-in scene");
   parser.addValue("", "size", "WxH", "image size in pixels", "800x800");
   parser.addValue("", "view", "AZ,EL[,ZOOM]", "azimuth, elevation in degrees and zoom; ';' separates frames", "0,0,1");
   parser.addValue("", "integrator", "KIND", "midpoint, samples:N or exact", "midpoint");
@@ -119,7 +119,8 @@ Settings settingsFrom(const cli::Args& args) {
     throw cli::UsageError(std::string(args.has("q") ? "--q" : "--scalar") +
                           " needs --mesh (the built-in scene has one scalar)");
   }
-  s.tf = args.string("tf", "default");
+  // The built-in scene is one unit across: it gets the denser "scene" ramp unless told otherwise.
+  s.tf = args.string("tf", s.mesh ? "default" : "scene");
   const std::string size = args.string("size", "800x800");
   const auto wh = split(size, 'x');
   if (wh.size() != 2) throw cli::UsageError("--size: expected WxH, got '" + size + "'");

@@ -64,7 +64,7 @@ TransferFunction::TransferFunction(std::vector<TfPoint> points) : _points(std::m
   if (!problem.empty()) throw std::invalid_argument("TransferFunction: " + problem);
 }
 
-std::vector<std::string> TransferFunction::presetNames() { return {"default"}; }
+std::vector<std::string> TransferFunction::presetNames() { return {"default", "scene"}; }
 
 TransferFunction TransferFunction::preset(const std::string& name) {
   if (name == "default") {
@@ -72,7 +72,12 @@ TransferFunction TransferFunction::preset(const std::string& name) {
     const std::vector<Knot> opacity = {{0.0, 0, 0, 0}, {0.05, 0.02, 0, 0}, {0.25, 0.10, 0, 0}, {1.0, 0.60, 0, 0}};
     return merged(colour, opacity);
   }
-  throw TransferFunctionError("unknown transfer function preset '" + name + "' (known: default)");
+  if (name == "scene") {
+    // The same colours, ten times denser: the reference ramp is made for the CFD data sets, whose
+    // rays run tens of units through the mesh; the built-in scene is one unit across.
+    return preset("default").scaledExtinction(10.0);
+  }
+  throw TransferFunctionError("unknown transfer function preset '" + name + "' (known: default, scene)");
 }
 
 TransferFunction TransferFunction::load(const std::string& preset_or_path) {
@@ -80,7 +85,7 @@ TransferFunction TransferFunction::load(const std::string& preset_or_path) {
   if (std::find(names.begin(), names.end(), preset_or_path) != names.end()) return preset(preset_or_path);
   std::error_code ec;
   if (!std::filesystem::exists(preset_or_path, ec)) {
-    throw TransferFunctionError(preset_or_path + ": neither a transfer function preset (default) nor an existing file");
+    throw TransferFunctionError(preset_or_path + ": neither a transfer function preset (default, scene) nor an existing file");
   }
   return readFile(preset_or_path);
 }
