@@ -16,6 +16,8 @@ import re
 import statistics
 import subprocess
 
+from markdown_tables import table_rows
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = {"Blunt Fin": "bluntfin", "Combustion chamber": "comb"}
 VIEWS = "0,0;30,0;60,0;90,0;120,0"
@@ -23,21 +25,12 @@ VIEWS = "0,0;30,0;60,0;90,0;120,0"
 
 def paraview_two_process(shared):
     """{data set: seconds} from the 'Projected tetra, 2 MPI processes' column of REFERENCE.md."""
-    path = os.path.join(shared, "datasets", "REFERENCE.md")
     figures = {}
-    if not os.path.exists(path):
-        return figures
-    header = None
-    for line in open(path, encoding="utf-8"):
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if "2 MPI processes" in line:
-            header = cells
-            continue
-        if header and len(cells) == len(header) and cells[0] in DATA:
-            column = next(i for i, h in enumerate(header) if "2 MPI" in h)
-            match = re.match(r"[0-9.]+", cells[column])
-            if match:
-                figures[cells[0]] = float(match.group())
+    for row in table_rows(os.path.join(shared, "datasets", "REFERENCE.md")):
+        for key, value in row.items():
+            match = re.match(r"[0-9.]+", value)
+            if "2 mpi processes" in key and row.get("data set") in DATA and match:
+                figures[row["data set"]] = float(match.group())
     return figures
 
 

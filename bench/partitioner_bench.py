@@ -23,6 +23,8 @@ import subprocess
 import sys
 import time
 
+from markdown_tables import table_rows
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_INSTANCES = ["ISPD98_ibm01.hgr", "delaunay_n15.graph.hgr"]
 FIXED_INSTANCE = "ISPD98_ibm01.hgr"
@@ -71,44 +73,26 @@ def parse_reference(path):
     The label is the first column as written, e.g. "ISPD98_ibm01.hgr" or
     "ISPD98_ibm01.hgr with ibm01.k4.p1.fix". Columns are found by their header names.
     """
-    if not os.path.exists(path):
-        return {}
-    with open(path, encoding="utf-8") as f:
-        lines = [line.strip() for line in f]
     reference = {}
-    header = None
-    for line in lines:
-        if not line.startswith("|"):
-            header = None
-            continue
-        cells = [c.strip() for c in line.strip("|").split("|")]
-        if header is None:
-            header = [c.lower() for c in cells]
-            continue
-        if all(set(c) <= set("-: ") for c in cells):  # the |---|---| separator
-            continue
-
-        def column(*words):
-            for i, name in enumerate(header):
+    for row in table_rows(path):
+        def cell(*words):
+            for name, value in row.items():
                 if all(w in name for w in words) and "mt-kahypar" not in name:
-                    return i
+                    return value
             return None
 
-        i_inst = column("instance")
-        i_k = header.index("k") if "k" in header else None
-        i_best, i_mean, i_time = column("kahypar", "best"), column("kahypar", "mean"), column("kahypar", "t [s]")
-        if None in (i_inst, i_k, i_best):
+        instance, k, best = cell("instance"), row.get("k"), cell("kahypar", "best")
+        if None in (instance, k, best):
             continue
         try:
-            key = (cells[i_inst], int(cells[i_k]))
-            row = {"best": int(cells[i_best].replace(",", ""))}
-            if i_mean is not None:
-                row["mean"] = float(cells[i_mean].replace(",", ""))
-            if i_time is not None:
-                row["time"] = float(cells[i_time].replace(",", ""))
-        except (ValueError, IndexError):
+            entry = {"best": int(best.replace(",", ""))}
+            for key, words in (("mean", ("kahypar", "mean")), ("time", ("kahypar", "t [s]"))):
+                value = cell(*words)
+                if value is not None:
+                    entry[key] = float(value.replace(",", ""))
+            reference[(instance, int(k))] = entry
+        except ValueError:
             continue
-        reference[key] = row
     return reference
 
 

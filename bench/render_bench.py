@@ -17,10 +17,11 @@ import argparse
 import csv
 import json
 import os
-import re
 import statistics
 import subprocess
 import sys
+
+from markdown_tables import table_rows
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -35,29 +36,16 @@ DATASETS = {  # key: (REFERENCE.md name, grid file, Q file)
 def parse_reference(path):
     """Returns ({(dataset, 'WxH'): vtk 1-thread seconds}, {dataset: ParaView projected tetra seconds})."""
     vtk, paraview = {}, {}
-    header = None
-    with open(path, encoding="utf-8") as f:
-        for line in f:
-            line = line.strip()
-            if not line.startswith("|"):
-                header = None
-                continue
-            cells = [c.strip() for c in line.strip("|").split("|")]
-            if header is None:
-                header = [c.lower() for c in cells]
-                continue
-            if all(re.fullmatch(r":?-+:?", c) for c in cells):
-                continue
-            row = dict(zip(header, cells))
-            name = row.get("data set")
-            if name is None:
-                continue
-            if "image" in row and "1 thread [s]" in row:
-                size = row["image"].replace("×", "x").replace(" ", "")
-                vtk[(name, size)] = float(row["1 thread [s]"])
-            for key, value in row.items():
-                if key.startswith("projected tetra (paraview"):
-                    paraview[name] = float(value)
+    for row in table_rows(path):
+        name = row.get("data set")
+        if name is None:
+            continue
+        if "image" in row and "1 thread [s]" in row:
+            size = row["image"].replace("×", "x").replace(" ", "")
+            vtk[(name, size)] = float(row["1 thread [s]"])
+        for key, value in row.items():
+            if key.startswith("projected tetra (paraview"):
+                paraview[name] = float(value)
     return vtk, paraview
 
 
