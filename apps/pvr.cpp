@@ -13,6 +13,9 @@
 // Exceptions are caught only in main.
 #include <malloc.h>
 
+#include <unistd.h>
+
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -28,8 +31,9 @@
 #include "apps/cli.h"
 #include "apps/json.h"
 #include "apps/simulate_command.h"
-#include "parallel/frame_render.h"
 #include "parallel/mpi_session.h"
+#include "parallel/remap_pipeline.h"
+#include "remap/region_map.h"
 #include "renderer/camera.h"
 #include "renderer/error_report.h"
 #include "renderer/generators.h"
@@ -49,7 +53,9 @@ cli::Parser makeParser() {
        "--error-report [--report-csv FILE.csv] [--report-repeats N] [--report-ert T] (same mesh/view/size flags)",
        "--simulate K [--frames F] [--rotate DEG] [--model LIST] [--scheme LIST] [--cells N] [--clusters C]",
        "    [--distribution nca|sca] [--eps E] [--no-true-load] (same mesh/view/size flags)",
-       "... under mpirun -np K: each frame rendered on K ranks (interleaved rows for now), written by rank 0",
+       "[--frames F] [--rotate DEG]: F views, frame f at azimuth AZ + f*DEG (--out takes a pattern: out/f_%04d.png)",
+       "... under mpirun -np K: per frame work load, remap (--model hp1|hp2|jagged [--portfolio]), cluster",
+       "    migration and rendering of each rank's region; [--distribution nca|sca] [--scheme S] [--regions PATTERN.png]",
        "--help"});
   parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, or a PLOT3D grid with --q",
                   "the built-in non-convex scene");
@@ -61,7 +67,10 @@ cli::Parser makeParser() {
   parser.addValue("", "view", "AZ,EL[,ZOOM]", "azimuth, elevation in degrees and zoom; ';' separates frames", "0,0,1");
   parser.addValue("", "integrator", "KIND", "midpoint, samples:N or exact", "midpoint");
   parser.addValue("", "ert", "T", "early ray termination opacity threshold in (0, 1]; 1 = off", "1");
-  parser.addValue("", "out", "IMG", "write the image (.png or .pfm)", "no image");
+  parser.addValue("", "out", "IMG", "write the image (.png or .pfm); with several frames a pattern with one integer "
+                  "field (out/frame_%04d.pfm), else IMG.<frame>.png", "no image");
+  parser.addValue("", "regions", "PATTERN.png", "under mpirun: write each frame's screen regions, a colour per rank");
+  parser.addSwitch("", "portfolio", "under mpirun: every rank partitions with its own seed, the lowest TVoC wins");
   parser.addValue("", "counts", "IMG.pfm", "write the ray-cell intersections per pixel as a grey PFM");
   parser.addSwitch("", "json", "print one JSON object per frame on stdout");
   parser.addSwitch("", "error-report",
@@ -84,6 +93,7 @@ struct Settings {
   pvr::IntegratorSpec integrator;
   double ert = 1.0;
   std::optional<std::string> out;
+  std::optional<std::string> regions;
   std::optional<std::string> counts;
   bool json = false;
   bool error_report = false;
@@ -108,6 +118,22 @@ std::vector<std::string> split(const std::string& text, char sep) {
   while (std::getline(in, part, sep)) parts.push_back(part);
   if (!text.empty() && text.back() == sep) parts.push_back("");
   return parts;
+}
+
+// An output pattern may hold one integer field (%d, %4d, %04d) and nothing else printf reads.
+void checkPattern(const std::string& pattern, const std::string& flag) {
+  int fields = 0;
+  for (size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '%') continue;
+    size_t j = i + 1;
+    while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+    if (j >= pattern.size() || pattern[j] != 'd' || j - i > 6)
+      throw cli::UsageError(flag + ": a pattern takes one integer field like %04d, got '" + pattern + "'");
+    ++fields;
+    i = j;
+  }
+  if (fields > 1) throw cli::UsageError(flag + ": a pattern takes one integer field, got '" + pattern + "'");
+  if (pattern.size() > 3000) throw cli::UsageError(flag + ": name too long");
 }
 
 Settings settingsFrom(const cli::Args& args) {
@@ -139,6 +165,18 @@ Settings settingsFrom(const cli::Args& args) {
     if (!(angles.zoom > 0.0)) throw cli::UsageError("--view: ZOOM must be > 0, got '" + parts[2] + "'");
     s.views.push_back(angles);
   }
+  if (!args.has("simulate") && (args.has("frames") || args.has("rotate"))) {
+    // A rotation about the view-up axis from the first view, as --simulate and mpirun run it.
+    if (s.views.size() != 1) throw cli::UsageError("--frames/--rotate: give one --view to start from");
+    const std::int64_t frames = args.integer("frames", 12);
+    if (frames < 1 || frames > 100000) throw cli::UsageError("--frames: F must be in [1, 100000]");
+    const double step = args.real("rotate", 30.0);
+    for (std::int64_t f = 1; f < frames; ++f) {
+      pvr::ViewAngles v = s.views.front();
+      v.azimuth += static_cast<double>(f) * step;
+      s.views.push_back(v);
+    }
+  }
   try {
     s.integrator = pvr::IntegratorSpec::parse(args.string("integrator", "midpoint"));
   } catch (const std::invalid_argument& e) {
@@ -151,6 +189,13 @@ Settings settingsFrom(const cli::Args& args) {
     const std::string ext = std::filesystem::path(*s.out).extension().string();
     if (ext != ".png" && ext != ".pfm")
       throw cli::UsageError("--out: expected a .png or .pfm name, got '" + *s.out + "'");
+    checkPattern(*s.out, "--out");
+  }
+  if (args.has("regions")) {
+    s.regions = args.string("regions", "");
+    if (std::filesystem::path(*s.regions).extension() != ".png")
+      throw cli::UsageError("--regions: expected a .png name or pattern, got '" + *s.regions + "'");
+    checkPattern(*s.regions, "--regions");
   }
   if (args.has("counts")) {
     s.counts = args.string("counts", "");
@@ -180,6 +225,11 @@ Settings settingsFrom(const cli::Args& args) {
 
 
 std::filesystem::path frameName(const std::string& out, size_t frame, size_t frames) {
+  if (out.find('%') != std::string::npos) {
+    char name[4096];
+    std::snprintf(name, sizeof name, out.c_str(), static_cast<int>(frame));
+    return name;
+  }
   if (frames == 1) return out;
   const std::filesystem::path p(out);
   std::filesystem::path name = p.parent_path() / p.stem();
@@ -211,6 +261,92 @@ int errorReport(const Settings& s, const pvr::TetMesh& mesh, const std::string& 
   return cli::kExitOk;
 }
 
+// The per-frame table under mpirun (without --json).
+void printPipelineHeader(const Settings& s, const par::RemapPipeline& pipeline, const std::string& mesh_name, int k,
+                         const par::PipelineOptions& o) {
+  std::cout << "pvr: " << mesh_name << " on " << k << " ranks, " << pipeline.numClusters() << " clusters ("
+            << remap::distributionName(o.distribution) << ", setup " << pipeline.setupSeconds() << " s), model "
+            << remap::modelName(o.model) << ", scheme " << remap::workloadSchemeName(o.scheme) << ", " << s.width << "x"
+            << s.height << ", " << s.integrator.name() << "\n";
+  std::cout << "frame  azimuth  li_est  li_true  tvoc_MB  migr_MB  missing   t_wlc    t_hf    t_hp    t_cm    t_lr  "
+               "t_frame\n";
+}
+
+int runPipeline(const Settings& s, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
+                const std::string& mesh_name, const pvr::TransferFunction& tf) {
+  const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "hp1");
+  if (flags.models.size() != 1 || flags.schemes.size() != 1)
+    throw cli::UsageError("--model and --scheme: under mpirun give one of each");
+  par::PipelineOptions o;
+  o.model = flags.models.front();
+  o.scheme = flags.schemes.front();
+  if (o.scheme == remap::WorkloadScheme::kExact)
+    throw cli::UsageError("--scheme exact needs a full render per frame: use it with --simulate");
+  o.target_cells = flags.target_cells;
+  o.clusters = flags.clusters;
+  o.distribution = flags.distribution;
+  o.partition = flags.model;
+  o.portfolio = args.has("portfolio");
+  par::RemapPipeline pipeline(session.comm(), session.isRoot() ? mesh : nullptr, o);
+  if (session.isRoot()) *mesh = pvr::TetMesh();  // every rank now holds its own clusters only
+  const bool root = session.isRoot();
+  const bool progress = root && s.views.size() > 1 && isatty(fileno(stderr)) && !isatty(fileno(stdout));
+  if (root && !s.json) printPipelineHeader(s, pipeline, mesh_name, session.size(), o);
+  for (size_t frame = 0; frame < s.views.size(); ++frame) {
+    pvr::RenderOptions options;
+    options.integrator = s.integrator;
+    options.ert = s.ert;
+    par::PipelineFrame f = pipeline.frame(s.views[frame], s.width, s.height, tf, options);
+    if (!root) continue;
+    std::string image_name, region_name;
+    if (s.out) {
+      image_name = frameName(*s.out, frame, s.views.size()).string();
+      f.image.write(image_name);
+    }
+    if (s.regions) {
+      region_name = frameName(*s.regions, frame, s.views.size()).string();
+      remap::regionMap(f.pixel_rank, s.width, s.height, f.image).writePng(region_name);
+    }
+    if (progress) std::cerr << "\rpvr: frame " << frame + 1 << "/" << s.views.size() << std::flush;
+    const pvr::RenderStats& st = f.totals;
+    if (s.json) {
+      std::string j = "{\"frame\": " + std::to_string(frame) + ", \"K\": " + std::to_string(f.k);
+      j += ", \"model\": " + cli::jsonString(remap::modelName(o.model));
+      j += ", \"scheme\": " + cli::jsonString(remap::workloadSchemeName(o.scheme));
+      j += ", \"distribution\": " + cli::jsonString(remap::distributionName(o.distribution));
+      j += ", \"mesh\": " + cli::jsonString(mesh_name) + ", \"clusters\": " + std::to_string(pipeline.numClusters());
+      j += ", \"width\": " + std::to_string(s.width) + ", \"height\": " + std::to_string(s.height);
+      j += ", \"view\": [" + cli::jsonNumber(s.views[frame].azimuth) + ", " + cli::jsonNumber(s.views[frame].elevation) +
+           ", " + cli::jsonNumber(s.views[frame].zoom) + "]";
+      j += ", \"integrator\": " + cli::jsonString(s.integrator.name());
+      j += std::string(", \"remapped\": ") + (f.remapped ? "true" : "false");
+      j += ", \"screen_cells\": " + std::to_string(f.screen_cells) + ", \"nets\": " + std::to_string(f.nets);
+      j += ", \"li_est\": " + cli::jsonNumber(f.li_est) + ", \"li_true\": " + cli::jsonNumber(f.li_true);
+      j += ", \"km1\": " + (f.km1 < 0 ? std::string("null") : std::to_string(f.km1));
+      j += ", \"tvoc_bytes\": " + std::to_string(f.tvoc_bytes) + ", \"migrated_bytes\": " + std::to_string(f.migrated_bytes);
+      j += ", \"missing_cells\": " + std::to_string(f.missing_cells) +
+           ", \"held_cells_max\": " + std::to_string(f.held_cells_max);
+      j += ", \"samples\": " + std::to_string(st.samples) + ", \"segments\": " + std::to_string(st.segments);
+      j += ", \"lost_rays\": " + std::to_string(st.lost_rays);
+      j += ", \"t_wlc\": " + cli::jsonNumber(f.t_wlc) + ", \"t_hf\": " + cli::jsonNumber(f.t_hf) +
+           ", \"t_hp\": " + cli::jsonNumber(f.t_hp) + ", \"t_cm\": " + cli::jsonNumber(f.t_cm) +
+           ", \"t_lr\": " + cli::jsonNumber(f.t_lr) + ", \"t_gather\": " + cli::jsonNumber(f.t_gather) +
+           ", \"t_frame\": " + cli::jsonNumber(f.t_frame);
+      j += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));
+      j += ", \"region_map\": " + (region_name.empty() ? std::string("null") : cli::jsonString(region_name)) + "}";
+      std::cout << j << std::endl;
+    } else {
+      char line[256];
+      std::snprintf(line, sizeof line, "%5zu  %7.1f  %6.3f  %7.3f  %7.2f  %7.2f  %7lld  %6.3f  %6.3f  %6.3f  %6.3f  %6.3f  %7.3f\n",
+                    frame, s.views[frame].azimuth, f.li_est, f.li_true, f.tvoc_bytes / 1e6, f.migrated_bytes / 1e6,
+                    static_cast<long long>(f.missing_cells), f.t_wlc, f.t_hf, f.t_hp, f.t_cm, f.t_lr, f.t_frame);
+      std::cout << line << std::flush;
+    }
+  }
+  if (progress) std::cerr << "\n";
+  return cli::kExitOk;
+}
+
 int run(int argc, char** argv, const par::MpiSession& session) {
   const cli::Parser parser = makeParser();
   const cli::Args args = parser.parse(argc, argv);
@@ -224,13 +360,16 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     throw cli::UsageError("--error-report, --simulate and --counts run in one process: start pvr without mpirun");
 
   // Input: the transfer function first (cheap), then the mesh.
+  if (!parallel && (args.has("regions") || args.has("portfolio")))
+    throw cli::UsageError("--regions and --portfolio need mpirun with more than one rank");
   const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);
   pvr::TetMesh mesh;
-  std::string mesh_name = "default-scene";
+  std::string mesh_name = s.mesh ? s.mesh->path.filename().string() : "default-scene";
+  // Under mpirun rank 0 reads the mesh and hands every rank its clusters.
+  if (parallel && !session.isRoot()) return runPipeline(s, args, session, &mesh, mesh_name, tf);
   if (s.mesh) {
     pvr::MeshReport report;
     mesh = pvr::readMesh(*s.mesh, &report);
-    mesh_name = s.mesh->path.filename().string();
     for (const std::string& w : report.warnings)
       std::cerr << "pvr: warning: " << s.mesh->path.string() << ": " << w << "\n";
     if (!report.conforming())
@@ -241,6 +380,8 @@ int run(int argc, char** argv, const par::MpiSession& session) {
 
   if (simulate_command::requested(args))
     return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json);
+
+  if (parallel) return runPipeline(s, args, session, &mesh, mesh_name, tf);
 
   // A property of the mesh, not of the view: decided once, outside the timed render calls.
   const bool convex = pvr::boundaryIsConvex(mesh);
@@ -253,20 +394,9 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     options.convex = convex;
     options.count_intersections = s.counts.has_value();
     const auto start = std::chrono::steady_clock::now();
-    pvr::RenderResult result;
-    double t_lr = 0.0, t_gather = 0.0;
-    if (parallel) {
-      par::FrameResult frame_result = par::renderFrame(session.comm(), mesh, camera, tf, options);
-      if (!session.isRoot()) continue;
-      result.image = std::move(frame_result.image);
-      result.stats = frame_result.totals;
-      t_lr = frame_result.t_lr_max;
-      t_gather = frame_result.t_gather;
-    } else {
-      result = pvr::render(mesh, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
-    }
+    const pvr::RenderResult result =
+        pvr::render(mesh, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
     const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!parallel) t_lr = time_s;
     const pvr::RenderStats& st = result.stats;
     std::string image_name;
     if (s.out) {
@@ -303,7 +433,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
       o += ", \"lost_rays\": " + std::to_string(st.lost_rays) +
            ", \"terminated_rays\": " + std::to_string(st.terminated_rays);
       o += ", \"steps_per_s\": " + cli::jsonNumber(time_s > 0.0 ? st.steps / time_s : 0.0);
-      o += ", \"t_lr\": " + cli::jsonNumber(t_lr) + ", \"t_gather\": " + cli::jsonNumber(t_gather);
+      o += ", \"t_lr\": " + cli::jsonNumber(time_s) + ", \"t_frame\": " + cli::jsonNumber(time_s);
       o += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));
       o += "}";
       std::cout << o << std::endl;

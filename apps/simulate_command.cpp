@@ -35,19 +35,39 @@ auto parseFlag(const std::string& flag, const std::string& text, F&& parse) {
 
 void addFlags(cli::Parser& parser) {
   parser.addValue("", "simulate", "K", "run the remap for K virtual processors in one process (no MPI)");
-  parser.addValue("", "frames", "F", "frames of the view sequence (--simulate)", "12");
-  parser.addValue("", "rotate", "DEG", "azimuth step per frame about the view-up axis (--simulate)", "30");
-  parser.addValue("", "model", "LIST", "remap models: hp1, hp2, jagged, jagged-grid (--simulate)", "hp1,hp2,jagged");
+  parser.addValue("", "frames", "F", "frames of the view sequence", "12");
+  parser.addValue("", "rotate", "DEG", "azimuth step per frame about the view-up axis", "30");
+  parser.addValue("", "model", "LIST", "remap models: hp1, hp2, jagged, jagged-grid (--simulate: a list; mpirun: one, default hp1)", "hp1,hp2,jagged");
   parser.addValue("", "scheme", "LIST",
-                  "work-load schemes: cluster-box, cell-box, inside-outside, exact (--simulate)", "inside-outside");
-  parser.addValue("", "cells", "N", "target number of loaded screen cells (--simulate)", "450");
-  parser.addValue("", "clusters", "C", "clusters per processor (--simulate)", "100");
-  parser.addValue("", "distribution", "nca|sca", "static cluster distribution (--simulate)", "sca");
-  parser.addValue("", "eps", "E", "allowed load imbalance of the partition (--simulate)", "0.05");
+                  "work-load schemes: cluster-box, cell-box, inside-outside, exact (--simulate, mpirun)", "inside-outside");
+  parser.addValue("", "cells", "N", "target number of loaded screen cells (--simulate, mpirun)", "450");
+  parser.addValue("", "clusters", "C", "clusters per processor (--simulate, mpirun)", "100");
+  parser.addValue("", "distribution", "nca|sca", "static cluster distribution (--simulate, mpirun)", "sca");
+  parser.addValue("", "eps", "E", "allowed load imbalance of the partition (--simulate, mpirun)", "0.05");
   parser.addSwitch("", "no-true-load", "skip the per-frame render that measures li_true (--simulate)");
 }
 
 bool requested(const cli::Args& args) { return args.has("simulate"); }
+
+RemapFlags remapFlags(const cli::Args& args, const std::string& default_models) {
+  RemapFlags f;
+  for (const auto& m : splitList(args.string("model", default_models)))
+    f.models.push_back(parseFlag("model", m, remap::parseModel));
+  for (const auto& s : splitList(args.string("scheme", "inside-outside")))
+    f.schemes.push_back(parseFlag("scheme", s, remap::parseWorkloadScheme));
+  if (f.models.empty()) throw cli::UsageError("--model: no model given");
+  if (f.schemes.empty()) throw cli::UsageError("--scheme: no scheme given");
+  const std::int64_t cells = args.integer("cells", 450);
+  if (cells < 3 || cells > 1 << 24) throw cli::UsageError("--cells: N must be in [3, 16777216]");
+  f.target_cells = static_cast<int>(cells);
+  const std::int64_t clusters = args.integer("clusters", 100);
+  if (clusters < 1 || clusters > 1 << 24) throw cli::UsageError("--clusters: C must be in [1, 16777216]");
+  f.clusters.clusters_per_chunk = static_cast<int>(clusters);
+  f.distribution = parseFlag("distribution", args.string("distribution", "sca"), remap::parseDistribution);
+  f.model.epsilon = args.real("eps", 0.05);
+  if (!(f.model.epsilon >= 0.0 && f.model.epsilon < 10.0)) throw cli::UsageError("--eps: E must be in [0, 10)");
+  return f;
+}
 
 int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,
         bool json) {
@@ -61,19 +81,13 @@ int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& 
   o.view = view;
   o.width = width;
   o.height = height;
-  o.models.clear();
-  for (const auto& m : splitList(args.string("model", "hp1,hp2,jagged")))
-    o.models.push_back(parseFlag("model", m, remap::parseModel));
-  o.schemes.clear();
-  for (const auto& s : splitList(args.string("scheme", "inside-outside")))
-    o.schemes.push_back(parseFlag("scheme", s, remap::parseWorkloadScheme));
-  o.target_cells = static_cast<int>(args.integer("cells", 450));
-  if (o.target_cells < 1) throw cli::UsageError("--cells: N must be at least 1");
-  o.clusters.clusters_per_chunk = static_cast<int>(args.integer("clusters", 100));
-  if (o.clusters.clusters_per_chunk < 1) throw cli::UsageError("--clusters: C must be at least 1");
-  o.distribution = parseFlag("distribution", args.string("distribution", "sca"), remap::parseDistribution);
-  o.model.epsilon = args.real("eps", 0.05);
-  if (!(o.model.epsilon >= 0.0)) throw cli::UsageError("--eps: E must be >= 0");
+  const RemapFlags flags = remapFlags(args, "hp1,hp2,jagged");
+  o.models = flags.models;
+  o.schemes = flags.schemes;
+  o.target_cells = flags.target_cells;
+  o.clusters = flags.clusters;
+  o.distribution = flags.distribution;
+  o.model = flags.model;
   o.true_load = !args.has("no-true-load");
 
   const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);

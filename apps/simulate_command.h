@@ -6,13 +6,31 @@
 // table). The flags live here so that pvr.cpp only registers and dispatches them.
 #pragma once
 
+#include <vector>
+
 #include "apps/cli.h"
+#include "remap/clusters.h"
+#include "remap/distribution.h"
+#include "remap/models.h"
+#include "remap/workload.h"
 #include "renderer/camera.h"
 #include "renderer/tet_mesh.h"
 
 namespace simulate_command {
 
 void addFlags(cli::Parser& parser);
+
+// The remap knobs --simulate and the MPI pipeline share: --model, --scheme, --cells, --clusters,
+// --distribution, --eps. Throws cli::UsageError naming the flag.
+struct RemapFlags {
+  std::vector<remap::Model> models;
+  std::vector<remap::WorkloadScheme> schemes;
+  int target_cells = 450;
+  remap::ClusterOptions clusters;
+  remap::Distribution distribution = remap::Distribution::kSca;
+  remap::ModelOptions model;
+};
+RemapFlags remapFlags(const cli::Args& args, const std::string& default_models);
 bool requested(const cli::Args& args);
 // `view` is frame 0 (azimuth, elevation, zoom); frame f looks from azimuth AZ + f·DEG.
 int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,

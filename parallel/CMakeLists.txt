@@ -4,6 +4,9 @@ add_library(parallel
   mpi_session.cpp
   image_exchange.cpp
   frame_render.cpp
+  cluster_packet.cpp
+  local_volume.cpp
+  remap_pipeline.cpp
 )
 target_include_directories(parallel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(parallel PUBLIC renderer MPI::MPI_CXX PRIVATE pvr_warnings)
+target_link_libraries(parallel PUBLIC renderer remap MPI::MPI_CXX PRIVATE pvr_warnings)

@@ -17,6 +17,7 @@ add_library(remap
   models.cpp
   metrics.cpp
   simulate.cpp
+  region_map.cpp
 )
 add_library(pvr::remap ALIAS remap)
 target_include_directories(remap PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -36,13 +36,6 @@ hgp::Options partitionerOptions(Rank k, const ModelOptions& options) {
   return o;
 }
 
-std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, const std::vector<Rank>& cell_rank) {
-  std::vector<Rank> pixel_rank(static_cast<size_t>(grid.width) * grid.height, kNoRank);
-  for (int y = 0; y < grid.height; ++y)
-    for (int x = 0; x < grid.width; ++x) pixel_rank[static_cast<size_t>(y) * grid.width + x] = cell_rank[grid.cellOf(x, y)];
-  return pixel_rank;
-}
-
 // W(i, j) = Σ bytes of clusters owned by i that cover part j, from per-cluster part lists.
 std::vector<std::vector<std::int64_t>> matchingWeights(const ClusterRanks& parts_of, std::span<const ClusterId> clusters,
                                                        std::span<const std::int64_t> bytes,
@@ -241,6 +234,26 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
   for (size_t i = 0; i < pixel_part.size(); ++i) a.pixel_rank[i] = processor_of_part[pixel_part[i]];
   a.t_hp = secondsSince(start);
   return a;
+}
+
+std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> cell_rank) {
+  if (cell_rank.size() != static_cast<size_t>(grid.numCells()))
+    throw std::invalid_argument("pixelsFromCells: " + std::to_string(cell_rank.size()) + " ranks for " +
+                                std::to_string(grid.numCells()) + " screen cells");
+  std::vector<Rank> pixel_rank(static_cast<size_t>(grid.width) * grid.height, kNoRank);
+  for (int y = 0; y < grid.height; ++y)
+    for (int x = 0; x < grid.width; ++x) pixel_rank[static_cast<size_t>(y) * grid.width + x] = cell_rank[grid.cellOf(x, y)];
+  return pixel_rank;
+}
+
+ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, std::span<const Rank> owner, Rank k,
+                            const ModelOptions& options, const ScreenAssignment& two_phase,
+                            const ScreenAssignment& jagged) {
+  const std::vector<std::vector<Rank>> starts = {two_phase.cell_rank,
+                                                 snapToGrid(rh.grid, jagged.pixel_rank, workload.pixel_load, k)};
+  ScreenAssignment one = runHp1(rh, owner, k, options, starts);
+  one.t_hp += two_phase.t_hp + jagged.t_hp;
+  return one;
 }
 
 }  // namespace remap

@@ -66,6 +66,15 @@ ScreenAssignment runHp2(const RemapHypergraph& rh, std::span<const Rank> owner, 
 ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, std::span<const Rank> owner,
                            Rank k, int granularity = 1);
 
+// hp1 as --simulate and the MPI pipeline run it: warm-started from the two-phase solution and the
+// grid-snapped jagged one (computed by the caller with the same options), charged their time.
+ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, std::span<const Rank> owner, Rank k,
+                            const ModelOptions& options, const ScreenAssignment& two_phase,
+                            const ScreenAssignment& jagged);
+
+// Pixel → rank from screen cell → rank (kNoRank stays kNoRank).
+std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> cell_rank);
+
 // Screen cell → the rank holding most of its load (ties and load-free cells: most pixels), for
 // turning a pixel-level assignment (jagged) into a warm start of hp1.
 std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel_rank,

@@ -92,17 +92,9 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         return done.emplace(m, std::move(a)).first->second;
       };
       if (want_hp1) {
-        std::vector<std::vector<Rank>> starts;
-        double t_starts = 0.0;
-        if (options.warm_starts) {
-          const ScreenAssignment& two = get(Model::kHp2);
-          const ScreenAssignment& jag = get(Model::kJagged);
-          starts = {two.cell_rank, snapToGrid(grid, jag.pixel_rank, workload.pixel_load, k)};
-          t_starts = two.t_hp + jag.t_hp;
-        }
-        ScreenAssignment one = runHp1(rh, setup.owner, k, options.model, starts);
-        one.t_hp += t_starts;
-        done.emplace(Model::kHp1, std::move(one));
+        done.emplace(Model::kHp1, options.warm_starts ? runHp1Warm(rh, workload, setup.owner, k, options.model,
+                                                                   get(Model::kHp2), get(Model::kJagged))
+                                                        : runHp1(rh, setup.owner, k, options.model));
       }
       for (size_t m = 0; m < options.models.size(); ++m) {
         const Model model = options.models[m];

@@ -39,10 +39,87 @@ double Workload::totalPixelLoad() const {
   return sum;
 }
 
-Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering, const pvr::Camera& camera,
-                         WorkloadScheme scheme, std::span<const std::uint32_t> intersections) {
-  const int width = camera.width(), height = camera.height();
+namespace {
+
+// One cluster's load and footprint. `cells` lists the cluster's cells as node quadruples indexing
+// `positions` and `px` (their pixel coordinates); external(i, f) says whether face f of the i-th
+// cell lies on the cluster's surface. Shared by the whole-mesh pass and the per-cluster entry
+// point so that both give the same doubles in the same order.
+template <typename External>
+double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::span<const pvr::Vec3> positions,
+                      std::span<const PixelPoint> px, External&& external, const pvr::Vec3& dir, WorkloadScheme scheme,
+                      int width, int height, std::vector<pvr::PixelSpan>& local) {
+  local.clear();
+  double load = 0.0;
+  double bx_lo = INFINITY, by_lo = INFINITY, bx_hi = -INFINITY, by_hi = -INFINITY;
+  double cx = 0.0, cy = 0.0;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const auto& cn = cells[i];
+    for (pvr::NodeId v : cn) {
+      bx_lo = std::min(bx_lo, px[v].x), bx_hi = std::max(bx_hi, px[v].x);
+      by_lo = std::min(by_lo, px[v].y), by_hi = std::max(by_hi, px[v].y);
+      cx += px[v].x, cy += px[v].y;
+    }
+    for (int f = 0; f < 4; ++f) {
+      const pvr::NodeId n0 = cn[pvr::kFaceNodes[f][0]], n1 = cn[pvr::kFaceNodes[f][1]], n2 = cn[pvr::kFaceNodes[f][2]];
+      const pvr::Vec3& p0 = positions[n0];
+      const pvr::Vec3 normal = pvr::cross(positions[n1] - p0, positions[n2] - p0);
+      if (!(pvr::dot(normal, dir) < 0.0)) continue;  // back-facing or edge-on
+      const PixelPoint &a = px[n0], &b = px[n1], &d = px[n2];
+      load += 0.5 * std::abs((b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x));
+      if (!external(i, f)) continue;
+      if (scheme == WorkloadScheme::kCellBox) {
+        rasterBox(std::min({a.x, b.x, d.x}), std::min({a.y, b.y, d.y}), std::max({a.x, b.x, d.x}),
+                  std::max({a.y, b.y, d.y}), width, height, local);
+      } else if (scheme != WorkloadScheme::kClusterBox) {
+        rasterTriangle(a, b, d, width, height, local);
+      }
+    }
+  }
+  if (scheme == WorkloadScheme::kClusterBox) rasterBox(bx_lo, by_lo, bx_hi, by_hi, width, height, local);
+  mergeSpans(local);
+  if (local.empty() && load > 0.0) {
+    const double k = 4.0 * static_cast<double>(cells.size());
+    const int x = static_cast<int>(std::floor(cx / k)), y = static_cast<int>(std::floor(cy / k));
+    if (x >= 0 && x < width && y >= 0 && y < height) local.push_back({y, x, x + 1});
+  }
+  return load;
+}
+
+std::vector<PixelPoint> pixelPoints(std::span<const pvr::Vec3> positions, const pvr::Camera& camera) {
+  std::vector<PixelPoint> px(positions.size());
+  for (size_t v = 0; v < positions.size(); ++v) {
+    const pvr::ScreenPoint s = camera.project(positions[v]);
+    px[v] = {camera.pixelX(s.u), camera.pixelY(s.v)};
+  }
+  return px;
+}
+
+}  // namespace
+
+ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> positions,
+                                std::span<const std::array<pvr::NodeId, 4>> cells,
+                                std::span<const std::array<ClusterId, 4>> neighbor_cluster, const pvr::Camera& camera,
+                                WorkloadScheme scheme) {
+  if (scheme == WorkloadScheme::kExact)
+    throw std::invalid_argument("clusterWorkload: the exact scheme needs the renderer's intersection counts");
+  if (neighbor_cluster.size() != cells.size())
+    throw std::invalid_argument("clusterWorkload: " + std::to_string(neighbor_cluster.size()) +
+                                " neighbour rows for " + std::to_string(cells.size()) + " cells");
+  const std::vector<PixelPoint> px = pixelPoints(positions, camera);
+  ClusterWorkload out;
+  out.load = measureCluster(
+      cells, positions, px, [&](size_t i, int f) { return neighbor_cluster[i][f] != self; }, camera.direction(),
+      scheme, camera.width(), camera.height(), out.footprint);
+  return out;
+}
+
+Workload assembleWorkload(int width, int height, WorkloadScheme scheme, std::vector<double> cluster_load,
+                          std::vector<std::int64_t> span_offsets, std::vector<pvr::PixelSpan> spans,
+                          std::span<const std::uint32_t> intersections) {
   const size_t num_pixels = static_cast<size_t>(width) * height;
+  if (span_offsets.size() != cluster_load.size() + 1 || span_offsets.back() != static_cast<std::int64_t>(spans.size()))
+    throw std::invalid_argument("assembleWorkload: span offsets do not match the clusters and spans");
   if (scheme == WorkloadScheme::kExact && intersections.size() != num_pixels)
     throw std::invalid_argument("computeWorkload: the exact scheme needs " + std::to_string(num_pixels) +
                                 " per-pixel intersection counts, got " + std::to_string(intersections.size()));
@@ -50,91 +127,77 @@ Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering,
   w.width = width;
   w.height = height;
   w.scheme = scheme;
-  const ClusterId n = clustering.numClusters();
-  w.cluster_load.assign(n, 0.0);
-  w.span_offsets.assign(static_cast<size_t>(n) + 1, 0);
-
-  // ---- project every node once ----
-  std::vector<PixelPoint> px(mesh.numNodes());
-  for (pvr::NodeId v = 0; v < mesh.numNodes(); ++v) {
-    const pvr::ScreenPoint s = camera.project(mesh.position(v));
-    px[v] = {camera.pixelX(s.u), camera.pixelY(s.v)};
-  }
-  const pvr::Vec3 dir = camera.direction();
-  const bool estimate = scheme != WorkloadScheme::kExact;
-  std::vector<double> diff(estimate ? static_cast<size_t>(width + 1) * height : 0, 0.0);
-  std::vector<std::int32_t> cover(diff.size(), 0);  // footprints over each pixel, exact
-  std::vector<pvr::PixelSpan> local;
-
-  for (ClusterId c = 0; c < n; ++c) {
-    local.clear();
-    double load = 0.0;
-    double bx_lo = INFINITY, by_lo = INFINITY, bx_hi = -INFINITY, by_hi = -INFINITY;
-    double cx = 0.0, cy = 0.0;
-    for (pvr::CellId cell : clustering.clusters[c].cells) {
-      for (pvr::NodeId v : mesh.cellNodes(cell)) {
-        bx_lo = std::min(bx_lo, px[v].x), bx_hi = std::max(bx_hi, px[v].x);
-        by_lo = std::min(by_lo, px[v].y), by_hi = std::max(by_hi, px[v].y);
-        cx += px[v].x, cy += px[v].y;
-      }
-      for (int f = 0; f < 4; ++f) {
-        const auto fn = mesh.faceNodes(cell, f);
-        const pvr::Vec3& p0 = mesh.position(fn[0]);
-        const pvr::Vec3 normal = pvr::cross(mesh.position(fn[1]) - p0, mesh.position(fn[2]) - p0);
-        if (!(pvr::dot(normal, dir) < 0.0)) continue;  // back-facing or edge-on
-        const PixelPoint &a = px[fn[0]], &b = px[fn[1]], &d = px[fn[2]];
-        load += 0.5 * std::abs((b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x));
-        const pvr::CellId nb = mesh.neighbor(cell, f);
-        const bool external = nb == pvr::kNoCell || clustering.cluster_of_cell[nb] != c;
-        if (!external) continue;
-        if (scheme == WorkloadScheme::kCellBox) {
-          rasterBox(std::min({a.x, b.x, d.x}), std::min({a.y, b.y, d.y}), std::max({a.x, b.x, d.x}),
-                    std::max({a.y, b.y, d.y}), width, height, local);
-        } else if (scheme != WorkloadScheme::kClusterBox) {
-          rasterTriangle(a, b, d, width, height, local);
-        }
-      }
-    }
-    if (scheme == WorkloadScheme::kClusterBox) rasterBox(bx_lo, by_lo, bx_hi, by_hi, width, height, local);
-    mergeSpans(local);
-    if (local.empty() && load > 0.0) {
-      const double k = 4.0 * static_cast<double>(clustering.clusters[c].cells.size());
-      const int x = static_cast<int>(std::floor(cx / k)), y = static_cast<int>(std::floor(cy / k));
-      if (x >= 0 && x < width && y >= 0 && y < height) local.push_back({y, x, x + 1});
-    }
-    w.cluster_load[c] = load;
-    std::int64_t pixels = 0;
-    for (const pvr::PixelSpan& s : local) pixels += s.x1 - s.x0;
-    if (estimate && pixels > 0) {
-      const double density = load / static_cast<double>(pixels);
-      for (const pvr::PixelSpan& s : local) {
-        diff[static_cast<size_t>(s.y) * (width + 1) + s.x0] += density;
-        diff[static_cast<size_t>(s.y) * (width + 1) + s.x1] -= density;
-        ++cover[static_cast<size_t>(s.y) * (width + 1) + s.x0];
-        --cover[static_cast<size_t>(s.y) * (width + 1) + s.x1];
-      }
-    }
-    w.spans.insert(w.spans.end(), local.begin(), local.end());
-    w.span_offsets[c + 1] = static_cast<std::int64_t>(w.spans.size());
-  }
-
-  // ---- the load image ----
+  w.cluster_load = std::move(cluster_load);
+  w.span_offsets = std::move(span_offsets);
+  w.spans = std::move(spans);
   w.pixel_load.assign(num_pixels, 0.0);
-  if (estimate) {
-    for (int y = 0; y < height; ++y) {
-      double run = 0.0;
-      std::int32_t covered = 0;
-      for (int x = 0; x < width; ++x) {
-        run += diff[static_cast<size_t>(y) * (width + 1) + x];
-        covered += cover[static_cast<size_t>(y) * (width + 1) + x];
-        // Round-off of the running sum must not leave a ghost load where no footprint is.
-        w.pixel_load[static_cast<size_t>(y) * width + x] = covered > 0 ? std::max(run, 0.0) : 0.0;
-      }
-    }
-  } else {
+  if (scheme == WorkloadScheme::kExact) {
     for (size_t i = 0; i < num_pixels; ++i) w.pixel_load[i] = intersections[i];
+    return w;
+  }
+  // Each footprint spreads its load uniformly over its pixels, added through per-row difference
+  // arrays (cost Σ footprint rows); `cover` counts footprints exactly so that round-off of the
+  // running sum cannot leave a ghost load where no footprint is.
+  std::vector<double> diff(static_cast<size_t>(width + 1) * height, 0.0);
+  std::vector<std::int32_t> cover(diff.size(), 0);
+  for (ClusterId c = 0; c < w.numClusters(); ++c) {
+    const auto footprint = w.footprint(c);
+    std::int64_t pixels = 0;
+    for (const pvr::PixelSpan& s : footprint) pixels += s.x1 - s.x0;
+    if (pixels == 0) continue;
+    const double density = w.cluster_load[c] / static_cast<double>(pixels);
+    for (const pvr::PixelSpan& s : footprint) {
+      if (s.y < 0 || s.y >= height || s.x0 < 0 || s.x1 > width || s.x0 >= s.x1)
+        throw std::invalid_argument("assembleWorkload: a footprint span lies outside the image");
+      diff[static_cast<size_t>(s.y) * (width + 1) + s.x0] += density;
+      diff[static_cast<size_t>(s.y) * (width + 1) + s.x1] -= density;
+      ++cover[static_cast<size_t>(s.y) * (width + 1) + s.x0];
+      --cover[static_cast<size_t>(s.y) * (width + 1) + s.x1];
+    }
+  }
+  for (int y = 0; y < height; ++y) {
+    double run = 0.0;
+    std::int32_t covered = 0;
+    for (int x = 0; x < width; ++x) {
+      run += diff[static_cast<size_t>(y) * (width + 1) + x];
+      covered += cover[static_cast<size_t>(y) * (width + 1) + x];
+      w.pixel_load[static_cast<size_t>(y) * width + x] = covered > 0 ? std::max(run, 0.0) : 0.0;
+    }
   }
   return w;
+}
+
+Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering, const pvr::Camera& camera,
+                         WorkloadScheme scheme, std::span<const std::uint32_t> intersections) {
+  const int width = camera.width(), height = camera.height();
+  const size_t num_pixels = static_cast<size_t>(width) * height;
+  if (scheme == WorkloadScheme::kExact && intersections.size() != num_pixels)
+    throw std::invalid_argument("computeWorkload: the exact scheme needs " + std::to_string(num_pixels) +
+                                " per-pixel intersection counts, got " + std::to_string(intersections.size()));
+  const ClusterId n = clustering.numClusters();
+  std::vector<double> cluster_load(n, 0.0);
+  std::vector<std::int64_t> span_offsets(static_cast<size_t>(n) + 1, 0);
+  std::vector<pvr::PixelSpan> spans;
+
+  // Project every node once; a cluster reads its cells' nodes by global id.
+  const std::vector<PixelPoint> px = pixelPoints(mesh.positions(), camera);
+  const pvr::Vec3 dir = camera.direction();
+  std::vector<std::array<pvr::NodeId, 4>> cells;
+  std::vector<pvr::PixelSpan> local;
+  for (ClusterId c = 0; c < n; ++c) {
+    const auto& ids = clustering.clusters[c].cells;
+    cells.resize(ids.size());
+    for (size_t i = 0; i < ids.size(); ++i) cells[i] = mesh.cellNodes(ids[i]);
+    auto external = [&](size_t i, int f) {
+      const pvr::CellId nb = mesh.neighbor(ids[i], f);
+      return nb == pvr::kNoCell || clustering.cluster_of_cell[nb] != c;
+    };
+    cluster_load[c] = measureCluster(cells, mesh.positions(), px, external, dir, scheme, width, height, local);
+    spans.insert(spans.end(), local.begin(), local.end());
+    span_offsets[c + 1] = static_cast<std::int64_t>(spans.size());
+  }
+  return assembleWorkload(width, height, scheme, std::move(cluster_load), std::move(span_offsets), std::move(spans),
+                          intersections);
 }
 
 }  // namespace remap

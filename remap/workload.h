@@ -17,6 +17,7 @@
 // centroid (when on screen), so that Σ pixel load = Σ Load(C) for the estimating schemes.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -45,8 +46,30 @@ struct Workload {
   std::span<const pvr::PixelSpan> footprint(ClusterId c) const {
     return {spans.data() + span_offsets[c], static_cast<size_t>(span_offsets[c + 1] - span_offsets[c])};
   }
+  ClusterId numClusters() const { return static_cast<ClusterId>(cluster_load.size()); }
   double totalPixelLoad() const;
 };
+
+// One cluster's share of the work load, from the cluster's own data alone: what the processor
+// holding it computes in parallel with the others. `cells` index `positions`; neighbor_cluster
+// gives per cell face the cluster across it (kNoCluster on the mesh boundary), so a face is on the
+// cluster's surface when it names another cluster. The estimating schemes only (not kExact).
+struct ClusterWorkload {
+  double load = 0.0;                     // Load(C), pixels
+  std::vector<pvr::PixelSpan> footprint;  // sorted, disjoint
+};
+ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> positions,
+                                std::span<const std::array<pvr::NodeId, 4>> cells,
+                                std::span<const std::array<ClusterId, 4>> neighbor_cluster, const pvr::Camera& camera,
+                                WorkloadScheme scheme);
+
+// The frame's Workload from every cluster's load and footprint (cluster c's spans are
+// spans[span_offsets[c] .. [c+1])): builds the load image. Given the shares clusterWorkload
+// computes, the result equals computeWorkload's bit for bit (same doubles, summed in cluster
+// order). `intersections` as for computeWorkload. Throws std::invalid_argument on inconsistent input.
+Workload assembleWorkload(int width, int height, WorkloadScheme scheme, std::vector<double> cluster_load,
+                          std::vector<std::int64_t> span_offsets, std::vector<pvr::PixelSpan> spans,
+                          std::span<const std::uint32_t> intersections = {});
 
 // `intersections` (width × height, from pvr::render with count_intersections) is needed by kExact
 // only. Throws std::invalid_argument when kExact has no or wrongly sized intersections.

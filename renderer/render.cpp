@@ -26,6 +26,7 @@ struct FrameContext {
   const Integrator& integrator;
   const std::vector<std::uint8_t>& mask;
   bool count_intersections;
+  const std::uint8_t* cut_faces;  // nullptr: the volume is the whole mesh
 
   // A straight line crosses each convex cell at most once.
   std::int64_t maxSteps() const { return static_cast<std::int64_t>(projected.mesh().numCells()) + 1; }
@@ -82,6 +83,13 @@ void walkOneByOne(const FrameContext& frame, RenderResult& result) {
         }
         stats.steps += walker.steps();
         stats.lost_rays += walker.lost();
+        if (frame.cut_faces) {
+          // The ray came in from, or goes on into, a cell this volume does not hold.
+          if (frame.cut_faces[hit.cell * 4 + hit.face]) result.cut_crossings.push_back({hit.cell, hit.face});
+          const CellFace out = walker.exitFace();
+          if (going && !walker.lost() && out.cell != kNoCell && frame.cut_faces[out.cell * 4 + out.face])
+            result.cut_crossings.push_back(out);
+        }
       }
       finishPixel(frame, pixel, colour, crossed, walks, result);
     }
@@ -130,7 +138,17 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
   }
 
   // ---- 2. nodes in the camera frame, entry faces scan-converted ---------------------------------
-  const ProjectedMesh projected(mesh, camera, invertedCells(mesh));
+  if (!options.cut_faces.empty() && options.cut_faces.size() != static_cast<size_t>(mesh.numCells()) * 4)
+    throw std::invalid_argument("render: cut_faces needs 4 entries per cell");
+  std::vector<std::uint8_t> inverted;
+  if (!options.inverted) {
+    inverted = invertedCells(mesh);
+  } else if (!options.inverted->empty()) {
+    if (options.inverted->size() != static_cast<size_t>(mesh.numCells()))
+      throw std::invalid_argument("render: inverted needs one entry per cell");
+    inverted.assign(options.inverted->begin(), options.inverted->end());
+  }
+  const ProjectedMesh projected(mesh, camera, std::move(inverted));
   stats.convex = options.convex ? *options.convex : boundaryIsConvex(mesh);
   EntryTable entries;
   entries.build(projected, mask, stats.convex);
@@ -144,7 +162,13 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
 
   // ---- 3. per pixel: walk from each entry, front to back, and composite ------------------------
   const auto walk_start = std::chrono::steady_clock::now();
-  const FrameContext frame{camera, projected, entries, integrator, mask, options.count_intersections};
+  const FrameContext frame{camera,
+                           projected,
+                           entries,
+                           integrator,
+                           mask,
+                           options.count_intersections,
+                           options.cut_faces.empty() ? nullptr : options.cut_faces.data()};
   switch (integrator.kind()) {
     case IntegratorSpec::Kind::kMidpoint:
       walkOneByOne<IntegratorSpec::Kind::kMidpoint>(frame, result);
@@ -157,6 +181,11 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
       break;
   }
   stats.walk_s = secondsSince(walk_start);
+  auto& cuts = result.cut_crossings;
+  std::sort(cuts.begin(), cuts.end(), [](const CellFace& a, const CellFace& b) {
+    return a.cell != b.cell ? a.cell < b.cell : a.face < b.face;
+  });
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
   return result;
 }
 

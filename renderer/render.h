@@ -50,6 +50,13 @@ struct RenderOptions {
   std::optional<ValueRange> range;   // transfer-function range; default: the mesh's value range
   bool count_intersections = false;  // fill RenderResult::intersections and ::segment_counts
   std::optional<bool> convex;        // skip boundaryIsConvex when the caller knows
+  // For a volume cut out of a bigger mesh (a rank's clusters): `inverted` replaces
+  // invertedCells(mesh), which a cut-out cannot decide alone at its cut faces (give the whole
+  // mesh's flags, or an empty span for none); `cut_faces` (4 bytes per cell, non-zero on a face
+  // whose neighbour exists in the whole mesh but not here) makes the renderer list every cut face a
+  // ray had to cross (RenderResult::cut_crossings): a cell the volume needed but does not hold.
+  std::optional<std::span<const std::uint8_t>> inverted;
+  std::span<const std::uint8_t> cut_faces;
 };
 
 struct RenderStats {
@@ -70,6 +77,7 @@ struct RenderResult {
   RenderStats stats;
   std::vector<std::uint32_t> intersections;   // ray-cell intersections per pixel, when asked for
   std::vector<std::uint32_t> segment_counts;  // ray segments (walks) per pixel, when asked for
+  std::vector<CellFace> cut_crossings;        // distinct cut faces rays entered or left through, sorted
 };
 
 // The mesh needs face adjacency. Throws std::invalid_argument on bad pixels or options.

@@ -1,0 +1,90 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+#include "parallel/local_volume.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace par {
+
+LocalVolume assembleVolume(std::vector<const PackedCluster*> held, remap::ClusterId num_clusters,
+                           const std::string& scalar_name) {
+  std::sort(held.begin(), held.end(), [](const PackedCluster* a, const PackedCluster* b) { return a->id < b->id; });
+  // Slot of every held cluster and the offsets of its nodes and cells in the volume.
+  std::vector<std::int32_t> slot(static_cast<std::size_t>(num_clusters), -1);
+  LocalVolume volume;
+  volume.first_cell.assign(held.size() + 1, 0);
+  std::vector<pvr::NodeId> first_node(held.size() + 1, 0);
+  bool any_inverted = false;
+  for (std::size_t i = 0; i < held.size(); ++i) {
+    const remap::ClusterId id = held[i]->id;
+    if (id < 0 || id >= num_clusters || slot[id] >= 0)
+      throw std::invalid_argument("assembleVolume: cluster " + std::to_string(id) + " is out of range or held twice");
+    slot[id] = static_cast<std::int32_t>(i);
+    volume.first_cell[i + 1] = volume.first_cell[i] + static_cast<pvr::CellId>(held[i]->numCells());
+    first_node[i + 1] = first_node[i] + static_cast<pvr::NodeId>(held[i]->numNodes());
+    for (std::size_t c = 0; c < held[i]->cells.size(); ++c) any_inverted |= held[i]->inverted(c);
+  }
+  const auto cells_total = static_cast<std::size_t>(volume.first_cell.back());
+  std::vector<pvr::Vec3> positions;
+  std::vector<double> values;
+  positions.reserve(static_cast<std::size_t>(first_node.back()));
+  values.reserve(positions.capacity());
+  std::vector<std::array<pvr::NodeId, 4>> cells(cells_total);
+  std::vector<std::array<pvr::CellId, 4>> neighbors(cells_total);
+  std::vector<std::array<pvr::FaceId, 4>> neighbor_faces(cells_total);
+  std::vector<pvr::CellFace> boundary;
+  volume.cut_faces.assign(cells_total * 4, 0);
+  if (any_inverted) volume.inverted.assign(cells_total, 0);
+
+  for (std::size_t i = 0; i < held.size(); ++i) {
+    const PackedCluster& p = *held[i];
+    positions.insert(positions.end(), p.positions.begin(), p.positions.end());
+    values.insert(values.end(), p.values.begin(), p.values.end());
+    for (std::size_t c = 0; c < p.cells.size(); ++c) {
+      const std::size_t local = static_cast<std::size_t>(volume.first_cell[i]) + c;
+      for (int k = 0; k < 4; ++k) cells[local][k] = first_node[i] + p.cells[c][k];
+      if (any_inverted) volume.inverted[local] = p.inverted(c);
+      for (int f = 0; f < 4; ++f) {
+        const remap::ClusterId nc = p.neighbor_cluster[c][f];
+        const std::int32_t there = nc == remap::kNoCluster ? -1 : (nc >= 0 && nc < num_clusters ? slot[nc] : -2);
+        if (there == -2) throw std::invalid_argument("assembleVolume: a cell names cluster " + std::to_string(nc));
+        if (there < 0) {
+          neighbors[local][f] = pvr::kNoCell;
+          neighbor_faces[local][f] = pvr::kNoFace;
+          boundary.push_back({static_cast<pvr::CellId>(local), static_cast<pvr::FaceId>(f)});
+          volume.cut_faces[local * 4 + f] = nc != remap::kNoCluster;
+          continue;
+        }
+        const std::int32_t index = p.neighbor_index[c][f];
+        if (index < 0 || index >= held[there]->numCells())
+          throw std::invalid_argument("assembleVolume: cluster " + std::to_string(p.id) + " links to cell " +
+                                      std::to_string(index) + " of cluster " + std::to_string(nc));
+        neighbors[local][f] = volume.first_cell[there] + index;
+        neighbor_faces[local][f] = static_cast<pvr::FaceId>(p.neighbor_face[c][f] & kFaceIndexMask);
+      }
+    }
+  }
+  volume.mesh = pvr::TetMesh(std::move(positions), std::move(cells), std::move(values), scalar_name);
+  if (cells_total > 0) volume.mesh.setAdjacency(std::move(neighbors), std::move(neighbor_faces), std::move(boundary));
+  volume.held = std::move(held);
+  return volume;
+}
+
+std::array<std::int32_t, 2> LocalVolume::cutNeighbor(const pvr::CellFace& face) const {
+  const auto it = std::upper_bound(first_cell.begin(), first_cell.end(), face.cell);
+  const std::size_t i = static_cast<std::size_t>(it - first_cell.begin()) - 1;
+  const std::size_t c = static_cast<std::size_t>(face.cell - first_cell[i]);
+  return {held[i]->neighbor_cluster[c][face.face], held[i]->neighbor_index[c][face.face]};
+}
+
+std::int64_t missingCells(const LocalVolume& volume, std::span<const pvr::CellFace> cut_crossings) {
+  std::vector<std::array<std::int32_t, 2>> cells;
+  cells.reserve(cut_crossings.size());
+  for (const pvr::CellFace& face : cut_crossings) cells.push_back(volume.cutNeighbor(face));
+  std::sort(cells.begin(), cells.end());
+  return static_cast<std::int64_t>(std::unique(cells.begin(), cells.end()) - cells.begin());
+}
+
+}  // namespace par

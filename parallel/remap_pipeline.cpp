@@ -1,0 +1,447 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Every collective here is entered by all ranks in the same order; a rank that throws is ended by
+// the caller's MpiSession::abort, which takes the others down with it (no deadlock).
+#include "parallel/remap_pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "parallel/image_exchange.h"
+#include "remap/chunks.h"
+#include "remap/metrics.h"
+#include "remap/remap_hypergraph.h"
+#include "remap/screen_grid.h"
+
+namespace par {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+int checkedCount(std::int64_t bytes, const char* what) {
+  if (bytes > INT_MAX)
+    throw std::runtime_error(std::string(what) + ": " + std::to_string(bytes) +
+                             " bytes in one message exceed MPI's int counts (use more ranks)");
+  return static_cast<int>(bytes);
+}
+
+std::vector<int> displacements(const std::vector<int>& counts) {
+  std::vector<int> displs(counts.size(), 0);
+  std::int64_t sum = 0;
+  for (size_t i = 0; i < counts.size(); ++i) {
+    displs[i] = checkedCount(sum, "message offsets");
+    sum += counts[i];
+  }
+  checkedCount(sum, "message total");
+  return displs;
+}
+
+// FNV-1a over the assignment: ranks compare it to prove they computed the same one.
+std::uint64_t hashOf(std::span<const remap::Rank> values) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (remap::Rank v : values) {
+    h ^= static_cast<std::uint32_t>(v);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// The spans of the pixels assigned to `rank`, row by row.
+pvr::PixelSet pixelsOf(std::span<const remap::Rank> pixel_rank, remap::Rank rank, int width, int height) {
+  std::vector<pvr::PixelSpan> spans;
+  for (int y = 0; y < height; ++y) {
+    const remap::Rank* row = pixel_rank.data() + static_cast<size_t>(y) * width;
+    for (int x = 0; x < width;) {
+      if (row[x] != rank) {
+        ++x;
+        continue;
+      }
+      const int x0 = x;
+      while (x < width && row[x] == rank) ++x;
+      spans.push_back({y, x0, x});
+    }
+  }
+  return pvr::PixelSet::fromSpans(std::move(spans));
+}
+
+bool sameView(const pvr::ViewAngles& a, const pvr::ViewAngles& b) {
+  return a.azimuth == b.azimuth && a.elevation == b.elevation && a.zoom == b.zoom;
+}
+
+static_assert(sizeof(pvr::PixelSpan) == 3 * sizeof(int));
+
+}  // namespace
+
+RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const PipelineOptions& options)
+    : _comm(comm), _options(options) {
+  const auto start = Clock::now();
+  MPI_Comm_rank(comm, &_rank);
+  MPI_Comm_size(comm, &_size);
+  if (_options.scheme == remap::WorkloadScheme::kExact)
+    throw std::invalid_argument("the exact work-load scheme needs a full render per frame: use it with --simulate");
+
+  // ---- rank 0: chunks, clusters, static distribution, packets ----
+  std::vector<PackedCluster> packets;
+  std::vector<double> header(9, 0.0);  // clusters, bounds lo/hi, value range, scalar-name length
+  std::vector<std::int64_t> sizes;     // per cluster: chunk, nodes, cells, bytes, owner
+  std::vector<double> areas;
+  std::string name;
+  if (_rank == 0) {
+    if (mesh == nullptr || !mesh->hasAdjacency() || mesh->numCells() == 0)
+      throw std::invalid_argument("RemapPipeline: rank 0 needs a non-empty mesh with face adjacency");
+    const remap::Chunks chunks(mesh->numCells(), _size);
+    remap::Clustering clustering = remap::buildClusters(*mesh, chunks, _options.clusters);
+    _owner = remap::distributeClusters(clustering, _size, _options.distribution);
+    packets = packClusters(*mesh, clustering);
+    for (remap::ClusterId c = 0; c < clustering.numClusters(); ++c) {
+      const remap::Cluster& cl = clustering.clusters[c];
+      sizes.insert(sizes.end(), {cl.chunk, cl.nodes, static_cast<std::int64_t>(cl.cells.size()), cl.bytes, _owner[c]});
+      areas.push_back(cl.face_area_sum);
+    }
+    const pvr::Bounds& b = mesh->bounds();
+    name = mesh->scalarName();
+    header = {static_cast<double>(clustering.numClusters()), b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z,
+              mesh->valueRange().min, mesh->valueRange().max};
+    header.push_back(static_cast<double>(name.size()));
+  }
+  header.resize(10);
+  MPI_Bcast(header.data(), 10, MPI_DOUBLE, 0, comm);
+  const auto n = static_cast<remap::ClusterId>(header[0]);
+  _bounds.lo = {header[1], header[2], header[3]};
+  _bounds.hi = {header[4], header[5], header[6]};
+  _value_range = {header[7], header[8]};
+  name.resize(static_cast<size_t>(header[9]));
+  MPI_Bcast(name.data(), static_cast<int>(name.size()), MPI_CHAR, 0, comm);
+  _scalar_name = name;
+  sizes.resize(static_cast<size_t>(n) * 5);
+  areas.resize(n);
+  MPI_Bcast(sizes.data(), checkedCount(static_cast<std::int64_t>(sizes.size()), "cluster sizes"), MPI_INT64_T, 0, comm);
+  MPI_Bcast(areas.data(), n, MPI_DOUBLE, 0, comm);
+  _clustering.clusters.resize(n);
+  _owner.resize(n);
+  for (remap::ClusterId c = 0; c < n; ++c) {
+    remap::Cluster& cl = _clustering.clusters[c];
+    cl.chunk = static_cast<remap::Rank>(sizes[5 * c]);
+    cl.nodes = sizes[5 * c + 1];
+    cl.bytes = sizes[5 * c + 3];
+    cl.face_area_sum = areas[c];
+    _owner[c] = static_cast<remap::Rank>(sizes[5 * c + 4]);
+  }
+
+  // ---- the static distribution: every owner gets its clusters, once ----
+  std::vector<int> counts(_size, 0);
+  std::vector<std::byte> send;
+  if (_rank == 0) {
+    for (int r = 1; r < _size; ++r) {
+      const size_t before = send.size();
+      for (remap::ClusterId c = 0; c < n; ++c)
+        if (_owner[c] == r) appendPacket(send, packets[c]);
+      counts[r] = checkedCount(static_cast<std::int64_t>(send.size() - before), "cluster distribution");
+    }
+    for (remap::ClusterId c = 0; c < n; ++c)
+      if (_owner[c] == 0) _own.push_back(std::move(packets[c]));
+  }
+  int mine = 0;
+  MPI_Scatter(counts.data(), 1, MPI_INT, &mine, 1, MPI_INT, 0, comm);
+  const std::vector<int> displs = displacements(counts);
+  std::vector<std::byte> received(static_cast<size_t>(mine));
+  MPI_Scatterv(send.data(), counts.data(), displs.data(), MPI_BYTE, received.data(), mine, MPI_BYTE, 0, comm);
+  if (_rank != 0) {
+    for (size_t offset = 0; offset < received.size();) _own.push_back(readPacket(received, offset));
+  }
+  remap::ClusterId expected = 0;
+  for (remap::ClusterId c = 0; c < n; ++c) expected += _owner[c] == _rank;
+  if (static_cast<remap::ClusterId>(_own.size()) != expected)
+    throw std::runtime_error("cluster distribution: rank " + std::to_string(_rank) + " received " +
+                             std::to_string(_own.size()) + " clusters, expected " + std::to_string(expected));
+  _t_setup = secondsSince(start);
+}
+
+std::int64_t RemapPipeline::ownedCells() const {
+  std::int64_t cells = 0;
+  for (const PackedCluster& p : _own) cells += p.numCells();
+  return cells;
+}
+
+remap::Workload RemapPipeline::gatherWorkload(const pvr::Camera& camera) {
+  // This rank's shares.
+  std::vector<std::int32_t> ids, span_counts;
+  std::vector<double> loads;
+  std::vector<pvr::PixelSpan> spans;
+  for (const PackedCluster& p : _own) {
+    const remap::ClusterWorkload share =
+        remap::clusterWorkload(p.id, p.positions, p.cells, p.neighbor_cluster, camera, _options.scheme);
+    ids.push_back(p.id);
+    span_counts.push_back(static_cast<std::int32_t>(share.footprint.size()));
+    loads.push_back(share.load);
+    spans.insert(spans.end(), share.footprint.begin(), share.footprint.end());
+  }
+  // Everyone's shares.
+  const int my_counts[2] = {static_cast<int>(ids.size()), checkedCount(static_cast<std::int64_t>(spans.size()) * 3, "footprints")};
+  std::vector<int> all_counts(2 * _size);
+  MPI_Allgather(my_counts, 2, MPI_INT, all_counts.data(), 2, MPI_INT, _comm);
+  std::vector<int> cluster_counts(_size), span_ints(_size);
+  for (int r = 0; r < _size; ++r) cluster_counts[r] = all_counts[2 * r], span_ints[r] = all_counts[2 * r + 1];
+  const std::vector<int> cluster_displs = displacements(cluster_counts), span_displs = displacements(span_ints);
+  const remap::ClusterId n = numClusters();
+  std::vector<std::int32_t> all_ids(n), all_span_counts(n);
+  std::vector<double> all_loads(n);
+  std::vector<pvr::PixelSpan> all_spans(static_cast<size_t>(span_displs.back() + span_ints.back()) / 3);
+  MPI_Allgatherv(ids.data(), my_counts[0], MPI_INT32_T, all_ids.data(), cluster_counts.data(), cluster_displs.data(),
+                 MPI_INT32_T, _comm);
+  MPI_Allgatherv(span_counts.data(), my_counts[0], MPI_INT32_T, all_span_counts.data(), cluster_counts.data(),
+                 cluster_displs.data(), MPI_INT32_T, _comm);
+  MPI_Allgatherv(loads.data(), my_counts[0], MPI_DOUBLE, all_loads.data(), cluster_counts.data(),
+                 cluster_displs.data(), MPI_DOUBLE, _comm);
+  MPI_Allgatherv(spans.data(), my_counts[1], MPI_INT, all_spans.data(), span_ints.data(), span_displs.data(), MPI_INT,
+                 _comm);
+
+  // In cluster order, as computeWorkload lays them out.
+  std::vector<double> cluster_load(n, 0.0);
+  std::vector<std::int64_t> first(static_cast<size_t>(n) + 1, 0);  // first span of each gathered record
+  std::vector<std::int64_t> offsets(static_cast<size_t>(n) + 1, 0);
+  std::vector<std::int32_t> record_of(n, -1);
+  std::int64_t at = 0;
+  for (remap::ClusterId i = 0; i < n; ++i) {
+    const remap::ClusterId c = all_ids[i];
+    if (c < 0 || c >= n || record_of[c] >= 0) throw std::runtime_error("work load: cluster shares do not match the clustering");
+    record_of[c] = i;
+    first[i] = at;
+    at += all_span_counts[i];
+  }
+  for (remap::ClusterId c = 0; c < n; ++c) {
+    cluster_load[c] = all_loads[record_of[c]];
+    offsets[c + 1] = offsets[c] + all_span_counts[record_of[c]];
+  }
+  std::vector<pvr::PixelSpan> ordered(all_spans.size());
+  for (remap::ClusterId c = 0; c < n; ++c) {
+    const std::int64_t from = first[record_of[c]];
+    std::copy(all_spans.begin() + from, all_spans.begin() + from + all_span_counts[record_of[c]],
+              ordered.begin() + offsets[c]);
+  }
+  return remap::assembleWorkload(camera.width(), camera.height(), _options.scheme, std::move(cluster_load),
+                                 std::move(offsets), std::move(ordered));
+}
+
+RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload, const remap::RemapHypergraph& rh) {
+  const auto start = Clock::now();
+  remap::ModelOptions options = _options.partition;
+  const bool hypergraph_model = _options.model == remap::Model::kHp1 || _options.model == remap::Model::kHp2;
+  const bool portfolio = _options.portfolio && hypergraph_model && _size > 1;
+  if (portfolio) options.seed += static_cast<std::uint64_t>(_rank);
+  remap::ScreenAssignment a;
+  switch (_options.model) {
+    case remap::Model::kHp1:
+      if (_options.warm_starts) {
+        const remap::ScreenAssignment two = remap::runHp2(rh, _owner, _size, options);
+        const remap::ScreenAssignment jag = remap::runJagged(workload, _clustering, _owner, _size);
+        a = remap::runHp1Warm(rh, workload, _owner, _size, options, two, jag);
+      } else {
+        a = remap::runHp1(rh, _owner, _size, options);
+      }
+      break;
+    case remap::Model::kHp2: a = remap::runHp2(rh, _owner, _size, options); break;
+    case remap::Model::kJagged: a = remap::runJagged(workload, _clustering, _owner, _size); break;
+    case remap::Model::kJaggedGrid: a = remap::runJagged(workload, _clustering, _owner, _size, rh.grid.g); break;
+  }
+  Assignment out;
+  out.km1 = a.km1;
+  if (portfolio) {
+    // Each rank's TVoC; the lowest wins (ties: the lower rank), and the winner broadcasts its cells.
+    const std::int64_t tvoc = remap::totalVolumeOfCommunication(
+        remap::migrationPlan(remap::clusterCoverage(workload, a.pixel_rank, _size), _owner), _clustering);
+    std::vector<std::int64_t> all(_size);
+    MPI_Allgather(&tvoc, 1, MPI_INT64_T, all.data(), 1, MPI_INT64_T, _comm);
+    const int winner = static_cast<int>(std::min_element(all.begin(), all.end()) - all.begin());
+    std::vector<remap::Rank> cells = a.cell_rank;
+    cells.resize(rh.grid.numCells());
+    MPI_Bcast(cells.data(), static_cast<int>(cells.size()), MPI_INT32_T, winner, _comm);
+    MPI_Bcast(&out.km1, 1, MPI_INT64_T, winner, _comm);
+    out.pixel_rank = remap::pixelsFromCells(rh.grid, cells);
+  } else {
+    out.pixel_rank = std::move(a.pixel_rank);
+    // Same inputs and seed on every rank must give the same assignment; prove it (cheaply).
+    const std::uint64_t h = hashOf(out.pixel_rank);
+    std::uint64_t lo = 0, hi = 0;
+    MPI_Allreduce(&h, &lo, 1, MPI_UINT64_T, MPI_MIN, _comm);
+    MPI_Allreduce(&h, &hi, 1, MPI_UINT64_T, MPI_MAX, _comm);
+    if (lo != hi) throw std::runtime_error("remap: the ranks computed different screen assignments");
+  }
+  out.t_hp = secondsSince(start);
+  return out;
+}
+
+void RemapPipeline::migrate(const remap::ClusterRanks& plan, std::int64_t* sent_bytes) {
+  const remap::ClusterId n = numClusters();
+  std::vector<std::int32_t> own_index(n, -1);
+  for (size_t i = 0; i < _own.size(); ++i) own_index[_own[i].id] = static_cast<std::int32_t>(i);
+  std::vector<std::vector<remap::ClusterId>> outgoing(_size);
+  std::vector<std::int64_t> send_bytes(_size, 0), recv_bytes(_size, 0);
+  remap::ClusterId incoming = 0;
+  for (remap::ClusterId c = 0; c < n; ++c) {
+    const std::int64_t wire = kPacketHeaderBytes + _clustering.clusters[c].bytes;
+    for (remap::Rank r : plan.of(c)) {
+      if (_owner[c] == _rank) {
+        outgoing[r].push_back(c);
+        send_bytes[r] += wire;
+      } else if (r == _rank) {
+        recv_bytes[_owner[c]] += wire;
+        ++incoming;
+      }
+    }
+  }
+  std::vector<int> send_counts(_size), recv_counts(_size);
+  for (int r = 0; r < _size; ++r) {
+    send_counts[r] = checkedCount(send_bytes[r], "cluster migration");
+    recv_counts[r] = checkedCount(recv_bytes[r], "cluster migration");
+  }
+  const std::vector<int> send_displs = displacements(send_counts), recv_displs = displacements(recv_counts);
+  std::vector<std::byte> send;
+  send.reserve(static_cast<size_t>(send_displs.back() + send_counts.back()));
+  *sent_bytes = 0;
+  for (int r = 0; r < _size; ++r) {
+    for (remap::ClusterId c : outgoing[r]) {
+      const PackedCluster& p = _own[own_index[c]];
+      if (appendPacket(send, p) != kPacketHeaderBytes + _clustering.clusters[c].bytes)
+        throw std::runtime_error("cluster migration: cluster " + std::to_string(c) + " does not have the size the model charged");
+      *sent_bytes += p.payloadBytes();
+    }
+  }
+  std::vector<std::byte> received(static_cast<size_t>(recv_displs.back() + recv_counts.back()));
+  MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_BYTE, received.data(), recv_counts.data(),
+                recv_displs.data(), MPI_BYTE, _comm);
+  _replicas.clear();
+  _replicas.reserve(static_cast<size_t>(incoming));
+  for (size_t offset = 0; offset < received.size();) {
+    PackedCluster p = readPacket(received, offset);
+    if (p.id >= n || _owner[p.id] == _rank) throw std::runtime_error("cluster migration: received an unexpected cluster");
+    _replicas.push_back(std::move(p));
+  }
+  if (static_cast<remap::ClusterId>(_replicas.size()) != incoming)
+    throw std::runtime_error("cluster migration: received " + std::to_string(_replicas.size()) + " clusters, expected " +
+                             std::to_string(incoming));
+}
+
+PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
+                                   pvr::RenderOptions render_options) {
+  const auto frame_start = Clock::now();
+  const pvr::Camera camera = pvr::Camera::fitted(_bounds, width, height, view);
+  PipelineFrame out;
+  out.k = _size;
+  const bool same_view = _last_view && sameView(*_last_view, view) && _last_width == width && _last_height == height;
+  std::vector<const PackedCluster*> held;
+  double t_wlc = 0.0, t_hf = 0.0, t_cm = 0.0;
+  std::int64_t sent = 0;
+  bool rebuild = false;
+  if (_size == 1) {
+    // One rank holds every cluster and renders every pixel: nothing to remap.
+    if (!_volume || !same_view) _last.pixel_rank.assign(static_cast<size_t>(width) * height, 0);
+    if (!_volume) {
+      for (const PackedCluster& p : _own) held.push_back(&p);
+      rebuild = true;
+    }
+  } else if (!same_view) {
+    out.remapped = true;
+    auto start = Clock::now();
+    const remap::Workload workload = gatherWorkload(camera);
+    t_wlc = secondsSince(start);
+    start = Clock::now();
+    const remap::ScreenGrid grid =
+        remap::adaptiveGrid(width, height, workload.pixel_load, _options.target_cells, _options.refine_grid);
+    const remap::RemapHypergraph rh = remap::buildRemapHypergraph(workload, grid, _clustering);
+    t_hf = secondsSince(start);
+    _last = assign(workload, rh);
+    _last_screen_cells = rh.numScreenVertices();
+    _last_nets = rh.numNets();
+    _last_li_est = remap::loadImbalance(remap::rankLoads(workload.pixel_load, _last.pixel_rank, _size));
+    const remap::ClusterRanks coverage = remap::clusterCoverage(workload, _last.pixel_rank, _size);
+    const remap::ClusterRanks plan = remap::migrationPlan(coverage, _owner);
+    out.tvoc_bytes = remap::totalVolumeOfCommunication(plan, _clustering);
+
+    start = Clock::now();
+    migrate(plan, &sent);
+    // The volume: own clusters this rank's region needs, plus the replicas.
+    for (const PackedCluster& p : _own) {
+      const auto covers = coverage.of(p.id);
+      if (std::binary_search(covers.begin(), covers.end(), _rank)) held.push_back(&p);
+    }
+    for (const PackedCluster& p : _replicas) held.push_back(&p);
+    rebuild = true;
+    t_cm = secondsSince(start);
+  }
+  if (rebuild) {
+    const auto start = Clock::now();
+    std::vector<remap::ClusterId> ids;
+    for (const PackedCluster* p : held) ids.push_back(p->id);
+    std::sort(ids.begin(), ids.end());
+    // The same clusters as last frame: the volume stays (the replicas' contents are static).
+    if (!_volume || ids != _volume_ids) {
+      _volume = assembleVolume(std::move(held), numClusters(), _scalar_name);
+      _volume_ids = std::move(ids);
+    }
+    t_cm += secondsSince(start);
+  }
+  // ---- local rendering ----
+  const pvr::PixelSet mine = _size == 1 ? pvr::PixelSet::fullFrame(width, height)
+                                        : pixelsOf(_last.pixel_rank, _rank, width, height);
+  render_options.range = _value_range;
+  render_options.convex = false;  // a cut-out is not convex in general; the entry table copes either way
+  render_options.inverted = std::span<const std::uint8_t>(_volume->inverted);
+  render_options.cut_faces = _volume->cut_faces;
+  const auto lr_start = Clock::now();
+  pvr::RenderResult local;
+  if (_volume->mesh.numCells() > 0) {
+    local = pvr::render(_volume->mesh, camera, tf, render_options, mine);
+  } else {
+    local.image = pvr::Image(width, height);
+  }
+  const double t_lr = secondsSince(lr_start);
+  const std::int64_t missing = local.cut_crossings.empty() ? 0 : missingCells(*_volume, local.cut_crossings);
+
+  // ---- totals at rank 0 ----
+  const pvr::RenderStats& st = local.stats;
+  const std::int64_t counters[9] = {st.pixels, st.rays, st.samples, st.segments, st.steps, st.lost_rays,
+                                    st.terminated_rays, missing, sent};
+  std::int64_t sums[9] = {};
+  MPI_Reduce(counters, sums, 9, MPI_INT64_T, MPI_SUM, 0, _comm);
+  std::vector<std::int64_t> samples(_size, 0);
+  MPI_Gather(&st.samples, 1, MPI_INT64_T, samples.data(), 1, MPI_INT64_T, 0, _comm);
+  const auto gather_start = Clock::now();
+  out.image = gatherImage(_comm, local.image, mine);
+  const double t_gather = secondsSince(gather_start);
+  const double t_frame = secondsSince(frame_start);
+  const double times[8] = {t_wlc, t_hf, out.remapped ? _last.t_hp : 0.0, t_cm, t_lr, t_gather, t_frame,
+                           static_cast<double>(_volume->mesh.numCells())};
+  double maxima[8] = {};
+  MPI_Reduce(times, maxima, 8, MPI_DOUBLE, MPI_MAX, 0, _comm);
+
+  out.t_wlc = maxima[0], out.t_hf = maxima[1], out.t_hp = maxima[2], out.t_cm = maxima[3], out.t_lr = maxima[4];
+  out.t_gather = maxima[5], out.t_frame = maxima[6];
+  out.held_cells_max = static_cast<std::int64_t>(maxima[7]);
+  out.totals = st;
+  out.totals.pixels = sums[0], out.totals.rays = sums[1], out.totals.samples = sums[2], out.totals.segments = sums[3];
+  out.totals.steps = sums[4], out.totals.lost_rays = sums[5], out.totals.terminated_rays = sums[6];
+  out.missing_cells = sums[7];
+  out.migrated_bytes = sums[8];
+  if (!out.remapped) out.tvoc_bytes = 0;  // nothing moved: the replicas of the last remap stay
+  out.km1 = out.remapped ? _last.km1 : -1;
+  out.screen_cells = _size == 1 ? 0 : _last_screen_cells;
+  out.nets = _size == 1 ? 0 : _last_nets;
+  out.li_est = _size == 1 ? 0.0 : _last_li_est;
+  std::vector<double> loads(samples.begin(), samples.end());
+  out.li_true = _rank == 0 ? remap::loadImbalance(loads) : 0.0;
+  if (_rank == 0) out.pixel_rank = _last.pixel_rank;
+  _last_view = view;
+  _last_width = width;
+  _last_height = height;
+  return out;
+}
+
+}  // namespace par

@@ -1,0 +1,120 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The system of thesis chapter 6 on MPI: image-space parallel ray casting with a remap per frame.
+//
+// Once (the constructor, collective): rank 0 holds the mesh as read; it cuts K chunks, clusters
+// each chunk with METIS, eliminates disconnected clusters and computes the static distribution
+// (NCA or SCA) with remap/ exactly as `pvr --simulate` does, then sends every rank the clusters it
+// owns (packets, cluster_packet.h) and everyone the clusters' sizes. After that no rank needs the
+// whole mesh; rank 0 may drop it. (The clustering itself runs on rank 0: per chunk it is the
+// same METIS call on the same dual graph, so the clusters are those a per-rank clustering gives.)
+//
+// Per frame (frame(), collective):
+//  1. work load (t_wlc): every rank measures the clusters it owns (remap::clusterWorkload) and the
+//     shares are allgathered, so every rank assembles the same remap::Workload;
+//  2. hypergraph formation (t_hf): screen grid and remapping hypergraph, on every rank;
+//  3. partitioning (t_hp): the model, with the same seed on every rank (every rank computes the
+//     same assignment; a hash of it is compared so a disagreement fails loudly), or with
+//     `portfolio` a different seed per rank and the lowest TVoC broadcast;
+//  4. cluster migration (t_cm): the plan from remap::migrationPlan, exactly, by one
+//     MPI_Alltoallv of packets; receivers glue what they hold into a LocalVolume;
+//  5. local rendering (t_lr) of the rank's pixels from that volume, gathered at rank 0.
+// Steps 1-4 are skipped when K = 1 (one rank renders everything from its clusters) and when the
+// view equals the previous frame's (the assignment and the replicas stay).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "parallel/cluster_packet.h"
+#include "parallel/local_volume.h"
+#include "parallel/mpi_session.h"
+#include "remap/distribution.h"
+#include "remap/metrics.h"
+#include "remap/remap_hypergraph.h"
+#include "remap/models.h"
+#include "remap/workload.h"
+#include "renderer/camera.h"
+#include "renderer/render.h"
+
+namespace par {
+
+struct PipelineOptions {
+  remap::Model model = remap::Model::kHp1;
+  remap::Distribution distribution = remap::Distribution::kSca;
+  remap::WorkloadScheme scheme = remap::WorkloadScheme::kInsideOutside;
+  remap::ClusterOptions clusters;
+  remap::ModelOptions partition;  // epsilon, seed, partitioner knobs
+  int target_cells = 450;
+  bool refine_grid = true;
+  bool warm_starts = true;  // hp1 refines hp2's and jagged's solutions too (remap::runHp1Warm)
+  bool portfolio = false;
+};
+
+// Per frame, on rank 0 (other ranks get timings of their own only).
+struct PipelineFrame {
+  int k = 1;
+  bool remapped = false;            // steps 1-4 ran
+  std::int64_t screen_cells = 0, nets = 0;
+  std::int64_t km1 = -1;            // of the winning partition; -1 for jagged or without remap
+  double li_est = 0.0;              // on the scheme's load estimate
+  double li_true = 0.0;             // on the ray-cell intersections each rank counted
+  std::int64_t tvoc_bytes = 0;      // predicted by the plan
+  std::int64_t migrated_bytes = 0;  // cluster payload bytes actually sent this frame (headers not counted)
+  std::int64_t missing_cells = 0;   // cells some rank's rays needed but it did not hold
+  std::int64_t held_cells_max = 0;  // the largest local volume, in cells
+  double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0, t_cm = 0.0, t_lr = 0.0, t_gather = 0.0, t_frame = 0.0;  // max over ranks
+  pvr::RenderStats totals;          // summed over ranks
+  std::vector<remap::Rank> pixel_rank;  // who rendered each pixel (kNoRank: nobody)
+  pvr::Image image;                 // the full frame
+};
+
+class RemapPipeline {
+ public:
+  // Collective. `mesh` (with face adjacency) is read on rank 0 only; other ranks pass nullptr.
+  RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const PipelineOptions& options);
+
+  PipelineFrame frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
+                      pvr::RenderOptions render_options);
+
+  remap::ClusterId numClusters() const { return _clustering.numClusters(); }
+  std::int64_t ownedCells() const;  // this rank's
+  double setupSeconds() const { return _t_setup; }
+  const pvr::Bounds& bounds() const { return _bounds; }
+  const pvr::ValueRange& valueRange() const { return _value_range; }
+  const std::string& scalarName() const { return _scalar_name; }
+
+ private:
+  struct Assignment {
+    std::vector<remap::Rank> pixel_rank;
+    std::int64_t km1 = -1;
+    double t_hp = 0.0;
+  };
+  remap::Workload gatherWorkload(const pvr::Camera& camera);
+  Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh);
+  void migrate(const remap::ClusterRanks& plan, std::int64_t* sent_bytes);
+
+  MPI_Comm _comm;
+  int _rank = 0, _size = 1;
+  PipelineOptions _options;
+  remap::Clustering _clustering;  // sizes only: the cells lists stay empty off rank 0's setup
+  std::vector<remap::Rank> _owner;
+  std::vector<PackedCluster> _own;       // the clusters this rank owns (static)
+  std::vector<PackedCluster> _replicas;  // this frame's received copies
+  std::optional<LocalVolume> _volume;
+  std::vector<remap::ClusterId> _volume_ids;
+  pvr::Bounds _bounds;
+  pvr::ValueRange _value_range;
+  std::string _scalar_name;
+  double _t_setup = 0.0;
+  // The previous frame, for skipping the remap when the view did not change.
+  std::optional<pvr::ViewAngles> _last_view;
+  int _last_width = 0, _last_height = 0;
+  Assignment _last;
+  std::int64_t _last_screen_cells = 0, _last_nets = 0;
+  double _last_li_est = 0.0;
+};
+
+}  // namespace par
