@@ -331,6 +331,9 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, std::int64_t* sent_
 
 PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
                                    pvr::RenderOptions render_options) {
+  // Start together, so that a rank still busy with the last frame (rank 0 writes the images)
+  // is not charged to the first collective of this one.
+  MPI_Barrier(_comm);
   const auto frame_start = Clock::now();
   const pvr::Camera camera = pvr::Camera::fitted(_bounds, width, height, view);
   PipelineFrame out;

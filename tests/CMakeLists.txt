@@ -65,7 +65,7 @@ endif()
 
 # MPI layer, run under mpiexec with several rank counts (oversubscribing the two cores is fine).
 if(TARGET parallel)
-add_executable(mpi_tests mpi_main.cpp mpi_render_test.cpp)
+add_executable(mpi_tests mpi_main.cpp mpi_render_test.cpp mpi_pipeline_test.cpp)
 target_link_libraries(mpi_tests PRIVATE parallel renderer doctest::doctest pvr_warnings)
 foreach(ranks 1 2 3 4)
   add_test(NAME mpi_render_np${ranks} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks}
@@ -81,4 +81,4 @@ endif()
 
 # pvr end to end: mpiexec images equal the sequential image, failures end all ranks, --simulate.
 add_test(NAME pvr_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pvr_cli_test.sh $<TARGET_FILE:pvr> ${MPIEXEC_EXECUTABLE})
-set_tests_properties(pvr_cli PROPERTIES TIMEOUT 300)
+set_tests_properties(pvr_cli PROPERTIES TIMEOUT 400 ENVIRONMENT "PVR_SHARED_DIR=${PVR_SHARED_DIR}")

@@ -31,6 +31,71 @@ else
   bad "a missing mesh under mpiexec ends every rank with the message (exit $rc)"
 fi
 
+# The remap pipeline from the command line: a rotation, images and region maps by pattern, one
+# JSON record per frame with migrated bytes equal to the predicted TVoC and no missing cells.
+check_frames() {  # JSON-FILE FRAMES
+  python3 - "$1" "$2" <<'PY'
+import json, sys
+records = [json.loads(line) for line in open(sys.argv[1]) if line.startswith("{")]
+assert len(records) == int(sys.argv[2]), len(records)
+for r in records:
+    assert r["migrated_bytes"] == r["tvoc_bytes"], r
+    assert r["missing_cells"] == 0 and r["lost_rays"] == 0, r
+    assert r["remapped"] and r["li_true"] < 0.5, r
+    for key in ("t_wlc", "t_hf", "t_hp", "t_cm", "t_lr", "t_frame", "li_est", "K", "model"):
+        assert key in r, key
+PY
+}
+same_images() {  # PREFIX-A PREFIX-B FRAMES
+  for f in $(seq 0 $(($3 - 1))); do
+    cmp -s "$(printf "$1" "$f")" "$(printf "$2" "$f")" || return 1
+  done
+}
+"$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --out "$work/rs_%02d.pfm" >/dev/null 2>&1 || bad "sequential rotation"
+for model in hp1 jagged; do
+  if timeout 120 "$mpiexec" -n 2 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --model "$model" \
+       --out "$work/rp_${model}_%02d.pfm" --regions "$work/map_%02d.png" --json >"$work/rp.json" 2>"$work/rp.err" &&
+     check_frames "$work/rp.json" 3 && same_images "$work/rs_%02d.pfm" "$work/rp_${model}_%02d.pfm" 3 &&
+     [ -s "$work/map_02.png" ]; then
+    ok "mpiexec -n 2 --model $model: 3 frames bit for bit, migrated = TVoC, region maps written"
+  else
+    bad "mpiexec -n 2 --model $model: 3 frames bit for bit, migrated = TVoC, region maps written"
+    cat "$work/rp.err"
+  fi
+done
+shared=${PVR_SHARED_DIR:-}
+if [ -n "$shared" ] && [ -f "$shared/datasets/plot3d/combxyz.bin" ]; then
+  for set in "combxyz.bin combq.bin 2 hp1 sca" "bluntfinxyz.bin bluntfinq.bin 3 hp2 nca"; do
+    read -r xyz q np model dist <<<"$set"
+    "$pvr" --mesh "$shared/datasets/plot3d/$xyz" --q "$shared/datasets/plot3d/$q" --size 200x200 --view 20,10 \
+      --frames 2 --rotate 60 --out "$work/real_s_%d.pfm" >/dev/null 2>&1
+    if timeout 200 "$mpiexec" -n "$np" "$pvr" --mesh "$shared/datasets/plot3d/$xyz" --q "$shared/datasets/plot3d/$q" \
+         --size 200x200 --view 20,10 --frames 2 --rotate 60 --model "$model" --distribution "$dist" \
+         --out "$work/real_p_%d.pfm" --json >"$work/real.json" 2>"$work/real.err" &&
+       check_frames "$work/real.json" 2 && same_images "$work/real_s_%d.pfm" "$work/real_p_%d.pfm" 2; then
+      ok "$xyz: mpiexec -n $np --model $model --distribution $dist matches the sequential frames, migrated = TVoC"
+    else
+      bad "$xyz: mpiexec -n $np --model $model --distribution $dist matches the sequential frames, migrated = TVoC"
+      cat "$work/real.err"
+    fi
+  done
+else
+  echo "skip  real-data pipeline runs: no datasets under PVR_SHARED_DIR='$shared'"
+fi
+timeout 60 "$mpiexec" -n 2 "$pvr" --mesh "$(dirname "$0")/data/mesh/node_id_out_of_range.vtk" >"$work/out" 2>"$work/err"
+rc=$?
+if [ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "pvr: rank 0: .*node_id_out_of_range.vtk" "$work/err"; then
+  ok "a bad mesh on rank 0 ends every rank with the message (exit $rc)"
+else
+  bad "a bad mesh on rank 0 ends every rank with the message (exit $rc)"
+fi
+timeout 60 "$mpiexec" -n 2 "$pvr" --model hp1,hp2 >"$work/out" 2>"$work/err"
+rc=$?
+if [ "$rc" -eq 2 ] && grep -q "one of each" "$work/err"; then ok "two models under mpirun exit 2"; else bad "two models under mpirun exit $rc"; fi
+"$pvr" --out "$work/x_%d_%d.png" --frames 2 >/dev/null 2>&1
+rc=$?
+if [ "$rc" -eq 2 ]; then ok "an --out pattern with two fields exits 2"; else bad "an --out pattern with two fields exits $rc"; fi
+
 "$pvr" --simulate 3 --frames 2 --size 200x200 --json >"$work/sim" 2>"$work/sim.err"
 lines=$(grep -c '"model"' "$work/sim")
 if [ "$lines" -eq 6 ]; then ok "--simulate prints one record per frame and model"; else bad "--simulate printed $lines records, expected 6"; fi

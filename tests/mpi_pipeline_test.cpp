@@ -1,0 +1,161 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The remap pipeline under mpiexec with 1 to 4 ranks: for every model and static distribution
+// each frame is bit for bit the sequential image, the bytes migrated are the bytes the model
+// predicted, no rank lacks a cell it needs, and an unchanged view is not remapped. Also, without
+// MPI traffic: clusters packed, sent through a byte buffer and glued back render the sequential
+// image, and a volume lacking a cluster its rays cross reports the missing cells.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#include "parallel/cluster_packet.h"
+#include "parallel/local_volume.h"
+#include "parallel/remap_pipeline.h"
+#include "remap/chunks.h"
+#include "renderer/generators.h"
+#include "renderer/render.h"
+#include "renderer/traversal.h"
+
+namespace {
+
+int worldRank() {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  return rank;
+}
+
+bool sameBits(const pvr::Image& a, const pvr::Image& b) {
+  return a.data().size() == b.data().size() &&
+         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
+}
+
+pvr::Image sequentialImage(const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,
+                           const pvr::TransferFunction& tf) {
+  const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), width, height, view);
+  return pvr::render(mesh, camera, tf, pvr::RenderOptions{}, pvr::PixelSet::fullFrame(width, height)).image;
+}
+
+}  // namespace
+
+TEST_CASE("Clusters packed, sent as bytes and glued back render the sequential image") {
+  const pvr::TetMesh mesh = pvr::makeDefaultScene();
+  const pvr::TransferFunction tf = pvr::TransferFunction::load("scene");
+  remap::ClusterOptions options;
+  options.clusters_per_chunk = 12;
+  const remap::Clustering clustering = remap::buildClusters(mesh, remap::Chunks(mesh.numCells(), 3), options);
+  const std::vector<par::PackedCluster> packed = par::packClusters(mesh, clustering);
+  REQUIRE(packed.size() == clustering.clusters.size());
+
+  std::vector<std::byte> wire;
+  std::int64_t bytes = 0, expected = 0;
+  for (const par::PackedCluster& p : packed) {
+    bytes += par::appendPacket(wire, p) - par::kPacketHeaderBytes;
+    expected += clustering.clusters[p.id].bytes;
+  }
+  CHECK(bytes == expected);  // what travels is what the model charges
+  std::vector<par::PackedCluster> received;
+  for (size_t offset = 0; offset < wire.size();) received.push_back(par::readPacket(wire, offset));
+  REQUIRE(received.size() == packed.size());
+
+  std::vector<const par::PackedCluster*> all;
+  for (const auto& p : received) all.push_back(&p);
+  const par::LocalVolume volume = par::assembleVolume(all, clustering.numClusters(), mesh.scalarName());
+  CHECK(volume.mesh.numCells() == mesh.numCells());
+  CHECK(std::count(volume.cut_faces.begin(), volume.cut_faces.end(), 0) == static_cast<std::ptrdiff_t>(volume.cut_faces.size()));
+
+  const int width = 90, height = 70;
+  const pvr::ViewAngles view{25, 15, 1.0};
+  const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), width, height, view);
+  pvr::RenderOptions ro;
+  ro.range = mesh.valueRange();
+  ro.inverted = std::span<const std::uint8_t>(volume.inverted);
+  ro.cut_faces = volume.cut_faces;
+  const pvr::RenderResult glued = pvr::render(volume.mesh, camera, tf, ro, pvr::PixelSet::fullFrame(width, height));
+  CHECK(sameBits(glued.image, sequentialImage(mesh, view, width, height, tf)));
+  CHECK(glued.cut_crossings.empty());
+
+  // Without the clusters of chunk 1, rays that cross them report the cells they lacked.
+  std::vector<const par::PackedCluster*> some;
+  for (const auto& p : received)
+    if (clustering.clusters[p.id].chunk != 1) some.push_back(&p);
+  const par::LocalVolume partial = par::assembleVolume(some, clustering.numClusters(), mesh.scalarName());
+  ro.inverted = std::span<const std::uint8_t>(partial.inverted);
+  ro.cut_faces = partial.cut_faces;
+  const pvr::RenderResult holed = pvr::render(partial.mesh, camera, tf, ro, pvr::PixelSet::fullFrame(width, height));
+  CHECK(par::missingCells(partial, holed.cut_crossings) > 0);
+}
+
+TEST_CASE("A corrupted cluster packet is rejected, not read past its end") {
+  const pvr::TetMesh mesh = pvr::makeDefaultScene();
+  remap::ClusterOptions options;
+  options.clusters_per_chunk = 4;
+  const remap::Clustering clustering = remap::buildClusters(mesh, remap::Chunks(mesh.numCells(), 1), options);
+  const auto packed = par::packClusters(mesh, clustering);
+  std::vector<std::byte> wire;
+  par::appendPacket(wire, packed.front());
+  std::vector<std::byte> cut(wire.begin(), wire.end() - 1);
+  size_t offset = 0;
+  CHECK_THROWS_AS(par::readPacket(cut, offset), std::runtime_error);
+  std::vector<std::byte> bad = wire;
+  const std::int32_t huge = 1 << 30;
+  std::memcpy(bad.data() + 4, &huge, sizeof huge);  // node count
+  offset = 0;
+  CHECK_THROWS_AS(par::readPacket(bad, offset), std::runtime_error);
+}
+
+TEST_CASE("Every model and distribution renders each frame bit for bit, migrating exactly the predicted bytes") {
+  const pvr::TetMesh mesh = pvr::makeDefaultScene();
+  const pvr::TransferFunction tf = pvr::TransferFunction::load("scene");
+  const int width = 96, height = 80;
+  // The third view repeats the second: no remap, nothing moves, the same image.
+  const std::vector<pvr::ViewAngles> views = {{30, 20, 1.0}, {75, 20, 1.0}, {75, 20, 1.0}};
+  std::vector<pvr::Image> expected;
+  if (worldRank() == 0)
+    for (const auto& v : views) expected.push_back(sequentialImage(mesh, v, width, height, tf));
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+
+  struct Case {
+    remap::Model model;
+    remap::Distribution distribution;
+    bool portfolio;
+  };
+  const std::vector<Case> cases = {{remap::Model::kHp1, remap::Distribution::kSca, false},
+                                   {remap::Model::kHp1, remap::Distribution::kNca, false},
+                                   {remap::Model::kHp2, remap::Distribution::kSca, false},
+                                   {remap::Model::kHp2, remap::Distribution::kNca, false},
+                                   {remap::Model::kJagged, remap::Distribution::kSca, false},
+                                   {remap::Model::kJagged, remap::Distribution::kNca, false},
+                                   {remap::Model::kHp1, remap::Distribution::kSca, true}};
+  for (const Case& c : cases) {
+    CAPTURE(remap::modelName(c.model));
+    CAPTURE(remap::distributionName(c.distribution));
+    CAPTURE(c.portfolio);
+    par::PipelineOptions options;
+    options.model = c.model;
+    options.distribution = c.distribution;
+    options.portfolio = c.portfolio;
+    options.clusters.clusters_per_chunk = 30;
+    options.target_cells = 60;
+    par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
+    for (size_t f = 0; f < views.size(); ++f) {
+      CAPTURE(f);
+      const par::PipelineFrame frame = pipeline.frame(views[f], width, height, tf, pvr::RenderOptions{});
+      if (worldRank() != 0) continue;
+      CHECK(sameBits(frame.image, expected[f]));
+      CHECK(frame.missing_cells == 0);
+      CHECK(frame.migrated_bytes == frame.tvoc_bytes);
+      CHECK(frame.totals.lost_rays == 0);
+      CHECK(frame.remapped == (size > 1 && f < 2));
+      if (f == 2) CHECK(frame.migrated_bytes == 0);
+      if (size > 1 && f < 2) {
+        CHECK(frame.li_true < 0.5);  // a balanced split, not everything on one rank
+        if (c.model == remap::Model::kHp1) CHECK(frame.km1 == frame.tvoc_bytes);  // one-phase: km1 is the volume
+      }
+    }
+  }
+}
