@@ -136,6 +136,21 @@ void checkPattern(const std::string& pattern, const std::string& flag) {
   if (pattern.size() > 3000) throw cli::UsageError(flag + ": name too long");
 }
 
+// A frame needs some 64 bytes per pixel on each rank (the image, the pixel mask and entry table,
+// the load image with its difference arrays, the pixel-to-rank maps; rank 0 also the gathered
+// image). Refuse a size the machine cannot hold, with the reason, instead of dying in the allocator
+// or in the kernel's out-of-memory killer halfway through a run.
+void checkFrameMemory(int width, int height, int ranks) {
+  const double need = 64.0 * width * height * ranks;
+  const double have = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (have > 0.0 && need > 0.8 * have) {
+    char text[256];
+    std::snprintf(text, sizeof text, "--size %dx%d: %d rank(s) need about %.1f GiB for a frame, more than 80%% of this machine's %.1f GiB",
+                  width, height, ranks, need / (1 << 30), have / (1 << 30));
+    throw cli::UsageError(text);
+  }
+}
+
 Settings settingsFrom(const cli::Args& args) {
   Settings s;
   if (!args.positional().empty()) throw cli::UsageError("unexpected argument '" + args.positional()[0] + "'");
@@ -330,7 +345,8 @@ int runPipeline(const Settings& s, const cli::Args& args, const par::MpiSession&
       j += ", \"lost_rays\": " + std::to_string(st.lost_rays);
       j += ", \"t_wlc\": " + cli::jsonNumber(f.t_wlc) + ", \"t_hf\": " + cli::jsonNumber(f.t_hf) +
            ", \"t_hp\": " + cli::jsonNumber(f.t_hp) + ", \"t_cm\": " + cli::jsonNumber(f.t_cm) +
-           ", \"t_lr\": " + cli::jsonNumber(f.t_lr) + ", \"t_gather\": " + cli::jsonNumber(f.t_gather) +
+           ", \"t_lr\": " + cli::jsonNumber(f.t_lr) + ", \"t_idle\": " + cli::jsonNumber(f.t_idle) +
+           ", \"t_gather\": " + cli::jsonNumber(f.t_gather) +
            ", \"t_frame\": " + cli::jsonNumber(f.t_frame);
       j += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));
       j += ", \"region_map\": " + (region_name.empty() ? std::string("null") : cli::jsonString(region_name)) + "}";
@@ -356,6 +372,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   }
   const Settings s = settingsFrom(args);
   const bool parallel = session.size() > 1;
+  checkFrameMemory(s.width, s.height, session.size());
   if (parallel && (s.error_report || simulate_command::requested(args) || s.counts))
     throw cli::UsageError("--error-report, --simulate and --counts run in one process: start pvr without mpirun");
 

@@ -2,25 +2,39 @@
 # Copyright 2026 The pvr authors.
 # SPDX-License-Identifier: Apache-2.0
 #
-# Frame time of `mpiexec -n K pvr` against `-n 1` in one script run: for each data set and image
-# size, runs alternate between the rank counts (so both see the same machine load), every run
-# renders the same sequence of views, and the median frame time per rank count and the ratio to
-# -n 1 are printed, beside ParaView's 2-process figure from ../shared/datasets/REFERENCE.md
-# (parsed at run time). Standard library only.
+# The MPI pipeline's benchmark (issue 5), in one script run so that every ratio compares runs made
+# under the same machine load:
+#   1. frame time of `mpiexec -n K pvr` against `-n 1` (the sequential renderer) on Blunt Fin and
+#      the Combustion chamber, a rotation of FRAMES views 30 degrees apart starting at 0,0; runs
+#      alternate between the rank counts; medians over all frames of all runs (the first frame of a
+#      run, which pays the page faults of a fresh process, is left out); ParaView's 2-process
+#      figure from ../shared/datasets/REFERENCE.md (parsed at run time) beside the 800x800 rows;
+#   2. the thesis-style dissection (table 7.7): mean time per phase of the -n K runs (maximum over
+#      ranks; t_idle is the wait for the slowest renderer before the gather), and the
+#      share of the view-dependent preprocessing plus migration (t_wlc + t_hf + t_hp + t_cm) in
+#      the frame;
+#   3. speedup and efficiency (table 7.8) for the rank counts given;
+#   4. accuracy: the -n K image against the -n 1 image (bitwise?) and the midpoint image against
+#      a converged exact-integrator reference (RMSE over RGBA);
+#   5. LI and TVoC for larger K, simulated in one process (`pvr --simulate K`).
+# Standard library only.
 #
-#   bench/mpi_bench.py [--ranks 1,2] [--sizes 800,1200] [--runs 3] [--integrator midpoint]
+#   bench/mpi_bench.py [--ranks 1,2] [--sizes 800,1200] [--runs 3] [--frames 6] [--simulate 8,16,24]
 import argparse
 import json
+import math
 import os
 import re
 import statistics
+import struct
 import subprocess
+import tempfile
 
 from markdown_tables import table_rows
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = {"Blunt Fin": "bluntfin", "Combustion chamber": "comb"}
-VIEWS = "0,0;30,0;60,0;90,0;120,0"
+PHASES = ["t_wlc", "t_hf", "t_hp", "t_cm", "t_lr", "t_idle", "t_gather", "t_frame"]
 
 
 def paraview_two_process(shared):
@@ -34,13 +48,39 @@ def paraview_two_process(shared):
     return figures
 
 
-def frame_times(pvr, mpiexec, ranks, data, size, integrator, shared):
+def mesh_args(shared, data):
     plot3d = os.path.join(shared, "datasets", "plot3d")
-    cmd = [mpiexec, "-n", str(ranks), pvr, "--mesh", os.path.join(plot3d, data + "xyz.bin"), "--q",
-           os.path.join(plot3d, data + "q.bin"), "--size", f"{size}x{size}", "--view", VIEWS,
-           "--integrator", integrator, "--json"]
+    return ["--mesh", os.path.join(plot3d, data + "xyz.bin"), "--q", os.path.join(plot3d, data + "q.bin")]
+
+
+def run_pvr(a, ranks, data, size, extra):
+    cmd = [a.mpiexec, "-n", str(ranks), a.pvr] + mesh_args(a.shared, data) + [
+        "--size", f"{size}x{size}", "--view", "0,0", "--integrator", a.integrator, "--json"] + extra
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    return [json.loads(line)["time_s"] for line in out.splitlines() if line.startswith("{")]
+    return [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+
+
+def read_pfm(path):
+    with open(path, "rb") as f:
+        kind = f.readline().strip()
+        width, height = map(int, f.readline().split())
+        scale = float(f.readline())
+        channels = 4 if kind == b"P4" else (3 if kind == b"PF" else 1)
+        raw = f.read()
+    fmt = ("<" if scale < 0 else ">") + "f" * (len(raw) // 4)
+    return width, height, channels, struct.unpack(fmt, raw)
+
+
+def rmse(a, b):
+    va, vb = read_pfm(a)[3], read_pfm(b)[3]
+    if len(va) != len(vb):
+        return float("nan")
+    return math.sqrt(sum((x - y) ** 2 for x, y in zip(va, vb)) / len(va))
+
+
+def same_bytes(a, b):
+    with open(a, "rb") as fa, open(b, "rb") as fb:
+        return fa.read() == fb.read()
 
 
 def main():
@@ -51,25 +91,102 @@ def main():
     p.add_argument("--ranks", default="1,2")
     p.add_argument("--sizes", default="800,1200")
     p.add_argument("--runs", type=int, default=3)
+    p.add_argument("--frames", type=int, default=6)
     p.add_argument("--integrator", default="midpoint")
+    p.add_argument("--model", default="hp1")
+    p.add_argument("--simulate", default="8,16,24", help="K values for part 5; empty to skip")
     a = p.parse_args()
+    if not os.path.exists(os.path.join(a.shared, "datasets", "plot3d")):
+        print(f"skip: no data sets under {a.shared}/datasets/plot3d")
+        return
     ranks = [int(r) for r in a.ranks.split(",")]
     sizes = [int(s) for s in a.sizes.split(",")]
     reference = paraview_two_process(a.shared)
-    print(f"pvr under mpiexec, {a.integrator}, views {VIEWS}, {a.runs} runs per rank count (interleaved); "
-          "median frame time [s]")
-    print(f"{'data set':<20} {'image':>9} " + " ".join(f"{'-n ' + str(r):>8}" for r in ranks) +
-          " " + " ".join(f"{'ratio ' + str(r):>9}" for r in ranks[1:]) + f" {'ParaView 2p':>12}")
+    rotation = ["--frames", str(a.frames), "--rotate", "30", "--model", a.model]
+
+    results = {}  # (name, size, ranks) -> list of frame records (first frame of each run dropped)
     for name, data in DATA.items():
         for size in sizes:
-            times = {r: [] for r in ranks}
             for _ in range(a.runs):
                 for r in ranks:
-                    times[r] += frame_times(a.pvr, a.mpiexec, r, data, size, a.integrator, a.shared)
-            med = {r: statistics.median(times[r]) for r in ranks}
+                    extra = ["--frames", str(a.frames), "--rotate", "30"]
+                    if r > 1:
+                        extra = rotation
+                    records = run_pvr(a, r, data, size, extra)
+                    results.setdefault((name, size, r), []).extend(records[1:])
+
+    print(f"## 1. Frame time, {a.integrator}, rotation of {a.frames} views from 0,0 by 30 deg, {a.runs} runs per "
+          f"rank count (interleaved), median over frames 1..{a.frames - 1} [s]; -n 1 is the sequential renderer, "
+          f"-n K > 1 the remap pipeline with --model {a.model}")
+    print(f"{'data set':<20} {'image':>9} " + " ".join(f"{'-n ' + str(r):>8}" for r in ranks) + " " +
+          " ".join(f"{'ratio ' + str(r):>9}" for r in ranks[1:]) + f" {'ParaView 2p':>12}")
+    for name in DATA:
+        for size in sizes:
+            med = {r: statistics.median(rec["t_frame"] for rec in results[(name, size, r)]) for r in ranks}
             ratios = " ".join(f"{med[r] / med[ranks[0]]:>9.2f}" for r in ranks[1:])
             pv = f"{reference[name]:.2f}" if size == 800 and name in reference else "-"
             print(f"{name:<20} {size:>4}x{size:<4} " + " ".join(f"{med[r]:>8.3f}" for r in ranks) + f" {ratios} {pv:>12}")
+
+    print("\n## 2. Dissection (thesis table 7.7): mean over frames [s]; prep = (t_wlc + t_hf + t_hp + t_cm) / t_frame")
+    print(f"{'data set':<20} {'image':>9} {'K':>3} " + " ".join(f"{ph:>8}" for ph in PHASES) + f" {'prep':>6}"
+          f" {'li_true':>8} {'TVoC MB':>8} {'migr MB':>8} {'missing':>8}")
+    for name in DATA:
+        for size in sizes:
+            for r in ranks:
+                if r == 1:
+                    continue
+                recs = results[(name, size, r)]
+                mean = {ph: statistics.mean(rec[ph] for rec in recs) for ph in PHASES}
+                prep = statistics.median((rec["t_wlc"] + rec["t_hf"] + rec["t_hp"] + rec["t_cm"]) / rec["t_frame"]
+                                         for rec in recs)
+                li = statistics.mean(rec["li_true"] for rec in recs)
+                tvoc = statistics.mean(rec["tvoc_bytes"] for rec in recs) / 1e6
+                migr = statistics.mean(rec["migrated_bytes"] for rec in recs) / 1e6
+                missing = sum(rec["missing_cells"] for rec in recs)
+                print(f"{name:<20} {size:>4}x{size:<4} {r:>3} " + " ".join(f"{mean[ph]:>8.4f}" for ph in PHASES) +
+                      f" {100 * prep:>5.1f}% {li:>8.3f} {tvoc:>8.2f} {migr:>8.2f} {missing:>8}")
+
+    print("\n## 3. Speedup (thesis table 7.8): S = median t_frame(-n 1) / median t_frame(-n K), E = S / K")
+    print(f"{'data set':<20} {'image':>9} " + " ".join(f"{'S ' + str(r):>7} {'E ' + str(r):>6}" for r in ranks[1:]))
+    for name in DATA:
+        for size in sizes:
+            base = statistics.median(rec["t_frame"] for rec in results[(name, size, ranks[0])])
+            cells = []
+            for r in ranks[1:]:
+                s = base / statistics.median(rec["t_frame"] for rec in results[(name, size, r)])
+                cells.append(f"{s:>7.2f} {s / r:>6.2f}")
+            print(f"{name:<20} {size:>4}x{size:<4} " + " ".join(cells))
+
+    print("\n## 4. Accuracy at 800x800, view 0,0 (RMSE over the PFM channels, values in [0, 1])")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, data in DATA.items():
+            seq = os.path.join(tmp, data + "_seq.pfm")
+            ref = os.path.join(tmp, data + "_ref.pfm")
+            run_pvr(a, 1, data, 800, ["--out", seq])
+            subprocess.run([a.pvr] + mesh_args(a.shared, data) + ["--size", "800x800", "--view", "0,0",
+                           "--integrator", "exact", "--ert", "1", "--out", ref], check=True, capture_output=True)
+            for r in ranks[1:]:
+                par = os.path.join(tmp, f"{data}_np{r}.pfm")
+                run_pvr(a, r, data, 800, ["--out", par, "--model", a.model])
+                print(f"{name:<20} -n {r} vs -n 1: {'bitwise identical' if same_bytes(par, seq) else 'RMSE %.3g' % rmse(par, seq)}"
+                      f"; {a.integrator} vs exact reference: RMSE {rmse(seq, ref):.3g}")
+
+    ks = [int(k) for k in a.simulate.split(",") if k]
+    if ks:
+        print(f"\n## 5. Simulated in one process (pvr --simulate K, 800x800, 4 frames of 30 deg, SCA, inside-outside):"
+              " mean li_true and TVoC [MB]")
+        print(f"{'data set':<20} {'K':>4} {'hp1 LI':>7} {'hp1 MB':>7} {'jag LI':>7} {'jag MB':>7} {'hp1/jag':>8}")
+        for name, data in DATA.items():
+            for k in ks:
+                cmd = [a.pvr] + mesh_args(a.shared, data) + ["--simulate", str(k), "--frames", "4", "--rotate", "30",
+                                                             "--model", "hp1,jagged", "--json"]
+                out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+                recs = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+                by = {m: [r for r in recs if r["model"] == m] for m in ("hp1", "jagged")}
+                li = {m: statistics.mean(r["li_true"] for r in by[m]) for m in by}
+                mb = {m: statistics.mean(r["tvoc_bytes"] for r in by[m]) / 1e6 for m in by}
+                print(f"{name:<20} {k:>4} {li['hp1']:>7.3f} {mb['hp1']:>7.2f} {li['jagged']:>7.3f} {mb['jagged']:>7.2f}"
+                      f" {mb['hp1'] / mb['jagged']:>8.2f}")
 
 
 if __name__ == "__main__":

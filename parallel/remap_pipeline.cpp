@@ -303,8 +303,10 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, std::int64_t* sent_
     recv_counts[r] = checkedCount(recv_bytes[r], "cluster migration");
   }
   const std::vector<int> send_displs = displacements(send_counts), recv_displs = displacements(recv_counts);
-  std::vector<std::byte> send;
-  send.reserve(static_cast<size_t>(send_displs.back() + send_counts.back()));
+  // The buffers live across frames: a fresh multi-megabyte buffer per frame costs more in first-touch
+  // page faults on the machines we measure on than the copy itself.
+  std::vector<std::byte>& send = _send_buffer;
+  send.clear();
   *sent_bytes = 0;
   for (int r = 0; r < _size; ++r) {
     for (remap::ClusterId c : outgoing[r]) {
@@ -314,7 +316,8 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, std::int64_t* sent_
       *sent_bytes += p.payloadBytes();
     }
   }
-  std::vector<std::byte> received(static_cast<size_t>(recv_displs.back() + recv_counts.back()));
+  std::vector<std::byte>& received = _recv_buffer;
+  received.resize(static_cast<size_t>(recv_displs.back() + recv_counts.back()));
   MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_BYTE, received.data(), recv_counts.data(),
                 recv_displs.data(), MPI_BYTE, _comm);
   _replicas.clear();
@@ -416,14 +419,19 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   MPI_Reduce(counters, sums, 9, MPI_INT64_T, MPI_SUM, 0, _comm);
   std::vector<std::int64_t> samples(_size, 0);
   MPI_Gather(&st.samples, 1, MPI_INT64_T, samples.data(), 1, MPI_INT64_T, 0, _comm);
+  // Waiting for the slowest renderer is idle time, not gather time: measured apart.
+  const auto idle_start = Clock::now();
+  MPI_Barrier(_comm);
+  const double t_idle = secondsSince(idle_start);
   const auto gather_start = Clock::now();
   out.image = gatherImage(_comm, local.image, mine);
   const double t_gather = secondsSince(gather_start);
   const double t_frame = secondsSince(frame_start);
-  const double times[8] = {t_wlc, t_hf, out.remapped ? _last.t_hp : 0.0, t_cm, t_lr, t_gather, t_frame,
-                           static_cast<double>(_volume->mesh.numCells())};
-  double maxima[8] = {};
-  MPI_Reduce(times, maxima, 8, MPI_DOUBLE, MPI_MAX, 0, _comm);
+  const double times[9] = {t_wlc, t_hf, out.remapped ? _last.t_hp : 0.0, t_cm, t_lr, t_gather, t_frame,
+                           static_cast<double>(_volume->mesh.numCells()), t_idle};
+  double maxima[9] = {};
+  MPI_Reduce(times, maxima, 9, MPI_DOUBLE, MPI_MAX, 0, _comm);
+  out.t_idle = maxima[8];
 
   out.t_wlc = maxima[0], out.t_hf = maxima[1], out.t_hp = maxima[2], out.t_cm = maxima[3], out.t_lr = maxima[4];
   out.t_gather = maxima[5], out.t_frame = maxima[6];

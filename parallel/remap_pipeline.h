@@ -65,7 +65,8 @@ struct PipelineFrame {
   std::int64_t migrated_bytes = 0;  // cluster payload bytes actually sent this frame (headers not counted)
   std::int64_t missing_cells = 0;   // cells some rank's rays needed but it did not hold
   std::int64_t held_cells_max = 0;  // the largest local volume, in cells
-  double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0, t_cm = 0.0, t_lr = 0.0, t_gather = 0.0, t_frame = 0.0;  // max over ranks
+  // Maximum over ranks, in seconds; t_idle is the longest wait for the slowest renderer.
+  double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0, t_cm = 0.0, t_lr = 0.0, t_idle = 0.0, t_gather = 0.0, t_frame = 0.0;
   pvr::RenderStats totals;          // summed over ranks
   std::vector<remap::Rank> pixel_rank;  // who rendered each pixel (kNoRank: nobody)
   pvr::Image image;                 // the full frame
@@ -103,6 +104,7 @@ class RemapPipeline {
   std::vector<remap::Rank> _owner;
   std::vector<PackedCluster> _own;       // the clusters this rank owns (static)
   std::vector<PackedCluster> _replicas;  // this frame's received copies
+  std::vector<std::byte> _send_buffer, _recv_buffer;
   std::optional<LocalVolume> _volume;
   std::vector<remap::ClusterId> _volume_ids;
   pvr::Bounds _bounds;

@@ -89,6 +89,14 @@ if [ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "pvr: rank 0: .*node_id_out_o
 else
   bad "a bad mesh on rank 0 ends every rank with the message (exit $rc)"
 fi
+start=$(date +%s)
+timeout 60 "$mpiexec" -n 2 "$pvr" --size 32768x32768 >"$work/out" 2>"$work/err"
+rc=$?
+if [ "$rc" -eq 2 ] && grep -q "GiB" "$work/err" && [ $(( $(date +%s) - start )) -lt 30 ]; then
+  ok "an image too large for the machine ends every rank at once with the reason (exit 2)"
+else
+  bad "an image too large for the machine: exit $rc"
+fi
 timeout 60 "$mpiexec" -n 2 "$pvr" --model hp1,hp2 >"$work/out" 2>"$work/err"
 rc=$?
 if [ "$rc" -eq 2 ] && grep -q "one of each" "$work/err"; then ok "two models under mpirun exit 2"; else bad "two models under mpirun exit $rc"; fi
