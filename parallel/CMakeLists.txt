@@ -3,7 +3,7 @@
 add_library(parallel
   mpi_session.cpp
   image_exchange.cpp
-  frame_render.cpp
+  chunk_exchange.cpp
   cluster_packet.cpp
   local_volume.cpp
   remap_pipeline.cpp

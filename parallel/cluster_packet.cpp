@@ -15,21 +15,28 @@
 
 namespace par {
 
-std::vector<PackedCluster> packClusters(const pvr::TetMesh& mesh, const remap::Clustering& clustering) {
+namespace {
+
+// The packets of every cluster of `clustering` (over `mesh`'s cells). Cluster k is named
+// global_id[k]; neighbour(cell, f) gives the cluster, index and face across a face whose
+// neighbour is not in `mesh` (kNoCluster on the mesh boundary).
+template <typename Outside>
+std::vector<PackedCluster> packAll(const pvr::TetMesh& mesh, const remap::Clustering& clustering,
+                                   std::span<const remap::ClusterId> global_id, std::span<const std::uint8_t> inverted,
+                                   Outside&& outside) {
   if (!mesh.hasAdjacency()) throw std::invalid_argument("packClusters: the mesh has no face adjacency");
   // Where every cell sits inside its cluster: the neighbour index a packet stores.
   std::vector<std::int32_t> index_in_cluster(static_cast<std::size_t>(mesh.numCells()), -1);
   for (const remap::Cluster& cluster : clustering.clusters) {
     for (std::size_t i = 0; i < cluster.cells.size(); ++i) index_in_cluster[cluster.cells[i]] = static_cast<std::int32_t>(i);
   }
-  const std::vector<std::uint8_t> inverted = pvr::invertedCells(mesh);
   std::vector<pvr::NodeId> local_node(static_cast<std::size_t>(mesh.numNodes()), pvr::kNoNode);
   std::vector<pvr::NodeId> nodes;
   std::vector<PackedCluster> packets(clustering.clusters.size());
   for (remap::ClusterId c = 0; c < clustering.numClusters(); ++c) {
     const auto& cells = clustering.clusters[c].cells;
     PackedCluster& p = packets[c];
-    p.id = c;
+    p.id = global_id[c];
     nodes.clear();
     for (pvr::CellId cell : cells) {
       for (pvr::NodeId n : mesh.cellNodes(cell)) nodes.push_back(n);
@@ -52,15 +59,44 @@ std::vector<PackedCluster> packClusters(const pvr::TetMesh& mesh, const remap::C
       for (int k = 0; k < 4; ++k) p.cells[i][k] = local_node[mesh.cellNodes(cell)[k]];
       for (int f = 0; f < 4; ++f) {
         const pvr::CellId nb = mesh.neighbor(cell, f);
-        p.neighbor_index[i][f] = nb == pvr::kNoCell ? -1 : index_in_cluster[nb];
-        p.neighbor_cluster[i][f] = nb == pvr::kNoCell ? remap::kNoCluster : clustering.cluster_of_cell[nb];
-        p.neighbor_face[i][f] = nb == pvr::kNoCell ? 0 : static_cast<std::uint8_t>(mesh.neighborFace(cell, f));
+        if (nb != pvr::kNoCell) {
+          p.neighbor_index[i][f] = index_in_cluster[nb];
+          p.neighbor_cluster[i][f] = global_id[clustering.cluster_of_cell[nb]];
+          p.neighbor_face[i][f] = static_cast<std::uint8_t>(mesh.neighborFace(cell, f));
+        } else {
+          const NeighborRef across = outside(cell, f);
+          p.neighbor_index[i][f] = across.cluster == remap::kNoCluster ? -1 : across.index;
+          p.neighbor_cluster[i][f] = across.cluster;
+          p.neighbor_face[i][f] = across.cluster == remap::kNoCluster ? 0 : across.face;
+        }
       }
       if (!inverted.empty() && inverted[cell]) p.neighbor_face[i][0] |= kInvertedFlag;
     }
     for (pvr::NodeId n : nodes) local_node[n] = pvr::kNoNode;
   }
   return packets;
+}
+
+}  // namespace
+
+std::vector<PackedCluster> packClusters(const pvr::TetMesh& mesh, const remap::Clustering& clustering) {
+  std::vector<remap::ClusterId> ids(clustering.clusters.size());
+  for (std::size_t c = 0; c < ids.size(); ++c) ids[c] = static_cast<remap::ClusterId>(c);
+  const std::vector<std::uint8_t> inverted = pvr::invertedCells(mesh);
+  return packAll(mesh, clustering, ids, inverted,
+                 [](pvr::CellId, int) { return NeighborRef{remap::kNoCluster, -1, 0}; });
+}
+
+std::vector<PackedCluster> packChunkClusters(const pvr::TetMesh& chunk, const remap::Clustering& clustering,
+                                             std::span<const remap::ClusterId> global_id,
+                                             std::span<const std::uint8_t> inverted,
+                                             std::span<const NeighborRef> outside) {
+  if (global_id.size() != clustering.clusters.size() ||
+      outside.size() != static_cast<std::size_t>(chunk.numCells()) * 4 ||
+      (!inverted.empty() && inverted.size() != static_cast<std::size_t>(chunk.numCells())))
+    throw std::invalid_argument("packChunkClusters: tables do not match the chunk");
+  return packAll(chunk, clustering, global_id, inverted,
+                 [&](pvr::CellId cell, int f) { return outside[static_cast<std::size_t>(cell) * 4 + f]; });
 }
 
 namespace {

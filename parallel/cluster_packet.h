@@ -49,6 +49,22 @@ struct PackedCluster {
 // Nodes are numbered in increasing global order, cells in the cluster's (increasing) order.
 std::vector<PackedCluster> packClusters(const pvr::TetMesh& mesh, const remap::Clustering& clustering);
 
+// Where a face leads when its neighbour is in another chunk: cluster (kNoCluster on the mesh
+// boundary), the cell's index inside it, and the face index in that cell.
+struct NeighborRef {
+  remap::ClusterId cluster = remap::kNoCluster;
+  std::int32_t index = -1;
+  std::uint8_t face = 0;
+};
+
+// The same for the clusters of one chunk: `clustering` is over the chunk's own cells, cluster k
+// is named global_id[k], `outside` (4 per chunk cell) says where each chunk-boundary face leads,
+// and `inverted` holds the whole mesh's flags per chunk cell (or is empty).
+std::vector<PackedCluster> packChunkClusters(const pvr::TetMesh& chunk, const remap::Clustering& clustering,
+                                             std::span<const remap::ClusterId> global_id,
+                                             std::span<const std::uint8_t> inverted,
+                                             std::span<const NeighborRef> outside);
+
 // Appends header and payload; returns the bytes appended.
 std::int64_t appendPacket(std::vector<std::byte>& buffer, const PackedCluster& cluster);
 // Reads the packet at `offset` and advances it. Throws std::runtime_error when the buffer ends

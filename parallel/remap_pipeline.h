@@ -3,12 +3,13 @@
 //
 // The system of thesis chapter 6 on MPI: image-space parallel ray casting with a remap per frame.
 //
-// Once (the constructor, collective): rank 0 holds the mesh as read; it cuts K chunks, clusters
-// each chunk with METIS, eliminates disconnected clusters and computes the static distribution
-// (NCA or SCA) with remap/ exactly as `pvr --simulate` does, then sends every rank the clusters it
-// owns (packets, cluster_packet.h) and everyone the clusters' sizes. After that no rank needs the
-// whole mesh; rank 0 may drop it. (The clustering itself runs on rank 0: per chunk it is the
-// same METIS call on the same dual graph, so the clusters are those a per-rank clustering gives.)
+// Once (the constructor, collective): rank 0 holds the mesh as read and sends every rank one
+// chunk (chunk_exchange.h); each rank completes its chunk's faces with its neighbours, clusters
+// its chunk with METIS and eliminates disconnected clusters (remap::buildClusters on the chunk:
+// the same clusters, with the same ids, as `pvr --simulate` makes over the whole mesh); the
+// clusters' sizes are allgathered, every rank computes the same static distribution (NCA or SCA)
+// and each cluster moves to its owner once, as a packet (cluster_packet.h). After that no rank
+// needs the whole mesh; rank 0 may drop it.
 //
 // Per frame (frame(), collective):
 //  1. work load (t_wlc): every rank measures the clusters it owns (remap::clusterWorkload) and the

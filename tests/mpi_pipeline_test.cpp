@@ -15,7 +15,9 @@
 #include "parallel/cluster_packet.h"
 #include "parallel/local_volume.h"
 #include "parallel/remap_pipeline.h"
+#include "parallel/chunk_exchange.h"
 #include "remap/chunks.h"
+#include "remap/simulate.h"
 #include "renderer/generators.h"
 #include "renderer/render.h"
 #include "renderer/traversal.h"
@@ -155,6 +157,77 @@ TEST_CASE("Every model and distribution renders each frame bit for bit, migratin
       if (size > 1 && f < 2) {
         CHECK(frame.li_true < 0.5);  // a balanced split, not everything on one rank
         if (c.model == remap::Model::kHp1) CHECK(frame.km1 == frame.tvoc_bytes);  // one-phase: km1 is the volume
+      }
+    }
+  }
+}
+
+TEST_CASE("Chunks completed across ranks know the whole mesh's neighbours") {
+  const pvr::TetMesh mesh = pvr::makeDefaultScene();  // every rank builds it, to check against
+  const par::LocalChunk chunk = par::scatterChunks(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr);
+  const std::vector<par::CutFace> cuts = par::matchChunkFaces(MPI_COMM_WORLD, chunk);
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const remap::Chunks chunks(mesh.numCells(), size);
+  REQUIRE(chunk.first_cell == chunks.begin(worldRank()));
+  REQUIRE(chunk.mesh.numCells() == chunks.size(worldRank()));
+  size_t next_cut = 0;
+  int wrong = 0, cut_faces = 0;
+  for (pvr::CellId c = 0; c < chunk.mesh.numCells(); ++c) {
+    const pvr::CellId global = chunk.first_cell + c;
+    for (int f = 0; f < 4; ++f) {
+      pvr::CellId across = pvr::kNoCell;
+      if (chunk.mesh.neighbor(c, f) != pvr::kNoCell) {
+        across = chunk.first_cell + chunk.mesh.neighbor(c, f);
+      } else if (next_cut < cuts.size() && cuts[next_cut].cell == c && cuts[next_cut].face == f) {
+        across = chunks.begin(cuts[next_cut].rank) + cuts[next_cut].other_cell;
+        wrong += cuts[next_cut].other_face != mesh.neighborFace(global, f);
+        ++next_cut;
+        ++cut_faces;
+      }
+      wrong += across != mesh.neighbor(global, f);
+    }
+  }
+  CHECK(next_cut == cuts.size());
+  CHECK(wrong == 0);
+  if (size > 1) CHECK(cut_faces > 0);
+}
+
+TEST_CASE("The pipeline's clusters and migration volume are those of the one-process simulation") {
+  const pvr::TetMesh mesh = pvr::makeDefaultScene();
+  const pvr::TransferFunction tf = pvr::TransferFunction::load("scene");
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size == 1) return;  // no remap with one rank
+  remap::SimulationOptions sim;
+  sim.k = size;
+  sim.frames = 2;
+  sim.rotate_deg = 40.0;
+  sim.view = {20, 10, 1.0};
+  sim.width = 100;
+  sim.height = 90;
+  sim.models = {remap::Model::kHp1, remap::Model::kJagged};
+  sim.true_load = false;
+  sim.clusters.clusters_per_chunk = 25;
+  sim.target_cells = 80;
+  const auto records = remap::simulate(mesh, sim);
+  for (remap::Model model : sim.models) {
+    par::PipelineOptions options;
+    options.model = model;
+    options.clusters = sim.clusters;
+    options.target_cells = sim.target_cells;
+    par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
+    for (int f = 0; f < sim.frames; ++f) {
+      pvr::ViewAngles view = sim.view;
+      view.azimuth += f * sim.rotate_deg;
+      const par::PipelineFrame frame = pipeline.frame(view, sim.width, sim.height, tf, pvr::RenderOptions{});
+      if (worldRank() != 0) continue;
+      for (const auto& r : records) {
+        if (r.frame != f || r.model != model) continue;
+        CAPTURE(remap::modelName(model));
+        CHECK(frame.tvoc_bytes == r.tvoc_bytes);
+        CHECK(frame.screen_cells == r.screen_cells);
+        CHECK(frame.li_est == doctest::Approx(r.li_est));
       }
     }
   }

@@ -1,0 +1,55 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The start of the view-independent phase (thesis §6.1): every rank gets one chunk of cells, as
+// a parallel simulation would leave them, and completes its face connectivity with its
+// neighbours. Rank 0 has read the mesh; it sends rank p the cells [p·N/K, (p+1)·N/K) with their
+// nodes (remap::Chunks). Each rank builds the faces inside its chunk itself; a face left on the
+// chunk's boundary is either on the mesh's boundary or shared with another chunk. To tell, every
+// chunk-boundary face goes, keyed by its three global node ids, to the rank the key hashes to;
+// that rank pairs keys seen exactly twice and tells both sides who is across (a key seen three
+// or more times is a non-manifold face and stays boundary on every side, as in
+// pvr::buildFaceAdjacency, except when two of its copies lie in one chunk, which pairs them).
+// Two all-to-all exchanges, each rank's volume proportional to its chunk's surface.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "parallel/mpi_session.h"
+#include "renderer/tet_mesh.h"
+
+namespace par {
+
+struct LocalChunk {
+  pvr::CellId first_cell = 0;           // global id of local cell 0 (chunks are contiguous)
+  pvr::TetMesh mesh;                    // local nodes and cells, adjacency inside the chunk
+  std::vector<pvr::NodeId> global_nodes;  // local node -> global node, increasing
+  std::vector<std::uint8_t> inverted;   // pvr::invertedCells of the whole mesh, per local cell (empty: none)
+};
+
+// Collective. Rank 0 passes the whole mesh (with adjacency, which it uses for the inverted-cell
+// flags only), the others nullptr. Throws std::invalid_argument when the mesh has fewer cells than ranks.
+LocalChunk scatterChunks(MPI_Comm comm, const pvr::TetMesh* mesh);
+
+// A face of a local cell whose neighbour lives in another chunk.
+struct CutFace {
+  pvr::CellId cell = pvr::kNoCell;  // local
+  std::int32_t face = 0;
+  Rank rank = 0;                     // the neighbour's chunk
+  pvr::CellId other_cell = pvr::kNoCell;  // local in that chunk
+  std::int32_t other_face = 0;
+};
+
+// Collective: the cross-chunk faces of this rank's chunk, sorted by (cell, face).
+std::vector<CutFace> matchChunkFaces(MPI_Comm comm, const LocalChunk& chunk);
+
+// Helpers for the other exchanges of the setup: every rank sends `send[r]` to rank r (any
+// trivially copyable T) and gets what each rank sent it, concatenated in rank order.
+template <typename T>
+std::vector<T> exchangeAll(MPI_Comm comm, const std::vector<std::vector<T>>& send);
+
+}  // namespace par
+
+#include "parallel/chunk_exchange_impl.h"
