@@ -342,6 +342,13 @@ int runPipeline(const Settings& s, const cli::Args& args, const par::MpiSession&
       j += ", \"missing_cells\": " + std::to_string(f.missing_cells) +
            ", \"held_cells_max\": " + std::to_string(f.held_cells_max);
       j += ", \"samples\": " + std::to_string(st.samples) + ", \"segments\": " + std::to_string(st.segments);
+      auto list = [](const auto& values) {
+        std::string text = "[";
+        for (size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + cli::jsonNumber(static_cast<double>(values[i]));
+        return text + "]";
+      };
+      j += ", \"rank_samples\": " + list(f.rank_samples) + ", \"rank_segments\": " + list(f.rank_segments);
+      j += ", \"rank_cells\": " + list(f.rank_cells) + ", \"rank_t_lr\": " + list(f.rank_t_lr);
       j += ", \"lost_rays\": " + std::to_string(st.lost_rays);
       j += ", \"t_wlc\": " + cli::jsonNumber(f.t_wlc) + ", \"t_hf\": " + cli::jsonNumber(f.t_hf) +
            ", \"t_hp\": " + cli::jsonNumber(f.t_hp) + ", \"t_cm\": " + cli::jsonNumber(f.t_cm) +

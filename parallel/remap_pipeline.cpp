@@ -456,8 +456,21 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
                                     st.terminated_rays, missing, sent};
   std::int64_t sums[9] = {};
   MPI_Reduce(counters, sums, 9, MPI_INT64_T, MPI_SUM, 0, _comm);
-  std::vector<std::int64_t> samples(_size, 0);
-  MPI_Gather(&st.samples, 1, MPI_INT64_T, samples.data(), 1, MPI_INT64_T, 0, _comm);
+  // Per rank, for the dissection: samples, segments, cells held, render time.
+  const double per_rank[4] = {static_cast<double>(st.samples), static_cast<double>(st.segments),
+                              static_cast<double>(_volume->mesh.numCells()), t_lr};
+  std::vector<double> ranks_table(static_cast<size_t>(_size) * 4, 0.0);
+  MPI_Gather(per_rank, 4, MPI_DOUBLE, ranks_table.data(), 4, MPI_DOUBLE, 0, _comm);
+  std::vector<double> loads(_size, 0.0);
+  if (_rank == 0) {
+    for (int r = 0; r < _size; ++r) {
+      loads[r] = ranks_table[4 * r];
+      out.rank_samples.push_back(static_cast<std::int64_t>(ranks_table[4 * r]));
+      out.rank_segments.push_back(static_cast<std::int64_t>(ranks_table[4 * r + 1]));
+      out.rank_cells.push_back(static_cast<std::int64_t>(ranks_table[4 * r + 2]));
+      out.rank_t_lr.push_back(ranks_table[4 * r + 3]);
+    }
+  }
   // Waiting for the slowest renderer is idle time, not gather time: measured apart.
   const auto idle_start = Clock::now();
   MPI_Barrier(_comm);
@@ -485,7 +498,6 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   out.screen_cells = _size == 1 ? 0 : _last_screen_cells;
   out.nets = _size == 1 ? 0 : _last_nets;
   out.li_est = _size == 1 ? 0.0 : _last_li_est;
-  std::vector<double> loads(samples.begin(), samples.end());
   out.li_true = _rank == 0 ? remap::loadImbalance(loads) : 0.0;
   if (_rank == 0) out.pixel_rank = _last.pixel_rank;
   _last_view = view;

@@ -69,6 +69,8 @@ struct PipelineFrame {
   // Maximum over ranks, in seconds; t_idle is the longest wait for the slowest renderer.
   double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0, t_cm = 0.0, t_lr = 0.0, t_idle = 0.0, t_gather = 0.0, t_frame = 0.0;
   pvr::RenderStats totals;          // summed over ranks
+  std::vector<std::int64_t> rank_samples, rank_segments, rank_cells;  // per rank: the load it rendered, cells held
+  std::vector<double> rank_t_lr;
   std::vector<remap::Rank> pixel_rank;  // who rendered each pixel (kNoRank: nobody)
   pvr::Image image;                 // the full frame
 };

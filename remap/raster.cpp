@@ -7,6 +7,8 @@
 #include "remap/raster.h"
 
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <cmath>
 
 namespace remap {
@@ -55,7 +57,9 @@ void rasterBox(double x_lo, double y_lo, double x_hi, double y_hi, int width, in
   for (int y = row0; y <= row1; ++y) pushSpan(y, x_lo, x_hi, width, out);
 }
 
-void mergeSpans(std::vector<pvr::PixelSpan>& spans) {
+namespace {
+
+void mergeBySorting(std::vector<pvr::PixelSpan>& spans) {
   std::sort(spans.begin(), spans.end(), [](const pvr::PixelSpan& a, const pvr::PixelSpan& b) {
     return a.y != b.y ? a.y < b.y : a.x0 < b.x0;
   });
@@ -69,6 +73,51 @@ void mergeSpans(std::vector<pvr::PixelSpan>& spans) {
     }
   }
   spans.resize(out);
+}
+
+}  // namespace
+
+void mergeSpans(std::vector<pvr::PixelSpan>& spans) {
+  // A cluster's footprint is hundreds of overlapping triangles' spans inside a small box: painting
+  // them into a byte mask of the box and reading the runs back costs Σ span lengths + box area,
+  // where sorting cost a few times more (it was most of the work-load time). Same result.
+  int y_lo = INT_MAX, y_hi = INT_MIN, x_lo = INT_MAX, x_hi = INT_MIN;
+  std::int64_t painted = 0;
+  for (const pvr::PixelSpan& s : spans) {
+    if (s.x1 <= s.x0) continue;
+    y_lo = std::min(y_lo, s.y), y_hi = std::max(y_hi, s.y);
+    x_lo = std::min(x_lo, s.x0), x_hi = std::max(x_hi, s.x1);
+    painted += s.x1 - s.x0;
+  }
+  if (painted == 0) {
+    spans.clear();
+    return;
+  }
+  const std::int64_t cols = static_cast<std::int64_t>(x_hi) - x_lo, rows = static_cast<std::int64_t>(y_hi) - y_lo + 1;
+  if (spans.size() < 16 || rows * cols > 4 * painted + 4096) {
+    mergeBySorting(spans);
+    return;
+  }
+  thread_local std::vector<std::uint8_t> mask;
+  mask.assign(static_cast<size_t>(rows * cols), 0);
+  for (const pvr::PixelSpan& s : spans) {
+    if (s.x1 <= s.x0) continue;
+    std::uint8_t* row = mask.data() + static_cast<size_t>(s.y - y_lo) * cols;
+    std::fill(row + (s.x0 - x_lo), row + (s.x1 - x_lo), std::uint8_t{1});
+  }
+  spans.clear();
+  for (std::int64_t r = 0; r < rows; ++r) {
+    const std::uint8_t* row = mask.data() + static_cast<size_t>(r) * cols;
+    for (std::int64_t x = 0; x < cols;) {
+      if (!row[x]) {
+        ++x;
+        continue;
+      }
+      const std::int64_t x0 = x;
+      while (x < cols && row[x]) ++x;
+      spans.push_back({static_cast<int>(y_lo + r), static_cast<int>(x_lo + x0), static_cast<int>(x_lo + x)});
+    }
+  }
 }
 
 }  // namespace remap
