@@ -48,7 +48,7 @@ namespace {
 cli::Parser makeParser() {
   cli::Parser parser(
       "pvr",
-      {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--tf FILE|PRESET] [--size WxH] [--view AZ,EL[,ZOOM]]",
+      {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--tf FILE|PRESET] [--size WxH] [--view AZ,EL[,ZOOM]] [--fov DEG]",
        "    [--integrator midpoint|samples:N|exact] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
        "--error-report [--report-csv FILE.csv] [--report-repeats N] [--report-ert T] (same mesh/view/size flags)",
        "--simulate K [--frames F] [--rotate DEG] [--model LIST] [--scheme LIST] [--cells N] [--clusters C]",
@@ -65,6 +65,7 @@ cli::Parser makeParser() {
                   "default with --mesh, scene for the built-in scene");
   parser.addValue("", "size", "WxH", "image size in pixels", "800x800");
   parser.addValue("", "view", "AZ,EL[,ZOOM]", "azimuth, elevation in degrees and zoom; ';' separates frames", "0,0,1");
+  parser.addValue("", "fov", "DEG", "perspective camera with this vertical field of view in (0, 170); 0 = orthographic", "0");
   parser.addValue("", "integrator", "KIND", "midpoint, samples:N or exact", "midpoint");
   parser.addValue("", "ert", "T", "early ray termination opacity threshold in (0, 1]; 1 = off", "1");
   parser.addValue("", "out", "IMG", "write the image (.png or .pfm); with several frames a pattern with one integer "
@@ -180,6 +181,10 @@ Settings settingsFrom(const cli::Args& args) {
     if (!(angles.zoom > 0.0)) throw cli::UsageError("--view: ZOOM must be > 0, got '" + parts[2] + "'");
     s.views.push_back(angles);
   }
+  const double fov = args.real("fov", 0.0);
+  if (!(fov == 0.0 || (fov > 0.0 && fov < 170.0)))
+    throw cli::UsageError("--fov: DEG must be in (0, 170), or 0 for orthographic, got " + *args.value("fov"));
+  for (pvr::ViewAngles& v : s.views) v.fov = fov;
   if (!args.has("simulate") && (args.has("frames") || args.has("rotate"))) {
     // A rotation about the view-up axis from the first view, as --simulate and mpirun run it.
     if (s.views.size() != 1) throw cli::UsageError("--frames/--rotate: give one --view to start from");

@@ -126,8 +126,12 @@ IntStatus parseInt(std::string_view token, std::int64_t& value) {
 // A token quoted for a message, shortened so that a garbage line cannot flood the terminal.
 std::string quoted(std::string_view token) {
   constexpr size_t kMax = 40;
-  if (token.size() <= kMax) return "'" + std::string(token) + "'";
-  return "'" + std::string(token.substr(0, kMax)) + "...'";
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "'" + std::string(...).
+  std::string out = "'";
+  out.append(token.substr(0, kMax));
+  if (token.size() > kMax) out.append("...");
+  out.push_back('\'');
+  return out;
 }
 
 std::string plural(std::int64_t count, const char* one, const char* many) {

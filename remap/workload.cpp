@@ -47,7 +47,7 @@ namespace {
 // point so that both give the same doubles in the same order.
 template <typename External>
 double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::span<const pvr::Vec3> positions,
-                      std::span<const PixelPoint> px, External&& external, const pvr::Vec3& dir, WorkloadScheme scheme,
+                      std::span<const PixelPoint> px, External&& external, const pvr::Camera& camera, WorkloadScheme scheme,
                       int width, int height, std::vector<pvr::PixelSpan>& local) {
   local.clear();
   double load = 0.0;
@@ -64,7 +64,7 @@ double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::sp
       const pvr::NodeId n0 = cn[pvr::kFaceNodes[f][0]], n1 = cn[pvr::kFaceNodes[f][1]], n2 = cn[pvr::kFaceNodes[f][2]];
       const pvr::Vec3& p0 = positions[n0];
       const pvr::Vec3 normal = pvr::cross(positions[n1] - p0, positions[n2] - p0);
-      if (!(pvr::dot(normal, dir) < 0.0)) continue;  // back-facing or edge-on
+      if (!(pvr::dot(normal, camera.viewDirectionAt(p0)) < 0.0)) continue;  // back-facing or edge-on
       const PixelPoint &a = px[n0], &b = px[n1], &d = px[n2];
       load += 0.5 * std::abs((b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x));
       if (!external(i, f)) continue;
@@ -109,8 +109,7 @@ ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> posit
   const std::vector<PixelPoint> px = pixelPoints(positions, camera);
   ClusterWorkload out;
   out.load = measureCluster(
-      cells, positions, px, [&](size_t i, int f) { return neighbor_cluster[i][f] != self; }, camera.direction(),
-      scheme, camera.width(), camera.height(), out.footprint);
+      cells, positions, px, [&](size_t i, int f) { return neighbor_cluster[i][f] != self; }, camera, scheme, camera.width(), camera.height(), out.footprint);
   return out;
 }
 
@@ -181,7 +180,6 @@ Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering,
 
   // Project every node once; a cluster reads its cells' nodes by global id.
   const std::vector<PixelPoint> px = pixelPoints(mesh.positions(), camera);
-  const pvr::Vec3 dir = camera.direction();
   std::vector<std::array<pvr::NodeId, 4>> cells;
   std::vector<pvr::PixelSpan> local;
   for (ClusterId c = 0; c < n; ++c) {
@@ -192,7 +190,7 @@ Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering,
       const pvr::CellId nb = mesh.neighbor(ids[i], f);
       return nb == pvr::kNoCell || clustering.cluster_of_cell[nb] != c;
     };
-    cluster_load[c] = measureCluster(cells, mesh.positions(), px, external, dir, scheme, width, height, local);
+    cluster_load[c] = measureCluster(cells, mesh.positions(), px, external, camera, scheme, width, height, local);
     spans.insert(spans.end(), local.begin(), local.end());
     span_offsets[c + 1] = static_cast<std::int64_t>(spans.size());
   }

@@ -24,13 +24,16 @@ Vec3 normalized(const Vec3& a, const char* what) {
 }  // namespace
 
 Camera::Camera(const Vec3& view_reference_point, const Vec3& view_direction, const Vec3& view_up, double half_width,
-               double half_height, int width, int height, double near)
+               double half_height, int width, int height, double near, double eye_distance)
     : _vrp(view_reference_point),
       _half_width(half_width),
       _half_height(half_height),
       _width(width),
       _height(height),
-      _near(near) {
+      _near(near),
+      _eye_distance(eye_distance) {
+  if (!(eye_distance >= 0.0) || !std::isfinite(eye_distance))
+    throw std::invalid_argument("Camera: eye distance must be finite and >= 0 (0 = orthographic)");
   if (width < 1 || height < 1) throw std::invalid_argument("Camera: image size must be at least 1x1");
   if (!(half_width > 0.0) || !(half_height > 0.0) || !std::isfinite(half_width) || !std::isfinite(half_height)) {
     throw std::invalid_argument("Camera: window size must be positive and finite");
@@ -49,7 +52,13 @@ Camera::Camera(const Vec3& view_reference_point, const Vec3& view_direction, con
 
 Ray Camera::ray(int x, int y) const {
   const ScreenPoint q = pixelCenter(x, y);
+  if (perspective()) return {eye(), normalized(q.u * _right + q.v * _up + _eye_distance * _dir, "ray")};
   return {_vrp + q.u * _right + q.v * _up - _near * _dir, _dir};
+}
+
+Vec3 Camera::pointAt(const ScreenPoint& q, double t) const {
+  if (perspective()) return eye() + t * normalized(q.u * _right + q.v * _up + _eye_distance * _dir, "ray");
+  return _vrp + q.u * _right + q.v * _up + (t - _near) * _dir;
 }
 
 Camera Camera::fitted(const Bounds& bounds, int width, int height, const ViewAngles& view) {
@@ -84,7 +93,15 @@ Camera Camera::fitted(const Bounds& bounds, int width, int height, const ViewAng
     hu = hv * aspect;
   }
   const double near = 0.5 * diagonal * kFitMargin + floor;
-  return Camera(centre, dir, up, hu / view.zoom, hv / view.zoom, width, height, near);
+  if (view.fov == 0.0) return Camera(centre, dir, up, hu / view.zoom, hv / view.zoom, width, height, near);
+  if (!(view.fov > 0.0 && view.fov < 170.0))
+    throw std::invalid_argument("Camera::fitted: field of view must be in (0, 170) degrees, or 0 for orthographic");
+  // The bounding sphere (radius `near`, margin included) inside the narrower half-angle.
+  const double tan_v = std::tan(0.5 * view.fov * std::numbers::pi / 180.0);
+  const double tan_narrow = std::min(tan_v, tan_v * aspect);
+  const double eye_distance = near * std::sqrt(1.0 + tan_narrow * tan_narrow) / tan_narrow;  // near / sin(angle)
+  const double half_v = eye_distance * tan_v;
+  return Camera(centre, dir, up, half_v * aspect / view.zoom, half_v / view.zoom, width, height, near, eye_distance);
 }
 
 }  // namespace pvr

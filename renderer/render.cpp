@@ -52,7 +52,7 @@ void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& 
 // reuse the cells the previous one brought into cache. (Interleaving several rays to overlap
 // their dependent loads was tried and was slower: the meshes fit in cache and the walker's
 // state then lives in memory instead of registers.)
-template <IntegratorSpec::Kind kKind>
+template <IntegratorSpec::Kind kKind, bool kPerspective>
 void walkOneByOne(const FrameContext& frame, RenderResult& result) {
   RenderStats& stats = result.stats;
   const int width = frame.camera.width(), height = frame.camera.height();
@@ -64,6 +64,7 @@ void walkOneByOne(const FrameContext& frame, RenderResult& result) {
       if (hits.empty()) continue;
       ++stats.rays;
       const ScreenPoint q = frame.camera.pixelCenter(x, y);
+      const double length_scale = kPerspective ? frame.camera.rayLengthScale(q) * frame.camera.eyeDistance() : 1.0;
       RayColor colour;
       std::int64_t crossed = 0, walks = 0;
       bool going = true;
@@ -75,6 +76,7 @@ void walkOneByOne(const FrameContext& frame, RenderResult& result) {
         ExactCarry carry;
         while (walker.next(segment)) {
           ++crossed;
+          if constexpr (kPerspective) perspectiveSegment(segment, length_scale);
           if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
             going = false;
             ++stats.terminated_rays;
@@ -169,15 +171,19 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
                            mask,
                            options.count_intersections,
                            options.cut_faces.empty() ? nullptr : options.cut_faces.data()};
+  const bool perspective = camera.perspective();
   switch (integrator.kind()) {
     case IntegratorSpec::Kind::kMidpoint:
-      walkOneByOne<IntegratorSpec::Kind::kMidpoint>(frame, result);
+      if (perspective) walkOneByOne<IntegratorSpec::Kind::kMidpoint, true>(frame, result);
+      else walkOneByOne<IntegratorSpec::Kind::kMidpoint, false>(frame, result);
       break;
     case IntegratorSpec::Kind::kSamples:
-      walkOneByOne<IntegratorSpec::Kind::kSamples>(frame, result);
+      if (perspective) walkOneByOne<IntegratorSpec::Kind::kSamples, true>(frame, result);
+      else walkOneByOne<IntegratorSpec::Kind::kSamples, false>(frame, result);
       break;
     case IntegratorSpec::Kind::kExact:
-      walkOneByOne<IntegratorSpec::Kind::kExact>(frame, result);
+      if (perspective) walkOneByOne<IntegratorSpec::Kind::kExact, true>(frame, result);
+      else walkOneByOne<IntegratorSpec::Kind::kExact, false>(frame, result);
       break;
   }
   stats.walk_s = secondsSince(walk_start);

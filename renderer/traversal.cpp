@@ -15,6 +15,7 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "renderer/predicates.h"
@@ -106,10 +107,26 @@ ProjectedMesh::ProjectedMesh(const TetMesh& mesh, const Camera& camera, std::vec
   if (mesh.walkCells().size() != static_cast<size_t>(mesh.numCells()))
     throw std::invalid_argument("ProjectedMesh: the mesh has no face adjacency");
   _nodes.resize(mesh.numNodes());
+  if (!camera.perspective()) {
+    for (NodeId n = 0; n < mesh.numNodes(); ++n) {
+      const Vec3& p = mesh.position(n);
+      const ScreenPoint q = camera.project(p);
+      _nodes[n] = {q.u, q.v, camera.depth(p), mesh.value(n)};
+    }
+    return;
+  }
+  // Perspective: t = -D/z and s·D/z are affine on the screen (D = eye distance), so the walk's
+  // barycentric interpolation stays exact; perspectiveSegment() turns them back into distance and
+  // scalar. -D/z grows with depth, like t, so the walk's ordering and clamps hold as they are.
+  const double d = camera.eyeDistance();
   for (NodeId n = 0; n < mesh.numNodes(); ++n) {
     const Vec3& p = mesh.position(n);
+    const double z = camera.depth(p);
+    if (!(z > 1e-12 * d))
+      throw std::invalid_argument("perspective camera: node " + std::to_string(n) +
+                                  " lies at or behind the eye; move the eye out of the mesh");
     const ScreenPoint q = camera.project(p);
-    _nodes[n] = {q.u, q.v, camera.depth(p), mesh.value(n)};
+    _nodes[n] = {q.u, q.v, -d / z, mesh.value(n) * d / z};
   }
 }
 

@@ -1,11 +1,13 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// Ray traversal through a tetrahedral mesh, Koyamada style, for the orthographic camera:
+// Ray traversal through a tetrahedral mesh, Koyamada style (orthographic or perspective camera):
 //
 //  1. ProjectedMesh: every node once in the camera frame, (u, v) on the view plane, t along the
 //     rays, and its scalar s. All later tests use these doubles, so a shared edge or face is
-//     decided identically by every cell that has it.
+//     decided identically by every cell that has it. For a perspective camera the node holds
+//     t = -D/z and s·D/z instead (both affine in (u, v)), and perspectiveSegment converts each
+//     segment back to distance from the eye and scalar.
 //  2. EntryTable: the front-facing boundary faces are scan-converted; each pixel whose ray
 //     centre falls inside one gets an EntryHit (cell, face, t). A non-convex mesh can give a pixel
 //     several hits, kept sorted by t: the ray leaves and re-enters and every entry starts a walk.
@@ -155,6 +157,16 @@ class CellWalker {
   bool _lost = false;
   CellFace _exit;
 };
+
+// A segment of a perspective walk in true units: t as distance from the eye along the ray through
+// q (length_scale = camera.rayLengthScale(q) · eye distance), s as the scalar.
+inline void perspectiveSegment(Segment& segment, double length_scale) {
+  const double in = -1.0 / segment.t_in, out = -1.0 / segment.t_out;
+  segment.s_in *= in;
+  segment.s_out *= out;
+  segment.t_in = length_scale * in;
+  segment.t_out = length_scale * out;
+}
 
 // ---- the walk's inner step, inline so that the render loop keeps the walker in registers ----
 

@@ -63,6 +63,18 @@ for model in hp1 jagged; do
     cat "$work/rp.err"
   fi
 done
+"$pvr" --size 160x120 --view 30,20 --fov 35 --frames 2 --rotate 70 --out "$work/ps_%d.pfm" >/dev/null 2>&1 || bad "sequential perspective"
+if timeout 120 "$mpiexec" -n 3 "$pvr" --size 160x120 --view 30,20 --fov 35 --frames 2 --rotate 70 --model hp2 \
+     --distribution nca --out "$work/pp_%d.pfm" --json >"$work/pp.json" 2>"$work/pp.err" &&
+   check_frames "$work/pp.json" 2 && same_images "$work/ps_%d.pfm" "$work/pp_%d.pfm" 2; then
+  ok "perspective (--fov 35) under mpiexec -n 3: frames bit for bit, migrated = TVoC"
+else
+  bad "perspective (--fov 35) under mpiexec -n 3: frames bit for bit, migrated = TVoC"
+  cat "$work/pp.err"
+fi
+"$pvr" --fov 180 >/dev/null 2>&1
+rc=$?
+if [ "$rc" -eq 2 ]; then ok "--fov 180 exits 2"; else bad "--fov 180 exits $rc"; fi
 shared=${PVR_SHARED_DIR:-}
 if [ -n "$shared" ] && [ -f "$shared/datasets/plot3d/combxyz.bin" ]; then
   for set in "combxyz.bin combq.bin 2 hp1 sca" "bluntfinxyz.bin bluntfinq.bin 3 hp2 nca"; do

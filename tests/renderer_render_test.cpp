@@ -436,3 +436,94 @@ TEST_CASE("Images write as PNG and PFM through a temporary name") {
   CHECK_THROWS_AS(image.write(dir.file("a.jpg")), ImageError);
   CHECK_THROWS_AS(image.write(dir.file("missing/a.png")), ImageError);
 }
+
+TEST_CASE("A perspective walk agrees with the brute-force locator in distance and scalar") {
+  // The walk interpolates -D/z and s·D/z on the screen; the brute force intersects the eye's ray
+  // with every cell in world space. Both must give the same cells, distances and scalars.
+  const TetMesh mesh = makeDefaultScene({1.0, 4});
+  for (const ViewAngles view : {ViewAngles{20, 70, 1, 60}, ViewAngles{-35, 10, 1.4, 25}}) {
+    const Camera camera = Camera::fitted(mesh.bounds(), 24, 24, view);
+    REQUIRE(camera.perspective());
+    const ProjectedMesh projected(mesh, camera);
+    std::vector<std::uint8_t> mask(24 * 24, 1);
+    EntryTable entries;
+    entries.build(projected, mask, false);
+    int compared = 0, wrong = 0;
+    for (int y = 0; y < 24; ++y) {
+      for (int x = 0; x < 24; ++x) {
+        const ScreenPoint q = camera.pixelCenter(x, y);
+        std::vector<Segment> walked;
+        for (const EntryHit& hit : entries.at(y * 24 + x)) {
+          CellWalker walker(projected, q, hit, mesh.numCells() + 1);
+          Segment s;
+          while (walker.next(s)) {
+            perspectiveSegment(s, camera.rayLengthScale(q) * camera.eyeDistance());
+            if (s.t_out - s.t_in > 1e-9) walked.push_back(s);
+          }
+          CHECK_FALSE(walker.lost());
+        }
+        std::vector<Segment> brute;
+        for (const Segment& s : bruteForceSegments(mesh, camera.ray(x, y)))
+          if (s.t_out - s.t_in > 1e-9) brute.push_back(s);
+        CAPTURE(x);
+        CAPTURE(y);
+        REQUIRE(walked.size() == brute.size());
+        for (size_t i = 0; i < brute.size(); ++i) {
+          wrong += walked[i].cell != brute[i].cell;
+          wrong += std::abs(walked[i].t_in - brute[i].t_in) > 1e-9 * (1.0 + brute[i].t_in);
+          wrong += std::abs(walked[i].t_out - brute[i].t_out) > 1e-9 * (1.0 + brute[i].t_out);
+          wrong += std::abs(walked[i].s_in - brute[i].s_in) > 1e-9;
+          wrong += std::abs(walked[i].s_out - brute[i].s_out) > 1e-9;
+        }
+        compared += !brute.empty();
+      }
+    }
+    CHECK(wrong == 0);
+    CHECK(compared > 100);
+  }
+}
+
+TEST_CASE("A perspective image of a constant box has the opacity of each eye ray's chord") {
+  BoxMeshOptions o;
+  o.scalar = [](const Vec3&) { return 0.5; };
+  const TetMesh mesh = makeBoxMesh(o);  // the unit cube
+  const double sigma = 1.3;
+  const TransferFunction tf({{0.0, 1.0, 1.0, 1.0, sigma}, {1.0, 1.0, 1.0, 1.0, sigma}});
+  const Camera camera = Camera::fitted(mesh.bounds(), 32, 32, {30, 25, 1.0, 50});
+  RenderOptions options;
+  options.integrator = IntegratorSpec::parse("exact");
+  const RenderResult result = render(mesh, camera, tf, options, PixelSet::fullFrame(32, 32));
+  CHECK(result.stats.lost_rays == 0);
+  double worst = 0.0;
+  int hit = 0;
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 0; x < 32; ++x) {
+      // Slab intersection of the eye's ray with [0, 1]^3.
+      const Ray ray = camera.ray(x, y);
+      double t0 = -INFINITY, t1 = INFINITY;
+      const double o3[3] = {ray.origin.x, ray.origin.y, ray.origin.z}, d3[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+      for (int a = 0; a < 3; ++a) {
+        const double ta = (0.0 - o3[a]) / d3[a], tb = (1.0 - o3[a]) / d3[a];
+        t0 = std::max(t0, std::min(ta, tb));
+        t1 = std::min(t1, std::max(ta, tb));
+      }
+      const double chord = std::max(0.0, t1 - t0);
+      hit += chord > 0.0;
+      worst = std::max(worst, std::abs(result.image.pixel(x, y)[3] - (1.0 - std::exp(-sigma * chord))));
+    }
+  }
+  CHECK(hit > 200);
+  CHECK(worst < 1e-6);
+}
+
+TEST_CASE("A perspective eye inside the mesh and a bad field of view are refused with a reason") {
+  const TetMesh mesh = makeDefaultScene({1.0, 4});
+  const Vec3 centre = 0.5 * (mesh.bounds().lo + mesh.bounds().hi);
+  const Camera inside(centre, {0, 0, -1}, {0, 1, 0}, 0.1, 0.1, 8, 8, 0.0, 0.05);
+  CHECK_THROWS_WITH_AS(render(mesh, inside, TransferFunction::load("default"), RenderOptions{}, PixelSet::fullFrame(8, 8)),
+                       doctest::Contains("behind the eye"), std::invalid_argument);
+  CHECK_THROWS_AS(Camera::fitted(mesh.bounds(), 8, 8, {0, 0, 1, 180}), std::invalid_argument);
+  CHECK_THROWS_AS(Camera::fitted(mesh.bounds(), 8, 8, {0, 0, 1, -5}), std::invalid_argument);
+  const Camera ortho = Camera::fitted(mesh.bounds(), 8, 8, {0, 0, 1, 0});
+  CHECK_FALSE(ortho.perspective());
+}
