@@ -16,6 +16,8 @@
 //    to the rays), which makes every face through that edge a zero-area face no ray is inside.
 #pragma once
 
+#include <cmath>
+
 namespace pvr {
 
 // +1 when q + (e, e^2) lies left of a -> b (counter-clockwise), -1 right, 0 only when a == b.
@@ -30,19 +32,13 @@ inline int orient2dSign(double ax, double ay, double bx, double by, double qx, d
   const double right = (ay - qy) * (bx - qx);
   const double d = left - right;
   *det = d;
-  double sum;
-  if (left > 0.0) {
-    if (right <= 0.0) return 1;
-    sum = left + right;
-  } else if (left < 0.0) {
-    if (right >= 0.0) return -1;
-    sum = -left - right;
-  } else {
-    return orient2dSlow(ax, ay, bx, by, qx, qy);
-  }
-  const double bound = kErrBound * sum;
-  if (d >= bound) return 1;
-  if (-d >= bound) return -1;
+  // Shewchuk's filter in one test: |d| above the bound on the rounding error of left - right
+  // (when left and right differ in sign that always holds, as no cancellation can occur). Written
+  // without a branch on the sign, which was random and mispredicted about every other call; the
+  // one branch left almost always goes the same way. left == 0 goes to the exact evaluation, as
+  // in Shewchuk's code (an underflowed product), and so does every case the filter cannot decide.
+  if (std::abs(d) > kErrBound * (std::abs(left) + std::abs(right)) && left != 0.0) [[likely]]
+    return 2 * static_cast<int>(d > 0.0) - 1;
   return orient2dSlow(ax, ay, bx, by, qx, qy);
 }
 

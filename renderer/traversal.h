@@ -191,6 +191,30 @@ constexpr std::array<std::array<SideNodes, 4>, 4> makeSideTable() {
 }
 inline constexpr auto kSide = makeSideTable();
 
+// The exit face from the signs of the three edges apex -> j, as a table instead of a loop of
+// data-dependent branches (which mispredicted about once a step): indexed by the apex, the mask of
+// nodes j with a positive sign and the mask with a negative one; -1 when no face qualifies. For a
+// cell read clockwise (inverted), swap the two masks: prev and next trade places, which is the
+// same as negating every sign.
+constexpr std::array<std::array<std::array<std::int8_t, 16>, 16>, 4> makeExitTable() {
+  std::array<std::array<std::array<std::int8_t, 16>, 16>, 4> table{};
+  for (int apex = 0; apex < 4; ++apex) {
+    for (int pos = 0; pos < 16; ++pos) {
+      for (int neg = 0; neg < 16; ++neg) {
+        std::int8_t exit = -1;
+        for (int f = 0; f < 4 && exit < 0; ++f) {
+          if (f == apex) continue;
+          const SideNodes side = kSide[apex][f];
+          if ((neg >> side.next & 1) && (pos >> side.prev & 1)) exit = static_cast<std::int8_t>(f);
+        }
+        table[apex][pos][neg] = exit;
+      }
+    }
+  }
+  return table;
+}
+inline constexpr auto kExitFace = makeExitTable();
+
 // t and s at q inside a projected face from three non-negative barycentric weights.
 inline void interpolate(const ProjectedNode& a, const ProjectedNode& b, const ProjectedNode& c, double wa, double wb,
                         double wc, double* t, double* s) {
@@ -223,31 +247,26 @@ inline bool CellWalker::next(Segment& segment) {
   const auto& cn = cell.nodes;
   const int apex = _face;
   const ProjectedNode& A = _nodes[cn[apex]];
-  int sign[4] = {0, 0, 0, 0};
   double value[4] = {0, 0, 0, 0};
+  unsigned pos = 0, neg = 0;
   for (int j = 0; j < 4; ++j) {
     if (j == apex) continue;
     const ProjectedNode& P = _nodes[cn[j]];
-    sign[j] = orient2dSign(A.u, A.v, P.u, P.v, _qu, _qv, &value[j]);
+    const int sign = orient2dSign(A.u, A.v, P.u, P.v, _qu, _qv, &value[j]);
+    pos |= static_cast<unsigned>(sign > 0) << j;
+    neg |= static_cast<unsigned>(sign < 0) << j;
   }
   // Step 2: the exit face is clockwise on screen: orient(prev, apex) < 0 and orient(apex, next) < 0.
   // A cell marked inverted lists its faces clockwise: swap prev and next.
   const bool flip = _inverted && _inverted[_cell];
-  int exit = -1;
-  detail::SideNodes side{};
-  for (int f = 0; f < 4; ++f) {
-    if (f == apex) continue;
-    side = detail::kSide[apex][f];
-    if (flip) std::swap(side.prev, side.next);
-    if (sign[side.next] < 0 && sign[side.prev] > 0) {
-      exit = f;
-      break;
-    }
-  }
+  if (flip) std::swap(pos, neg);
+  const int exit = detail::kExitFace[apex][pos][neg];
   if (exit < 0) {  // impossible for a conforming mesh with exact signs; counted by the caller
     _lost = _done = true;
     return false;
   }
+  detail::SideNodes side = detail::kSide[apex][exit];
+  if (flip) std::swap(side.prev, side.next);
   // Step 3: t and s where the ray leaves, from the exit face's barycentric weights.
   const ProjectedNode& P = _nodes[cn[side.prev]];
   const ProjectedNode& N = _nodes[cn[side.next]];
