@@ -72,6 +72,9 @@ cli::Parser makeParser() {
                   "field (out/frame_%04d.pfm), else IMG.<frame>.png", "no image");
   parser.addValue("", "regions", "PATTERN.png", "under mpirun: write each frame's screen regions, a colour per rank");
   parser.addSwitch("", "portfolio", "under mpirun: every rank partitions with its own seed, the lowest TVoC wins");
+  parser.addSwitch("", "adapt-speed",
+                   "under mpirun, hp1/hp2: split the load by each rank's measured rendering speed (the partition "
+                   "then depends on timing; the image does not)");
   parser.addValue("", "counts", "IMG.pfm", "write the ray-cell intersections per pixel as a grey PFM");
   parser.addSwitch("", "json", "print one JSON object per frame on stdout");
   parser.addSwitch("", "error-report",
@@ -307,6 +310,7 @@ int runPipeline(const Settings& s, const cli::Args& args, const par::MpiSession&
   o.distribution = flags.distribution;
   o.partition = flags.model;
   o.portfolio = args.has("portfolio");
+  o.adapt_speed = args.has("adapt-speed");
   par::RemapPipeline pipeline(session.comm(), session.isRoot() ? mesh : nullptr, o);
   if (session.isRoot()) *mesh = pvr::TetMesh();  // every rank now holds its own clusters only
   const bool root = session.isRoot();
@@ -354,6 +358,7 @@ int runPipeline(const Settings& s, const cli::Args& args, const par::MpiSession&
       };
       j += ", \"rank_samples\": " + list(f.rank_samples) + ", \"rank_segments\": " + list(f.rank_segments);
       j += ", \"rank_cells\": " + list(f.rank_cells) + ", \"rank_t_lr\": " + list(f.rank_t_lr);
+      j += ", \"speeds\": " + list(f.speeds);
       j += ", \"lost_rays\": " + std::to_string(st.lost_rays);
       j += ", \"t_wlc\": " + cli::jsonNumber(f.t_wlc) + ", \"t_hf\": " + cli::jsonNumber(f.t_hf) +
            ", \"t_hp\": " + cli::jsonNumber(f.t_hp) + ", \"t_cm\": " + cli::jsonNumber(f.t_cm) +
@@ -389,8 +394,8 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     throw cli::UsageError("--error-report, --simulate and --counts run in one process: start pvr without mpirun");
 
   // Input: the transfer function first (cheap), then the mesh.
-  if (!parallel && (args.has("regions") || args.has("portfolio")))
-    throw cli::UsageError("--regions and --portfolio need mpirun with more than one rank");
+  if (!parallel && (args.has("regions") || args.has("portfolio") || args.has("adapt-speed")))
+    throw cli::UsageError("--regions, --portfolio and --adapt-speed need mpirun with more than one rank");
   const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);
   pvr::TetMesh mesh;
   std::string mesh_name = s.mesh ? s.mesh->path.filename().string() : "default-scene";

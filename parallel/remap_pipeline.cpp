@@ -290,6 +290,11 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
     case remap::Model::kJagged: a = remap::runJagged(workload, _clustering, _owner, _size); break;
     case remap::Model::kJaggedGrid: a = remap::runJagged(workload, _clustering, _owner, _size, rh.grid.g); break;
   }
+  _used_speeds.clear();
+  if (_options.adapt_speed && hypergraph_model && _speeds.size() == static_cast<size_t>(_size)) {
+    a = remap::fitToSpeeds(rh, _owner, _size, a, _speeds, options);
+    _used_speeds = _speeds;
+  }
   Assignment out;
   out.km1 = a.km1;
   if (portfolio) {
@@ -449,6 +454,11 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   }
   const double t_lr = secondsSince(lr_start);
   const std::int64_t missing = local.cut_crossings.empty() ? 0 : missingCells(*_volume, local.cut_crossings);
+  // Waiting for the slowest renderer is idle time, measured here, before any other collective
+  // would absorb it.
+  const auto idle_start = Clock::now();
+  MPI_Barrier(_comm);
+  const double t_idle = secondsSince(idle_start);
 
   // ---- totals at rank 0 ----
   const pvr::RenderStats& st = local.stats;
@@ -460,7 +470,26 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   const double per_rank[4] = {static_cast<double>(st.samples), static_cast<double>(st.segments),
                               static_cast<double>(_volume->mesh.numCells()), t_lr};
   std::vector<double> ranks_table(static_cast<size_t>(_size) * 4, 0.0);
-  MPI_Gather(per_rank, 4, MPI_DOUBLE, ranks_table.data(), 4, MPI_DOUBLE, 0, _comm);
+  MPI_Allgather(per_rank, 4, MPI_DOUBLE, ranks_table.data(), 4, MPI_DOUBLE, _comm);
+  if (_options.adapt_speed && _size > 1) {
+    // Samples per second of each rank, averaged with the earlier frames (half weight each
+    // frame); a rank with too little work to time keeps its old figure.
+    if (_speeds.size() != static_cast<size_t>(_size)) _speeds.assign(_size, 0.0);
+    for (int r = 0; r < _size; ++r) {
+      const double samples = ranks_table[4 * r], seconds = ranks_table[4 * r + 3];
+      if (samples < 1e4 || !(seconds > 0.0)) continue;
+      const double speed = samples / seconds;
+      _speeds[r] = _speeds[r] > 0.0 ? 0.5 * (_speeds[r] + speed) : speed;
+    }
+    if (std::any_of(_speeds.begin(), _speeds.end(), [](double v) { return !(v > 0.0); })) _speeds.clear();
+  }
+  if (!_speeds.empty()) {
+    // One noisy frame must not starve a rank: speeds stay within a factor 4 of the median.
+    std::vector<double> sorted = _speeds;
+    std::nth_element(sorted.begin(), sorted.begin() + _size / 2, sorted.end());
+    const double median = sorted[_size / 2];
+    for (double& v : _speeds) v = std::clamp(v, 0.25 * median, 4.0 * median);
+  }
   std::vector<double> loads(_size, 0.0);
   if (_rank == 0) {
     for (int r = 0; r < _size; ++r) {
@@ -471,10 +500,6 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
       out.rank_t_lr.push_back(ranks_table[4 * r + 3]);
     }
   }
-  // Waiting for the slowest renderer is idle time, not gather time: measured apart.
-  const auto idle_start = Clock::now();
-  MPI_Barrier(_comm);
-  const double t_idle = secondsSince(idle_start);
   const auto gather_start = Clock::now();
   out.image = gatherImage(_comm, local.image, mine);
   const double t_gather = secondsSince(gather_start);
@@ -500,6 +525,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   out.li_est = _size == 1 ? 0.0 : _last_li_est;
   out.li_true = _rank == 0 ? remap::loadImbalance(loads) : 0.0;
   if (_rank == 0) out.pixel_rank = _last.pixel_rank;
+  if (out.remapped) out.speeds = _used_speeds;
   _last_view = view;
   _last_width = width;
   _last_height = height;

@@ -52,6 +52,10 @@ struct PipelineOptions {
   bool refine_grid = true;
   bool warm_starts = true;  // hp1 refines hp2's and jagged's solutions too (remap::runHp1Warm)
   bool portfolio = false;
+  // Give each rank a share of the load proportional to its speed measured over the last frames
+  // (samples per second of local rendering), for ranks on unequal or shared processors. The image
+  // does not change, but the partition then depends on timing: off by default (determinism).
+  bool adapt_speed = false;
 };
 
 // Per frame, on rank 0 (other ranks get timings of their own only).
@@ -71,6 +75,7 @@ struct PipelineFrame {
   pvr::RenderStats totals;          // summed over ranks
   std::vector<std::int64_t> rank_samples, rank_segments, rank_cells;  // per rank: the load it rendered, cells held
   std::vector<double> rank_t_lr;
+  std::vector<double> speeds;       // the relative speeds the frame's split used (adapt_speed), else empty
   std::vector<remap::Rank> pixel_rank;  // who rendered each pixel (kNoRank: nobody)
   pvr::Image image;                 // the full frame
 };
@@ -120,6 +125,8 @@ class RemapPipeline {
   Assignment _last;
   std::int64_t _last_screen_cells = 0, _last_nets = 0;
   double _last_li_est = 0.0;
+  std::vector<double> _speeds;  // samples per second per rank, smoothed over frames (adapt_speed)
+  std::vector<double> _used_speeds;
 };
 
 }  // namespace par

@@ -27,7 +27,7 @@ class MoveFinder {
 
   // Best target for v among the parts its nets touch (or, with `any_part`, all parts) whose
   // weight allows it; ties go to the lighter part.
-  Move best(const PartitionedHypergraph& phg, VertexId v, Weight max_part_weight, bool any_part) {
+  Move best(const PartitionedHypergraph& phg, VertexId v, const PartCapacity& max_part_weight, bool any_part) {
     const Hypergraph& hg = phg.hypergraph();
     const PartId from = phg.partOf(v);
     const PartId k = phg.k();
@@ -48,7 +48,7 @@ class MoveFinder {
     Move best;
     const Weight w = hg.vertexWeight(v);
     auto consider = [&](PartId b, Weight affinity) {
-      if (phg.partWeight(b) + w > max_part_weight && w > 0) return;
+      if (phg.partWeight(b) + w > max_part_weight.of(b) && w > 0) return;
       const Weight g = benefit - (incident - affinity);
       if (best.to == kInvalidPart || g > best.gain || (g == best.gain && phg.partWeight(b) < phg.partWeight(best.to))) {
         best.to = b;
@@ -80,7 +80,7 @@ class MoveFinder {
 
 }  // namespace
 
-Weight kwayRefine(PartitionedHypergraph& phg, Weight max_part_weight, int passes, Random& rng) {
+Weight kwayRefine(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, int passes, Random& rng) {
   const Hypergraph& hg = phg.hypergraph();
   MoveFinder finder(phg.k());
   Weight total_gain = 0;
@@ -105,7 +105,13 @@ Weight kwayRefine(PartitionedHypergraph& phg, Weight max_part_weight, int passes
       if (m.to == kInvalidPart) continue;
       const PartId from = phg.partOf(v);
       const Weight w = hg.vertexWeight(v);
-      const bool evens_out = m.gain == 0 && w > 0 && phg.partWeight(m.to) + w < phg.partWeight(from);
+      // With per-part bounds "evens out" compares how full the parts are, not their weights.
+      const bool evens_out =
+          m.gain == 0 && w > 0 &&
+          (max_part_weight.uniform()
+               ? phg.partWeight(m.to) + w < phg.partWeight(from)
+               : static_cast<double>(phg.partWeight(m.to) + w) / static_cast<double>(std::max<Weight>(1, max_part_weight.of(m.to))) <
+                     static_cast<double>(phg.partWeight(from)) / static_cast<double>(std::max<Weight>(1, max_part_weight.of(from))));
       if (m.gain > 0 || evens_out) {
         phg.move(v, m.to);
         pass_gain += m.gain;
@@ -122,7 +128,7 @@ Weight kwayRefine(PartitionedHypergraph& phg, Weight max_part_weight, int passes
   return total_gain;
 }
 
-Weight kwayFm(PartitionedHypergraph& phg, Weight max_part_weight, int passes, int stop_moves, Random& rng) {
+Weight kwayFm(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, int passes, int stop_moves, Random& rng) {
   const Hypergraph& hg = phg.hypergraph();
   const VertexId n = hg.numVertices();
   MoveFinder finder(phg.k());
@@ -217,12 +223,12 @@ Weight kwayFm(PartitionedHypergraph& phg, Weight max_part_weight, int passes, in
   return initial - phg.km1();
 }
 
-bool rebalance(PartitionedHypergraph& phg, Weight max_part_weight) {
+bool rebalance(PartitionedHypergraph& phg, const PartCapacity& max_part_weight) {
   const Hypergraph& hg = phg.hypergraph();
   MoveFinder finder(phg.k());
   auto overloaded = [&] {
     for (PartId p = 0; p < phg.k(); ++p)
-      if (phg.partWeight(p) > max_part_weight) return true;
+      if (phg.partWeight(p) > max_part_weight.of(p)) return true;
     return false;
   };
   // Each round ranks the free vertices of overloaded parts by their best feasible move and
@@ -234,7 +240,8 @@ bool rebalance(PartitionedHypergraph& phg, Weight max_part_weight) {
     };
     std::vector<Candidate> candidates;
     for (VertexId v = 0; v < hg.numVertices(); ++v) {
-      if (hg.isFixed(v) || hg.vertexWeight(v) == 0 || phg.partWeight(phg.partOf(v)) <= max_part_weight) continue;
+      if (hg.isFixed(v) || hg.vertexWeight(v) == 0 || phg.partWeight(phg.partOf(v)) <= max_part_weight.of(phg.partOf(v)))
+        continue;
       const Move m = finder.best(phg, v, max_part_weight, true);
       if (m.to != kInvalidPart) candidates.push_back({m.gain, v});
     }
@@ -242,7 +249,7 @@ bool rebalance(PartitionedHypergraph& phg, Weight max_part_weight) {
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const Candidate& a, const Candidate& b) { return a.gain > b.gain; });
     for (const Candidate& c : candidates) {
-      if (phg.partWeight(phg.partOf(c.v)) <= max_part_weight) continue;
+      if (phg.partWeight(phg.partOf(c.v)) <= max_part_weight.of(phg.partOf(c.v))) continue;
       const Move m = finder.best(phg, c.v, max_part_weight, true);
       if (m.to != kInvalidPart) phg.move(c.v, m.to);
     }

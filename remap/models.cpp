@@ -256,4 +256,39 @@ ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload,
   return one;
 }
 
+ScreenAssignment fitToSpeeds(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ScreenAssignment& a,
+                             std::span<const double> speeds, const ModelOptions& options) {
+  if (speeds.size() != static_cast<size_t>(k)) throw std::invalid_argument("fitToSpeeds: one speed per rank needed");
+  double sum = 0.0;
+  for (double s : speeds) {
+    if (!(s > 0.0) || !std::isfinite(s)) throw std::invalid_argument("fitToSpeeds: speeds must be positive");
+    sum += s;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const hgp::Hypergraph hg = toOnePhaseHypergraph(rh, owner, k);
+  const hgp::VertexId v0 = rh.numScreenVertices();
+  // Rank p may carry its share of the load by speed, with the same slack ε as the equal split.
+  const double total = static_cast<double>(hg.totalVertexWeight());
+  std::vector<hgp::Weight> capacity(k);
+  for (Rank p = 0; p < k; ++p)
+    capacity[p] = static_cast<hgp::Weight>(std::floor((1.0 + options.epsilon) * total * speeds[p] / sum));
+  std::vector<hgp::PartId> parts(hg.numVertices());
+  for (hgp::VertexId v = 0; v < v0; ++v) parts[v] = a.cell_rank[rh.vertex_cell[v]];
+  for (Rank p = 0; p < k; ++p) parts[v0 + p] = p;
+  hgp::PartitionedHypergraph phg(hg, k, std::move(parts));
+  const hgp::PartCapacity bound{std::span<const hgp::Weight>(capacity)};
+  hgp::rebalance(phg, bound);
+  hgp::Random rng(options.seed);
+  hgp::kwayRefine(phg, bound, std::max(1, options.lp_passes), rng);
+  ScreenAssignment out;
+  out.model = a.model;
+  out.k = k;
+  out.km1 = a.model == Model::kHp1 ? phg.km1() : -1;
+  out.cell_rank.assign(rh.grid.numCells(), kNoRank);
+  for (hgp::VertexId v = 0; v < v0; ++v) out.cell_rank[rh.vertex_cell[v]] = phg.partOf(v);
+  out.pixel_rank = pixelsFromCells(rh.grid, out.cell_rank);
+  out.t_hp = a.t_hp + secondsSince(start);
+  return out;
+}
+
 }  // namespace remap

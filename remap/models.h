@@ -72,6 +72,14 @@ ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload,
                             const ModelOptions& options, const ScreenAssignment& two_phase,
                             const ScreenAssignment& jagged);
 
+// For processors of different speeds (measured, e.g. samples per second of the last frame): moves
+// screen cells of a hypergraph model's assignment until rank p holds at most (1 + ε)·W·speed_p/Σspeed
+// of the load W, cheapest moves in migration volume first, then refines by K-way label propagation
+// under those bounds on the one-phase hypergraph. km1 (hp1) is recomputed; jagged assignments
+// are not cell-based and are not accepted.
+ScreenAssignment fitToSpeeds(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ScreenAssignment& a,
+                             std::span<const double> speeds, const ModelOptions& options);
+
 // Pixel → rank from screen cell → rank (kNoRank stays kNoRank).
 std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> cell_rank);
 

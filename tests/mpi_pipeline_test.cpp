@@ -125,6 +125,7 @@ TEST_CASE("Every model and distribution renders each frame bit for bit, migratin
     remap::Model model;
     remap::Distribution distribution;
     bool portfolio;
+    bool adapt_speed = false;
   };
   const std::vector<Case> cases = {{remap::Model::kHp1, remap::Distribution::kSca, false},
                                    {remap::Model::kHp1, remap::Distribution::kNca, false},
@@ -132,15 +133,18 @@ TEST_CASE("Every model and distribution renders each frame bit for bit, migratin
                                    {remap::Model::kHp2, remap::Distribution::kNca, false},
                                    {remap::Model::kJagged, remap::Distribution::kSca, false},
                                    {remap::Model::kJagged, remap::Distribution::kNca, false},
-                                   {remap::Model::kHp1, remap::Distribution::kSca, true}};
+                                   {remap::Model::kHp1, remap::Distribution::kSca, true},
+                                   {remap::Model::kHp1, remap::Distribution::kSca, false, true}};
   for (const Case& c : cases) {
     CAPTURE(remap::modelName(c.model));
     CAPTURE(remap::distributionName(c.distribution));
     CAPTURE(c.portfolio);
+    CAPTURE(c.adapt_speed);
     par::PipelineOptions options;
     options.model = c.model;
     options.distribution = c.distribution;
     options.portfolio = c.portfolio;
+    options.adapt_speed = c.adapt_speed;
     options.clusters.clusters_per_chunk = 30;
     options.target_cells = 60;
     par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
@@ -154,8 +158,11 @@ TEST_CASE("Every model and distribution renders each frame bit for bit, migratin
       CHECK(frame.totals.lost_rays == 0);
       CHECK(frame.remapped == (size > 1 && f < 2));
       if (f == 2) CHECK(frame.migrated_bytes == 0);
+      if (c.adapt_speed && size > 1 && f == 1) CHECK(frame.speeds.size() == static_cast<size_t>(size));  // frame 0 measured them
       if (size > 1 && f < 2) {
-        CHECK(frame.li_true < 0.5);  // a balanced split, not everything on one rank
+        // A balanced split, not everything on one rank (with adapt_speed the split follows the
+        // measured speeds, which oversubscribed ranks make unequal on purpose).
+        if (!c.adapt_speed) CHECK(frame.li_true < 0.5);
         if (c.model == remap::Model::kHp1) CHECK(frame.km1 == frame.tvoc_bytes);  // one-phase: km1 is the volume
       }
     }

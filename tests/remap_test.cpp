@@ -373,3 +373,27 @@ TEST_CASE("Cluster data holds local nodes and cells, the neighbour cluster of ev
   }
   CHECK_THROWS_AS(extractClusterData(mesh, cl, cl.numClusters()), std::invalid_argument);
 }
+
+TEST_CASE("Fitting an assignment to unequal speeds gives each rank its share and keeps km1 the volume") {
+  const Rank k = 3;
+  const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 240, 20);
+  const ScreenAssignment a = runHp1(f.rh, f.owner, k, {});
+  const std::vector<double> speeds = {1.0, 3.0, 2.0};
+  ModelOptions options;
+  const ScreenAssignment fit = fitToSpeeds(f.rh, f.owner, k, a, speeds, options);
+  // Loads by screen-cell weight, as the partitioner sees them.
+  std::vector<double> load(k, 0.0);
+  double total = 0.0;
+  for (hgp::VertexId v = 0; v < f.rh.numScreenVertices(); ++v) {
+    load[fit.cell_rank[f.rh.vertex_cell[v]]] += static_cast<double>(f.rh.vertex_weights[v]);
+    total += static_cast<double>(f.rh.vertex_weights[v]);
+  }
+  for (Rank p = 0; p < k; ++p) {
+    CAPTURE(p);
+    CHECK(load[p] <= (1.0 + options.epsilon) * total * speeds[p] / 6.0 + 1.0);
+    CHECK(load[p] >= 0.8 * total * speeds[p] / 6.0);  // and not starved either
+  }
+  const auto plan = migrationPlan(clusterCoverage(f.workload, fit.pixel_rank, k), f.owner);
+  CHECK(fit.km1 == totalVolumeOfCommunication(plan, f.clustering));
+  CHECK_THROWS_AS(fitToSpeeds(f.rh, f.owner, k, a, std::vector<double>{1.0, 0.0, 1.0}, options), std::invalid_argument);
+}
