@@ -19,7 +19,8 @@
 #   5. LI and TVoC for larger K, simulated in one process (`pvr --simulate K`).
 # Standard library only.
 #
-#   bench/mpi_bench.py [--ranks 1,2] [--sizes 800,1200] [--runs 3] [--frames 6] [--simulate 8,16,24]
+#   bench/mpi_bench.py [--ranks 1,2,2a] [--sizes 800,1200] [--runs 3] [--frames 6] [--simulate 8,16,24]
+# A rank count with an "a" (2a) runs the pipeline with --adapt-speed (load split by measured speed).
 import argparse
 import json
 import math
@@ -53,8 +54,14 @@ def mesh_args(shared, data):
     return ["--mesh", os.path.join(plot3d, data + "xyz.bin"), "--q", os.path.join(plot3d, data + "q.bin")]
 
 
+def rank_count(spec):
+    return int(str(spec).rstrip("a"))
+
+
 def run_pvr(a, ranks, data, size, extra):
-    cmd = [a.mpiexec, "-n", str(ranks), a.pvr] + mesh_args(a.shared, data) + [
+    if str(ranks).endswith("a"):
+        extra = extra + ["--adapt-speed"]
+    cmd = [a.mpiexec, "-n", str(rank_count(ranks)), a.pvr] + mesh_args(a.shared, data) + [
         "--size", f"{size}x{size}", "--view", "0,0", "--integrator", a.integrator, "--json"] + extra
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     return [json.loads(line) for line in out.splitlines() if line.startswith("{")]
@@ -88,7 +95,7 @@ def main():
     p.add_argument("--pvr", default=os.path.join(REPO, "build", "apps", "pvr"))
     p.add_argument("--mpiexec", default="mpiexec")
     p.add_argument("--shared", default=os.path.normpath(os.path.join(REPO, "..", "shared")))
-    p.add_argument("--ranks", default="1,2")
+    p.add_argument("--ranks", default="1,2,2a")
     p.add_argument("--sizes", default="800,1200")
     p.add_argument("--runs", type=int, default=3)
     p.add_argument("--frames", type=int, default=6)
@@ -99,7 +106,7 @@ def main():
     if not os.path.exists(os.path.join(a.shared, "datasets", "plot3d")):
         print(f"skip: no data sets under {a.shared}/datasets/plot3d")
         return
-    ranks = [int(r) for r in a.ranks.split(",")]
+    ranks = a.ranks.split(",")
     sizes = [int(s) for s in a.sizes.split(",")]
     reference = paraview_two_process(a.shared)
     rotation = ["--frames", str(a.frames), "--rotate", "30", "--model", a.model]
@@ -110,7 +117,7 @@ def main():
             for _ in range(a.runs):
                 for r in ranks:
                     extra = ["--frames", str(a.frames), "--rotate", "30"]
-                    if r > 1:
+                    if rank_count(r) > 1:
                         extra = rotation
                     records = run_pvr(a, r, data, size, extra)
                     results.setdefault((name, size, r), []).extend(records[1:])
@@ -133,7 +140,7 @@ def main():
     for name in DATA:
         for size in sizes:
             for r in ranks:
-                if r == 1:
+                if rank_count(r) == 1:
                     continue
                 recs = results[(name, size, r)]
                 mean = {ph: statistics.mean(rec[ph] for rec in recs) for ph in PHASES}
@@ -154,7 +161,7 @@ def main():
             cells = []
             for r in ranks[1:]:
                 s = base / statistics.median(rec["t_frame"] for rec in results[(name, size, r)])
-                cells.append(f"{s:>7.2f} {s / r:>6.2f}")
+                cells.append(f"{s:>7.2f} {s / rank_count(r):>6.2f}")
             print(f"{name:<20} {size:>4}x{size:<4} " + " ".join(cells))
 
     print("\n## 4. Accuracy at 800x800, view 0,0 (RMSE over the PFM channels, values in [0, 1])")
