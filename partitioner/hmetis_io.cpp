@@ -433,7 +433,11 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   fs::path temp;
   int open_errno = 0;
   for (int attempt = 0; attempt < 16 && !file; ++attempt) {
-    temp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(entropy()));
+    std::string name = ".";  // built by appending: GCC 12 warns (-Wrestrict, falsely) on "." + string
+    name += target.filename().string();
+    name += ".tmp";
+    name += std::to_string(entropy());
+    temp = dir / name;
     file = std::fopen(temp.c_str(), "wbx");  // "x": never reuse a file somebody else owns
     open_errno = errno;
     if (!file && open_errno != EEXIST) break;
