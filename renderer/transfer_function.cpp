@@ -156,8 +156,13 @@ ScalarTransfer::ScalarTransfer(const TransferFunction& tf, ValueRange range)
   _scale = span > 0.0 ? 1.0 / span : 0.0;
   // Bucket b covers t in [b / kBuckets, (b + 1) / kBuckets): start the scan at the first point
   // with t >= b / kBuckets (never index 0, the caller has handled t <= p[0].t).
-  _inverse_width.assign(_points.size(), 0.0);
-  for (size_t i = 1; i < _points.size(); ++i) _inverse_width[i] = 1.0 / (_points[i].t - _points[i - 1].t);
+  _lines.assign(_points.size(), PieceLine{});
+  for (size_t i = 1; i < _points.size(); ++i) {
+    const TfPoint& a = _points[i - 1];
+    const TfPoint& b = _points[i];
+    const double inv = 1.0 / (b.t - a.t);  // points are strictly increasing in t
+    _lines[i] = {a.t, a.r, a.g, a.b, a.sigma, (b.r - a.r) * inv, (b.g - a.g) * inv, (b.b - a.b) * inv, (b.sigma - a.sigma) * inv};
+  }
   _bucket.resize(kBuckets + 1);
   for (int b = 0; b <= kBuckets; ++b) {
     const double t0 = static_cast<double>(b) / kBuckets;

@@ -109,12 +109,16 @@ class ScalarTransfer {
   // known without a search (the same arithmetic as atSlow, so the same bits).
   static constexpr int kFineBuckets = 256;
   static size_t fineBucket(double t) { return std::min(static_cast<size_t>(t * kFineBuckets), size_t{kFineBuckets - 1}); }
-  TfSample lerp(size_t i, double t) const {  // between points i - 1 and i
-    const TfPoint& a = _points[i - 1];
-    const TfPoint& b = _points[i];
-    const double w = (t - a.t) * _inverse_width[i];
-    const double u = 1.0 - w;
-    return {u * a.r + w * b.r, u * a.g + w * b.g, u * a.b + w * b.b, u * a.sigma + w * b.sigma};
+  // Piece i (between points i - 1 and i) as start and slope, one 72-byte record: a look-up is then
+  // bucket -> record -> four multiply-adds, one dependent load fewer than reading both points and
+  // the inverse width (the look-up was a fifth of the midpoint walk's time).
+  struct PieceLine {
+    double t0, r0, g0, b0, s0, dr, dg, db, ds;
+  };
+  TfSample lerp(size_t i, double t) const {
+    const PieceLine& p = _lines[i];
+    const double w = t - p.t0;
+    return {p.r0 + w * p.dr, p.g0 + w * p.dg, p.b0 + w * p.db, p.s0 + w * p.ds};
   }
   TfSample atSlow(double t) const {
     const TfPoint* p = _points.data();
@@ -128,7 +132,7 @@ class ScalarTransfer {
   std::vector<std::int16_t> _fine_piece;  // the i of lerp for the whole bucket, or 0: use atSlow
   std::vector<std::int8_t> _fine_breaks;  // breakpointsBelow for the whole bucket, or -1
   std::vector<TfPoint> _points;
-  std::vector<double> _inverse_width;  // 1 / (t_i - t_{i-1}), saves a division per sample
+  std::vector<PieceLine> _lines;       // per piece i >= 1; _lines[0] unused
   std::vector<size_t> _bucket;         // kBuckets + 1 entries: a point index at or before bucket b's first point >= t
   ValueRange _range;
   double _scale;  // 1 / (max - min), 0 for an empty range
