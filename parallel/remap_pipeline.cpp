@@ -431,10 +431,14 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     std::vector<remap::ClusterId> ids;
     for (const PackedCluster* p : held) ids.push_back(p->id);
     std::sort(ids.begin(), ids.end());
-    // The same clusters as last frame: the volume stays (the replicas' contents are static).
+    // The same clusters as last frame: the volume stays (the replicas' contents are static), but
+    // it must point at this frame's packets, as the old replicas are gone.
     if (!_volume || ids != _volume_ids) {
       _volume = assembleVolume(std::move(held), numClusters(), _scalar_name);
       _volume_ids = std::move(ids);
+    } else {
+      std::sort(held.begin(), held.end(), [](const PackedCluster* a, const PackedCluster* b) { return a->id < b->id; });
+      _volume->held = std::move(held);
     }
     t_cm += secondsSince(start);
   }
