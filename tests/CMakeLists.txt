@@ -42,9 +42,12 @@ target_compile_definitions(renderer_tests PRIVATE
 doctest_discover_tests(renderer_tests)
 endif()
 
-# cmake --install gives a usable CMake package (library, headers, config files).
-add_test(NAME partitioner_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
-  ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+# cmake --install gives a usable CMake package (library, headers, config files). Not under
+# PVR_SANITIZE: the installed library is then instrumented and a plain consumer cannot link it.
+if(NOT PVR_SANITIZE)
+  add_test(NAME partitioner_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
+    ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()
 
 # Remap layer: clusters, work load, remapping hypergraph, models, simulation.
 if(TARGET remap)
