@@ -70,7 +70,9 @@ cli::Parser makeParser() {
   parser.addValue("", "ert", "T", "early ray termination opacity threshold in (0, 1]; 1 = off", "1");
   parser.addValue("", "out", "IMG", "write the image (.png or .pfm); with several frames a pattern with one integer "
                   "field (out/frame_%04d.pfm), else IMG.<frame>.png", "no image");
-  parser.addValue("", "regions", "PATTERN.png", "under mpirun: write each frame's screen regions, a colour per rank");
+  parser.addValue("", "regions", "PATTERN.png",
+                  "under mpirun or --simulate: write each frame's screen regions, a colour per rank (--simulate adds "
+                  "_MODEL_SCHEME to the name)");
   parser.addSwitch("", "portfolio", "under mpirun: every rank partitions with its own seed, the lowest TVoC wins");
   parser.addSwitch("", "adapt-speed",
                    "under mpirun, hp1/hp2: split the load by each rank's measured rendering speed (the partition "
@@ -394,8 +396,10 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     throw cli::UsageError("--error-report, --simulate and --counts run in one process: start pvr without mpirun");
 
   // Input: the transfer function first (cheap), then the mesh.
-  if (!parallel && (args.has("regions") || args.has("portfolio") || args.has("adapt-speed")))
-    throw cli::UsageError("--regions, --portfolio and --adapt-speed need mpirun with more than one rank");
+  if (!parallel && (args.has("portfolio") || args.has("adapt-speed")))
+    throw cli::UsageError("--portfolio and --adapt-speed need mpirun with more than one rank");
+  if (!parallel && args.has("regions") && !simulate_command::requested(args))
+    throw cli::UsageError("--regions needs mpirun with more than one rank, or --simulate K");
   const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);
   pvr::TetMesh mesh;
   std::string mesh_name = s.mesh ? s.mesh->path.filename().string() : "default-scene";
@@ -413,7 +417,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   }
 
   if (simulate_command::requested(args))
-    return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json);
+    return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""));
 
   if (parallel) return runPipeline(s, args, session, &mesh, mesh_name, tf);
 

@@ -2,11 +2,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "apps/simulate_command.h"
 
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
 
+#include "remap/region_map.h"
 #include "remap/simulate.h"
 
 namespace simulate_command {
@@ -70,7 +73,7 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models) 
 }
 
 int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,
-        bool json) {
+        bool json, const std::string& regions) {
   remap::SimulationOptions o;
   const std::int64_t k = args.integer("simulate", 0);
   if (k < 1 || k > 1 << 20) throw cli::UsageError("--simulate: K must be in [1, 1048576], got " + std::to_string(k));
@@ -90,8 +93,19 @@ int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& 
   o.model = flags.model;
   o.true_load = !args.has("no-true-load");
 
+  o.keep_regions = !regions.empty();
   const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
-  const auto records = remap::simulate(mesh, o, setup);
+  auto records = remap::simulate(mesh, o, setup);
+  for (remap::SimulationRecord& r : records) {
+    if (r.pixel_rank.empty()) continue;
+    char name[4096];
+    std::snprintf(name, sizeof name, regions.c_str(), r.frame);
+    std::filesystem::path path(name);
+    std::filesystem::path with_model = path.parent_path() / path.stem();
+    with_model += std::string("_") + remap::modelName(r.model) + "_" + remap::workloadSchemeName(r.scheme) + ".png";
+    remap::regionMap(r.pixel_rank, width, height, pvr::Image()).writePng(with_model);
+    r.pixel_rank = {};
+  }
   if (json) {
     for (const auto& r : records) remap::printJson(std::cout, r);
     return cli::kExitOk;

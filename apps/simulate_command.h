@@ -33,7 +33,9 @@ struct RemapFlags {
 RemapFlags remapFlags(const cli::Args& args, const std::string& default_models);
 bool requested(const cli::Args& args);
 // `view` is frame 0 (azimuth, elevation, zoom); frame f looks from azimuth AZ + f·DEG.
+// regions: a PNG name pattern with one integer field for the frame (or empty); each frame and
+// model gets PATTERN(frame) with "_MODEL" before the extension.
 int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,
-        bool json);
+        bool json, const std::string& regions = {});
 
 }  // namespace simulate_command

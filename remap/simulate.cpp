@@ -130,6 +130,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         r.t_wlc = t_wlc;
         r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid ? 0.0 : t_hf;
         r.t_hp = a.t_hp;
+        if (options.keep_regions) r.pixel_rank = a.pixel_rank;
         records.push_back(r);
       }
     }

@@ -38,6 +38,7 @@ struct SimulationOptions {
   bool true_load = true;   // render each frame for li_true (needed by the exact scheme)
   bool warm_starts = true;  // hp1 also refines hp2's and the grid-snapped jagged solution (models.h),
                             // computed even when not requested; its t_hp then includes their time
+  bool keep_regions = false;  // fill SimulationRecord::pixel_rank (width × height ints per record)
 };
 
 struct SimulationRecord {
@@ -58,6 +59,7 @@ struct SimulationRecord {
   std::int64_t local_bytes = 0;    // Σ bytes of the clusters whose owner renders part of them
   std::int64_t km1 = -1;           // < 0: the model has none (jagged)
   double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0;
+  std::vector<Rank> pixel_rank;    // with keep_regions: who renders each pixel (kNoRank: nobody)
 };
 
 struct SimulationSetup {

@@ -129,6 +129,16 @@ PY
   then ok "--simulate: one-phase km1 equals TVoC"; else bad "--simulate: one-phase km1 equals TVoC"; fi
 fi
 
+"$pvr" --simulate 5 --frames 2 --size 120x100 --model hp1,jagged --no-true-load --regions "$work/sim_%d.png" >/dev/null 2>&1
+if [ -s "$work/sim_0_hp1_inside-outside.png" ] && [ -s "$work/sim_1_jagged_inside-outside.png" ]; then
+  ok "--simulate --regions writes a region map per frame and model"
+else
+  bad "--simulate --regions writes a region map per frame and model"
+fi
+"$pvr" --regions "$work/x.png" >/dev/null 2>&1
+rc=$?
+if [ "$rc" -eq 2 ]; then ok "--regions without mpirun or --simulate exits 2"; else bad "--regions alone exits $rc"; fi
+
 "$pvr" --bogus >/dev/null 2>&1
 rc=$?
 if [ "$rc" -eq 2 ]; then ok "an unknown flag exits 2"; else bad "an unknown flag exits $rc"; fi
