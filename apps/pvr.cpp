@@ -15,7 +15,6 @@
 
 #include <unistd.h>
 
-#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -30,10 +29,10 @@
 
 #include "apps/cli.h"
 #include "apps/json.h"
+#include "apps/frame_names.h"
+#include "apps/pipeline_command.h"
 #include "apps/simulate_command.h"
 #include "parallel/mpi_session.h"
-#include "parallel/remap_pipeline.h"
-#include "remap/region_map.h"
 #include "renderer/camera.h"
 #include "renderer/error_report.h"
 #include "renderer/generators.h"
@@ -126,22 +125,6 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return parts;
 }
 
-// An output pattern may hold one integer field (%d, %4d, %04d) and nothing else printf reads.
-void checkPattern(const std::string& pattern, const std::string& flag) {
-  int fields = 0;
-  for (size_t i = 0; i < pattern.size(); ++i) {
-    if (pattern[i] != '%') continue;
-    size_t j = i + 1;
-    while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
-    if (j >= pattern.size() || pattern[j] != 'd' || j - i > 6)
-      throw cli::UsageError(flag + ": a pattern takes one integer field like %04d, got '" + pattern + "'");
-    ++fields;
-    i = j;
-  }
-  if (fields > 1) throw cli::UsageError(flag + ": a pattern takes one integer field, got '" + pattern + "'");
-  if (pattern.size() > 3000) throw cli::UsageError(flag + ": name too long");
-}
-
 // A frame needs some 64 bytes per pixel on each rank (the image, the pixel mask and entry table,
 // the load image with its difference arrays, the pixel-to-rank maps; rank 0 also the gathered
 // image). Refuse a size the machine cannot hold, with the reason, instead of dying in the allocator
@@ -214,13 +197,13 @@ Settings settingsFrom(const cli::Args& args) {
     const std::string ext = std::filesystem::path(*s.out).extension().string();
     if (ext != ".png" && ext != ".pfm")
       throw cli::UsageError("--out: expected a .png or .pfm name, got '" + *s.out + "'");
-    checkPattern(*s.out, "--out");
+    frame_names::checkPattern(*s.out, "--out");
   }
   if (args.has("regions")) {
     s.regions = args.string("regions", "");
     if (std::filesystem::path(*s.regions).extension() != ".png")
       throw cli::UsageError("--regions: expected a .png name or pattern, got '" + *s.regions + "'");
-    checkPattern(*s.regions, "--regions");
+    frame_names::checkPattern(*s.regions, "--regions");
   }
   if (args.has("counts")) {
     s.counts = args.string("counts", "");
@@ -249,18 +232,8 @@ Settings settingsFrom(const cli::Args& args) {
 
 
 
-std::filesystem::path frameName(const std::string& out, size_t frame, size_t frames) {
-  if (out.find('%') != std::string::npos) {
-    char name[4096];
-    std::snprintf(name, sizeof name, out.c_str(), static_cast<int>(frame));
-    return name;
-  }
-  if (frames == 1) return out;
-  const std::filesystem::path p(out);
-  std::filesystem::path name = p.parent_path() / p.stem();
-  name += std::string(".") + std::to_string(frame);
-  name += p.extension();
-  return name;
+pipeline_command::Frames pipelineRun(const Settings& s) {
+  return {s.views, s.width, s.height, s.integrator, s.ert, s.out, s.regions, s.json};
 }
 
 // --error-report: table on stdout, CSV and plot beside each other.
@@ -286,102 +259,6 @@ int errorReport(const Settings& s, const pvr::TetMesh& mesh, const std::string& 
   return cli::kExitOk;
 }
 
-// The per-frame table under mpirun (without --json).
-void printPipelineHeader(const Settings& s, const par::RemapPipeline& pipeline, const std::string& mesh_name, int k,
-                         const par::PipelineOptions& o) {
-  std::cout << "pvr: " << mesh_name << " on " << k << " ranks, " << pipeline.numClusters() << " clusters ("
-            << remap::distributionName(o.distribution) << ", setup " << pipeline.setupSeconds() << " s), model "
-            << remap::modelName(o.model) << ", scheme " << remap::workloadSchemeName(o.scheme) << ", " << s.width << "x"
-            << s.height << ", " << s.integrator.name() << "\n";
-  std::cout << "frame  azimuth  li_est  li_true  tvoc_MB  migr_MB  missing   t_wlc    t_hf    t_hp    t_cm    t_lr  "
-               "t_frame\n";
-}
-
-int runPipeline(const Settings& s, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
-                const std::string& mesh_name, const pvr::TransferFunction& tf) {
-  const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "hp1");
-  if (flags.models.size() != 1 || flags.schemes.size() != 1)
-    throw cli::UsageError("--model and --scheme: under mpirun give one of each");
-  par::PipelineOptions o;
-  o.model = flags.models.front();
-  o.scheme = flags.schemes.front();
-  if (o.scheme == remap::WorkloadScheme::kExact)
-    throw cli::UsageError("--scheme exact needs a full render per frame: use it with --simulate");
-  o.target_cells = flags.target_cells;
-  o.clusters = flags.clusters;
-  o.distribution = flags.distribution;
-  o.partition = flags.model;
-  o.portfolio = args.has("portfolio");
-  o.adapt_speed = args.has("adapt-speed");
-  par::RemapPipeline pipeline(session.comm(), session.isRoot() ? mesh : nullptr, o);
-  if (session.isRoot()) *mesh = pvr::TetMesh();  // every rank now holds its own clusters only
-  const bool root = session.isRoot();
-  const bool progress = root && s.views.size() > 1 && isatty(fileno(stderr)) && !isatty(fileno(stdout));
-  if (root && !s.json) printPipelineHeader(s, pipeline, mesh_name, session.size(), o);
-  for (size_t frame = 0; frame < s.views.size(); ++frame) {
-    pvr::RenderOptions options;
-    options.integrator = s.integrator;
-    options.ert = s.ert;
-    par::PipelineFrame f = pipeline.frame(s.views[frame], s.width, s.height, tf, options);
-    if (!root) continue;
-    std::string image_name, region_name;
-    if (s.out) {
-      image_name = frameName(*s.out, frame, s.views.size()).string();
-      f.image.write(image_name);
-    }
-    if (s.regions) {
-      region_name = frameName(*s.regions, frame, s.views.size()).string();
-      remap::regionMap(f.pixel_rank, s.width, s.height, f.image).writePng(region_name);
-    }
-    if (progress) std::cerr << "\rpvr: frame " << frame + 1 << "/" << s.views.size() << std::flush;
-    const pvr::RenderStats& st = f.totals;
-    if (s.json) {
-      std::string j = "{\"frame\": " + std::to_string(frame) + ", \"K\": " + std::to_string(f.k);
-      j += ", \"model\": " + cli::jsonString(remap::modelName(o.model));
-      j += ", \"scheme\": " + cli::jsonString(remap::workloadSchemeName(o.scheme));
-      j += ", \"distribution\": " + cli::jsonString(remap::distributionName(o.distribution));
-      j += ", \"mesh\": " + cli::jsonString(mesh_name) + ", \"clusters\": " + std::to_string(pipeline.numClusters());
-      j += ", \"width\": " + std::to_string(s.width) + ", \"height\": " + std::to_string(s.height);
-      j += ", \"view\": [" + cli::jsonNumber(s.views[frame].azimuth) + ", " + cli::jsonNumber(s.views[frame].elevation) +
-           ", " + cli::jsonNumber(s.views[frame].zoom) + "]";
-      j += ", \"integrator\": " + cli::jsonString(s.integrator.name());
-      j += std::string(", \"remapped\": ") + (f.remapped ? "true" : "false");
-      j += ", \"screen_cells\": " + std::to_string(f.screen_cells) + ", \"nets\": " + std::to_string(f.nets);
-      j += ", \"li_est\": " + cli::jsonNumber(f.li_est) + ", \"li_true\": " + cli::jsonNumber(f.li_true);
-      j += ", \"km1\": " + (f.km1 < 0 ? std::string("null") : std::to_string(f.km1));
-      j += ", \"tvoc_bytes\": " + std::to_string(f.tvoc_bytes) + ", \"migrated_bytes\": " + std::to_string(f.migrated_bytes);
-      j += ", \"missing_cells\": " + std::to_string(f.missing_cells) +
-           ", \"held_cells_max\": " + std::to_string(f.held_cells_max);
-      j += ", \"samples\": " + std::to_string(st.samples) + ", \"segments\": " + std::to_string(st.segments);
-      auto list = [](const auto& values) {
-        std::string text = "[";
-        for (size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + cli::jsonNumber(static_cast<double>(values[i]));
-        return text + "]";
-      };
-      j += ", \"rank_samples\": " + list(f.rank_samples) + ", \"rank_segments\": " + list(f.rank_segments);
-      j += ", \"rank_cells\": " + list(f.rank_cells) + ", \"rank_t_lr\": " + list(f.rank_t_lr);
-      j += ", \"speeds\": " + list(f.speeds);
-      j += ", \"lost_rays\": " + std::to_string(st.lost_rays);
-      j += ", \"t_wlc\": " + cli::jsonNumber(f.t_wlc) + ", \"t_hf\": " + cli::jsonNumber(f.t_hf) +
-           ", \"t_hp\": " + cli::jsonNumber(f.t_hp) + ", \"t_cm\": " + cli::jsonNumber(f.t_cm) +
-           ", \"t_lr\": " + cli::jsonNumber(f.t_lr) + ", \"t_idle\": " + cli::jsonNumber(f.t_idle) +
-           ", \"t_gather\": " + cli::jsonNumber(f.t_gather) +
-           ", \"t_frame\": " + cli::jsonNumber(f.t_frame);
-      j += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));
-      j += ", \"region_map\": " + (region_name.empty() ? std::string("null") : cli::jsonString(region_name)) + "}";
-      std::cout << j << std::endl;
-    } else {
-      char line[256];
-      std::snprintf(line, sizeof line, "%5zu  %7.1f  %6.3f  %7.3f  %7.2f  %7.2f  %7lld  %6.3f  %6.3f  %6.3f  %6.3f  %6.3f  %7.3f\n",
-                    frame, s.views[frame].azimuth, f.li_est, f.li_true, f.tvoc_bytes / 1e6, f.migrated_bytes / 1e6,
-                    static_cast<long long>(f.missing_cells), f.t_wlc, f.t_hf, f.t_hp, f.t_cm, f.t_lr, f.t_frame);
-      std::cout << line << std::flush;
-    }
-  }
-  if (progress) std::cerr << "\n";
-  return cli::kExitOk;
-}
-
 int run(int argc, char** argv, const par::MpiSession& session) {
   const cli::Parser parser = makeParser();
   const cli::Args args = parser.parse(argc, argv);
@@ -404,7 +281,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   pvr::TetMesh mesh;
   std::string mesh_name = s.mesh ? s.mesh->path.filename().string() : "default-scene";
   // Under mpirun rank 0 reads the mesh and hands every rank its clusters.
-  if (parallel && !session.isRoot()) return runPipeline(s, args, session, &mesh, mesh_name, tf);
+  if (parallel && !session.isRoot()) return pipeline_command::run(pipelineRun(s), args, session, &mesh, mesh_name, tf);
   if (s.mesh) {
     pvr::MeshReport report;
     mesh = pvr::readMesh(*s.mesh, &report);
@@ -419,7 +296,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   if (simulate_command::requested(args))
     return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""));
 
-  if (parallel) return runPipeline(s, args, session, &mesh, mesh_name, tf);
+  if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, mesh_name, tf);
 
   // A property of the mesh, not of the view: decided once, outside the timed render calls.
   const bool convex = pvr::boundaryIsConvex(mesh);
@@ -438,7 +315,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     const pvr::RenderStats& st = result.stats;
     std::string image_name;
     if (s.out) {
-      const std::filesystem::path path = frameName(*s.out, frame, s.views.size());
+      const std::filesystem::path path = frame_names::frameName(*s.out, frame, s.views.size());
       result.image.write(path);
       image_name = path.string();
     }
@@ -451,7 +328,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
           p[3] = 1.0f;
         }
       }
-      counts.writePfm(frameName(*s.counts, frame, s.views.size()));
+      counts.writePfm(frame_names::frameName(*s.counts, frame, s.views.size()));
     }
     if (s.json) {
       std::string o = "{";

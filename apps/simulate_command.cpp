@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "apps/simulate_command.h"
 
+#include "apps/frame_names.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -98,9 +100,7 @@ int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& 
   auto records = remap::simulate(mesh, o, setup);
   for (remap::SimulationRecord& r : records) {
     if (r.pixel_rank.empty()) continue;
-    char name[4096];
-    std::snprintf(name, sizeof name, regions.c_str(), r.frame);
-    std::filesystem::path path(name);
+    const std::filesystem::path path = frame_names::frameName(regions, static_cast<size_t>(r.frame), o.frames);
     std::filesystem::path with_model = path.parent_path() / path.stem();
     with_model += std::string("_") + remap::modelName(r.model) + "_" + remap::workloadSchemeName(r.scheme) + ".png";
     remap::regionMap(r.pixel_rank, width, height, pvr::Image()).writePng(with_model);

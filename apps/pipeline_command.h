@@ -1,0 +1,37 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// `mpirun -np K pvr`: the remap pipeline (parallel/remap_pipeline.h) over a frame sequence, with
+// the remap flags --simulate also reads (--model, --scheme, --cells, --clusters, --distribution,
+// --eps) plus --portfolio and --adapt-speed. Rank 0 writes the images and region maps and prints
+// the per-frame table or JSON.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/cli.h"
+#include "parallel/mpi_session.h"
+#include "renderer/camera.h"
+#include "renderer/integrator.h"
+#include "renderer/tet_mesh.h"
+#include "renderer/transfer_function.h"
+
+namespace pipeline_command {
+
+// What the frames look like and where they go (the sequential renderer's settings).
+struct Frames {
+  std::vector<pvr::ViewAngles> views;
+  int width = 800, height = 800;
+  pvr::IntegratorSpec integrator;
+  double ert = 1.0;
+  std::optional<std::string> out, regions;  // name patterns (frame_names.h)
+  bool json = false;
+};
+
+// Collective. `mesh` is the mesh as read on rank 0 (emptied once every rank holds its clusters).
+int run(const Frames& frames, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
+        const std::string& mesh_name, const pvr::TransferFunction& tf);
+
+}  // namespace pipeline_command
