@@ -73,7 +73,7 @@ pvr::PixelSet pixelsOf(std::span<const remap::Rank> pixel_rank, remap::Rank rank
 }
 
 bool sameView(const pvr::ViewAngles& a, const pvr::ViewAngles& b) {
-  return a.azimuth == b.azimuth && a.elevation == b.elevation && a.zoom == b.zoom;
+  return a.azimuth == b.azimuth && a.elevation == b.elevation && a.zoom == b.zoom && a.fov == b.fov;
 }
 
 static_assert(sizeof(pvr::PixelSpan) == 3 * sizeof(int));
