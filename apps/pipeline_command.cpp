@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -50,6 +51,9 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   const bool root = session.isRoot();
   const bool progress = root && s.views.size() > 1 && isatty(fileno(stderr)) && !isatty(fileno(stdout));
   if (root && !s.json) printHeader(s, pipeline, mesh_name, session.size(), o);
+  std::vector<double> frame_times;
+  double li_sum = 0.0;
+  std::int64_t predicted = 0, migrated = 0, missing = 0;
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
     pvr::RenderOptions options;
     options.integrator = s.integrator;
@@ -66,6 +70,11 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
       remap::regionMap(f.pixel_rank, s.width, s.height, f.image).writePng(region_name);
     }
     if (progress) std::cerr << "\rpvr: frame " << frame + 1 << "/" << s.views.size() << std::flush;
+    frame_times.push_back(f.t_frame);
+    li_sum += f.li_true;
+    predicted += f.tvoc_bytes;
+    migrated += f.migrated_bytes;
+    missing += f.missing_cells;
     const pvr::RenderStats& st = f.totals;
     if (s.json) {
       std::string j = "{\"frame\": " + std::to_string(frame) + ", \"K\": " + std::to_string(f.k);
@@ -111,6 +120,15 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     }
   }
   if (progress) std::cerr << "\n";
+  if (root && !s.json && !frame_times.empty()) {
+    // The first frame pays the fresh process's page faults: the median is over the others.
+    std::vector<double> later(frame_times.begin() + (frame_times.size() > 1 ? 1 : 0), frame_times.end());
+    std::nth_element(later.begin(), later.begin() + later.size() / 2, later.end());
+    std::printf("%zu frames: median t_frame %.3f s (frames after the first), mean li_true %.3f, migrated %.2f MB "
+                "(predicted %.2f MB), %lld missing cells\n",
+                frame_times.size(), later[later.size() / 2], li_sum / static_cast<double>(frame_times.size()),
+                migrated / 1e6, predicted / 1e6, static_cast<long long>(missing));
+  }
   return cli::kExitOk;
 }
 
