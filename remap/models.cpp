@@ -74,14 +74,17 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, std::span<const Rank> owner, 
   const auto start = std::chrono::steady_clock::now();
   const hgp::Hypergraph hg = toOnePhaseHypergraph(rh, owner, k);
   const hgp::VertexId v0 = rh.numScreenVertices();
-  const hgp::Result result = hgp::partition(hg, partitionerOptions(k, options));
+  const bool own = options.own_partition || warm_starts.empty();
+  hgp::Result result;
+  if (own) result = hgp::partition(hg, partitionerOptions(k, options));
   std::vector<hgp::PartId> best = result.parts;
-  hgp::Weight best_km1 = result.km1;
-  bool best_feasible = result.feasible;
+  hgp::Weight best_km1 = own ? result.km1 : -1;
+  bool best_feasible = own && result.feasible;
   // ---- polish the partitioner's result and every warm start under the one-phase objective ----
-  if (options.lp_passes > 0 || options.fm_passes > 0) {
+  if (options.lp_passes > 0 || options.fm_passes > 0 || !own) {
     const hgp::Weight max_weight = hgp::maxPartWeight(hg.totalVertexWeight(), k, options.epsilon);
-    std::vector<std::vector<hgp::PartId>> candidates{result.parts};
+    std::vector<std::vector<hgp::PartId>> candidates;
+    if (own) candidates.push_back(result.parts);
     for (const std::vector<Rank>& cell_rank : warm_starts) {
       std::vector<hgp::PartId> parts(hg.numVertices());
       for (hgp::VertexId v = 0; v < v0; ++v) parts[v] = cell_rank[rh.vertex_cell[v]];
@@ -95,7 +98,7 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, std::span<const Rank> owner, 
       if (options.lp_passes > 0) hgp::kwayRefine(phg, max_weight, options.lp_passes, rng);
       if (options.fm_passes > 0) hgp::kwayFm(phg, max_weight, options.fm_passes, 250, rng);
       const hgp::Weight km1 = phg.km1();
-      if ((feasible && !best_feasible) || (feasible == best_feasible && km1 < best_km1)) {
+      if (best_km1 < 0 || (feasible && !best_feasible) || (feasible == best_feasible && km1 < best_km1)) {
         best = phg.parts();
         best_km1 = km1;
         best_feasible = feasible;
@@ -249,10 +252,10 @@ std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> 
 ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, std::span<const Rank> owner, Rank k,
                             const ModelOptions& options, const ScreenAssignment& two_phase,
                             const ScreenAssignment& jagged) {
-  const std::vector<std::vector<Rank>> starts = {two_phase.cell_rank,
-                                                 snapToGrid(rh.grid, jagged.pixel_rank, workload.pixel_load, k)};
+  std::vector<std::vector<Rank>> starts = {two_phase.cell_rank};
+  if (options.jagged_start) starts.push_back(snapToGrid(rh.grid, jagged.pixel_rank, workload.pixel_load, k));
   ScreenAssignment one = runHp1(rh, owner, k, options, starts);
-  one.t_hp += two_phase.t_hp + jagged.t_hp;
+  one.t_hp += two_phase.t_hp + (options.jagged_start ? jagged.t_hp : 0.0);
   return one;
 }
 

@@ -2,13 +2,14 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // The three remapping models; each turns one frame's work load into a screen → processor map.
-//  * hp1 (one-phase, §5.1.2): partition the hypergraph with the K fixed processor vertices; the
-//    part of a screen cell is its processor, and km1 is the migration volume. Warm starts: the
-//    caller may hand in other screen-cell → processor maps (the two-phase and the grid-snapped
-//    jagged solutions); each, and the partitioner's own result, is rebalanced to ε and improved by
-//    K-way label propagation (and optionally K-way FM) on the one-phase hypergraph, and the lowest
-//    km1 wins. Why: the partitioner's screen cut gets 10-17% worse when the K processor vertices
-//    (hubs pinned to ~C nets all over the screen) are present, so hp1 alone loses to hp2. It
+//  * hp1 (one-phase, §5.1.2): the partition of the hypergraph with the K fixed processor vertices;
+//    the part of a screen cell is its processor, and km1 is the migration volume. Solved from
+//    warm starts: the caller hands in other screen-cell → processor maps (the two-phase and the
+//    grid-snapped jagged solutions); each is rebalanced to ε and improved by K-way label
+//    propagation (and optionally K-way FM) on the one-phase hypergraph, and the lowest km1 wins.
+//    With own_partition the multilevel partition of the one-phase hypergraph itself competes too;
+//    it is off by default because it never won on the data sets: the K processor vertices (hubs
+//    pinned to ~C nets all over the screen) make the partitioner's screen cut 10-17% worse. It
 //    stays a one-phase solution: the objective optimized and reported is the migration volume.
 //  * hp2 (two-phase, §5.1.1): partition the screen vertices alone, then match parts to processors
 //    by maximum-weight bipartite matching (matching.h).
@@ -48,6 +49,13 @@ struct ModelOptions {
   int kway_passes = 2;
   int lp_passes = 4;                        // K-way label-propagation passes of the hp1 polish
   int fm_passes = 0;                        // K-way FM passes after them (~0.2 s a pass at K = 24, 450 cells)
+  // hp1 with warm starts: also partition the one-phase hypergraph itself. Off: its result was
+  // never the best of the candidates on the data sets (K = 24, 6 frames: TVoC 33.24 MB without it,
+  // 33.27 with it on the Combustion chamber, 25.56 / 25.55 on Blunt Fin) and it took 45% of t_hp.
+  bool own_partition = false;
+  // runHp1Warm: also start from the grid-snapped jagged solution (the caller then computes it).
+  // Without it t_hp drops to 19 ms (Combustion) / 17 ms (Blunt Fin) at K = 24 for +0.4% / +1.0% TVoC.
+  bool jagged_start = true;
 };
 
 struct ScreenAssignment {
