@@ -7,6 +7,7 @@ add_library(parallel
   cluster_packet.cpp
   local_volume.cpp
   remap_pipeline.cpp
+  remap_pipeline_setup.cpp
 )
 target_include_directories(parallel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(parallel PUBLIC renderer remap MPI::MPI_CXX PRIVATE pvr_warnings)

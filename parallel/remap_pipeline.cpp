@@ -8,13 +8,10 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 
-#include "parallel/chunk_exchange.h"
 #include "parallel/image_exchange.h"
-#include "remap/chunks.h"
 #include "remap/metrics.h"
 #include "remap/remap_hypergraph.h"
 #include "remap/screen_grid.h"
@@ -79,129 +76,6 @@ bool sameView(const pvr::ViewAngles& a, const pvr::ViewAngles& b) {
 static_assert(sizeof(pvr::PixelSpan) == 3 * sizeof(int));
 
 }  // namespace
-
-namespace {
-
-// What a rank tells the rank across a cut face about its own side.
-struct CutReply {
-  pvr::CellId cell;  // the receiver's local cell
-  std::int32_t face;
-  remap::ClusterId cluster;  // the sender's side
-  std::int32_t index;
-  std::int32_t face_there;
-};
-
-// One cluster's sizes, for everyone.
-struct ClusterSizes {
-  remap::ClusterId id;
-  remap::Rank chunk;
-  std::int64_t nodes, cells, bytes;
-  double face_area_sum;
-};
-
-}  // namespace
-
-RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const PipelineOptions& options)
-    : _comm(comm), _options(options) {
-  const auto start = Clock::now();
-  MPI_Comm_rank(comm, &_rank);
-  MPI_Comm_size(comm, &_size);
-  if (_options.scheme == remap::WorkloadScheme::kExact)
-    throw std::invalid_argument("the exact work-load scheme needs a full render per frame: use it with --simulate");
-
-  // ---- the whole mesh's bounds and value range, which the camera and the colours use ----
-  double header[8] = {};
-  if (_rank == 0) {
-    if (mesh == nullptr || !mesh->hasAdjacency() || mesh->numCells() == 0)
-      throw std::invalid_argument("RemapPipeline: rank 0 needs a non-empty mesh with face adjacency");
-    const pvr::Bounds& b = mesh->bounds();
-    const double h[8] = {b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z, mesh->valueRange().min, mesh->valueRange().max};
-    std::copy(h, h + 8, header);
-  }
-  MPI_Bcast(header, 8, MPI_DOUBLE, 0, comm);
-  _bounds.lo = {header[0], header[1], header[2]};
-  _bounds.hi = {header[3], header[4], header[5]};
-  _value_range = {header[6], header[7]};
-
-  // ---- one chunk per rank, its faces completed across chunks, clustered locally ----
-  const LocalChunk chunk = scatterChunks(comm, mesh);
-  _scalar_name = chunk.mesh.scalarName();
-  const std::vector<CutFace> cuts = matchChunkFaces(comm, chunk);
-  const remap::Clustering local =
-      remap::buildClusters(chunk.mesh, remap::Chunks(chunk.mesh.numCells(), 1), _options.clusters);
-
-  // Global cluster ids as remap::buildClusters numbers them over the whole mesh: the METIS
-  // clusters chunk by chunk, then the gathered components' clusters in chunk order.
-  const int mine[2] = {local.numClusters() - local.gathered_clusters, local.gathered_clusters};
-  std::vector<int> counts(2 * _size);
-  MPI_Allgather(mine, 2, MPI_INT, counts.data(), 2, MPI_INT, comm);
-  remap::ClusterId metis_before = 0, metis_total = 0, gathered_before = 0, gathered_total = 0;
-  for (int r = 0; r < _size; ++r) {
-    if (r < _rank) metis_before += counts[2 * r], gathered_before += counts[2 * r + 1];
-    metis_total += counts[2 * r];
-    gathered_total += counts[2 * r + 1];
-  }
-  const remap::ClusterId n = metis_total + gathered_total;
-  std::vector<remap::ClusterId> ids(local.clusters.size());
-  for (remap::ClusterId k = 0; k < local.numClusters(); ++k)
-    ids[k] = k < mine[0] ? metis_before + k : metis_total + gathered_before + (k - mine[0]);
-
-  // Across every cut face, the cluster and index of the cell on the other side.
-  std::vector<std::int32_t> index_in_cluster(static_cast<size_t>(chunk.mesh.numCells()), -1);
-  for (const remap::Cluster& cl : local.clusters)
-    for (size_t i = 0; i < cl.cells.size(); ++i) index_in_cluster[cl.cells[i]] = static_cast<std::int32_t>(i);
-  std::vector<std::vector<CutReply>> tell(_size);
-  for (const CutFace& cut : cuts)
-    tell[cut.rank].push_back({cut.other_cell, cut.other_face, ids[local.cluster_of_cell[cut.cell]],
-                              index_in_cluster[cut.cell], cut.face});
-  std::vector<NeighborRef> outside(static_cast<size_t>(chunk.mesh.numCells()) * 4);
-  for (const CutReply& r : exchangeAll(comm, tell)) {
-    if (r.cell < 0 || r.cell >= chunk.mesh.numCells() || r.face < 0 || r.face > 3)
-      throw std::runtime_error("chunk faces: a neighbour named a cell this chunk does not have");
-    outside[static_cast<size_t>(r.cell) * 4 + r.face] = {r.cluster, r.index, static_cast<std::uint8_t>(r.face_there)};
-  }
-  std::vector<PackedCluster> packets = packChunkClusters(chunk.mesh, local, ids, chunk.inverted, outside);
-
-  // ---- every cluster's sizes to everyone, then the static distribution, the same on every rank ----
-  std::vector<ClusterSizes> sizes;
-  for (remap::ClusterId k = 0; k < local.numClusters(); ++k) {
-    const remap::Cluster& cl = local.clusters[k];
-    sizes.push_back({ids[k], _rank, cl.nodes, static_cast<std::int64_t>(cl.cells.size()), cl.bytes, cl.face_area_sum});
-  }
-  std::vector<std::vector<ClusterSizes>> to_all(_size, sizes);
-  _clustering.clusters.resize(n);
-  remap::ClusterId seen = 0;
-  for (const ClusterSizes& z : exchangeAll(comm, to_all)) {
-    if (z.id < 0 || z.id >= n) throw std::runtime_error("clustering: a cluster id outside the numbering");
-    remap::Cluster& cl = _clustering.clusters[z.id];
-    cl.chunk = z.chunk;
-    cl.nodes = z.nodes;
-    cl.bytes = z.bytes;
-    cl.face_area_sum = z.face_area_sum;
-    ++seen;
-  }
-  if (seen != n) throw std::runtime_error("clustering: " + std::to_string(seen) + " cluster sizes for " + std::to_string(n) + " clusters");
-  _owner = remap::distributeClusters(_clustering, _size, _options.distribution);
-
-  // ---- each cluster to its owner, once ----
-  std::vector<std::vector<std::byte>> moving(_size);
-  for (PackedCluster& p : packets) {
-    if (_owner[p.id] == _rank) {
-      _own.push_back(std::move(p));
-    } else {
-      appendPacket(moving[_owner[p.id]], p);
-    }
-  }
-  const std::vector<std::byte> arrived = exchangeAll(comm, moving);
-  for (size_t offset = 0; offset < arrived.size();) _own.push_back(readPacket(arrived, offset));
-  std::sort(_own.begin(), _own.end(), [](const PackedCluster& a, const PackedCluster& b) { return a.id < b.id; });
-  remap::ClusterId expected = 0;
-  for (remap::ClusterId c = 0; c < n; ++c) expected += _owner[c] == _rank;
-  if (static_cast<remap::ClusterId>(_own.size()) != expected)
-    throw std::runtime_error("cluster distribution: rank " + std::to_string(_rank) + " holds " +
-                             std::to_string(_own.size()) + " clusters, expected " + std::to_string(expected));
-  _t_setup = secondsSince(start);
-}
 
 std::int64_t RemapPipeline::ownedCells() const {
   std::int64_t cells = 0;
