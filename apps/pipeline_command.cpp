@@ -46,6 +46,9 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.partition = flags.model;
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");
+  if (session.isRoot() && mesh->numCells() < session.size())
+    throw cli::UsageError("mpirun -np " + std::to_string(session.size()) + ": " + mesh_name + " has " +
+                          std::to_string(mesh->numCells()) + " cells, fewer than the ranks; start fewer ranks");
   par::RemapPipeline pipeline(session.comm(), session.isRoot() ? mesh : nullptr, o);
   if (session.isRoot()) *mesh = pvr::TetMesh();  // every rank now holds its own clusters only
   const bool root = session.isRoot();

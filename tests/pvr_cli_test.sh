@@ -109,6 +109,13 @@ if [ "$rc" -eq 2 ] && grep -q "GiB" "$work/err" && [ $(( $(date +%s) - start )) 
 else
   bad "an image too large for the machine: exit $rc"
 fi
+timeout 60 "$mpiexec" -n 3 "$pvr" --mesh "$(dirname "$0")/data/mesh/two_tets_ascii.vtu" --size 32x32 >"$work/out" 2>"$work/err"
+rc=$?
+if [ "$rc" -eq 2 ] && grep -q "fewer than the ranks" "$work/err"; then
+  ok "more ranks than cells exits 2 with the reason"
+else
+  bad "more ranks than cells: exit $rc"
+fi
 timeout 60 "$mpiexec" -n 2 "$pvr" --model hp1,hp2 >"$work/out" 2>"$work/err"
 rc=$?
 if [ "$rc" -eq 2 ] && grep -q "one of each" "$work/err"; then ok "two models under mpirun exit 2"; else bad "two models under mpirun exit $rc"; fi
