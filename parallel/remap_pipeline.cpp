@@ -302,17 +302,16 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   }
   if (rebuild) {
     const auto start = Clock::now();
-    std::vector<remap::ClusterId> ids;
-    for (const PackedCluster* p : held) ids.push_back(p->id);
-    std::sort(ids.begin(), ids.end());
+    std::sort(held.begin(), held.end(), [](const PackedCluster* a, const PackedCluster* b) { return a->id < b->id; });
+    const bool same_clusters =
+        _volume && std::equal(held.begin(), held.end(), _volume->held.begin(), _volume->held.end(),
+                              [](const PackedCluster* a, const PackedCluster* b) { return a->id == b->id; });
     // The same clusters as last frame: the volume stays (the replicas' contents are static), but
     // it must point at this frame's packets, as the old replicas are gone.
-    if (!_volume || ids != _volume_ids) {
-      _volume = assembleVolume(std::move(held), numClusters(), _scalar_name);
-      _volume_ids = std::move(ids);
-    } else {
-      std::sort(held.begin(), held.end(), [](const PackedCluster* a, const PackedCluster* b) { return a->id < b->id; });
+    if (same_clusters) {
       _volume->held = std::move(held);
+    } else {
+      _volume = assembleVolume(std::move(held), numClusters(), _scalar_name);
     }
     t_cm += secondsSince(start);
   }

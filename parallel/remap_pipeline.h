@@ -89,6 +89,9 @@ class RemapPipeline {
                       pvr::RenderOptions render_options);
 
   remap::ClusterId numClusters() const { return _clustering.numClusters(); }
+  // Every cluster's sizes (cells lists empty) and static owner, the same on every rank.
+  const remap::Clustering& clusterSizes() const { return _clustering; }
+  const std::vector<remap::Rank>& owners() const { return _owner; }
   std::int64_t ownedCells() const;  // this rank's
   double setupSeconds() const { return _t_setup; }
   const pvr::Bounds& bounds() const { return _bounds; }
@@ -114,7 +117,6 @@ class RemapPipeline {
   std::vector<PackedCluster> _replicas;  // this frame's received copies
   std::vector<std::byte> _send_buffer, _recv_buffer;
   std::optional<LocalVolume> _volume;
-  std::vector<remap::ClusterId> _volume_ids;
   pvr::Bounds _bounds;
   pvr::ValueRange _value_range;
   std::string _scalar_name;

@@ -217,13 +217,25 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
   sim.true_load = false;
   sim.clusters.clusters_per_chunk = 25;
   sim.target_cells = 80;
-  const auto records = remap::simulate(mesh, sim);
+  const remap::SimulationSetup setup = remap::prepareSimulation(mesh, sim);
+  const auto records = remap::simulate(mesh, sim, setup);
   for (remap::Model model : sim.models) {
     par::PipelineOptions options;
     options.model = model;
     options.clusters = sim.clusters;
     options.target_cells = sim.target_cells;
     par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
+    // Clustered chunk by chunk on the ranks, the clusters are those of the whole-mesh clustering,
+    // id for id, and so is the static distribution.
+    const remap::Clustering& sizes = pipeline.clusterSizes();
+    REQUIRE(sizes.numClusters() == setup.clustering.numClusters());
+    int differ = 0;
+    for (remap::ClusterId c = 0; c < sizes.numClusters(); ++c) {
+      const remap::Cluster &a = sizes.clusters[c], &b = setup.clustering.clusters[c];
+      differ += a.chunk != b.chunk || a.nodes != b.nodes || a.bytes != b.bytes || a.face_area_sum != b.face_area_sum;
+      differ += pipeline.owners()[c] != setup.owner[c];
+    }
+    CHECK(differ == 0);
     for (int f = 0; f < sim.frames; ++f) {
       pvr::ViewAngles view = sim.view;
       view.azimuth += f * sim.rotate_deg;
