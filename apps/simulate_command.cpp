@@ -49,6 +49,10 @@ void addFlags(cli::Parser& parser) {
   parser.addValue("", "clusters", "C", "clusters per processor (--simulate, mpirun)", "100");
   parser.addValue("", "distribution", "nca|sca", "static cluster distribution (--simulate, mpirun)", "sca");
   parser.addValue("", "eps", "E", "allowed load imbalance of the partition (--simulate, mpirun)", "0.05");
+  parser.addSwitch("", "drop-replicas",
+                   "ranks drop the clusters a frame sent them, so the next frame sends again what it needs (the "
+                   "thesis's model; default: a rank keeps the last frame's replicas and receives only what it lacks) "
+                   "(--simulate, mpirun)");
   parser.addSwitch("", "no-true-load", "skip the per-frame render that measures li_true (--simulate)");
 }
 
@@ -69,6 +73,7 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models) 
   if (clusters < 1 || clusters > 1 << 24) throw cli::UsageError("--clusters: C must be in [1, 16777216]");
   f.clusters.clusters_per_chunk = static_cast<int>(clusters);
   f.distribution = parseFlag("distribution", args.string("distribution", "sca"), remap::parseDistribution);
+  f.keep_replicas = !args.has("drop-replicas");
   f.model.epsilon = args.real("eps", 0.05);
   if (!(f.model.epsilon >= 0.0 && f.model.epsilon < 10.0)) throw cli::UsageError("--eps: E must be in [0, 10)");
   return f;
@@ -96,6 +101,7 @@ int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& 
   o.true_load = !args.has("no-true-load");
 
   o.keep_regions = !regions.empty();
+  o.keep_replicas = flags.keep_replicas;
   const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
   auto records = remap::simulate(mesh, o, setup);
   for (remap::SimulationRecord& r : records) {

@@ -29,6 +29,7 @@ struct RemapFlags {
   remap::ClusterOptions clusters;
   remap::Distribution distribution = remap::Distribution::kSca;
   remap::ModelOptions model;
+  bool keep_replicas = true;  // --drop-replicas turns it off
 };
 RemapFlags remapFlags(const cli::Args& args, const std::string& default_models);
 bool requested(const cli::Args& args);

@@ -153,20 +153,23 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
   switch (_options.model) {
     case remap::Model::kHp1:
       if (_options.warm_starts) {
-        const remap::ScreenAssignment two = remap::runHp2(rh, _owner, _size, options);
-        const remap::ScreenAssignment jag = remap::runJagged(workload, _clustering, _owner, _size);
-        a = remap::runHp1Warm(rh, workload, _owner, _size, options, two, jag);
+        const remap::ScreenAssignment two = remap::runHp2(rh, _holders, _size, options);
+        const remap::ScreenAssignment jag = remap::runJagged(workload, _clustering, _holders, _size);
+        // With replicas kept, the last frame's regions are where the copies are: one more start.
+        const bool last_fits = _options.keep_replicas && _last_width == workload.width && _last_height == workload.height;
+        a = remap::runHp1Warm(rh, workload, _holders, _size, options, two, jag,
+                              last_fits ? std::span<const remap::Rank>(_last.pixel_rank) : std::span<const remap::Rank>());
       } else {
-        a = remap::runHp1(rh, _owner, _size, options);
+        a = remap::runHp1(rh, _holders, _size, options);
       }
       break;
-    case remap::Model::kHp2: a = remap::runHp2(rh, _owner, _size, options); break;
-    case remap::Model::kJagged: a = remap::runJagged(workload, _clustering, _owner, _size); break;
-    case remap::Model::kJaggedGrid: a = remap::runJagged(workload, _clustering, _owner, _size, rh.grid.g); break;
+    case remap::Model::kHp2: a = remap::runHp2(rh, _holders, _size, options); break;
+    case remap::Model::kJagged: a = remap::runJagged(workload, _clustering, _holders, _size); break;
+    case remap::Model::kJaggedGrid: a = remap::runJagged(workload, _clustering, _holders, _size, rh.grid.g); break;
   }
   _used_speeds.clear();
   if (_options.adapt_speed && hypergraph_model && _speeds.size() == static_cast<size_t>(_size)) {
-    a = remap::fitToSpeeds(rh, _owner, _size, a, _speeds, options);
+    a = remap::fitToSpeeds(rh, _holders, _size, a, _speeds, options);
     _used_speeds = _speeds;
   }
   Assignment out;
@@ -174,7 +177,7 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
   if (portfolio) {
     // Each rank's TVoC; the lowest wins (ties: the lower rank), and the winner broadcasts its cells.
     const std::int64_t tvoc = remap::totalVolumeOfCommunication(
-        remap::migrationPlan(remap::clusterCoverage(workload, a.pixel_rank, _size), _owner), _clustering);
+        remap::migrationPlan(remap::clusterCoverage(workload, a.pixel_rank, _size), _holders), _clustering);
     std::vector<std::int64_t> all(_size);
     MPI_Allgather(&tvoc, 1, MPI_INT64_T, all.data(), 1, MPI_INT64_T, _comm);
     const int winner = static_cast<int>(std::min_element(all.begin(), all.end()) - all.begin());
@@ -196,7 +199,8 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
   return out;
 }
 
-void RemapPipeline::migrate(const remap::ClusterRanks& plan, std::int64_t* sent_bytes) {
+void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::ClusterRanks& coverage,
+                            std::int64_t* sent_bytes) {
   const remap::ClusterId n = numClusters();
   std::vector<std::int32_t> own_index(n, -1);
   for (size_t i = 0; i < _own.size(); ++i) own_index[_own[i].id] = static_cast<std::int32_t>(i);
@@ -238,16 +242,29 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, std::int64_t* sent_
   received.resize(static_cast<size_t>(recv_displs.back() + recv_counts.back()));
   MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_BYTE, received.data(), recv_counts.data(),
                 recv_displs.data(), MPI_BYTE, _comm);
-  _replicas.clear();
-  _replicas.reserve(static_cast<size_t>(incoming));
+  // Replicas this frame's region still needs stay (the plan did not send them again); the rest go.
+  std::vector<std::uint8_t> held(n, 0);
+  if (_options.keep_replicas) {
+    std::erase_if(_replicas, [&](const PackedCluster& p) {
+      const auto covers = coverage.of(p.id);
+      return !std::binary_search(covers.begin(), covers.end(), _rank);
+    });
+    for (const PackedCluster& p : _replicas) held[p.id] = 1;
+  } else {
+    _replicas.clear();
+  }
+  const size_t kept = _replicas.size();
+  _replicas.reserve(kept + static_cast<size_t>(incoming));
   for (size_t offset = 0; offset < received.size();) {
     PackedCluster p = readPacket(received, offset);
-    if (p.id >= n || _owner[p.id] == _rank) throw std::runtime_error("cluster migration: received an unexpected cluster");
+    if (p.id >= n || _owner[p.id] == _rank || held[p.id])
+      throw std::runtime_error("cluster migration: received an unexpected cluster");
+    held[p.id] = 1;
     _replicas.push_back(std::move(p));
   }
-  if (static_cast<remap::ClusterId>(_replicas.size()) != incoming)
-    throw std::runtime_error("cluster migration: received " + std::to_string(_replicas.size()) + " clusters, expected " +
-                             std::to_string(incoming));
+  if (static_cast<remap::ClusterId>(_replicas.size() - kept) != incoming)
+    throw std::runtime_error("cluster migration: received " + std::to_string(_replicas.size() - kept) +
+                             " clusters, expected " + std::to_string(incoming));
 }
 
 PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
@@ -286,11 +303,12 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     _last_nets = rh.numNets();
     _last_li_est = remap::loadImbalance(remap::rankLoads(workload.pixel_load, _last.pixel_rank, _size));
     const remap::ClusterRanks coverage = remap::clusterCoverage(workload, _last.pixel_rank, _size);
-    const remap::ClusterRanks plan = remap::migrationPlan(coverage, _owner);
+    const remap::ClusterRanks plan = remap::migrationPlan(coverage, _holders);
     out.tvoc_bytes = remap::totalVolumeOfCommunication(plan, _clustering);
 
     start = Clock::now();
-    migrate(plan, &sent);
+    migrate(plan, coverage, &sent);
+    if (_options.keep_replicas) _holders = remap::nextHolders(_owner, coverage);
     // The volume: own clusters this rank's region needs, plus the replicas.
     for (const PackedCluster& p : _own) {
       const auto covers = coverage.of(p.id);

@@ -56,6 +56,10 @@ struct PipelineOptions {
   // (samples per second of local rendering), for ranks on unequal or shared processors. The image
   // does not change, but the partition then depends on timing: off by default (determinism).
   bool adapt_speed = false;
+  // A rank keeps the replicas a frame sent it until the next frame, which then sends only what a
+  // rank lacks (remap::nextHolders); the models see every holder. Off: the thesis's model, every
+  // frame sends each needed cluster from its static owner again.
+  bool keep_replicas = true;
 };
 
 // Per frame, on rank 0 (other ranks get timings of their own only).
@@ -106,15 +110,17 @@ class RemapPipeline {
   };
   remap::Workload gatherWorkload(const pvr::Camera& camera);
   Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh);
-  void migrate(const remap::ClusterRanks& plan, std::int64_t* sent_bytes);
+  // Sends the plan; with keep_replicas drops the replicas `coverage` no longer gives this rank.
+  void migrate(const remap::ClusterRanks& plan, const remap::ClusterRanks& coverage, std::int64_t* sent_bytes);
 
   MPI_Comm _comm;
   int _rank = 0, _size = 1;
   PipelineOptions _options;
   remap::Clustering _clustering;  // sizes only: the cells lists stay empty off rank 0's setup
   std::vector<remap::Rank> _owner;
+  remap::ClusterRanks _holders;  // who holds each cluster when a frame starts
   std::vector<PackedCluster> _own;       // the clusters this rank owns (static)
-  std::vector<PackedCluster> _replicas;  // this frame's received copies
+  std::vector<PackedCluster> _replicas;  // copies of other ranks' clusters this frame needs
   std::vector<std::byte> _send_buffer, _recv_buffer;
   std::optional<LocalVolume> _volume;
   pvr::Bounds _bounds;

@@ -120,6 +120,7 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
   }
   if (seen != n) throw std::runtime_error("clustering: " + std::to_string(seen) + " cluster sizes for " + std::to_string(n) + " clusters");
   _owner = remap::distributeClusters(_clustering, _size, _options.distribution);
+  _holders = remap::holdersFromOwners(_owner);
 
   // ---- each cluster to its owner, once ----
   std::vector<std::vector<std::byte>> moving(_size);

@@ -51,12 +51,43 @@ ClusterRanks clusterCoverage(const Workload& workload, std::span<const Rank> pix
   return out;
 }
 
-ClusterRanks migrationPlan(const ClusterRanks& coverage, std::span<const Rank> owner) {
+ClusterRanks holdersFromOwners(std::span<const Rank> owner) {
+  ClusterRanks out;
+  out.ranks.assign(owner.begin(), owner.end());
+  out.offsets.resize(owner.size() + 1);
+  for (size_t c = 0; c <= owner.size(); ++c) out.offsets[c] = static_cast<std::int64_t>(c);
+  return out;
+}
+
+ClusterRanks nextHolders(std::span<const Rank> owner, const ClusterRanks& coverage) {
+  if (coverage.offsets.size() != owner.size() + 1)
+    throw std::invalid_argument("nextHolders: coverage of " + std::to_string(coverage.offsets.size() - 1) +
+                                " clusters for " + std::to_string(owner.size()) + " owners");
+  ClusterRanks out;
+  out.ranks.reserve(coverage.ranks.size() + owner.size());
+  for (size_t c = 0; c < owner.size(); ++c) {
+    const auto covered = coverage.of(static_cast<ClusterId>(c));
+    const auto first = out.ranks.size();
+    out.ranks.insert(out.ranks.end(), covered.begin(), covered.end());
+    if (!std::binary_search(covered.begin(), covered.end(), owner[c])) {
+      out.ranks.push_back(owner[c]);
+      std::inplace_merge(out.ranks.begin() + static_cast<std::ptrdiff_t>(first), out.ranks.end() - 1, out.ranks.end());
+    }
+    out.offsets.push_back(static_cast<std::int64_t>(out.ranks.size()));
+  }
+  return out;
+}
+
+ClusterRanks migrationPlan(const ClusterRanks& coverage, const ClusterRanks& holders) {
+  if (coverage.offsets.size() != holders.offsets.size())
+    throw std::invalid_argument("migrationPlan: coverage of " + std::to_string(coverage.offsets.size() - 1) +
+                                " clusters, holders of " + std::to_string(holders.offsets.size() - 1));
   ClusterRanks plan;
   const ClusterId n = static_cast<ClusterId>(coverage.offsets.size()) - 1;
   for (ClusterId c = 0; c < n; ++c) {
+    const auto held = holders.of(c);
     for (Rank r : coverage.of(c))
-      if (r != owner[c]) plan.ranks.push_back(r);
+      if (std::find(held.begin(), held.end(), r) == held.end()) plan.ranks.push_back(r);
     plan.offsets.push_back(static_cast<std::int64_t>(plan.ranks.size()));
   }
   return plan;

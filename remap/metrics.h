@@ -4,7 +4,9 @@
 // What a screen assignment costs, computed from scratch from the pixels (the reference the
 // hypergraph's km1 is tested against):
 //   covers(C)   = the ranks of the pixels under C's footprint (kNoRank pixels ignored)
-//   receivers(C) = covers(C) \ {owner(C)}: the migration plan, where C must be sent
+//   holders(C)  = the ranks that hold C when the frame starts: its static owner, and with
+//                 replicas kept (nextHolders) also the ranks that rendered it in the last frame
+//   receivers(C) = covers(C) \ holders(C): the migration plan, where C must be sent
 //   TVoC        = Σ_C bytes(C) · |receivers(C)|
 //   LI          = max_p L(p) / mean_p L(p) − 1, L(p) = Σ load over the pixels of rank p
 // LI is "estimated" on the scheme's load image and "true" on the renderer's intersection counts.
@@ -29,8 +31,13 @@ struct ClusterRanks {
 
 // pixel_rank: width × height, values in [0, k) or kNoRank.
 ClusterRanks clusterCoverage(const Workload& workload, std::span<const Rank> pixel_rank, Rank k);
-// covers minus the owner.
-ClusterRanks migrationPlan(const ClusterRanks& coverage, std::span<const Rank> owner);
+// One holder per cluster, its static owner.
+ClusterRanks holdersFromOwners(std::span<const Rank> owner);
+// Who holds each cluster after a frame that needed `coverage`, when every rank keeps the replicas
+// it received for that frame and drops the older ones: owner ∪ coverage.
+ClusterRanks nextHolders(std::span<const Rank> owner, const ClusterRanks& coverage);
+// covers minus the holders.
+ClusterRanks migrationPlan(const ClusterRanks& coverage, const ClusterRanks& holders);
 std::int64_t totalVolumeOfCommunication(const ClusterRanks& plan, const Clustering& clustering);
 
 // Σ load per rank; load on kNoRank pixels is added to *unassigned when given.

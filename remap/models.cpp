@@ -36,13 +36,14 @@ hgp::Options partitionerOptions(Rank k, const ModelOptions& options) {
   return o;
 }
 
-// W(i, j) = Σ bytes of clusters owned by i that cover part j, from per-cluster part lists.
+// W(i, j) = Σ bytes of clusters held by i that cover part j, from per-cluster part lists.
 std::vector<std::vector<std::int64_t>> matchingWeights(const ClusterRanks& parts_of, std::span<const ClusterId> clusters,
                                                        std::span<const std::int64_t> bytes,
-                                                       std::span<const Rank> owner, Rank k) {
+                                                       const ClusterRanks& holders, Rank k) {
   std::vector<std::vector<std::int64_t>> w(k, std::vector<std::int64_t>(k, 0));
   for (size_t i = 0; i < clusters.size(); ++i)
-    for (Rank part : parts_of.of(static_cast<ClusterId>(i))) w[owner[clusters[i]]][part] += bytes[i];
+    for (Rank holder : holders.of(clusters[i]))
+      for (Rank part : parts_of.of(static_cast<ClusterId>(i))) w[holder][part] += bytes[i];
   return w;
 }
 
@@ -66,13 +67,13 @@ const char* modelName(Model m) {
   return "?";
 }
 
-ScreenAssignment runHp1(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ModelOptions& options,
+ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options,
                         std::span<const std::vector<Rank>> warm_starts) {
   ScreenAssignment a;
   a.model = Model::kHp1;
   a.k = k;
   const auto start = std::chrono::steady_clock::now();
-  const hgp::Hypergraph hg = toOnePhaseHypergraph(rh, owner, k);
+  const hgp::Hypergraph hg = toOnePhaseHypergraph(rh, holders, k);
   const hgp::VertexId v0 = rh.numScreenVertices();
   const bool own = options.own_partition || warm_starts.empty();
   hgp::Result result;
@@ -106,7 +107,7 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, std::span<const Rank> owner, 
     }
   }
   a.t_hp = secondsSince(start);
-  a.km1 = best_km1;
+  a.km1 = best_km1 - holderOffset(rh, holders);
   a.cell_rank.assign(rh.grid.numCells(), kNoRank);
   for (hgp::VertexId v = 0; v < v0; ++v) a.cell_rank[rh.vertex_cell[v]] = best[v];
   a.pixel_rank = pixelsFromCells(rh.grid, a.cell_rank);
@@ -141,7 +142,7 @@ std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel
   return cell_rank;
 }
 
-ScreenAssignment runHp2(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ModelOptions& options) {
+ScreenAssignment runHp2(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options) {
   ScreenAssignment a;
   a.model = Model::kHp2;
   a.k = k;
@@ -162,7 +163,7 @@ ScreenAssignment runHp2(const RemapHypergraph& rh, std::span<const Rank> owner, 
     }
     parts_of.offsets.push_back(static_cast<std::int64_t>(parts_of.ranks.size()));
   }
-  const auto w = matchingWeights(parts_of, rh.net_cluster, rh.net_costs, owner, k);
+  const auto w = matchingWeights(parts_of, rh.net_cluster, rh.net_costs, holders, k);
   const std::vector<Rank> processor_of_part = maxWeightMatching(w);
   a.t_hp = secondsSince(start);
   a.cell_rank.assign(rh.grid.numCells(), kNoRank);
@@ -196,7 +197,7 @@ std::vector<int> cutByLoad(std::span<const double> load, int parts) {
   return cuts;
 }
 
-ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, std::span<const Rank> owner,
+ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
                            Rank k, int granularity) {
   if (granularity < 1) throw std::invalid_argument("runJagged: granularity must be >= 1");
   ScreenAssignment a;
@@ -232,7 +233,7 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
   std::vector<ClusterId> all(clustering.numClusters());
   std::vector<std::int64_t> bytes(clustering.numClusters());
   for (ClusterId c = 0; c < clustering.numClusters(); ++c) all[c] = c, bytes[c] = clustering.clusters[c].bytes;
-  const std::vector<Rank> processor_of_part = maxWeightMatching(matchingWeights(parts_of, all, bytes, owner, k));
+  const std::vector<Rank> processor_of_part = maxWeightMatching(matchingWeights(parts_of, all, bytes, holders, k));
   a.pixel_rank.resize(pixel_part.size());
   for (size_t i = 0; i < pixel_part.size(); ++i) a.pixel_rank[i] = processor_of_part[pixel_part[i]];
   a.t_hp = secondsSince(start);
@@ -249,17 +250,25 @@ std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> 
   return pixel_rank;
 }
 
-ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, std::span<const Rank> owner, Rank k,
+ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, const ClusterRanks& holders, Rank k,
                             const ModelOptions& options, const ScreenAssignment& two_phase,
-                            const ScreenAssignment& jagged) {
+                            const ScreenAssignment& jagged, std::span<const Rank> previous_pixels) {
   std::vector<std::vector<Rank>> starts = {two_phase.cell_rank};
   if (options.jagged_start) starts.push_back(snapToGrid(rh.grid, jagged.pixel_rank, workload.pixel_load, k));
-  ScreenAssignment one = runHp1(rh, owner, k, options, starts);
+  if (previous_pixels.size() == workload.pixel_load.size()) {
+    // The last frame's regions, where the replicas are: screen cells it left to nobody (no load
+    // then) take the two-phase solution's rank.
+    std::vector<Rank> last = snapToGrid(rh.grid, previous_pixels, workload.pixel_load, k);
+    for (size_t s = 0; s < last.size(); ++s)
+      if (last[s] == kNoRank) last[s] = two_phase.cell_rank[s];
+    starts.push_back(std::move(last));
+  }
+  ScreenAssignment one = runHp1(rh, holders, k, options, starts);
   one.t_hp += two_phase.t_hp + (options.jagged_start ? jagged.t_hp : 0.0);
   return one;
 }
 
-ScreenAssignment fitToSpeeds(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ScreenAssignment& a,
+ScreenAssignment fitToSpeeds(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ScreenAssignment& a,
                              std::span<const double> speeds, const ModelOptions& options) {
   if (speeds.size() != static_cast<size_t>(k)) throw std::invalid_argument("fitToSpeeds: one speed per rank needed");
   double sum = 0.0;
@@ -268,7 +277,7 @@ ScreenAssignment fitToSpeeds(const RemapHypergraph& rh, std::span<const Rank> ow
     sum += s;
   }
   const auto start = std::chrono::steady_clock::now();
-  const hgp::Hypergraph hg = toOnePhaseHypergraph(rh, owner, k);
+  const hgp::Hypergraph hg = toOnePhaseHypergraph(rh, holders, k);
   const hgp::VertexId v0 = rh.numScreenVertices();
   // Rank p may carry its share of the load by speed, with the same slack ε as the equal split.
   const double total = static_cast<double>(hg.totalVertexWeight());
@@ -286,7 +295,7 @@ ScreenAssignment fitToSpeeds(const RemapHypergraph& rh, std::span<const Rank> ow
   ScreenAssignment out;
   out.model = a.model;
   out.k = k;
-  out.km1 = a.model == Model::kHp1 ? phg.km1() : -1;
+  out.km1 = a.model == Model::kHp1 ? phg.km1() - holderOffset(rh, holders) : -1;
   out.cell_rank.assign(rh.grid.numCells(), kNoRank);
   for (hgp::VertexId v = 0; v < v0; ++v) out.cell_rank[rh.vertex_cell[v]] = phg.partOf(v);
   out.pixel_rank = pixelsFromCells(rh.grid, out.cell_rank);

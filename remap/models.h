@@ -67,25 +67,25 @@ struct ScreenAssignment {
   double t_hp = 0.0;             // seconds: partitioning or stripe cutting, plus matching
 };
 
-ScreenAssignment runHp1(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ModelOptions& options,
+ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options,
                         std::span<const std::vector<Rank>> warm_starts = {});
-ScreenAssignment runHp2(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ModelOptions& options);
+ScreenAssignment runHp2(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options);
 // granularity: cuts on multiples of this many pixels (1 = jagged, grid.g = jagged-grid).
-ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, std::span<const Rank> owner,
+ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
                            Rank k, int granularity = 1);
 
 // hp1 as --simulate and the MPI pipeline run it: warm-started from the two-phase solution and the
 // grid-snapped jagged one (computed by the caller with the same options), charged their time.
-ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, std::span<const Rank> owner, Rank k,
+ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, const ClusterRanks& holders, Rank k,
                             const ModelOptions& options, const ScreenAssignment& two_phase,
-                            const ScreenAssignment& jagged);
+                            const ScreenAssignment& jagged, std::span<const Rank> previous_pixels = {});
 
 // For processors of different speeds (measured, e.g. samples per second of the last frame): moves
 // screen cells of a hypergraph model's assignment until rank p holds at most (1 + ε)·W·speed_p/Σspeed
 // of the load W, cheapest moves in migration volume first, then refines by K-way label propagation
 // under those bounds on the one-phase hypergraph. km1 (hp1) is recomputed; jagged assignments
 // are not cell-based and are not accepted.
-ScreenAssignment fitToSpeeds(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k, const ScreenAssignment& a,
+ScreenAssignment fitToSpeeds(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ScreenAssignment& a,
                              std::span<const double> speeds, const ModelOptions& options);
 
 // Pixel → rank from screen cell → rank (kNoRank stays kNoRank).

@@ -63,7 +63,7 @@ hgp::Hypergraph toHypergraph(const RemapHypergraph& rh) {
   return hgp::Hypergraph(rh.numScreenVertices(), rh.net_offsets, rh.pins, rh.vertex_weights, rh.net_costs);
 }
 
-hgp::Hypergraph toOnePhaseHypergraph(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k) {
+hgp::Hypergraph toOnePhaseHypergraph(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k) {
   const hgp::VertexId v0 = rh.numScreenVertices();
   std::vector<std::int64_t> offsets{0};
   std::vector<hgp::VertexId> pins;
@@ -71,10 +71,15 @@ hgp::Hypergraph toOnePhaseHypergraph(const RemapHypergraph& rh, std::span<const 
   for (hgp::NetId n = 0; n < rh.numNets(); ++n) {
     const auto p = rh.netPins(n);
     pins.insert(pins.end(), p.begin(), p.end());
-    const Rank o = owner[rh.net_cluster[n]];
-    if (o < 0 || o >= k) throw std::invalid_argument("toOnePhaseHypergraph: owner " + std::to_string(o) + " of cluster " +
-                                                     std::to_string(rh.net_cluster[n]) + " outside [0, k)");
-    pins.push_back(v0 + o);
+    const ClusterId c = rh.net_cluster[n];
+    if (static_cast<size_t>(c) + 1 >= holders.offsets.size())
+      throw std::invalid_argument("toOnePhaseHypergraph: no holders for cluster " + std::to_string(c));
+    for (Rank o : holders.of(c)) {
+      if (o < 0 || o >= k)
+        throw std::invalid_argument("toOnePhaseHypergraph: holder " + std::to_string(o) + " of cluster " +
+                                    std::to_string(c) + " outside [0, k)");
+      pins.push_back(v0 + o);
+    }
     offsets.push_back(static_cast<std::int64_t>(pins.size()));
   }
   std::vector<hgp::Weight> weights = rh.vertex_weights;
@@ -83,6 +88,13 @@ hgp::Hypergraph toOnePhaseHypergraph(const RemapHypergraph& rh, std::span<const 
   for (Rank p = 0; p < k; ++p) fixed[v0 + p] = p;
   return hgp::Hypergraph(v0 + k, std::move(offsets), std::move(pins), std::move(weights), rh.net_costs,
                          std::move(fixed));
+}
+
+hgp::Weight holderOffset(const RemapHypergraph& rh, const ClusterRanks& holders) {
+  hgp::Weight sum = 0;
+  for (hgp::NetId n = 0; n < rh.numNets(); ++n)
+    sum += rh.net_costs[n] * (static_cast<hgp::Weight>(holders.of(rh.net_cluster[n]).size()) - 1);
+  return sum;
 }
 
 }  // namespace remap

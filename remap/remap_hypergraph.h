@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "partitioner/hypergraph.h"
+#include "remap/metrics.h"
 #include "remap/screen_grid.h"
 #include "remap/workload.h"
 
@@ -44,7 +45,11 @@ RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid&
 // Two-phase hypergraph: the screen vertices only.
 hgp::Hypergraph toHypergraph(const RemapHypergraph& rh);
 // One-phase hypergraph: vertices [0, V) are the screen cells, V + p is processor p (weight 0,
-// fixed to part p), pinned to the nets of the clusters owner[] gives p.
-hgp::Hypergraph toOnePhaseHypergraph(const RemapHypergraph& rh, std::span<const Rank> owner, Rank k);
+// fixed to part p), pinned to the nets of the clusters p holds (holders: metrics.h). With one
+// holder per cluster km1 is the TVoC of the partition; with several it is TVoC + holderOffset:
+// each fixed processor vertex of a net adds one part to its connectivity whatever the partition.
+hgp::Hypergraph toOnePhaseHypergraph(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k);
+// Σ over the nets of cost · (holders − 1), the constant the one-phase km1 exceeds TVoC by.
+hgp::Weight holderOffset(const RemapHypergraph& rh, const ClusterRanks& holders);
 
 }  // namespace remap

@@ -50,6 +50,15 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
   bool need_render = options.true_load;
   for (WorkloadScheme s : options.schemes) need_render |= s == WorkloadScheme::kExact;
   const pvr::TransferFunction tf = pvr::TransferFunction::preset("default");
+  // Who holds which cluster when a frame starts: the static owners, or with keep_replicas per
+  // model also what that model's last frame sent where. previous: that frame's rank image.
+  const ClusterRanks owners = holdersFromOwners(setup.owner);
+  std::map<Model, ClusterRanks> holders_now, next_holders;
+  std::map<Model, std::vector<Rank>> previous;
+  auto holdersOf = [&](Model m) -> const ClusterRanks& {
+    const auto it = holders_now.find(m);
+    return it == holders_now.end() ? owners : it->second;
+  };
 
   for (int f = 0; f < options.frames; ++f) {
     pvr::ViewAngles view = options.view;
@@ -77,31 +86,36 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       // ---- the models: hp2 and jagged first, since with warm starts they seed hp1 ----
       // hp1's warm starts are always hp2 and grid-snapped jagged, whether or not those are
       // requested, so that hp1's result does not depend on the model list; hp1 is charged their time.
+      // With replicas kept each model has its own holders (what its last frame left where), and
+      // hp1's warm starts are computed on hp1's.
       const bool want_hp1 = std::find(options.models.begin(), options.models.end(), Model::kHp1) != options.models.end();
-      std::map<Model, ScreenAssignment> done;
-      auto get = [&](Model m) -> const ScreenAssignment& {
-        auto it = done.find(m);
+      std::map<std::pair<Model, const ClusterRanks*>, ScreenAssignment> done;
+      auto get = [&](Model m, const ClusterRanks& h) -> const ScreenAssignment& {
+        auto it = done.find({m, &h});
         if (it != done.end()) return it->second;
         ScreenAssignment a;
         switch (m) {
-          case Model::kHp2: a = runHp2(rh, setup.owner, k, options.model); break;
-          case Model::kJagged: a = runJagged(workload, setup.clustering, setup.owner, k); break;
-          case Model::kJaggedGrid: a = runJagged(workload, setup.clustering, setup.owner, k, grid.g); break;
+          case Model::kHp2: a = runHp2(rh, h, k, options.model); break;
+          case Model::kJagged: a = runJagged(workload, setup.clustering, h, k); break;
+          case Model::kJaggedGrid: a = runJagged(workload, setup.clustering, h, k, grid.g); break;
           case Model::kHp1: break;
         }
-        return done.emplace(m, std::move(a)).first->second;
+        return done.emplace(std::make_pair(m, &h), std::move(a)).first->second;
       };
       if (want_hp1) {
-        done.emplace(Model::kHp1, options.warm_starts ? runHp1Warm(rh, workload, setup.owner, k, options.model,
-                                                                   get(Model::kHp2), get(Model::kJagged))
-                                                        : runHp1(rh, setup.owner, k, options.model));
+        const ClusterRanks& h = holdersOf(Model::kHp1);
+        done.emplace(std::make_pair(Model::kHp1, &h),
+                     options.warm_starts ? runHp1Warm(rh, workload, h, k, options.model, get(Model::kHp2, h),
+                                                      get(Model::kJagged, h), previous[Model::kHp1])
+                                         : runHp1(rh, h, k, options.model));
       }
       for (size_t m = 0; m < options.models.size(); ++m) {
         const Model model = options.models[m];
-        const ScreenAssignment& a = get(model);
+        const ClusterRanks& holders = holdersOf(model);
+        const ScreenAssignment& a = get(model, holders);
         // ---- metrics from scratch ----
         const ClusterRanks coverage = clusterCoverage(workload, a.pixel_rank, k);
-        const ClusterRanks plan = migrationPlan(coverage, setup.owner);
+        const ClusterRanks plan = migrationPlan(coverage, holders);
         SimulationRecord r;
         r.frame = f;
         r.k = k;
@@ -123,8 +137,14 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
           const auto covered = coverage.of(c);
           if (covered.empty()) continue;
           r.visible_bytes += setup.clustering.clusters[c].bytes;
-          if (std::find(covered.begin(), covered.end(), setup.owner[c]) != covered.end())
+          const auto held = holders.of(c);
+          if (std::any_of(held.begin(), held.end(),
+                          [&](Rank h) { return std::find(covered.begin(), covered.end(), h) != covered.end(); }))
             r.local_bytes += setup.clustering.clusters[c].bytes;
+        }
+        if (options.keep_replicas && scheme == options.schemes.back()) {
+          next_holders[model] = nextHolders(setup.owner, coverage);
+          previous[model] = a.pixel_rank;
         }
         r.km1 = a.km1;
         r.t_wlc = t_wlc;
@@ -134,6 +154,8 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         records.push_back(r);
       }
     }
+    for (auto& [model, h] : next_holders) holders_now[model] = std::move(h);
+    next_holders.clear();
   }
   return records;
 }

@@ -39,6 +39,9 @@ struct SimulationOptions {
   bool warm_starts = true;  // hp1 also refines hp2's and the grid-snapped jagged solution (models.h),
                             // computed even when not requested; its t_hp then includes their time
   bool keep_regions = false;  // fill SimulationRecord::pixel_rank (width × height ints per record)
+  // Ranks keep the replicas a frame sent them until the next frame, which then moves only what a
+  // rank does not hold (metrics.h nextHolders); hp1 also starts from its last frame's regions.
+  bool keep_replicas = true;
 };
 
 struct SimulationRecord {

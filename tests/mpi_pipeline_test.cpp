@@ -126,6 +126,7 @@ TEST_CASE("Every model and distribution renders each frame bit for bit, migratin
     remap::Distribution distribution;
     bool portfolio;
     bool adapt_speed = false;
+    bool keep_replicas = true;
   };
   const std::vector<Case> cases = {{remap::Model::kHp1, remap::Distribution::kSca, false},
                                    {remap::Model::kHp1, remap::Distribution::kNca, false},
@@ -134,13 +135,17 @@ TEST_CASE("Every model and distribution renders each frame bit for bit, migratin
                                    {remap::Model::kJagged, remap::Distribution::kSca, false},
                                    {remap::Model::kJagged, remap::Distribution::kNca, false},
                                    {remap::Model::kHp1, remap::Distribution::kSca, true},
-                                   {remap::Model::kHp1, remap::Distribution::kSca, false, true}};
+                                   {remap::Model::kHp1, remap::Distribution::kSca, false, true},
+                                   {remap::Model::kHp1, remap::Distribution::kSca, false, false, false},
+                                   {remap::Model::kJagged, remap::Distribution::kNca, false, false, false}};
   for (const Case& c : cases) {
     CAPTURE(remap::modelName(c.model));
     CAPTURE(remap::distributionName(c.distribution));
     CAPTURE(c.portfolio);
     CAPTURE(c.adapt_speed);
+    CAPTURE(c.keep_replicas);
     par::PipelineOptions options;
+    options.keep_replicas = c.keep_replicas;
     options.model = c.model;
     options.distribution = c.distribution;
     options.portfolio = c.portfolio;
@@ -206,47 +211,52 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (size == 1) return;  // no remap with one rank
-  remap::SimulationOptions sim;
-  sim.k = size;
-  sim.frames = 2;
-  sim.rotate_deg = 40.0;
-  sim.view = {20, 10, 1.0};
-  sim.width = 100;
-  sim.height = 90;
-  sim.models = {remap::Model::kHp1, remap::Model::kJagged};
-  sim.true_load = false;
-  sim.clusters.clusters_per_chunk = 25;
-  sim.target_cells = 80;
-  const remap::SimulationSetup setup = remap::prepareSimulation(mesh, sim);
-  const auto records = remap::simulate(mesh, sim, setup);
-  for (remap::Model model : sim.models) {
-    par::PipelineOptions options;
-    options.model = model;
-    options.clusters = sim.clusters;
-    options.target_cells = sim.target_cells;
-    par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
-    // Clustered chunk by chunk on the ranks, the clusters are those of the whole-mesh clustering,
-    // id for id, and so is the static distribution.
-    const remap::Clustering& sizes = pipeline.clusterSizes();
-    REQUIRE(sizes.numClusters() == setup.clustering.numClusters());
-    int differ = 0;
-    for (remap::ClusterId c = 0; c < sizes.numClusters(); ++c) {
-      const remap::Cluster &a = sizes.clusters[c], &b = setup.clustering.clusters[c];
-      differ += a.chunk != b.chunk || a.nodes != b.nodes || a.bytes != b.bytes || a.face_area_sum != b.face_area_sum;
-      differ += pipeline.owners()[c] != setup.owner[c];
-    }
-    CHECK(differ == 0);
-    for (int f = 0; f < sim.frames; ++f) {
-      pvr::ViewAngles view = sim.view;
-      view.azimuth += f * sim.rotate_deg;
-      const par::PipelineFrame frame = pipeline.frame(view, sim.width, sim.height, tf, pvr::RenderOptions{});
-      if (worldRank() != 0) continue;
-      for (const auto& r : records) {
-        if (r.frame != f || r.model != model) continue;
-        CAPTURE(remap::modelName(model));
-        CHECK(frame.tvoc_bytes == r.tvoc_bytes);
-        CHECK(frame.screen_cells == r.screen_cells);
-        CHECK(frame.li_est == doctest::Approx(r.li_est));
+  for (bool keep : {true, false}) {
+    CAPTURE(keep);
+    remap::SimulationOptions sim;
+    sim.k = size;
+    sim.keep_replicas = keep;
+    sim.frames = 3;
+    sim.rotate_deg = 40.0;
+    sim.view = {20, 10, 1.0};
+    sim.width = 100;
+    sim.height = 90;
+    sim.models = {remap::Model::kHp1, remap::Model::kJagged};
+    sim.true_load = false;
+    sim.clusters.clusters_per_chunk = 25;
+    sim.target_cells = 80;
+    const remap::SimulationSetup setup = remap::prepareSimulation(mesh, sim);
+    const auto records = remap::simulate(mesh, sim, setup);
+    for (remap::Model model : sim.models) {
+      par::PipelineOptions options;
+      options.model = model;
+      options.clusters = sim.clusters;
+      options.target_cells = sim.target_cells;
+      options.keep_replicas = keep;
+      par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
+      // Clustered chunk by chunk on the ranks, the clusters are those of the whole-mesh clustering,
+      // id for id, and so is the static distribution.
+      const remap::Clustering& sizes = pipeline.clusterSizes();
+      REQUIRE(sizes.numClusters() == setup.clustering.numClusters());
+      int differ = 0;
+      for (remap::ClusterId c = 0; c < sizes.numClusters(); ++c) {
+        const remap::Cluster &a = sizes.clusters[c], &b = setup.clustering.clusters[c];
+        differ += a.chunk != b.chunk || a.nodes != b.nodes || a.bytes != b.bytes || a.face_area_sum != b.face_area_sum;
+        differ += pipeline.owners()[c] != setup.owner[c];
+      }
+      CHECK(differ == 0);
+      for (int f = 0; f < sim.frames; ++f) {
+        pvr::ViewAngles view = sim.view;
+        view.azimuth += f * sim.rotate_deg;
+        const par::PipelineFrame frame = pipeline.frame(view, sim.width, sim.height, tf, pvr::RenderOptions{});
+        if (worldRank() != 0) continue;
+        for (const auto& r : records) {
+          if (r.frame != f || r.model != model) continue;
+          CAPTURE(remap::modelName(model));
+          CHECK(frame.tvoc_bytes == r.tvoc_bytes);
+          CHECK(frame.screen_cells == r.screen_cells);
+          CHECK(frame.li_est == doctest::Approx(r.li_est));
+        }
       }
     }
   }

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numeric>
 #include <random>
 #include <set>
@@ -202,11 +203,11 @@ TEST_CASE("The one-phase km1 equals the total volume of communication measured f
       CAPTURE(workloadSchemeName(scheme));
       CAPTURE(k);
       const Frame f = makeFrame(scene(), k, scheme, 200, 20);
-      const ScreenAssignment a = runHp1(f.rh, f.owner, k, {});
-      const auto plan = migrationPlan(clusterCoverage(f.workload, a.pixel_rank, k), f.owner);
+      const ScreenAssignment a = runHp1(f.rh, holdersFromOwners(f.owner), k, {});
+      const auto plan = migrationPlan(clusterCoverage(f.workload, a.pixel_rank, k), holdersFromOwners(f.owner));
       CHECK(a.km1 == totalVolumeOfCommunication(plan, f.clustering));
       // and the partitioner's figure is the from-scratch km1 of the one-phase hypergraph
-      const hgp::Hypergraph hg = toOnePhaseHypergraph(f.rh, f.owner, k);
+      const hgp::Hypergraph hg = toOnePhaseHypergraph(f.rh, holdersFromOwners(f.owner), k);
       std::vector<hgp::PartId> parts(hg.numVertices());
       for (hgp::VertexId v = 0; v < f.rh.numScreenVertices(); ++v) parts[v] = a.cell_rank[f.rh.vertex_cell[v]];
       for (Rank p = 0; p < k; ++p) parts[f.rh.numScreenVertices() + p] = p;
@@ -216,15 +217,116 @@ TEST_CASE("The one-phase km1 equals the total volume of communication measured f
   }
 }
 
+TEST_CASE("With the last frame's replicas kept, the one-phase km1 less the holders' constant is the migration volume") {
+  const Rank k = 5;
+  const Frame last = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, 20, Distribution::kSca, {30, 20, 1});
+  const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, 20, Distribution::kSca, {60, 20, 1});
+  REQUIRE(f.owner == last.owner);
+  const ClusterRanks owners = holdersFromOwners(f.owner);
+  const ScreenAssignment before = runHp2(last.rh, owners, k, {});
+  const ClusterRanks last_cover = clusterCoverage(last.workload, before.pixel_rank, k);
+  const ClusterRanks holders = nextHolders(f.owner, last_cover);
+  // holders = owner ∪ what the last frame covered, sorted and distinct
+  int several = 0;
+  for (ClusterId c = 0; c < f.clustering.numClusters(); ++c) {
+    const auto h = holders.of(c);
+    std::set<Rank> want(last_cover.of(c).begin(), last_cover.of(c).end());
+    want.insert(f.owner[c]);
+    CHECK(std::vector<Rank>(h.begin(), h.end()) == std::vector<Rank>(want.begin(), want.end()));
+    several += h.size() > 1;
+  }
+  REQUIRE(several > 0);
+  const ScreenAssignment two = runHp2(f.rh, holders, k, {});
+  const ScreenAssignment jag = runJagged(f.workload, f.clustering, holders, k);
+  const ScreenAssignment one = runHp1Warm(f.rh, f.workload, holders, k, {}, two, jag, before.pixel_rank);
+  for (const ScreenAssignment* a : {&one, &two, &jag}) {
+    CAPTURE(modelName(a->model));
+    const ClusterRanks cover = clusterCoverage(f.workload, a->pixel_rank, k);
+    const ClusterRanks plan = migrationPlan(cover, holders);
+    const ClusterRanks plan_static = migrationPlan(cover, owners);
+    std::int64_t by_hand = 0;
+    for (ClusterId c = 0; c < f.clustering.numClusters(); ++c) {
+      for (Rank r : cover.of(c)) {
+        const auto h = holders.of(c);
+        const bool holds = std::find(h.begin(), h.end(), r) != h.end();
+        by_hand += holds ? 0 : f.clustering.clusters[c].bytes;
+        CHECK(holds != (std::find(plan.of(c).begin(), plan.of(c).end(), r) != plan.of(c).end()));
+      }
+    }
+    CHECK(totalVolumeOfCommunication(plan, f.clustering) == by_hand);
+    CHECK(by_hand <= totalVolumeOfCommunication(plan_static, f.clustering));
+    if (a->model == Model::kHp1) {
+      CHECK(a->km1 == by_hand);
+      const hgp::Hypergraph hg = toOnePhaseHypergraph(f.rh, holders, k);
+      std::vector<hgp::PartId> parts(hg.numVertices());
+      for (hgp::VertexId v = 0; v < f.rh.numScreenVertices(); ++v) parts[v] = a->cell_rank[f.rh.vertex_cell[v]];
+      for (Rank p = 0; p < k; ++p) parts[f.rh.numScreenVertices() + p] = p;
+      CHECK(hgp::km1(hg, parts) - holderOffset(f.rh, holders) == by_hand);
+      CHECK(holderOffset(f.rh, holders) > 0);
+    }
+  }
+}
+
+TEST_CASE("A simulation that keeps replicas sends each frame only what a rank did not need the frame before") {
+  SimulationOptions o;
+  o.k = 4;
+  o.frames = 4;
+  o.rotate_deg = 30.0;
+  o.width = o.height = 120;
+  o.target_cells = 150;
+  o.clusters.clusters_per_chunk = 20;
+  o.true_load = false;
+  o.keep_regions = true;
+  o.models = {Model::kHp1, Model::kJagged};
+  const pvr::TetMesh& mesh = scene();
+  const SimulationSetup setup = prepareSimulation(mesh, o);
+  const auto kept = simulate(mesh, o, setup);
+  o.keep_replicas = false;
+  const auto dropped = simulate(mesh, o, setup);
+  REQUIRE(kept.size() == dropped.size());
+  std::map<Model, ClusterRanks> last_cover;
+  std::int64_t sum_kept = 0, sum_dropped = 0;
+  for (size_t i = 0; i < kept.size(); ++i) {
+    const SimulationRecord& r = kept[i];
+    CAPTURE(r.frame);
+    CAPTURE(modelName(r.model));
+    pvr::ViewAngles view = o.view;
+    view.azimuth += r.frame * o.rotate_deg;
+    const Workload w = computeWorkload(mesh, setup.clustering, pvr::Camera::fitted(mesh.bounds(), 120, 120, view),
+                                       WorkloadScheme::kInsideOutside);
+    const ClusterRanks cover = clusterCoverage(w, r.pixel_rank, o.k);
+    std::int64_t expected = 0;
+    for (ClusterId c = 0; c < setup.clustering.numClusters(); ++c) {
+      for (Rank p : cover.of(c)) {
+        bool held = p == setup.owner[c];
+        if (last_cover.count(r.model)) {
+          const auto before = last_cover[r.model].of(c);
+          held = held || std::find(before.begin(), before.end(), p) != before.end();
+        }
+        if (!held) expected += setup.clustering.clusters[c].bytes;
+      }
+    }
+    CHECK(r.tvoc_bytes == expected);
+    if (r.model == Model::kHp1) CHECK(r.km1 == r.tvoc_bytes);
+    last_cover[r.model] = cover;
+    if (r.frame > 0) {
+      sum_kept += r.tvoc_bytes;
+      sum_dropped += dropped[i].tvoc_bytes;
+    }
+  }
+  // A 30-degree turn leaves most of each region's clusters where they were.
+  CHECK(sum_kept < sum_dropped / 2);
+}
+
 TEST_CASE("Every cluster covering a screen cell is sent to that cell's processor") {
   const Rank k = 6;
   const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, 20);
   for (Model model : {Model::kHp1, Model::kHp2, Model::kJagged}) {
     CAPTURE(modelName(model));
-    const ScreenAssignment a = model == Model::kHp1   ? runHp1(f.rh, f.owner, k, {})
-                               : model == Model::kHp2 ? runHp2(f.rh, f.owner, k, {})
-                                                      : runJagged(f.workload, f.clustering, f.owner, k);
-    const auto plan = migrationPlan(clusterCoverage(f.workload, a.pixel_rank, k), f.owner);
+    const ScreenAssignment a = model == Model::kHp1   ? runHp1(f.rh, holdersFromOwners(f.owner), k, {})
+                               : model == Model::kHp2 ? runHp2(f.rh, holdersFromOwners(f.owner), k, {})
+                                                      : runJagged(f.workload, f.clustering, holdersFromOwners(f.owner), k);
+    const auto plan = migrationPlan(clusterCoverage(f.workload, a.pixel_rank, k), holdersFromOwners(f.owner));
     int missing = 0;
     for (ClusterId c = 0; c < f.clustering.numClusters(); ++c) {
       const auto to = plan.of(c);
@@ -257,7 +359,7 @@ TEST_CASE("Jagged partitioning gives K regions with balanced load") {
   for (Rank k : {4, 12}) {
     CAPTURE(k);
     const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 256, 10);
-    const ScreenAssignment a = runJagged(f.workload, f.clustering, f.owner, k);
+    const ScreenAssignment a = runJagged(f.workload, f.clustering, holdersFromOwners(f.owner), k);
     std::set<Rank> ranks(a.pixel_rank.begin(), a.pixel_rank.end());
     CHECK(ranks.size() == static_cast<size_t>(k));
     CHECK(*ranks.begin() == 0);
@@ -321,19 +423,19 @@ TEST_CASE("Warm-started one-phase TVoC is at most the two-phase TVoC at equal ep
   for (Rank k : {4, 8}) {
     CAPTURE(k);
     const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, 20);
-    const ScreenAssignment two = runHp2(f.rh, f.owner, k, {});
-    const ScreenAssignment jag = runJagged(f.workload, f.clustering, f.owner, k);
+    const ScreenAssignment two = runHp2(f.rh, holdersFromOwners(f.owner), k, {});
+    const ScreenAssignment jag = runJagged(f.workload, f.clustering, holdersFromOwners(f.owner), k);
     const std::vector<std::vector<Rank>> starts{two.cell_rank,
                                                 snapToGrid(f.grid, jag.pixel_rank, f.workload.pixel_load, k)};
-    const ScreenAssignment one = runHp1(f.rh, f.owner, k, {}, starts);
+    const ScreenAssignment one = runHp1(f.rh, holdersFromOwners(f.owner), k, {}, starts);
     auto tvoc = [&](const ScreenAssignment& a) {
-      return totalVolumeOfCommunication(migrationPlan(clusterCoverage(f.workload, a.pixel_rank, k), f.owner),
+      return totalVolumeOfCommunication(migrationPlan(clusterCoverage(f.workload, a.pixel_rank, k), holdersFromOwners(f.owner)),
                                         f.clustering);
     };
     CHECK(one.km1 == tvoc(one));
     CHECK(tvoc(one) <= tvoc(two));
     // both within the same balance bound on the hypergraph's integer loads
-    const hgp::Hypergraph hg = toOnePhaseHypergraph(f.rh, f.owner, k);
+    const hgp::Hypergraph hg = toOnePhaseHypergraph(f.rh, holdersFromOwners(f.owner), k);
     std::vector<hgp::PartId> parts(hg.numVertices());
     for (hgp::VertexId v = 0; v < f.rh.numScreenVertices(); ++v) parts[v] = one.cell_rank[f.rh.vertex_cell[v]];
     for (Rank p = 0; p < k; ++p) parts[f.rh.numScreenVertices() + p] = p;
@@ -344,7 +446,7 @@ TEST_CASE("Warm-started one-phase TVoC is at most the two-phase TVoC at equal ep
 TEST_CASE("Jagged-grid cuts only on screen-grid lines") {
   const Rank k = 6;
   const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, 10);
-  const ScreenAssignment a = runJagged(f.workload, f.clustering, f.owner, k, f.grid.g);
+  const ScreenAssignment a = runJagged(f.workload, f.clustering, holdersFromOwners(f.owner), k, f.grid.g);
   CHECK(a.model == Model::kJaggedGrid);
   for (int y = 0; y < 200; ++y)
     for (int x = 1; x < 200; ++x)
@@ -377,10 +479,10 @@ TEST_CASE("Cluster data holds local nodes and cells, the neighbour cluster of ev
 TEST_CASE("Fitting an assignment to unequal speeds gives each rank its share and keeps km1 the volume") {
   const Rank k = 3;
   const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 240, 20);
-  const ScreenAssignment a = runHp1(f.rh, f.owner, k, {});
+  const ScreenAssignment a = runHp1(f.rh, holdersFromOwners(f.owner), k, {});
   const std::vector<double> speeds = {1.0, 3.0, 2.0};
   ModelOptions options;
-  const ScreenAssignment fit = fitToSpeeds(f.rh, f.owner, k, a, speeds, options);
+  const ScreenAssignment fit = fitToSpeeds(f.rh, holdersFromOwners(f.owner), k, a, speeds, options);
   // Loads by screen-cell weight, as the partitioner sees them.
   std::vector<double> load(k, 0.0);
   double total = 0.0;
@@ -393,7 +495,7 @@ TEST_CASE("Fitting an assignment to unequal speeds gives each rank its share and
     CHECK(load[p] <= (1.0 + options.epsilon) * total * speeds[p] / 6.0 + 1.0);
     CHECK(load[p] >= 0.8 * total * speeds[p] / 6.0);  // and not starved either
   }
-  const auto plan = migrationPlan(clusterCoverage(f.workload, fit.pixel_rank, k), f.owner);
+  const auto plan = migrationPlan(clusterCoverage(f.workload, fit.pixel_rank, k), holdersFromOwners(f.owner));
   CHECK(fit.km1 == totalVolumeOfCommunication(plan, f.clustering));
-  CHECK_THROWS_AS(fitToSpeeds(f.rh, f.owner, k, a, std::vector<double>{1.0, 0.0, 1.0}, options), std::invalid_argument);
+  CHECK_THROWS_AS(fitToSpeeds(f.rh, holdersFromOwners(f.owner), k, a, std::vector<double>{1.0, 0.0, 1.0}, options), std::invalid_argument);
 }
