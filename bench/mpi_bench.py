@@ -16,7 +16,10 @@
 #   3. speedup and efficiency (table 7.8) for the rank counts given;
 #   4. accuracy: the -n K image against the -n 1 image (bitwise?) and the midpoint image against
 #      a converged exact-integrator reference (RMSE over RGBA);
-#   5. LI and TVoC for larger K, simulated in one process (`pvr --simulate K`).
+#   5. LI and TVoC for larger K, simulated in one process (`pvr --simulate K`), with replicas kept
+#      (the default) and dropped (the thesis's model).
+# Before part 1 the two cores' speeds are measured (the shared VM's vCPUs have differed by up to
+# 1.5x), and after it the frame time at ParaView's own view (+z), each frame after a full remap.
 # Standard library only.
 #
 #   bench/mpi_bench.py [--ranks 1,2,2a] [--sizes 800,1200] [--runs 3] [--frames 6] [--simulate 8,16,24]
@@ -58,11 +61,14 @@ def rank_count(spec):
     return int(str(spec).rstrip("a"))
 
 
-def run_pvr(a, ranks, data, size, extra):
+def run_pvr(a, ranks, data, size, extra, view="0,0"):
     if str(ranks).endswith("a"):
         extra = extra + ["--adapt-speed"]
-    cmd = [a.mpiexec, "-n", str(rank_count(ranks)), a.pvr] + mesh_args(a.shared, data) + [
-        "--size", f"{size}x{size}", "--view", "0,0", "--integrator", a.integrator, "--json"] + extra
+    # Ranks of a pipeline are bound one per core, so that the speed --adapt-speed learns of a rank
+    # stays the speed of its core; -n 1 is left to the scheduler, as a user would run it.
+    bind = ["-bind-to", a.bind] if rank_count(ranks) > 1 and a.bind != "none" else []
+    cmd = [a.mpiexec] + bind + ["-n", str(rank_count(ranks)), a.pvr] + mesh_args(a.shared, data) + [
+        "--size", f"{size}x{size}", "--view", view, "--integrator", a.integrator, "--json"] + extra
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     return [json.loads(line) for line in out.splitlines() if line.startswith("{")]
 
@@ -102,6 +108,7 @@ def main():
     p.add_argument("--integrator", default="midpoint")
     p.add_argument("--model", default="hp1")
     p.add_argument("--simulate", default="8,16,24", help="K values for part 5; empty to skip")
+    p.add_argument("--bind", default="core", help="mpiexec -bind-to for the pipeline runs (none: no binding)")
     a = p.parse_args()
     if not os.path.exists(os.path.join(a.shared, "datasets", "plot3d")):
         print(f"skip: no data sets under {a.shared}/datasets/plot3d")
@@ -110,6 +117,23 @@ def main():
     sizes = [int(s) for s in a.sizes.split(",")]
     reference = paraview_two_process(a.shared)
     rotation = ["--frames", str(a.frames), "--rotate", "30", "--model", a.model]
+
+    print("## 0. The cores: the sequential renderer pinned to each (taskset), Blunt Fin 800x800, view 0,0, "
+          f"{a.runs} alternated runs, median render time [s]")
+    pinned = {}
+    for _ in range(a.runs):
+        for core in (0, 1):
+            cmd = ["taskset", "-c", str(core), a.pvr] + mesh_args(a.shared, "bluntfin") + [
+                "--size", "800x800", "--view", "0,0", "--integrator", a.integrator, "--json"]
+            out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+            pinned.setdefault(core, []).append(json.loads(out.splitlines()[0])["time_s"])
+    core_time = {c: statistics.median(v) for c, v in pinned.items()}
+    slow, fast = max(core_time.values()), min(core_time.values())
+    # Two ranks splitting by speed finish together after 1 / (1/fast + 1/slow); against one rank on
+    # the fast core that is this ratio (0.5 on equal cores), before any remap or gather cost.
+    best = (1.0 / (1.0 / fast + 1.0 / slow)) / fast
+    print(f"core 0: {core_time[0]:.3f}  core 1: {core_time[1]:.3f}  slow/fast {slow / fast:.2f}; "
+          f"the best -n 2 / -n 1 ratio these cores allow: {best:.2f} (vs -n 1 on the fast core)\n")
 
     results = {}  # (name, size, ranks) -> list of frame records (first frame of each run dropped)
     for name, data in DATA.items():
@@ -133,6 +157,26 @@ def main():
             ratios = " ".join(f"{med[r] / med[ranks[0]]:>9.2f}" for r in ranks[1:])
             pv = f"{reference[name]:.2f}" if size == 800 and name in reference else "-"
             print(f"{name:<20} {size:>4}x{size:<4} " + " ".join(f"{med[r]:>8.3f}" for r in ranks) + f" {ratios} {pv:>12}")
+
+    # ParaView's figure is of one view along +z (REFERENCE.md). Here every +z frame follows a 90-degree
+    # turn, so each one pays a full remap and migration; medians over the +z frames after the first.
+    turns = ";".join(["0,0", "90,0"] * 3 + ["0,0"])
+    pv_view = {}
+    for name, data in DATA.items():
+        for _ in range(a.runs):
+            for r in ranks:
+                if rank_count(r) == 1:
+                    records = run_pvr(a, r, data, 800, [], view=";".join(["0,0"] * 4))
+                else:
+                    records = run_pvr(a, r, data, 800, ["--model", a.model], view=turns)
+                pv_view.setdefault((name, r), []).extend(rec for rec in records[1:] if rec["view"][0] == 0)
+    print(f"\n## 1b. ParaView's view (along +z, 800x800), each -n K frame after a 90-degree turn (full remap), "
+          f"{a.runs} runs, median t_frame [s]")
+    print(f"{'data set':<20} " + " ".join(f"{'-n ' + str(r):>8}" for r in ranks) + f" {'ParaView 2p':>12}")
+    for name in DATA:
+        pv = f"{reference[name]:.2f}" if name in reference else "-"
+        print(f"{name:<20} " + " ".join(f"{statistics.median(x['t_frame'] for x in pv_view[(name, r)]):>8.3f}"
+                                        for r in ranks) + f" {pv:>12}")
 
     print("\n## 2. Dissection (thesis table 7.7): mean over frames [s]; prep = (t_wlc + t_hf + t_hp + t_cm) / t_frame")
     print(f"{'data set':<20} {'image':>9} {'K':>3} " + " ".join(f"{ph:>8}" for ph in PHASES) + f" {'prep':>6}"
@@ -182,18 +226,22 @@ def main():
     if ks:
         print(f"\n## 5. Simulated in one process (pvr --simulate K, 800x800, 4 frames of 30 deg, SCA, inside-outside):"
               " mean li_true and TVoC [MB]")
-        print(f"{'data set':<20} {'K':>4} {'hp1 LI':>7} {'hp1 MB':>7} {'jag LI':>7} {'jag MB':>7} {'hp1/jag':>8}")
+        print("  replicas: kept = the default (a rank keeps the last frame's copies), dropped = --drop-replicas "
+              "(the thesis's model, every frame sends from the static owners)")
+        print(f"{'data set':<20} {'K':>4} {'replicas':>8} {'hp1 LI':>7} {'hp1 MB':>7} {'jag LI':>7} {'jag MB':>7}"
+              f" {'hp1/jag':>8}")
         for name, data in DATA.items():
             for k in ks:
-                cmd = [a.pvr] + mesh_args(a.shared, data) + ["--simulate", str(k), "--frames", "4", "--rotate", "30",
-                                                             "--model", "hp1,jagged", "--json"]
-                out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-                recs = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
-                by = {m: [r for r in recs if r["model"] == m] for m in ("hp1", "jagged")}
-                li = {m: statistics.mean(r["li_true"] for r in by[m]) for m in by}
-                mb = {m: statistics.mean(r["tvoc_bytes"] for r in by[m]) / 1e6 for m in by}
-                print(f"{name:<20} {k:>4} {li['hp1']:>7.3f} {mb['hp1']:>7.2f} {li['jagged']:>7.3f} {mb['jagged']:>7.2f}"
-                      f" {mb['hp1'] / mb['jagged']:>8.2f}")
+                for mode, flag in (("kept", []), ("dropped", ["--drop-replicas"])):
+                    cmd = [a.pvr] + mesh_args(a.shared, data) + ["--simulate", str(k), "--frames", "4", "--rotate",
+                                                                 "30", "--model", "hp1,jagged", "--json"] + flag
+                    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+                    recs = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+                    by = {m: [r for r in recs if r["model"] == m] for m in ("hp1", "jagged")}
+                    li = {m: statistics.mean(r["li_true"] for r in by[m]) for m in by}
+                    mb = {m: statistics.mean(r["tvoc_bytes"] for r in by[m]) / 1e6 for m in by}
+                    print(f"{name:<20} {k:>4} {mode:>8} {li['hp1']:>7.3f} {mb['hp1']:>7.2f} {li['jagged']:>7.3f}"
+                          f" {mb['jagged']:>7.2f} {mb['hp1'] / mb['jagged']:>8.2f}")
 
 
 if __name__ == "__main__":

@@ -19,7 +19,11 @@
 //     same assignment; a hash of it is compared so a disagreement fails loudly), or with
 //     `portfolio` a different seed per rank and the lowest TVoC broadcast;
 //  4. cluster migration (t_cm): the plan from remap::migrationPlan, exactly, by one
-//     MPI_Alltoallv of packets; receivers glue what they hold into a LocalVolume;
+//     MPI_Alltoallv of packets from the static owners; receivers glue what they hold into a
+//     LocalVolume. With keep_replicas (default) a rank keeps the copies the last frame sent it, so
+//     the plan (and the models, which see every holder) leaves out what a rank already has, and
+//     drops the copies its new region no longer covers: a rank holds its own clusters plus at
+//     most the replicas of one frame;
 //  5. local rendering (t_lr) of the rank's pixels from that volume, gathered at rank 0.
 // Steps 1-4 are skipped when K = 1 (one rank renders everything from its clusters) and when the
 // view equals the previous frame's (the assignment and the replicas stay).

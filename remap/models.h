@@ -11,6 +11,11 @@
 //    it is off by default because it never won on the data sets: the K processor vertices (hubs
 //    pinned to ~C nets all over the screen) make the partitioner's screen cut 10-17% worse. It
 //    stays a one-phase solution: the objective optimized and reported is the migration volume.
+//    `holders` (metrics.h) says who holds each cluster when the frame starts: the static owners,
+//    or with replicas kept also the ranks the last frame sent it to; processor p is pinned to the
+//    nets of every cluster it holds, and km1 is reported less the constant the extra holders add
+//    (remap_hypergraph.h holderOffset), so that it still equals TVoC. The two-phase matching and
+//    jagged's weigh W(i, j) over every cluster i holds.
 //  * hp2 (two-phase, §5.1.1): partition the screen vertices alone, then match parts to processors
 //    by maximum-weight bipartite matching (matching.h).
 //  * jagged (§5.3): K = p × q with p the largest divisor of K not above √K; p horizontal stripes of
@@ -75,7 +80,9 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
                            Rank k, int granularity = 1);
 
 // hp1 as --simulate and the MPI pipeline run it: warm-started from the two-phase solution and the
-// grid-snapped jagged one (computed by the caller with the same options), charged their time.
+// grid-snapped jagged one (computed by the caller with the same options and holders), charged their
+// time; and, given the last frame's pixel → rank image (same size), from the last frame's regions,
+// where the kept replicas are.
 ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, const ClusterRanks& holders, Rank k,
                             const ModelOptions& options, const ScreenAssignment& two_phase,
                             const ScreenAssignment& jagged, std::span<const Rank> previous_pixels = {});

@@ -194,53 +194,61 @@ bool boundaryIsConvex(const TetMesh& mesh) {
 
 void EntryTable::build(const ProjectedMesh& pm, std::span<const std::uint8_t> mask, bool convex) {
   const std::int64_t pixels = static_cast<std::int64_t>(pm.camera().width()) * pm.camera().height();
-  _count = 0;
-  // One slot per pixel first, whether or not the boundary is convex: many non-convex meshes
-  // (Blunt Fin, or the Combustion chamber within boundaryIsConvex's tolerance) still give no pixel
-  // two entries in a given view, and the dense table costs a fraction of the general one. A
-  // second hit in a pixel stops the scan and falls through to the general table (for a mesh
-  // that was called convex that is the tolerance of boundaryIsConvex at work).
+  // One scan into one slot per pixel. Many non-convex meshes (Blunt Fin, or the Combustion chamber
+  // within boundaryIsConvex's tolerance) give only a few pixels two or more entries in a view;
+  // those pixels move their hits to a side list, sorted by depth afterwards, and the slot points
+  // there. (A second full scan into a general table, as this once did, cost a tenth of a frame.)
   (void)convex;
-  {
-    _dense = true;
-    _packed.assign(pixels, -1);
-    _hits.clear();
-    _offsets.clear();
-    bool collision = false;
-    scanBoundaryFaces(pm, mask, [&](std::int64_t pixel, const EntryHit& hit) {
-      if (_packed[pixel] >= 0) {
-        collision = true;
-        return false;
-      }
-      _packed[pixel] = hit.cell * 4 + hit.face;
-      ++_count;
-      return true;
-    });
-    if (!collision) return;
-  }
-  _dense = false;
+  constexpr std::int32_t kNone = -1, kCollecting = -2;
+  _packed.assign(pixels, kNone);
   _count = 0;
-  _packed.clear();
-  _packed.shrink_to_fit();
-  std::vector<std::pair<std::int64_t, EntryHit>> raw;
+  std::vector<std::pair<std::int64_t, EntryHit>> multi;
+  const Camera& cam = pm.camera();
   scanBoundaryFaces(pm, mask, [&](std::int64_t pixel, const EntryHit& hit) {
-    raw.emplace_back(pixel, hit);
+    ++_count;
+    std::int32_t& slot = _packed[pixel];
+    if (slot == kNone) {
+      slot = hit.cell * 4 + hit.face;
+    } else {
+      if (slot >= 0) {
+        // The first hit kept no depth: recompute it exactly as the scan did.
+        const EntryHit first{slot >> 2, static_cast<FaceId>(slot & 3), 0.0};
+        const ScreenPoint q = cam.pixelCenter(static_cast<int>(pixel % cam.width()), static_cast<int>(pixel / cam.width()));
+        multi.emplace_back(pixel, EntryHit{first.cell, first.face, entryDepth(pm, q, first)});
+        slot = kCollecting;
+      }
+      multi.emplace_back(pixel, hit);
+    }
     return true;
   });
-  _count = static_cast<std::int64_t>(raw.size());
-  // Counting sort by pixel, then by depth within a pixel.
-  _offsets.assign(pixels + 1, 0);
-  for (const auto& r : raw) ++_offsets[r.first + 1];
-  for (std::int64_t p = 0; p < pixels; ++p) _offsets[p + 1] += _offsets[p];
-  _hits.assign(raw.size(), EntryHit{});
-  std::vector<std::int64_t> fill(_offsets.begin(), _offsets.end() - 1);
-  for (const auto& r : raw) _hits[fill[r.first]++] = r.second;
-  for (std::int64_t p = 0; p < pixels; ++p) {
-    if (_offsets[p + 1] - _offsets[p] > 1) {
-      std::sort(_hits.begin() + _offsets[p], _hits.begin() + _offsets[p + 1],
-                [](const EntryHit& a, const EntryHit& b) { return a.t < b.t; });
-    }
+  // By pixel, then front to back (ties by cell and face, so the order never depends on the sort).
+  std::sort(multi.begin(), multi.end(), [](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    if (a.second.t != b.second.t) return a.second.t < b.second.t;
+    return a.second.cell != b.second.cell ? a.second.cell < b.second.cell : a.second.face < b.second.face;
+  });
+  _hits.clear();
+  _offsets.assign(1, 0);
+  for (size_t i = 0; i < multi.size(); ++i) {
+    if (i > 0 && multi[i].first != multi[i - 1].first) _offsets.push_back(static_cast<std::int64_t>(_hits.size()));
+    if (i == 0 || multi[i].first != multi[i - 1].first)
+      _packed[multi[i].first] = kFirstList - static_cast<std::int32_t>(_offsets.size() - 1);
+    _hits.push_back(multi[i].second);
   }
+  if (!multi.empty()) _offsets.push_back(static_cast<std::int64_t>(_hits.size()));
+}
+
+double entryDepth(const ProjectedMesh& pm, ScreenPoint q, const EntryHit& entry) {
+  const auto fn = pm.mesh().faceNodes(entry.cell, entry.face);
+  const std::uint8_t* inverted = pm.inverted();
+  const bool flip = inverted && inverted[entry.cell];
+  const ProjectedNode& a = pm.node(fn[0]);
+  const ProjectedNode& b = pm.node(fn[flip ? 2 : 1]);
+  const ProjectedNode& c = pm.node(fn[flip ? 1 : 2]);
+  double t, s;
+  interpolate(a, b, c, orient2dValue(b.u, b.v, c.u, c.v, q.u, q.v), orient2dValue(c.u, c.v, a.u, a.v, q.u, q.v),
+              orient2dValue(a.u, a.v, b.u, b.v, q.u, q.v), &t, &s);
+  return t;
 }
 
 // ---- the walk ------------------------------------------------------------------------------

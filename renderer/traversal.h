@@ -11,9 +11,8 @@
 //  2. EntryTable: the front-facing boundary faces are scan-converted; each pixel whose ray
 //     centre falls inside one gets an EntryHit (cell, face, t). A non-convex mesh can give a pixel
 //     several hits, kept sorted by t: the ray leaves and re-enters and every entry starts a walk.
-//     A dense one-slot-per-pixel table is tried first (always right when the boundary is convex,
-//     boundaryIsConvex, and often for non-convex meshes in a given view); a pixel with a second hit
-//     stops it and the general table is built instead.
+//     One slot per pixel holds a single hit (all a convex boundary ever gives, and most pixels of
+//     a non-convex one); the few pixels with several point into a side list.
 //  3. CellWalker, the iterator the integrator consumes: from the entry face it yields one Segment
 //     (cell, t_in, t_out, s_in, s_out) per cell, crossing to neighbor(c, f) through
 //     neighborFace(c, f). Each cell costs one exit-face test: the entry face is known, only the
@@ -107,28 +106,33 @@ class EntryHits {
 class EntryTable {
  public:
   // mask: width * height bytes of the camera's image, non-zero for the pixels to render.
-  // convex (boundaryIsConvex) no longer changes what is built: the dense table is tried for every
-  // mesh and given up at the first pixel with two entries.
+  // convex (boundaryIsConvex) no longer changes what is built: one slot per pixel for every mesh,
+  // and a side list for the pixels with several entries.
   void build(const ProjectedMesh& projected, std::span<const std::uint8_t> mask, bool convex);
-  // The dense table keeps cell * 4 + face only (a quarter of the memory, which a frame pays for in
-  // page faults); its hits have t = 0, as CellWalker recomputes t and s at the entry anyway.
+  // A pixel with one hit keeps cell * 4 + face only (a quarter of the memory of a full hit, which
+  // a frame pays for in page faults); its hit has t = 0, as CellWalker recomputes t and s at the
+  // entry anyway. A pixel with several holds -3 - i, i its list in the side table, in depth order.
   EntryHits at(std::int64_t pixel) const {
-    if (_dense) {
-      const std::int32_t packed = _packed[pixel];
-      return packed < 0 ? EntryHits() : EntryHits(EntryHit{packed >> 2, static_cast<FaceId>(packed & 3), 0.0});
-    }
-    return {_hits.data() + _offsets[pixel], static_cast<size_t>(_offsets[pixel + 1] - _offsets[pixel])};
+    const std::int32_t packed = _packed[pixel];
+    if (packed >= 0) [[likely]]
+      return EntryHits(EntryHit{packed >> 2, static_cast<FaceId>(packed & 3), 0.0});
+    if (packed == -1) return EntryHits();
+    const std::int64_t list = kFirstList - packed;
+    return {_hits.data() + _offsets[list], static_cast<size_t>(_offsets[list + 1] - _offsets[list])};
   }
-  bool dense() const { return _dense; }
   std::int64_t hits() const { return _count; }
+  std::int64_t pixelsWithSeveral() const { return static_cast<std::int64_t>(_offsets.size()) - 1; }
 
  private:
-  bool _dense = false;
+  static constexpr std::int32_t kFirstList = -3;  // -1: no hit; -2: marks a pixel while building
   std::int64_t _count = 0;
-  std::vector<std::int32_t> _packed;  // dense table: cell * 4 + face, -1 for none
-  std::vector<EntryHit> _hits;
-  std::vector<std::int64_t> _offsets;  // general table: hits of pixel p are [_offsets[p], _offsets[p+1])
+  std::vector<std::int32_t> _packed;   // per pixel: cell * 4 + face, -1 for none, kFirstList - i for list i
+  std::vector<EntryHit> _hits;         // the lists of the pixels with several hits, each by depth
+  std::vector<std::int64_t> _offsets;  // list i is [_offsets[i], _offsets[i + 1])
 };
+
+// t at the ray through q where it crosses the given boundary face (as the entry scan computes it).
+double entryDepth(const ProjectedMesh& projected, ScreenPoint q, const EntryHit& entry);
 
 class CellWalker {
  public:

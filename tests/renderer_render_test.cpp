@@ -341,6 +341,22 @@ TEST_CASE("The cell walk agrees with the brute-force locator on the default scen
   std::vector<std::uint8_t> mask(24 * 24, 1);
   EntryTable entries;
   entries.build(projected, mask, false);
+  // The scene is not convex: some rays enter twice, and their hits come front to back, each at
+  // the depth of its face.
+  REQUIRE(entries.pixelsWithSeveral() > 0);
+  int several = 0;
+  for (int y = 0; y < 24; ++y) {
+    for (int x = 0; x < 24; ++x) {
+      const EntryHits hits = entries.at(y * 24 + x);
+      if (hits.size() < 2) continue;
+      ++several;
+      for (const EntryHit* h = hits.begin(); h != hits.end(); ++h) {
+        CHECK(h->t == entryDepth(projected, camera.pixelCenter(x, y), *h));
+        if (h != hits.begin()) CHECK((h - 1)->t <= h->t);
+      }
+    }
+  }
+  CHECK(several == entries.pixelsWithSeveral());
   int compared = 0;
   for (int y = 0; y < 24; ++y) {
     for (int x = 0; x < 24; ++x) {
