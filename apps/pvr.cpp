@@ -301,12 +301,14 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   // A property of the mesh, not of the view: decided once, outside the timed render calls.
   const bool convex = pvr::boundaryIsConvex(mesh);
   if (s.error_report) return errorReport(s, mesh, mesh_name, tf, convex);
+  const std::vector<std::uint8_t> inverted = pvr::invertedCells(mesh);
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
     const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), s.width, s.height, s.views[frame]);
     pvr::RenderOptions options;
     options.integrator = s.integrator;
     options.ert = s.ert;
     options.convex = convex;
+    options.inverted = std::span<const std::uint8_t>(inverted);
     options.count_intersections = s.counts.has_value();
     const auto start = std::chrono::steady_clock::now();
     const pvr::RenderResult result =
