@@ -119,15 +119,16 @@ std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel
   // Per cell and rank: (load, pixels); k is small next to the pixel count of a cell.
   std::vector<double> load(static_cast<size_t>(grid.numCells()) * k, 0.0);
   std::vector<std::int32_t> pixels(load.size(), 0);
-  for (int y = 0; y < grid.height; ++y) {
-    for (int x = 0; x < grid.width; ++x) {
-      const size_t i = static_cast<size_t>(y) * grid.width + x;
-      if (pixel_rank[i] == kNoRank) continue;
-      const size_t slot = static_cast<size_t>(grid.cellOf(x, y)) * k + pixel_rank[i];
-      load[slot] += pixel_load[i];
+  forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
+    const size_t row = static_cast<size_t>(y) * grid.width;
+    for (int x = x0; x < x1; ++x) {
+      const Rank r = pixel_rank[row + x];
+      if (r == kNoRank) continue;
+      const size_t slot = static_cast<size_t>(cell) * k + r;
+      load[slot] += pixel_load[row + x];
       ++pixels[slot];
     }
-  }
+  });
   std::vector<Rank> cell_rank(grid.numCells(), kNoRank);
   for (ScreenCellId s = 0; s < grid.numCells(); ++s) {
     for (Rank r = 0; r < k; ++r) {
@@ -245,8 +246,10 @@ std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> 
     throw std::invalid_argument("pixelsFromCells: " + std::to_string(cell_rank.size()) + " ranks for " +
                                 std::to_string(grid.numCells()) + " screen cells");
   std::vector<Rank> pixel_rank(static_cast<size_t>(grid.width) * grid.height, kNoRank);
-  for (int y = 0; y < grid.height; ++y)
-    for (int x = 0; x < grid.width; ++x) pixel_rank[static_cast<size_t>(y) * grid.width + x] = cell_rank[grid.cellOf(x, y)];
+  forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
+    Rank* row = pixel_rank.data() + static_cast<size_t>(y) * grid.width;
+    std::fill(row + x0, row + x1, cell_rank[cell]);
+  });
   return pixel_rank;
 }
 

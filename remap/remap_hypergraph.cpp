@@ -20,15 +20,15 @@ RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid&
   // ---- vertices: loaded screen cells ----
   std::vector<double> cell_load(grid.numCells(), 0.0);
   std::vector<char> loaded(grid.numCells(), 0);
-  for (int y = 0; y < grid.height; ++y) {
-    for (int x = 0; x < grid.width; ++x) {
-      const double l = workload.pixel_load[static_cast<size_t>(y) * grid.width + x];
-      if (l > 0.0) {
-        cell_load[grid.cellOf(x, y)] += l;
-        loaded[grid.cellOf(x, y)] = 1;
+  forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
+    const double* row = workload.pixel_load.data() + static_cast<size_t>(y) * grid.width;
+    for (int x = x0; x < x1; ++x) {
+      if (row[x] > 0.0) {
+        cell_load[cell] += row[x];
+        loaded[cell] = 1;
       }
     }
-  }
+  });
   rh.cell_vertex.assign(grid.numCells(), hgp::kInvalidVertex);
   for (ScreenCellId s = 0; s < grid.numCells(); ++s) {
     if (!loaded[s]) continue;

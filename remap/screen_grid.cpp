@@ -35,11 +35,16 @@ std::int64_t loadedPixels(std::span<const double> pixel_load) {
 
 ScreenCellId loadedCells(const ScreenGrid& grid, std::span<const double> pixel_load) {
   std::vector<char> loaded(grid.numCells(), 0);
-  for (int y = 0; y < grid.height; ++y) {
+  forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
+    if (loaded[cell]) return;
     const double* row = pixel_load.data() + static_cast<size_t>(y) * grid.width;
-    for (int x = 0; x < grid.width; ++x)
-      if (row[x] > 0.0) loaded[grid.cellOf(x, y)] = 1;
-  }
+    for (int x = x0; x < x1; ++x) {
+      if (row[x] > 0.0) {
+        loaded[cell] = 1;
+        return;
+      }
+    }
+  });
   ScreenCellId n = 0;
   for (char l : loaded) n += l;
   return n;

@@ -33,6 +33,17 @@ struct ScreenGrid {
   ScreenCellId cellOf(int x, int y) const { return (y / g) * cols + x / g; }
 };
 
+// Calls f(y, x0, x1, cell) for each run [x0, x1) of row y that lies in one screen cell, rows top
+// to bottom and runs left to right: the per-pixel loops of the remap visit pixels in the same
+// order as two nested x, y loops would, without two divisions per pixel (cellOf).
+template <class F>
+void forEachCellRun(const ScreenGrid& grid, F&& f) {
+  for (int y = 0; y < grid.height; ++y) {
+    const ScreenCellId base = (y / grid.g) * grid.cols;
+    for (int c = 0, x0 = 0; c < grid.cols; ++c, x0 += grid.g) f(y, x0, x0 + grid.g < grid.width ? x0 + grid.g : grid.width, base + c);
+  }
+}
+
 // Loaded pixels: pixel_load[y·width + x] > 0.
 std::int64_t loadedPixels(std::span<const double> pixel_load);
 // Screen cells holding at least one loaded pixel.
