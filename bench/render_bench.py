@@ -5,14 +5,16 @@
 # Render benchmark for the issue's targets (python3 standard library only): runs `pvr --json`
 # several times per setting on Blunt Fin and Combustion chamber at 800x800 and 1200x1200, one core,
 # and prints per setting the median render time, samples (sum of I_xy) and steps per second, and
-# the ratio to the reference times of datasets/REFERENCE.md, which is parsed at run time:
+# the ratio to the reference times of datasets/REFERENCE.md, which is parsed at run time. Views
+# follow that file: VTK's time is the median over three views (along +z, along +y, an oblique one,
+# here 0,0; 0,90; 30,30 by default), ParaView's is of the +z view alone:
 #   * vtk: VTK's software ray caster, 1 thread, same data set and image size (target for exact: <= 1/3)
 #   * pv:  ParaView's projected tetra at 800x800 (target for midpoint: < 1)
 # Several binaries (--pvr A --pvr B) are run interleaved, run by run, so that a before/after
 # comparison sees the same machine load. Timing on a shared machine is noisy: take the medians.
 #
 #   bench/render_bench.py [--pvr BUILD/apps/pvr ...] [--runs 5] [--sizes 800x800,1200x1200]
-#                         [--integrators midpoint,exact] [--datasets bluntfin,comb] [--csv FILE]
+#                         [--integrators midpoint,exact] [--datasets bluntfin,comb] [--views "0,0;0,90;30,30"] [--csv FILE]
 import argparse
 import csv
 import json
@@ -49,13 +51,15 @@ def parse_reference(path):
     return vtk, paraview
 
 
-def run_once(pvr, shared, dataset, size, integrator):
+def run_once(pvr, shared, dataset, size, integrator, views):
+    """One process: a warm-up frame at the first view, then one frame per view; {view: frame record}."""
     _, xyz, q = DATASETS[dataset]
     d = os.path.join(shared, "datasets", "plot3d")
     cmd = [pvr, "--mesh", os.path.join(d, xyz), "--q", os.path.join(d, q), "--size", size,
-           "--integrator", integrator, "--json"]
+           "--integrator", integrator, "--view", ";".join([views[0]] + views), "--json"]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    return json.loads(out.strip().splitlines()[-1])
+    frames = [json.loads(line) for line in out.strip().splitlines() if line.startswith("{")]
+    return dict(zip(views, frames[1:]))
 
 
 def main():
@@ -66,9 +70,13 @@ def main():
     ap.add_argument("--sizes", default="800x800,1200x1200")
     ap.add_argument("--integrators", default="midpoint,exact")
     ap.add_argument("--datasets", default="bluntfin,comb")
+    ap.add_argument("--views", default="0,0;0,90;30,30",
+                    help="views as REFERENCE.md measures VTK (along +z, along +y, an oblique one); the first is "
+                         "ParaView's view (its ratio uses that view alone), the VTK ratio the median over all")
     ap.add_argument("--csv", help="also write the table as CSV")
     args = ap.parse_args()
     pvrs = args.pvr or [os.path.join(ROOT, "build", "apps", "pvr")]
+    views = [v for v in args.views.split(";") if v]
     vtk, paraview = parse_reference(os.path.join(args.shared, "datasets", "REFERENCE.md"))
 
     rows = []
@@ -76,24 +84,29 @@ def main():
         name = DATASETS[dataset][0]
         for size in args.sizes.split(","):
             for integrator in args.integrators.split(","):
-                frames = {p: [] for p in pvrs}
+                runs = {p: [] for p in pvrs}
                 for _ in range(args.runs):
                     for p in pvrs:  # interleaved: every binary sees the same load
-                        frames[p].append(run_once(p, args.shared, dataset, size, integrator))
+                        runs[p].append(run_once(p, args.shared, dataset, size, integrator, views))
                 for p in pvrs:
-                    fs = frames[p]
-                    t = statistics.median(f["time_s"] for f in fs)
+                    # per view the median over runs, then (as REFERENCE.md) the median over the views
+                    per_view = {v: statistics.median(r[v]["time_s"] for r in runs[p]) for v in views}
+                    t = statistics.median(per_view.values())
+                    t_first = per_view[views[0]]
+                    fs = [r[views[0]] for r in runs[p]]
                     samples = fs[0]["samples"]
                     steps = fs[0]["steps"]
                     ref_vtk = vtk.get((name, size))
                     ref_pv = paraview.get(name) if size == "800x800" else None
                     rows.append({
                         "pvr": p, "dataset": name, "size": size, "integrator": integrator, "runs": len(fs),
-                        "median_s": t, "min_s": min(f["time_s"] for f in fs),
+                        "median_s": t, "first_view_s": t_first,
+                        "per_view_s": " ".join(f"{v}:{per_view[v]:.3f}" for v in views),
                         "setup_s": statistics.median(f["setup_s"] for f in fs),
-                        "samples": samples, "samples_per_s": samples / t, "steps_per_s": steps / t,
-                        "lost_rays": max(f["lost_rays"] for f in fs),
-                        "vs_vtk": t / ref_vtk if ref_vtk else None, "vs_paraview": t / ref_pv if ref_pv else None,
+                        "samples": samples, "samples_per_s": samples / t_first, "steps_per_s": steps / t_first,
+                        "lost_rays": max(r[v]["lost_rays"] for r in runs[p] for v in views),
+                        "vs_vtk": t / ref_vtk if ref_vtk else None,
+                        "vs_paraview": t_first / ref_pv if ref_pv else None,
                     })
                     print_row(rows[-1], len(pvrs) > 1)
                     sys.stdout.flush()
@@ -109,14 +122,17 @@ HEADER_PRINTED = []
 
 def print_row(r, show_binary):
     if not HEADER_PRINTED:
-        print(f"{'data set':19s} {'size':9s} {'integrator':10s} {'median s':>8s} {'min s':>7s} {'setup s':>7s} "
-              f"{'samples':>10s} {'Msamples/s':>10s} {'Msteps/s':>8s} {'/VTK':>6s} {'/PV':>6s} lost"
+        print("median s: median over the views of each view's median over runs (VTK's protocol); view 1 s: the "
+              "first view alone (ParaView's); samples and rates at the first view")
+        print(f"{'data set':19s} {'size':9s} {'integrator':10s} {'median s':>8s} {'view 1 s':>8s} {'setup s':>7s} "
+              f"{'samples':>10s} {'Msamples/s':>10s} {'Msteps/s':>8s} {'/VTK':>6s} {'/PV':>6s} lost  per view"
               + ("  binary" if show_binary else ""))
         HEADER_PRINTED.append(True)
     fmt = lambda x: f"{x:6.2f}" if x is not None else "     -"
-    print(f"{r['dataset']:19s} {r['size']:9s} {r['integrator']:10s} {r['median_s']:8.3f} {r['min_s']:7.3f} "
+    print(f"{r['dataset']:19s} {r['size']:9s} {r['integrator']:10s} {r['median_s']:8.3f} {r['first_view_s']:8.3f} "
           f"{r['setup_s']:7.3f} {r['samples']:10d} {r['samples_per_s'] / 1e6:10.2f} {r['steps_per_s'] / 1e6:8.2f} "
-          f"{fmt(r['vs_vtk'])} {fmt(r['vs_paraview'])} {r['lost_rays']}" + (f"  {r['pvr']}" if show_binary else ""))
+          f"{fmt(r['vs_vtk'])} {fmt(r['vs_paraview'])} {r['lost_rays']:4d}  {r['per_view_s']}"
+          + (f"  {r['pvr']}" if show_binary else ""))
 
 
 if __name__ == "__main__":
