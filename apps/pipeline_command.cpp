@@ -47,6 +47,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");
   o.keep_replicas = flags.keep_replicas;
+  o.align_grid = flags.align_grid;
   if (session.isRoot() && mesh->numCells() < session.size())
     throw cli::UsageError("mpirun -np " + std::to_string(session.size()) + ": " + mesh_name + " has " +
                           std::to_string(mesh->numCells()) + " cells, fewer than the ranks; start fewer ranks");

@@ -53,6 +53,9 @@ void addFlags(cli::Parser& parser) {
                    "ranks drop the clusters a frame sent them, so the next frame sends again what it needs (the "
                    "thesis's model; default: a rank keeps the last frame's replicas and receives only what it lacks) "
                    "(--simulate, mpirun)");
+  parser.addSwitch("", "uniform-grid",
+                   "screen cells of g x g pixels only (the thesis's grid; default: jagged's cut lines are added, so "
+                   "that hp1 can start from jagged itself) (--simulate, mpirun)");
   parser.addSwitch("", "no-true-load", "skip the per-frame render that measures li_true (--simulate)");
 }
 
@@ -74,6 +77,7 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models) 
   f.clusters.clusters_per_chunk = static_cast<int>(clusters);
   f.distribution = parseFlag("distribution", args.string("distribution", "sca"), remap::parseDistribution);
   f.keep_replicas = !args.has("drop-replicas");
+  f.align_grid = !args.has("uniform-grid");
   f.model.epsilon = args.real("eps", 0.05);
   if (!(f.model.epsilon >= 0.0 && f.model.epsilon < 10.0)) throw cli::UsageError("--eps: E must be in [0, 10)");
   return f;
@@ -102,6 +106,7 @@ int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& 
 
   o.keep_regions = !regions.empty();
   o.keep_replicas = flags.keep_replicas;
+  o.align_grid = flags.align_grid;
   const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
   auto records = remap::simulate(mesh, o, setup);
   for (remap::SimulationRecord& r : records) {

@@ -30,6 +30,7 @@ struct RemapFlags {
   remap::Distribution distribution = remap::Distribution::kSca;
   remap::ModelOptions model;
   bool keep_replicas = true;  // --drop-replicas turns it off
+  bool align_grid = true;     // --uniform-grid turns it off
 };
 RemapFlags remapFlags(const cli::Args& args, const std::string& default_models);
 bool requested(const cli::Args& args);

@@ -295,7 +295,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     t_wlc = secondsSince(start);
     start = Clock::now();
     const remap::ScreenGrid grid =
-        remap::adaptiveGrid(width, height, workload.pixel_load, _options.target_cells, _options.refine_grid);
+        remap::remapGrid(workload, _size, _options.target_cells, _options.refine_grid, _options.align_grid);
     const remap::RemapHypergraph rh = remap::buildRemapHypergraph(workload, grid, _clustering);
     t_hf = secondsSince(start);
     _last = assign(workload, rh);

@@ -54,6 +54,7 @@ struct PipelineOptions {
   remap::ModelOptions partition;  // epsilon, seed, partitioner knobs
   int target_cells = 450;
   bool refine_grid = true;
+  bool align_grid = true;  // jagged's cut lines in the screen grid (remap::remapGrid)
   bool warm_starts = true;  // hp1 refines hp2's and jagged's solutions too (remap::runHp1Warm)
   bool portfolio = false;
   // Give each rank a share of the load proportional to its speed measured over the last frames

@@ -198,14 +198,9 @@ std::vector<int> cutByLoad(std::span<const double> load, int parts) {
   return cuts;
 }
 
-ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
-                           Rank k, int granularity) {
-  if (granularity < 1) throw std::invalid_argument("runJagged: granularity must be >= 1");
-  ScreenAssignment a;
-  a.model = granularity == 1 ? Model::kJagged : Model::kJaggedGrid;
-  a.k = k;
+JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity) {
+  if (granularity < 1) throw std::invalid_argument("jaggedCuts: granularity must be >= 1");
   const int width = workload.width, height = workload.height;
-  const auto start = std::chrono::steady_clock::now();
   const Rank p = jaggedStripes(k), q = k / p;
   // ---- p stripes of rows, then q pieces of columns per stripe ----
   // Loads of bands of `granularity` rows (columns); cuts are made in bands, then scaled to pixels.
@@ -217,16 +212,41 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
   std::vector<double> row_load(bands_y, 0.0);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) row_load[y / granularity] += workload.pixel_load[static_cast<size_t>(y) * width + x];
-  const std::vector<int> row_cuts = toPixels(cutByLoad(row_load, p), height);
-  std::vector<Rank> pixel_part(static_cast<size_t>(width) * height, kNoRank);
+  JaggedCuts cuts;
+  cuts.rows = toPixels(cutByLoad(row_load, p), height);
   std::vector<double> col_load(bands_x);
   for (Rank s = 0; s < p; ++s) {
     std::fill(col_load.begin(), col_load.end(), 0.0);
-    for (int y = row_cuts[s]; y < row_cuts[s + 1]; ++y)
+    for (int y = cuts.rows[s]; y < cuts.rows[s + 1]; ++y)
       for (int x = 0; x < width; ++x) col_load[x / granularity] += workload.pixel_load[static_cast<size_t>(y) * width + x];
-    const std::vector<int> col_cuts = toPixels(cutByLoad(col_load, q), width);
+    cuts.cols.push_back(toPixels(cutByLoad(col_load, q), width));
+  }
+  return cuts;
+}
+
+ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align) {
+  if (!align || k < 2) return adaptiveGrid(workload.width, workload.height, workload.pixel_load, target_cells, refine);
+  const JaggedCuts cuts = jaggedCuts(workload, k);
+  std::vector<int> xs;
+  for (const std::vector<int>& stripe : cuts.cols) xs.insert(xs.end(), stripe.begin(), stripe.end());
+  return adaptiveGrid(workload.width, workload.height, workload.pixel_load, target_cells, refine, xs, cuts.rows);
+}
+
+ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
+                           Rank k, int granularity) {
+  if (granularity < 1) throw std::invalid_argument("runJagged: granularity must be >= 1");
+  ScreenAssignment a;
+  a.model = granularity == 1 ? Model::kJagged : Model::kJaggedGrid;
+  a.k = k;
+  const int width = workload.width, height = workload.height;
+  const auto start = std::chrono::steady_clock::now();
+  const Rank p = jaggedStripes(k), q = k / p;
+  const JaggedCuts cuts = jaggedCuts(workload, k, granularity);
+  std::vector<Rank> pixel_part(static_cast<size_t>(width) * height, kNoRank);
+  for (Rank s = 0; s < p; ++s) {
+    const std::vector<int>& col_cuts = cuts.cols[s];
     for (Rank j = 0; j < q; ++j)
-      for (int y = row_cuts[s]; y < row_cuts[s + 1]; ++y)
+      for (int y = cuts.rows[s]; y < cuts.rows[s + 1]; ++y)
         for (int x = col_cuts[j]; x < col_cuts[j + 1]; ++x) pixel_part[static_cast<size_t>(y) * width + x] = s * q + j;
   }
   // ---- matching on the parts each cluster covers ----

@@ -103,6 +103,20 @@ std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> 
 std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel_rank,
                              std::span<const double> pixel_load, Rank k);
 
+// The cut lines of jagged partitioning at `granularity`: p + 1 row offsets (rows), and per stripe
+// q + 1 column offsets, in pixels.
+struct JaggedCuts {
+  std::vector<int> rows;
+  std::vector<std::vector<int>> cols;
+};
+JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity = 1);
+// The adaptive grid (screen_grid.h) of about target_cells loaded cells: the one screen subdivision
+// --simulate and the MPI pipeline both use. With `align` (and k > 1) jagged's cut lines are part of
+// it (about K more columns and √K more rows, counted in the target): jagged's regions are then
+// unions of screen cells, so hp1's jagged warm start is jagged itself, not snapped to the grid,
+// and polishing it under the one-phase objective can only lower the migration volume.
+ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align);
+
 // p of the p × q jagged decomposition.
 Rank jaggedStripes(Rank k);
 // Cut positions of `load` into `parts` contiguous pieces: returns parts + 1 offsets, first 0, last n.

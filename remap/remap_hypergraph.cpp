@@ -42,8 +42,8 @@ RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid&
   for (ClusterId c = 0; c < clustering.numClusters(); ++c) {
     const size_t first = rh.pins.size();
     for (const pvr::PixelSpan& s : workload.footprint(c)) {
-      const int row = s.y / grid.g;
-      for (int col = s.x0 / grid.g; col <= (s.x1 - 1) / grid.g; ++col) {
+      const int row = grid.row_of_y[s.y];
+      for (int col = grid.col_of_x[s.x0]; col <= grid.col_of_x[s.x1 - 1]; ++col) {
         const hgp::VertexId v = rh.cell_vertex[row * grid.cols + col];
         if (v == hgp::kInvalidVertex || stamp[v] == c) continue;
         stamp[v] = c;

@@ -21,10 +21,43 @@ double granularity(double area_pixels, int target_cells) {
   return std::max(1.0, (n - 2.0 + std::sqrt(disc)) / (c - 2.0));
 }
 
+namespace {
+
+// Cell boundaries from sorted distinct interior lines: {0, lines..., n}, and the cell of each pixel.
+void setAxis(int n, const std::vector<int>& lines, std::vector<int>& start, std::vector<int>& of, int& count) {
+  start.assign(1, 0);
+  for (int l : lines)
+    if (l > start.back() && l < n) start.push_back(l);
+  start.push_back(n);
+  count = static_cast<int>(start.size()) - 1;
+  of.resize(n);
+  for (int c = 0; c < count; ++c) std::fill(of.begin() + start[c], of.begin() + start[c + 1], c);
+}
+
+std::vector<int> mergeLines(const std::vector<int>& start, std::span<const int> extra) {
+  std::vector<int> lines(start.begin() + 1, start.end() - 1);
+  lines.insert(lines.end(), extra.begin(), extra.end());
+  std::sort(lines.begin(), lines.end());
+  lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
+  return lines;
+}
+
+}  // namespace
+
 ScreenGrid::ScreenGrid(int w, int h, int cell) : width(w), height(h), g(cell) {
   if (w < 1 || h < 1 || cell < 1) throw std::invalid_argument("ScreenGrid: sizes must be >= 1");
-  cols = (w + g - 1) / g;
-  rows = (h + g - 1) / g;
+  std::vector<int> xs, ys;
+  for (int x = g; x < w; x += g) xs.push_back(x);
+  for (int y = g; y < h; y += g) ys.push_back(y);
+  setAxis(w, xs, col_start, col_of_x, cols);
+  setAxis(h, ys, row_start, row_of_y, rows);
+}
+
+ScreenGrid ScreenGrid::withLines(std::span<const int> xs, std::span<const int> ys) const {
+  ScreenGrid out = *this;
+  setAxis(width, mergeLines(col_start, xs), out.col_start, out.col_of_x, out.cols);
+  setAxis(height, mergeLines(row_start, ys), out.row_start, out.row_of_y, out.rows);
+  return out;
 }
 
 std::int64_t loadedPixels(std::span<const double> pixel_load) {
@@ -50,16 +83,35 @@ ScreenCellId loadedCells(const ScreenGrid& grid, std::span<const double> pixel_l
   return n;
 }
 
-ScreenGrid adaptiveGrid(int width, int height, std::span<const double> pixel_load, int target_cells, bool refine) {
+ScreenGrid adaptiveGrid(int width, int height, std::span<const double> pixel_load, int target_cells, bool refine,
+                        std::span<const int> xs, std::span<const int> ys) {
   if (static_cast<std::int64_t>(pixel_load.size()) != static_cast<std::int64_t>(width) * height)
     throw std::invalid_argument("adaptiveGrid: the load image has " + std::to_string(pixel_load.size()) +
                                 " pixels, expected " + std::to_string(static_cast<std::int64_t>(width) * height));
   const double a = static_cast<double>(loadedPixels(pixel_load));
   const int max_g = std::max(width, height);
   int g = std::clamp(static_cast<int>(std::lround(granularity(a, target_cells))), 1, max_g);
-  if (!refine) return ScreenGrid(width, height, g);
+  const bool lines = !xs.empty() || !ys.empty();
+  auto make = [&](int gg) { return lines ? ScreenGrid(width, height, gg).withLines(xs, ys) : ScreenGrid(width, height, gg); };
+  if (!refine) return make(g);
+  if (lines) {
+    // Equation 6.1 knows nothing of the added lines, so its g is a poor start: bisect for the
+    // smallest g whose count is at most the target (the count falls with g, nearly monotonically),
+    // then take whichever of it and g - 1 is closer.
+    int lo = 1, hi = max_g;
+    while (lo < hi) {
+      const int mid = lo + (hi - lo) / 2;
+      if (loadedCells(make(mid), pixel_load) <= target_cells) hi = mid;
+      else lo = mid + 1;
+    }
+    g = lo;
+    if (g > 1 && std::abs(loadedCells(make(g - 1), pixel_load) - target_cells) <
+                     std::abs(loadedCells(make(g), pixel_load) - target_cells))
+      --g;
+    return make(g);
+  }
   // Loaded-cell count decreases with g: step towards the target while the error shrinks.
-  auto error = [&](int gg) { return std::abs(loadedCells(ScreenGrid(width, height, gg), pixel_load) - target_cells); };
+  auto error = [&](int gg) { return std::abs(loadedCells(make(gg), pixel_load) - target_cells); };
   int best = error(g);
   for (int step : {-1, +1}) {
     while (g + step >= 1 && g + step <= max_g) {
@@ -69,7 +121,7 @@ ScreenGrid adaptiveGrid(int width, int height, std::span<const double> pixel_loa
       g += step;
     }
   }
-  return ScreenGrid(width, height, g);
+  return make(g);
 }
 
 }  // namespace remap

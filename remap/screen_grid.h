@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "remap/types.h"
 
@@ -24,13 +25,19 @@ double granularity(double area_pixels, int target_cells);
 
 struct ScreenGrid {
   int width = 0, height = 0;  // pixels
-  int g = 1;                  // pixels per screen-cell side
-  int cols = 0, rows = 0;     // ⌈width/g⌉ × ⌈height/g⌉ (the last row and column may be narrower)
+  int g = 1;                  // pixels per screen-cell side of the uniform grid it was made from
+  int cols = 0, rows = 0;     // ⌈width/g⌉ × ⌈height/g⌉ for a uniform grid (the last row and column may
+                              // be narrower); more when lines were added (withLines)
+  std::vector<int> col_start, row_start;  // cols + 1 / rows + 1 pixel offsets of the cell boundaries
+  std::vector<int> col_of_x, row_of_y;    // per pixel column / row: the cell column / row it is in
 
   ScreenGrid() = default;
   ScreenGrid(int width, int height, int g);
+  // The same grid with extra vertical lines at the given x and horizontal lines at the given y
+  // (pixel offsets in (0, width) / (0, height); duplicates and lines already there are ignored).
+  ScreenGrid withLines(std::span<const int> xs, std::span<const int> ys) const;
   ScreenCellId numCells() const { return cols * rows; }
-  ScreenCellId cellOf(int x, int y) const { return (y / g) * cols + x / g; }
+  ScreenCellId cellOf(int x, int y) const { return row_of_y[y] * cols + col_of_x[x]; }
 };
 
 // Calls f(y, x0, x1, cell) for each run [x0, x1) of row y that lies in one screen cell, rows top
@@ -39,8 +46,8 @@ struct ScreenGrid {
 template <class F>
 void forEachCellRun(const ScreenGrid& grid, F&& f) {
   for (int y = 0; y < grid.height; ++y) {
-    const ScreenCellId base = (y / grid.g) * grid.cols;
-    for (int c = 0, x0 = 0; c < grid.cols; ++c, x0 += grid.g) f(y, x0, x0 + grid.g < grid.width ? x0 + grid.g : grid.width, base + c);
+    const ScreenCellId base = grid.row_of_y[y] * grid.cols;
+    for (int c = 0; c < grid.cols; ++c) f(y, grid.col_start[c], grid.col_start[c + 1], base + c);
   }
 }
 
@@ -50,6 +57,8 @@ std::int64_t loadedPixels(std::span<const double> pixel_load);
 ScreenCellId loadedCells(const ScreenGrid& grid, std::span<const double> pixel_load);
 
 // The grid for one frame from the work-load image. target_cells >= 3.
-ScreenGrid adaptiveGrid(int width, int height, std::span<const double> pixel_load, int target_cells, bool refine);
+// xs, ys: lines every grid of the search also gets (ScreenGrid::withLines), counted in the target.
+ScreenGrid adaptiveGrid(int width, int height, std::span<const double> pixel_load, int target_cells, bool refine,
+                        std::span<const int> xs = {}, std::span<const int> ys = {});
 
 }  // namespace remap

@@ -78,8 +78,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       const double t_wlc = secondsSince(start);
       // ---- screen grid and remapping hypergraph ----
       start = std::chrono::steady_clock::now();
-      const ScreenGrid grid =
-          adaptiveGrid(options.width, options.height, workload.pixel_load, options.target_cells, options.refine_grid);
+      const ScreenGrid grid = remapGrid(workload, k, options.target_cells, options.refine_grid, options.align_grid);
       const RemapHypergraph rh = buildRemapHypergraph(workload, grid, setup.clustering);
       const double t_hf = secondsSince(start);
 

@@ -318,6 +318,46 @@ TEST_CASE("A simulation that keeps replicas sends each frame only what a rank di
   CHECK(sum_kept < sum_dropped / 2);
 }
 
+TEST_CASE("On a grid aligned with jagged's cuts, jagged's regions are unions of screen cells and hp1 migrates no more") {
+  for (Rank k : {4, 6, 9}) {
+    CAPTURE(k);
+    SimulationOptions o;
+    o.k = k;
+    o.frames = 3;
+    o.width = o.height = 160;
+    o.target_cells = 120;
+    o.clusters.clusters_per_chunk = 20;
+    o.true_load = false;
+    o.models = {Model::kHp1, Model::kJagged};
+    // The same holders for both models every frame (with replicas kept each model has its own
+    // history, and the guarantee holds for the first frame only).
+    o.keep_replicas = false;
+    const auto records = simulate(scene(), o);
+    for (size_t i = 0; i + 1 < records.size(); i += 2) {
+      CAPTURE(records[i].frame);
+      REQUIRE(records[i].model == Model::kHp1);
+      REQUIRE(records[i + 1].model == Model::kJagged);
+      CHECK(records[i].tvoc_bytes <= records[i + 1].tvoc_bytes);
+      CHECK(records[i].km1 == records[i].tvoc_bytes);
+      CHECK(records[i].li_est <= ModelOptions{}.epsilon + 0.01);
+    }
+  }
+  // the lines are in the grid: no screen cell straddles a jagged cut
+  const Frame f = makeFrame(scene(), 6, WorkloadScheme::kInsideOutside, 160, 20);
+  const ScreenGrid grid = remapGrid(f.workload, 6, 120, true, true);
+  const ScreenAssignment jag = runJagged(f.workload, f.clustering, holdersFromOwners(f.owner), 6);
+  int straddling = 0;
+  for (ScreenCellId cell = 0; cell < grid.numCells(); ++cell) {
+    const int r = cell / grid.cols, c = cell % grid.cols;
+    std::set<Rank> ranks;
+    for (int y = grid.row_start[r]; y < grid.row_start[r + 1]; ++y)
+      for (int x = grid.col_start[c]; x < grid.col_start[c + 1]; ++x) ranks.insert(jag.pixel_rank[y * 160 + x]);
+    straddling += ranks.size() > 1;
+  }
+  CHECK(straddling == 0);
+  CHECK(std::abs(loadedCells(grid, f.workload.pixel_load) - 120) < 40);
+}
+
 TEST_CASE("Every cluster covering a screen cell is sent to that cell's processor") {
   const Rank k = 6;
   const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, 20);
