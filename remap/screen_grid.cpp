@@ -98,7 +98,10 @@ ScreenGrid adaptiveGrid(int width, int height, std::span<const double> pixel_loa
     // Equation 6.1 knows nothing of the added lines, so its g is a poor start: bisect for the
     // smallest g whose count is at most the target (the count falls with g, nearly monotonically),
     // then take whichever of it and g - 1 is closer.
-    int lo = 1, hi = max_g;
+    // Bracket around equation 6.1's g first (the lines add cells, so the answer is rarely below g/2).
+    int lo = std::max(1, g / 2), hi = std::min(max_g, 2 * g);
+    while (hi < max_g && loadedCells(make(hi), pixel_load) > target_cells) hi = std::min(max_g, 2 * hi);
+    if (lo > 1 && loadedCells(make(lo), pixel_load) <= target_cells) lo = 1;
     while (lo < hi) {
       const int mid = lo + (hi - lo) / 2;
       if (loadedCells(make(mid), pixel_load) <= target_cells) hi = mid;
