@@ -5,7 +5,8 @@
 //  * hp1 (one-phase, §5.1.2): the partition of the hypergraph with the K fixed processor vertices;
 //    the part of a screen cell is its processor, and km1 is the migration volume. Solved from
 //    warm starts: the caller hands in other screen-cell → processor maps (the two-phase and the
-//    grid-snapped jagged solutions); each is rebalanced to ε and improved by K-way label
+//    jagged solutions, jagged snapped to the grid, which is exact on remapGrid's aligned grid);
+//    each is rebalanced to ε and improved by K-way label
 //    propagation (and optionally K-way FM) on the one-phase hypergraph, and the lowest km1 wins.
 //    With own_partition the multilevel partition of the one-phase hypergraph itself competes too;
 //    it is off by default because it never won on the data sets: the K processor vertices (hubs
@@ -80,7 +81,7 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
                            Rank k, int granularity = 1);
 
 // hp1 as --simulate and the MPI pipeline run it: warm-started from the two-phase solution and the
-// grid-snapped jagged one (computed by the caller with the same options and holders), charged their
+// jagged one snapped to the grid (computed by the caller with the same options and holders), charged their
 // time; and, given the last frame's pixel → rank image (same size), from the last frame's regions,
 // where the kept replicas are.
 ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, const ClusterRanks& holders, Rank k,

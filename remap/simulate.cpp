@@ -83,8 +83,9 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       const double t_hf = secondsSince(start);
 
       // ---- the models: hp2 and jagged first, since with warm starts they seed hp1 ----
-      // hp1's warm starts are always hp2 and grid-snapped jagged, whether or not those are
-      // requested, so that hp1's result does not depend on the model list; hp1 is charged their time.
+      // hp1's warm starts are always hp2 and jagged (snapped to the grid; exact on an aligned one),
+      // whether or not those are requested, so that hp1's result does not depend on the model list;
+      // hp1 is charged their time.
       // With replicas kept each model has its own holders (what its last frame left where), and
       // hp1's warm starts are computed on hp1's.
       const bool want_hp1 = std::find(options.models.begin(), options.models.end(), Model::kHp1) != options.models.end();
@@ -141,6 +142,8 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
                           [&](Rank h) { return std::find(covered.begin(), covered.end(), h) != covered.end(); }))
             r.local_bytes += setup.clustering.clusters[c].bytes;
         }
+        // With several schemes each is measured from the same holders; the last one's regions are
+        // what the next frame holds.
         if (options.keep_replicas && scheme == options.schemes.back()) {
           next_holders[model] = nextHolders(setup.owner, coverage);
           previous[model] = a.pixel_rank;
