@@ -153,12 +153,11 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
   switch (_options.model) {
     case remap::Model::kHp1:
       if (_options.warm_starts) {
-        const remap::ScreenAssignment two = remap::runHp2(rh, _holders, _size, options);
-        const remap::ScreenAssignment jag = remap::runJagged(workload, _clustering, _holders, _size);
-        // With replicas kept, the last frame's regions are where the copies are: one more start.
-        const bool last_fits = _options.keep_replicas && _last_width == workload.width && _last_height == workload.height;
-        a = remap::runHp1Warm(rh, workload, _holders, _size, options, two, jag,
-                              last_fits ? std::span<const remap::Rank>(_last.pixel_rank) : std::span<const remap::Rank>());
+        const remap::ScreenAssignment none;
+        const remap::ScreenAssignment two = options.two_phase_start ? remap::runHp2(rh, _holders, _size, options) : none;
+        const remap::ScreenAssignment jag =
+            options.jagged_start ? remap::runJagged(workload, _clustering, _holders, _size) : none;
+        a = remap::runHp1Warm(rh, workload, _holders, _size, options, two, jag);
       } else {
         a = remap::runHp1(rh, _holders, _size, options);
       }

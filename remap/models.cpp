@@ -275,19 +275,12 @@ std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> 
 
 ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, const ClusterRanks& holders, Rank k,
                             const ModelOptions& options, const ScreenAssignment& two_phase,
-                            const ScreenAssignment& jagged, std::span<const Rank> previous_pixels) {
-  std::vector<std::vector<Rank>> starts = {two_phase.cell_rank};
+                            const ScreenAssignment& jagged) {
+  std::vector<std::vector<Rank>> starts;
+  if (options.two_phase_start) starts.push_back(two_phase.cell_rank);
   if (options.jagged_start) starts.push_back(snapToGrid(rh.grid, jagged.pixel_rank, workload.pixel_load, k));
-  if (previous_pixels.size() == workload.pixel_load.size()) {
-    // The last frame's regions, where the replicas are: screen cells it left to nobody (no load
-    // then) take the two-phase solution's rank.
-    std::vector<Rank> last = snapToGrid(rh.grid, previous_pixels, workload.pixel_load, k);
-    for (size_t s = 0; s < last.size(); ++s)
-      if (last[s] == kNoRank) last[s] = two_phase.cell_rank[s];
-    starts.push_back(std::move(last));
-  }
   ScreenAssignment one = runHp1(rh, holders, k, options, starts);
-  one.t_hp += two_phase.t_hp + (options.jagged_start ? jagged.t_hp : 0.0);
+  one.t_hp += (options.two_phase_start ? two_phase.t_hp : 0.0) + (options.jagged_start ? jagged.t_hp : 0.0);
   return one;
 }
 

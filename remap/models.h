@@ -62,6 +62,11 @@ struct ModelOptions {
   // runHp1Warm: also start from the grid-snapped jagged solution (the caller then computes it).
   // Without it t_hp drops to 19 ms (Combustion) / 17 ms (Blunt Fin) at K = 24 for +0.4% / +1.0% TVoC.
   bool jagged_start = true;
+  // runHp1Warm: also start from the two-phase solution. Off, hp1 needs no multilevel partition at
+  // all (jagged + one polish): at K = 24 on the aligned grid, 12 frames, its TVoC is the same on
+  // the Combustion chamber and +0.6% (replicas dropped) / +2.2% (kept) on Blunt Fin, for t_hp
+  // without hp2's 15-20 ms.
+  bool two_phase_start = true;
 };
 
 struct ScreenAssignment {
@@ -81,12 +86,13 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
                            Rank k, int granularity = 1);
 
 // hp1 as --simulate and the MPI pipeline run it: warm-started from the two-phase solution and the
-// jagged one snapped to the grid (computed by the caller with the same options and holders), charged their
-// time; and, given the last frame's pixel → rank image (same size), from the last frame's regions,
-// where the kept replicas are.
+// jagged one snapped to the grid (computed by the caller with the same options and holders; either
+// may be left empty when its start is off in `options`), charged their time. (The last frame's
+// regions as a further start, where kept replicas are, never won over 48 frames at K = 24 and
+// were dropped.)
 ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, const ClusterRanks& holders, Rank k,
                             const ModelOptions& options, const ScreenAssignment& two_phase,
-                            const ScreenAssignment& jagged, std::span<const Rank> previous_pixels = {});
+                            const ScreenAssignment& jagged);
 
 // For processors of different speeds (measured, e.g. samples per second of the last frame): moves
 // screen cells of a hypergraph model's assignment until rank p holds at most (1 + ε)·W·speed_p/Σspeed

@@ -51,10 +51,9 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
   for (WorkloadScheme s : options.schemes) need_render |= s == WorkloadScheme::kExact;
   const pvr::TransferFunction tf = pvr::TransferFunction::preset("default");
   // Who holds which cluster when a frame starts: the static owners, or with keep_replicas per
-  // model also what that model's last frame sent where. previous: that frame's rank image.
+  // model also what that model's last frame sent where.
   const ClusterRanks owners = holdersFromOwners(setup.owner);
   std::map<Model, ClusterRanks> holders_now, next_holders;
-  std::map<Model, std::vector<Rank>> previous;
   auto holdersOf = [&](Model m) -> const ClusterRanks& {
     const auto it = holders_now.find(m);
     return it == holders_now.end() ? owners : it->second;
@@ -104,10 +103,13 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       };
       if (want_hp1) {
         const ClusterRanks& h = holdersOf(Model::kHp1);
+        const ScreenAssignment none;
         done.emplace(std::make_pair(Model::kHp1, &h),
-                     options.warm_starts ? runHp1Warm(rh, workload, h, k, options.model, get(Model::kHp2, h),
-                                                      get(Model::kJagged, h), previous[Model::kHp1])
-                                         : runHp1(rh, h, k, options.model));
+                     options.warm_starts
+                         ? runHp1Warm(rh, workload, h, k, options.model,
+                                      options.model.two_phase_start ? get(Model::kHp2, h) : none,
+                                      options.model.jagged_start ? get(Model::kJagged, h) : none)
+                         : runHp1(rh, h, k, options.model));
       }
       for (size_t m = 0; m < options.models.size(); ++m) {
         const Model model = options.models[m];
@@ -144,10 +146,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         }
         // With several schemes each is measured from the same holders; the last one's regions are
         // what the next frame holds.
-        if (options.keep_replicas && scheme == options.schemes.back()) {
-          next_holders[model] = nextHolders(setup.owner, coverage);
-          previous[model] = a.pixel_rank;
-        }
+        if (options.keep_replicas && scheme == options.schemes.back()) next_holders[model] = nextHolders(setup.owner, coverage);
         r.km1 = a.km1;
         r.t_wlc = t_wlc;
         r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid ? 0.0 : t_hf;

@@ -41,7 +41,8 @@ struct SimulationOptions {
                             // computed even when not requested; its t_hp then includes their time
   bool keep_regions = false;  // fill SimulationRecord::pixel_rank (width × height ints per record)
   // Ranks keep the replicas a frame sent them until the next frame, which then moves only what a
-  // rank does not hold (metrics.h nextHolders); hp1 also starts from its last frame's regions.
+  // rank does not hold (metrics.h nextHolders). (A start of hp1 from the last frame's regions
+  // never won and was dropped.)
   bool keep_replicas = true;
 };
 

@@ -238,7 +238,7 @@ TEST_CASE("With the last frame's replicas kept, the one-phase km1 less the holde
   REQUIRE(several > 0);
   const ScreenAssignment two = runHp2(f.rh, holders, k, {});
   const ScreenAssignment jag = runJagged(f.workload, f.clustering, holders, k);
-  const ScreenAssignment one = runHp1Warm(f.rh, f.workload, holders, k, {}, two, jag, before.pixel_rank);
+  const ScreenAssignment one = runHp1Warm(f.rh, f.workload, holders, k, {}, two, jag);
   for (const ScreenAssignment* a : {&one, &two, &jag}) {
     CAPTURE(modelName(a->model));
     const ClusterRanks cover = clusterCoverage(f.workload, a->pixel_rank, k);
