@@ -277,6 +277,11 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   out.k = _size;
   const bool same_view = _last_view && sameView(*_last_view, view) && _last_width == width && _last_height == height;
   std::vector<const PackedCluster*> held;
+  // The ids the volume was glued from, read now: migration replaces the replica packets the
+  // volume's pointers refer to.
+  std::vector<remap::ClusterId> volume_ids;
+  if (_volume)
+    for (const PackedCluster* p : _volume->held) volume_ids.push_back(p->id);
   double t_wlc = 0.0, t_hf = 0.0, t_cm = 0.0;
   std::int64_t sent = 0;
   bool rebuild = false;
@@ -321,8 +326,8 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     const auto start = Clock::now();
     std::sort(held.begin(), held.end(), [](const PackedCluster* a, const PackedCluster* b) { return a->id < b->id; });
     const bool same_clusters =
-        _volume && std::equal(held.begin(), held.end(), _volume->held.begin(), _volume->held.end(),
-                              [](const PackedCluster* a, const PackedCluster* b) { return a->id == b->id; });
+        _volume && std::equal(held.begin(), held.end(), volume_ids.begin(), volume_ids.end(),
+                              [](const PackedCluster* a, remap::ClusterId id) { return a->id == id; });
     // The same clusters as last frame: the volume stays (the replicas' contents are static), but
     // it must point at this frame's packets, as the old replicas are gone.
     if (same_clusters) {
