@@ -136,6 +136,28 @@ PY
   then ok "--simulate: one-phase km1 equals TVoC"; else bad "--simulate: one-phase km1 equals TVoC"; fi
 fi
 
+# --drop-replicas and --uniform-grid reach the simulation: kept replicas move less after the first
+# frame, and on the aligned grid hp1 (same holders: replicas dropped) moves no more than jagged,
+# whose regions do not depend on the grid.
+for mode in kept dropped uniform; do
+  case $mode in kept) flags="" ;; dropped) flags="--drop-replicas" ;; uniform) flags="--drop-replicas --uniform-grid" ;; esac
+  "$pvr" --simulate 4 --frames 3 --size 160x160 --model hp1,jagged --no-true-load --json $flags >"$work/sim_$mode" 2>/dev/null
+done
+if command -v python3 >/dev/null; then
+  if python3 - "$work/sim_kept" "$work/sim_dropped" "$work/sim_uniform" <<'PY'
+import json, sys
+kept, dropped, uniform = ([json.loads(line) for line in open(f)] for f in sys.argv[1:4])
+def tvoc(records, model, first=0):
+    return sum(r["tvoc_bytes"] for r in records if r["model"] == model and r["frame"] >= first)
+assert tvoc(kept, "hp1", 1) < tvoc(dropped, "hp1", 1), "kept replicas"
+for a, b in zip([r for r in dropped if r["model"] == "jagged"], [r for r in uniform if r["model"] == "jagged"]):
+    assert a["tvoc_bytes"] == b["tvoc_bytes"], "jagged depends on the grid"
+for h, j in zip([r for r in dropped if r["model"] == "hp1"], [r for r in dropped if r["model"] == "jagged"]):
+    assert h["tvoc_bytes"] <= j["tvoc_bytes"], (h, j)
+PY
+  then ok "--simulate: --drop-replicas and --uniform-grid change what they should"; else bad "--simulate: --drop-replicas / --uniform-grid"; fi
+fi
+
 "$pvr" --simulate 5 --frames 2 --size 120x100 --model hp1,jagged --no-true-load --regions "$work/sim_%d.png" >/dev/null 2>&1
 if [ -s "$work/sim_0_hp1_inside-outside.png" ] && [ -s "$work/sim_1_jagged_inside-outside.png" ]; then
   ok "--simulate --regions writes a region map per frame and model"
