@@ -47,6 +47,16 @@ std::vector<std::vector<std::int64_t>> matchingWeights(const ClusterRanks& parts
   return w;
 }
 
+// A screen-cell → rank map as parts of the one-phase hypergraph: screen vertices from cell_rank,
+// processor vertex p in part p.
+std::vector<hgp::PartId> onePhaseParts(const RemapHypergraph& rh, std::span<const Rank> cell_rank, Rank k) {
+  const hgp::VertexId v0 = rh.numScreenVertices();
+  std::vector<hgp::PartId> parts(static_cast<size_t>(v0) + k);
+  for (hgp::VertexId v = 0; v < v0; ++v) parts[v] = cell_rank[rh.vertex_cell[v]];
+  for (Rank p = 0; p < k; ++p) parts[v0 + p] = p;
+  return parts;
+}
+
 }  // namespace
 
 Model parseModel(const std::string& name) {
@@ -86,12 +96,7 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, 
     const hgp::Weight max_weight = hgp::maxPartWeight(hg.totalVertexWeight(), k, options.epsilon);
     std::vector<std::vector<hgp::PartId>> candidates;
     if (own) candidates.push_back(result.parts);
-    for (const std::vector<Rank>& cell_rank : warm_starts) {
-      std::vector<hgp::PartId> parts(hg.numVertices());
-      for (hgp::VertexId v = 0; v < v0; ++v) parts[v] = cell_rank[rh.vertex_cell[v]];
-      for (Rank p = 0; p < k; ++p) parts[v0 + p] = p;
-      candidates.push_back(std::move(parts));
-    }
+    for (const std::vector<Rank>& cell_rank : warm_starts) candidates.push_back(onePhaseParts(rh, cell_rank, k));
     hgp::Random rng(options.seed);
     for (auto& parts : candidates) {
       hgp::PartitionedHypergraph phg(hg, k, std::move(parts));
@@ -300,10 +305,7 @@ ScreenAssignment fitToSpeeds(const RemapHypergraph& rh, const ClusterRanks& hold
   std::vector<hgp::Weight> capacity(k);
   for (Rank p = 0; p < k; ++p)
     capacity[p] = static_cast<hgp::Weight>(std::floor((1.0 + options.epsilon) * total * speeds[p] / sum));
-  std::vector<hgp::PartId> parts(hg.numVertices());
-  for (hgp::VertexId v = 0; v < v0; ++v) parts[v] = a.cell_rank[rh.vertex_cell[v]];
-  for (Rank p = 0; p < k; ++p) parts[v0 + p] = p;
-  hgp::PartitionedHypergraph phg(hg, k, std::move(parts));
+  hgp::PartitionedHypergraph phg(hg, k, onePhaseParts(rh, a.cell_rank, k));
   const hgp::PartCapacity bound{std::span<const hgp::Weight>(capacity)};
   hgp::rebalance(phg, bound);
   hgp::Random rng(options.seed);

@@ -59,8 +59,9 @@ struct ModelOptions {
   // never the best of the candidates on the data sets (K = 24, 6 frames: TVoC 33.24 MB without it,
   // 33.27 with it on the Combustion chamber, 25.56 / 25.55 on Blunt Fin) and it took 45% of t_hp.
   bool own_partition = false;
-  // runHp1Warm: also start from the grid-snapped jagged solution (the caller then computes it).
-  // Without it t_hp drops to 19 ms (Combustion) / 17 ms (Blunt Fin) at K = 24 for +0.4% / +1.0% TVoC.
+  // runHp1Warm: also start from the jagged solution snapped to the grid (the caller then computes
+  // it). Without it, at K = 24 on the uniform grid, t_hp drops to 19 ms (Combustion) / 17 ms (Blunt
+  // Fin) for +0.4% / +1.0% TVoC with replicas dropped, but +9% / +16% with replicas kept.
   bool jagged_start = true;
   // runHp1Warm: also start from the two-phase solution. Off, hp1 needs no multilevel partition at
   // all (jagged + one polish): at K = 24 on the aligned grid, 12 frames, its TVoC is the same on

@@ -95,10 +95,10 @@ ScreenGrid adaptiveGrid(int width, int height, std::span<const double> pixel_loa
   auto make = [&](int gg) { return lines ? ScreenGrid(width, height, gg).withLines(xs, ys) : ScreenGrid(width, height, gg); };
   if (!refine) return make(g);
   if (lines) {
-    // Equation 6.1 knows nothing of the added lines, so its g is a poor start: bisect for the
-    // smallest g whose count is at most the target (the count falls with g, nearly monotonically),
-    // then take whichever of it and g - 1 is closer.
-    // Bracket around equation 6.1's g first (the lines add cells, so the answer is rarely below g/2).
+    // Equation 6.1 knows nothing of the added lines, so its g is a poor start: bracket around it
+    // (the lines add cells, so the answer is rarely below g/2), bisect for the smallest g whose
+    // count is at most the target (the count falls with g, nearly monotonically), then take
+    // whichever of it and g - 1 is closer.
     int lo = std::max(1, g / 2), hi = std::min(max_g, 2 * g);
     while (hi < max_g && loadedCells(make(hi), pixel_load) > target_cells) hi = std::min(max_g, 2 * hi);
     if (lo > 1 && loadedCells(make(lo), pixel_load) <= target_cells) lo = 1;

@@ -17,6 +17,7 @@
 #include "remap/screen_grid.h"
 #include "renderer/render.h"
 #include "renderer/transfer_function.h"
+#include "renderer/traversal.h"
 
 namespace remap {
 namespace {
@@ -50,6 +51,15 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
   bool need_render = options.true_load;
   for (WorkloadScheme s : options.schemes) need_render |= s == WorkloadScheme::kExact;
   const pvr::TransferFunction tf = pvr::TransferFunction::preset("default");
+  // The truth render's view-independent inputs, decided once rather than in every frame's render.
+  pvr::RenderOptions truth_options;
+  truth_options.count_intersections = true;
+  std::vector<std::uint8_t> inverted;
+  if (need_render) {
+    truth_options.convex = pvr::boundaryIsConvex(mesh);
+    inverted = pvr::invertedCells(mesh);
+    truth_options.inverted = std::span<const std::uint8_t>(inverted);
+  }
   // Who holds which cluster when a frame starts: the static owners, or with keep_replicas per
   // model also what that model's last frame sent where.
   const ClusterRanks owners = holdersFromOwners(setup.owner);
@@ -65,10 +75,9 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
     const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), options.width, options.height, view);
     std::vector<std::uint32_t> intersections;
     if (need_render) {
-      pvr::RenderOptions ro;
-      ro.count_intersections = true;
-      intersections = pvr::render(mesh, camera, tf, ro, pvr::PixelSet::fullFrame(options.width, options.height))
-                          .intersections;
+      intersections =
+          pvr::render(mesh, camera, tf, truth_options, pvr::PixelSet::fullFrame(options.width, options.height))
+              .intersections;
     }
     for (WorkloadScheme scheme : options.schemes) {
       // ---- work load ----

@@ -153,7 +153,7 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
   const ProjectedMesh projected(mesh, camera, std::move(inverted));
   stats.convex = options.convex ? *options.convex : boundaryIsConvex(mesh);
   EntryTable entries;
-  entries.build(projected, mask, stats.convex);
+  entries.build(projected, mask);
   const ScalarTransfer transfer(tf, options.range ? *options.range : mesh.valueRange());
   const Integrator integrator(transfer, options.integrator, options.ert);
   if (options.count_intersections) {

@@ -27,6 +27,19 @@ using detail::interpolate;
 using detail::kSide;
 using detail::SideNodes;
 
+// t and s where the ray through q crosses the entry face (read backwards for an inverted cell),
+// from the face's barycentric weights: what the entry scan sorts by and where a walk starts.
+void atEntry(const ProjectedMesh& pm, ScreenPoint q, const EntryHit& entry, double* t, double* s) {
+  const auto fn = pm.mesh().faceNodes(entry.cell, entry.face);
+  const std::uint8_t* inverted = pm.inverted();
+  const bool flip = inverted && inverted[entry.cell];
+  const ProjectedNode& a = pm.node(fn[0]);
+  const ProjectedNode& b = pm.node(fn[flip ? 2 : 1]);
+  const ProjectedNode& c = pm.node(fn[flip ? 1 : 2]);
+  interpolate(a, b, c, orient2dValue(b.u, b.v, c.u, c.v, q.u, q.v), orient2dValue(c.u, c.v, a.u, a.v, q.u, q.v),
+              orient2dValue(a.u, a.v, b.u, b.v, q.u, q.v), t, s);
+}
+
 int clampPixel(double x, int n) { return x < 0.0 ? 0 : (x > n - 1 ? n - 1 : static_cast<int>(x)); }
 
 // Calls emit(pixel, hit) for every (pixel in mask, front-facing boundary face) pair whose ray
@@ -192,13 +205,12 @@ bool boundaryIsConvex(const TetMesh& mesh) {
 
 // ---- entry faces ---------------------------------------------------------------------------
 
-void EntryTable::build(const ProjectedMesh& pm, std::span<const std::uint8_t> mask, bool convex) {
+void EntryTable::build(const ProjectedMesh& pm, std::span<const std::uint8_t> mask) {
   const std::int64_t pixels = static_cast<std::int64_t>(pm.camera().width()) * pm.camera().height();
   // One scan into one slot per pixel. Many non-convex meshes (Blunt Fin, or the Combustion chamber
   // within boundaryIsConvex's tolerance) give only a few pixels two or more entries in a view;
   // those pixels move their hits to a side list, sorted by depth afterwards, and the slot points
   // there. (A second full scan into a general table, as this once did, cost a tenth of a frame.)
-  (void)convex;
   constexpr std::int32_t kNone = -1, kCollecting = -2;
   _packed.assign(pixels, kNone);
   _count = 0;
@@ -212,9 +224,10 @@ void EntryTable::build(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
     } else {
       if (slot >= 0) {
         // The first hit kept no depth: recompute it exactly as the scan did.
-        const EntryHit first{slot >> 2, static_cast<FaceId>(slot & 3), 0.0};
+        EntryHit first{slot >> 2, static_cast<FaceId>(slot & 3), 0.0};
         const ScreenPoint q = cam.pixelCenter(static_cast<int>(pixel % cam.width()), static_cast<int>(pixel / cam.width()));
-        multi.emplace_back(pixel, EntryHit{first.cell, first.face, entryDepth(pm, q, first)});
+        first.t = entryDepth(pm, q, first);
+        multi.emplace_back(pixel, first);
         slot = kCollecting;
       }
       multi.emplace_back(pixel, hit);
@@ -230,32 +243,25 @@ void EntryTable::build(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
   _hits.clear();
   _offsets.assign(1, 0);
   for (size_t i = 0; i < multi.size(); ++i) {
-    if (i > 0 && multi[i].first != multi[i - 1].first) _offsets.push_back(static_cast<std::int64_t>(_hits.size()));
-    if (i == 0 || multi[i].first != multi[i - 1].first)
+    if (i == 0 || multi[i].first != multi[i - 1].first) {  // a new pixel: its list starts here
+      if (i > 0) _offsets.push_back(static_cast<std::int64_t>(_hits.size()));
       _packed[multi[i].first] = kFirstList - static_cast<std::int32_t>(_offsets.size() - 1);
+    }
     _hits.push_back(multi[i].second);
   }
   if (!multi.empty()) _offsets.push_back(static_cast<std::int64_t>(_hits.size()));
 }
 
 double entryDepth(const ProjectedMesh& pm, ScreenPoint q, const EntryHit& entry) {
-  const auto fn = pm.mesh().faceNodes(entry.cell, entry.face);
-  const std::uint8_t* inverted = pm.inverted();
-  const bool flip = inverted && inverted[entry.cell];
-  const ProjectedNode& a = pm.node(fn[0]);
-  const ProjectedNode& b = pm.node(fn[flip ? 2 : 1]);
-  const ProjectedNode& c = pm.node(fn[flip ? 1 : 2]);
   double t, s;
-  interpolate(a, b, c, orient2dValue(b.u, b.v, c.u, c.v, q.u, q.v), orient2dValue(c.u, c.v, a.u, a.v, q.u, q.v),
-              orient2dValue(a.u, a.v, b.u, b.v, q.u, q.v), &t, &s);
+  atEntry(pm, q, entry, &t, &s);
   return t;
 }
 
 // ---- the walk ------------------------------------------------------------------------------
 
 CellWalker::CellWalker(const ProjectedMesh& pm, ScreenPoint q, const EntryHit& entry, std::int64_t max_steps)
-    : _mesh(&pm.mesh()),
-      _nodes(pm.nodes().data()),
+    : _nodes(pm.nodes().data()),
       _cells(pm.cells()),
       _inverted(pm.inverted()),
       _qu(q.u),
@@ -264,13 +270,7 @@ CellWalker::CellWalker(const ProjectedMesh& pm, ScreenPoint q, const EntryHit& e
       _face(entry.face),
       _max_steps(max_steps),
       _done(false) {
-  const auto fn = _mesh->faceNodes(entry.cell, entry.face);
-  const bool flip = _inverted && _inverted[entry.cell];
-  const ProjectedNode& a = _nodes[fn[0]];
-  const ProjectedNode& b = _nodes[fn[flip ? 2 : 1]];
-  const ProjectedNode& c = _nodes[fn[flip ? 1 : 2]];
-  interpolate(a, b, c, orient2dValue(b.u, b.v, c.u, c.v, _qu, _qv), orient2dValue(c.u, c.v, a.u, a.v, _qu, _qv),
-              orient2dValue(a.u, a.v, b.u, b.v, _qu, _qv), &_t, &_s);
+  atEntry(pm, q, entry, &_t, &_s);
 }
 
 // ---- slow twin -----------------------------------------------------------------------------

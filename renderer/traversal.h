@@ -105,10 +105,9 @@ class EntryHits {
 
 class EntryTable {
  public:
-  // mask: width * height bytes of the camera's image, non-zero for the pixels to render.
-  // convex (boundaryIsConvex) no longer changes what is built: one slot per pixel for every mesh,
-  // and a side list for the pixels with several entries.
-  void build(const ProjectedMesh& projected, std::span<const std::uint8_t> mask, bool convex);
+  // mask: width * height bytes of the camera's image, non-zero for the pixels to render. Convex or
+  // not, one slot per pixel, and a side list for the pixels with several entries.
+  void build(const ProjectedMesh& projected, std::span<const std::uint8_t> mask);
   // A pixel with one hit keeps cell * 4 + face only (a quarter of the memory of a full hit, which
   // a frame pays for in page faults); its hit has t = 0, as CellWalker recomputes t and s at the
   // entry anyway. A pixel with several holds -3 - i, i its list in the side table, in depth order.
@@ -147,7 +146,6 @@ class CellWalker {
   CellFace exitFace() const { return _exit; }
 
  private:
-  const TetMesh* _mesh = nullptr;
   const ProjectedNode* _nodes = nullptr;
   const WalkCell* _cells = nullptr;
   const std::uint8_t* _inverted = nullptr;

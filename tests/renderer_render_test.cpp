@@ -340,7 +340,7 @@ TEST_CASE("The cell walk agrees with the brute-force locator on the default scen
   const ProjectedMesh projected(mesh, camera);
   std::vector<std::uint8_t> mask(24 * 24, 1);
   EntryTable entries;
-  entries.build(projected, mask, false);
+  entries.build(projected, mask);
   // The scene is not convex: some rays enter twice, and their hits come front to back, each at
   // the depth of its face.
   REQUIRE(entries.pixelsWithSeveral() > 0);
@@ -463,7 +463,7 @@ TEST_CASE("A perspective walk agrees with the brute-force locator in distance an
     const ProjectedMesh projected(mesh, camera);
     std::vector<std::uint8_t> mask(24 * 24, 1);
     EntryTable entries;
-    entries.build(projected, mask, false);
+    entries.build(projected, mask);
     int compared = 0, wrong = 0;
     for (int y = 0; y < 24; ++y) {
       for (int x = 0; x < 24; ++x) {
