@@ -15,15 +15,36 @@ option(PVR_HEAVY_ASSERTIONS "Enable costly from-scratch consistency checks (FM g
 option(PVR_BUILD_TESTS "Build the doctest suite" ON)
 set(PVR_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared data (datasets, hypergraphs)")
 
-# Warnings and sanitizers go through one INTERFACE target instead of global flags.
-add_library(pvr_warnings INTERFACE)
-target_compile_options(pvr_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# The instruction set. The setup script builds on the machine that runs the binary, so the default
+# is that machine's own (-march=native: FMA, AVX2; the exact integrator is 6-12% faster than with
+# plain x86-64). A cluster whose nodes differ from the build host wants -DPVR_ARCH=x86-64-v3 or
+# another level every node has; -DPVR_ARCH= (empty) builds for any x86-64.
+set(PVR_ARCH "native" CACHE STRING "Target for -march (empty: the compiler's default)")
+
+# Warnings, target and sanitizers go through one INTERFACE target instead of global flags.
+add_library(pvr_compile_flags INTERFACE)
+target_compile_options(pvr_compile_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(PVR_ARCH)
+  include(CheckCXXCompilerFlag)
+  string(MAKE_C_IDENTIFIER "PVR_HAS_MARCH_${PVR_ARCH}" pvr_march_ok)
+  check_cxx_compiler_flag("-march=${PVR_ARCH}" ${pvr_march_ok})
+  if(${pvr_march_ok})
+    target_compile_options(pvr_compile_flags INTERFACE "-march=${PVR_ARCH}")
+  else()
+    message(WARNING "the compiler does not accept -march=${PVR_ARCH}; building for its default target")
+  endif()
+endif()
+# No silent fused multiply-adds: g++ would contract a * b + c differently in each place an inline
+# function lands, and the entry scan and the walk must compute a face's depth to the same bit
+# (the exact predicates' expansion arithmetic needs separate roundings, too). Hot loops that gain
+# from FMA say so explicitly (renderer/fma.h).
+target_compile_options(pvr_compile_flags INTERFACE -ffp-contract=off)
 if(PVR_SANITIZE)
-  target_compile_options(pvr_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(pvr_warnings INTERFACE -fsanitize=address,undefined)
+  target_compile_options(pvr_compile_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(pvr_compile_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(PVR_HEAVY_ASSERTIONS)
-  target_compile_definitions(pvr_warnings INTERFACE PVR_HEAVY_ASSERTIONS=1)
+  target_compile_definitions(pvr_compile_flags INTERFACE PVR_HEAVY_ASSERTIONS=1)
 endif()
 
 add_subdirectory(partitioner)

@@ -1,11 +1,11 @@
 add_library(cli STATIC cli.cpp json.cpp)
 target_include_directories(cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cli PRIVATE pvr_warnings)
+target_link_libraries(cli PRIVATE pvr_compile_flags)
 
 add_executable(hgpart hgpart.cpp)
-target_link_libraries(hgpart PRIVATE partitioner cli pvr_warnings)
+target_link_libraries(hgpart PRIVATE partitioner cli pvr_compile_flags)
 install(TARGETS hgpart RUNTIME DESTINATION bin)
 
 # The renderer CLI: sequential, --simulate K, and under mpirun.
 add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp frame_names.cpp)
-target_link_libraries(pvr PRIVATE renderer remap parallel cli pvr_warnings)
+target_link_libraries(pvr PRIVATE renderer remap parallel cli pvr_compile_flags)

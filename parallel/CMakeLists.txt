@@ -10,4 +10,4 @@ add_library(parallel
   remap_pipeline_setup.cpp
 )
 target_include_directories(parallel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(parallel PUBLIC renderer remap MPI::MPI_CXX PRIVATE pvr_warnings)
+target_link_libraries(parallel PUBLIC renderer remap MPI::MPI_CXX PRIVATE pvr_compile_flags)

@@ -26,7 +26,7 @@ target_include_directories(partitioner PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(partitioner PUBLIC cxx_std_20)
-target_link_libraries(partitioner PRIVATE $<BUILD_INTERFACE:pvr_warnings>)
+target_link_libraries(partitioner PRIVATE $<BUILD_INTERFACE:pvr_compile_flags>)
 
 # cmake --install: library, headers and a package so that find_package(hgpartitioner) works.
 include(GNUInstallDirs)

@@ -27,6 +27,6 @@ add_library(renderer
 add_library(pvr::renderer ALIAS renderer)
 target_include_directories(renderer PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_compile_features(renderer PUBLIC cxx_std_20)
-target_link_libraries(renderer PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:pvr_warnings>)
+target_link_libraries(renderer PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:pvr_compile_flags>)
 # stb_image_write for PNG: Debian's libstb ships the compiled implementation.
 target_link_libraries(renderer PRIVATE stb)

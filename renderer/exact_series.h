@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 
+#include "renderer/fma.h"
+
 namespace pvr::detail {
 
 // 1 - exp(-tau) without expm1's cost: the Taylor series to tau^7 where it is accurate to a
@@ -19,11 +21,11 @@ inline double opacityOf(double tau) {
     // per-cell critical path and a Horner chain of seven dependent steps shows in profiles.
     const double t2 = tau * tau;
     const double t4 = t2 * t2;
-    const double a = 1.0 - tau * (1.0 / 2);
-    const double b = 1.0 / 6 - tau * (1.0 / 24);
-    const double c = 1.0 / 120 - tau * (1.0 / 720);
+    const double a = mulAdd(tau, -1.0 / 2, 1.0);
+    const double b = mulAdd(tau, -1.0 / 24, 1.0 / 6);
+    const double c = mulAdd(tau, -1.0 / 720, 1.0 / 120);
     const double d = 1.0 / 5040;
-    return tau * ((a + t2 * b) + t4 * (c + t2 * d));
+    return tau * mulAdd(t4, mulAdd(t2, d, c), mulAdd(t2, b, a));
   }
   return 1.0 - std::exp(-tau);
 }
@@ -58,8 +60,8 @@ template <int kDegree>
   double result = 0.0;
   for (int i = kDegree; i >= 0; --i) {
     double p = 0.0;
-    for (int j = kDegree - i; j >= 0; --j) p = p * b + kTailSeries[i][j];
-    result = result * a + p;
+    for (int j = kDegree - i; j >= 0; --j) p = mulAdd(p, b, kTailSeries[i][j]);
+    result = mulAdd(result, a, p);
   }
   return result;
 }

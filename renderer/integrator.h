@@ -97,9 +97,9 @@ class Integrator {
 
 inline void Integrator::compositePiece(double r, double g, double b, double alpha, RayColor& ray) const {
   const double w = (1.0 - ray.a) * alpha;
-  ray.r += w * r;
-  ray.g += w * g;
-  ray.b += w * b;
+  ray.r = mulAdd(w, r, ray.r);
+  ray.g = mulAdd(w, g, ray.g);
+  ray.b = mulAdd(w, b, ray.b);
   ray.a += w;
 }
 
@@ -150,8 +150,8 @@ inline RayColor Integrator::exactSegment(const Segment& seg, ExactCarry* carry) 
     const TfSample& c1 = exit.c;
     if (c0.sigma > 0.0 || c1.sigma > 0.0) {
       const auto [opacity, tail] = detail::pieceOptics(c0.sigma, c1.sigma, length, _spec.reference);
-      out = {c0.r * opacity + (c1.r - c0.r) * tail, c0.g * opacity + (c1.g - c0.g) * tail,
-             c0.b * opacity + (c1.b - c0.b) * tail, 1.0 - (1.0 - opacity)};
+      out = {mulAdd(c0.r, opacity, (c1.r - c0.r) * tail), mulAdd(c0.g, opacity, (c1.g - c0.g) * tail),
+             mulAdd(c0.b, opacity, (c1.b - c0.b) * tail), 1.0 - (1.0 - opacity)};
     }
     return out;
   }
@@ -162,10 +162,10 @@ inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* 
   const RayColor c = exactSegment(seg, carry);
   if (c.a > 0.0) {
     const double w = 1.0 - ray.a;
-    ray.r += w * c.r;
-    ray.g += w * c.g;
-    ray.b += w * c.b;
-    ray.a += w * c.a;
+    ray.r = mulAdd(w, c.r, ray.r);
+    ray.g = mulAdd(w, c.g, ray.g);
+    ray.b = mulAdd(w, c.b, ray.b);
+    ray.a = mulAdd(w, c.a, ray.a);
   }
   return !(_ert_on && ray.a >= _ert);
 }

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/fma.h"
 #include "renderer/tet_mesh.h"
 
 namespace pvr {
@@ -118,7 +119,7 @@ class ScalarTransfer {
   TfSample lerp(size_t i, double t) const {
     const PieceLine& p = _lines[i];
     const double w = t - p.t0;
-    return {p.r0 + w * p.dr, p.g0 + w * p.dg, p.b0 + w * p.db, p.s0 + w * p.ds};
+    return {mulAdd(w, p.dr, p.r0), mulAdd(w, p.dg, p.g0), mulAdd(w, p.db, p.b0), mulAdd(w, p.ds, p.s0)};
   }
   TfSample atSlow(double t) const {
     const TfPoint* p = _points.data();

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "renderer/camera.h"
+#include "renderer/fma.h"
 #include "renderer/predicates.h"
 #include "renderer/tet_mesh.h"
 
@@ -226,8 +227,8 @@ inline void interpolate(const ProjectedNode& a, const ProjectedNode& b, const Pr
   const double sum = wa + wb + wc;
   if (sum > 0.0) {
     const double inv = 1.0 / sum;
-    *t = (wa * a.t + wb * b.t + wc * c.t) * inv;
-    *s = (wa * a.s + wb * b.s + wc * c.s) * inv;
+    *t = mulAdd(wc, c.t, mulAdd(wb, b.t, wa * a.t)) * inv;
+    *s = mulAdd(wc, c.s, mulAdd(wb, b.s, wa * a.s)) * inv;
   } else {  // q on a face of (numerically) zero projected area
     *t = (a.t + b.t + c.t) / 3.0;
     *s = (a.s + b.s + c.s) / 3.0;

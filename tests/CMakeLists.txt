@@ -10,7 +10,7 @@ add_executable(partitioner_tests
   metrics_test.cpp
   partitioner_test.cpp
 )
-target_link_libraries(partitioner_tests PRIVATE partitioner doctest::doctest pvr_warnings)
+target_link_libraries(partitioner_tests PRIVATE partitioner doctest::doctest pvr_compile_flags)
 target_compile_definitions(partitioner_tests PRIVATE
   PVR_SHARED_DIR="${PVR_SHARED_DIR}"
   PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -35,7 +35,7 @@ add_executable(renderer_tests
   renderer_error_report_test.cpp
   renderer_stability_test.cpp
 )
-target_link_libraries(renderer_tests PRIVATE renderer ZLIB::ZLIB doctest::doctest pvr_warnings)
+target_link_libraries(renderer_tests PRIVATE renderer ZLIB::ZLIB doctest::doctest pvr_compile_flags)
 target_compile_definitions(renderer_tests PRIVATE
   PVR_SHARED_DIR="${PVR_SHARED_DIR}"
   PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -55,28 +55,28 @@ add_executable(remap_tests
   main.cpp
   remap_test.cpp
 )
-target_link_libraries(remap_tests PRIVATE remap doctest::doctest pvr_warnings)
+target_link_libraries(remap_tests PRIVATE remap doctest::doctest pvr_compile_flags)
 target_compile_definitions(remap_tests PRIVATE
   PVR_SHARED_DIR="${PVR_SHARED_DIR}"
   PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(remap_tests)
 # Stop-gap simulation driver (JSON lines) until pvr --simulate is wired up; not a test.
 add_executable(remap_simulate remap_simulate.cpp)
-target_link_libraries(remap_simulate PRIVATE remap pvr_warnings)
+target_link_libraries(remap_simulate PRIVATE remap pvr_compile_flags)
 target_compile_definitions(remap_simulate PRIVATE PVR_SHARED_DIR="${PVR_SHARED_DIR}")
 endif()
 
 # MPI layer, run under mpiexec with several rank counts (oversubscribing the two cores is fine).
 if(TARGET parallel)
 add_executable(mpi_tests mpi_main.cpp mpi_render_test.cpp mpi_pipeline_test.cpp)
-target_link_libraries(mpi_tests PRIVATE parallel renderer doctest::doctest pvr_warnings)
+target_link_libraries(mpi_tests PRIVATE parallel renderer doctest::doctest pvr_compile_flags)
 foreach(ranks 1 2 3 4)
   add_test(NAME mpi_render_np${ranks} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks}
     $<TARGET_FILE:mpi_tests>)
   set_tests_properties(mpi_render_np${ranks} PROPERTIES TIMEOUT 120)
 endforeach()
 add_executable(mpi_abort_probe mpi_abort_probe.cpp)
-target_link_libraries(mpi_abort_probe PRIVATE parallel pvr_warnings)
+target_link_libraries(mpi_abort_probe PRIVATE parallel pvr_compile_flags)
 add_test(NAME mpi_failure_aborts_all_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_abort_test.sh
   ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpi_abort_probe>)
 set_tests_properties(mpi_failure_aborts_all_ranks PROPERTIES TIMEOUT 90)
