@@ -12,8 +12,11 @@
 #   * pv:  ParaView's projected tetra at 800x800 (target for midpoint: < 1)
 # Several binaries (--pvr A --pvr B) are run interleaved, run by run, so that a before/after
 # comparison sees the same machine load. Timing on a shared machine is noisy: take the medians.
+# The two vCPUs of this machine do not run at the same speed (up to 1.5x apart, and which one is
+# slow changes over the day): --cores 0,1 pins every run to each core in turn (taskset) and reports
+# each core as its own row, so a figure says which core it was measured on.
 #
-#   bench/render_bench.py [--pvr BUILD/apps/pvr ...] [--runs 5] [--sizes 800x800,1200x1200]
+#   bench/render_bench.py [--pvr BUILD/apps/pvr ...] [--cores 0,1] [--runs 5] [--sizes 800x800,1200x1200]
 #                         [--integrators midpoint,exact] [--datasets bluntfin,comb] [--views "0,0;0,90;30,30"] [--csv FILE]
 import argparse
 import csv
@@ -51,11 +54,13 @@ def parse_reference(path):
     return vtk, paraview
 
 
-def run_once(pvr, shared, dataset, size, integrator, views):
-    """One process: a warm-up frame at the first view, then one frame per view; {view: frame record}."""
+def run_once(pvr, core, shared, dataset, size, integrator, views):
+    """One process (pinned to `core` unless None): a warm-up frame at the first view, then one frame per
+    view; {view: frame record}."""
     _, xyz, q = DATASETS[dataset]
     d = os.path.join(shared, "datasets", "plot3d")
-    cmd = [pvr, "--mesh", os.path.join(d, xyz), "--q", os.path.join(d, q), "--size", size,
+    pin = ["taskset", "-c", str(core)] if core is not None else []
+    cmd = pin + [pvr, "--mesh", os.path.join(d, xyz), "--q", os.path.join(d, q), "--size", size,
            "--integrator", integrator, "--view", ";".join([views[0]] + views), "--json"]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     frames = [json.loads(line) for line in out.strip().splitlines() if line.startswith("{")]
@@ -66,6 +71,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--pvr", action="append", help="pvr binary (repeat to compare several)")
     ap.add_argument("--shared", default=DEFAULT_SHARED)
+    ap.add_argument("--cores", help="comma-separated cores: pin each run to each of them in turn (taskset)")
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--sizes", default="800x800,1200x1200")
     ap.add_argument("--integrators", default="midpoint,exact")
@@ -75,7 +81,9 @@ def main():
                          "ParaView's view (its ratio uses that view alone), the VTK ratio the median over all")
     ap.add_argument("--csv", help="also write the table as CSV")
     args = ap.parse_args()
-    pvrs = args.pvr or [os.path.join(ROOT, "build", "apps", "pvr")]
+    binaries = args.pvr or [os.path.join(ROOT, "build", "apps", "pvr")]
+    cores = [int(c) for c in args.cores.split(",")] if args.cores else [None]
+    pvrs = [(b, c) for b in binaries for c in cores]  # one configuration per binary and core
     views = [v for v in args.views.split(";") if v]
     vtk, paraview = parse_reference(os.path.join(args.shared, "datasets", "REFERENCE.md"))
 
@@ -87,7 +95,7 @@ def main():
                 runs = {p: [] for p in pvrs}
                 for _ in range(args.runs):
                     for p in pvrs:  # interleaved: every binary sees the same load
-                        runs[p].append(run_once(p, args.shared, dataset, size, integrator, views))
+                        runs[p].append(run_once(p[0], p[1], args.shared, dataset, size, integrator, views))
                 for p in pvrs:
                     # per view the median over runs, then (as REFERENCE.md) the median over the views
                     per_view = {v: statistics.median(r[v]["time_s"] for r in runs[p]) for v in views}
@@ -99,7 +107,7 @@ def main():
                     ref_vtk = vtk.get((name, size))
                     ref_pv = paraview.get(name) if size == "800x800" else None
                     rows.append({
-                        "pvr": p, "dataset": name, "size": size, "integrator": integrator, "runs": len(fs),
+                        "pvr": p[0], "core": "" if p[1] is None else p[1], "dataset": name, "size": size, "integrator": integrator, "runs": len(fs),
                         "median_s": t, "first_view_s": t_first,
                         "per_view_s": " ".join(f"{v}:{per_view[v]:.3f}" for v in views),
                         "setup_s": statistics.median(f["setup_s"] for f in fs),
@@ -108,7 +116,7 @@ def main():
                         "vs_vtk": t / ref_vtk if ref_vtk else None,
                         "vs_paraview": t_first / ref_pv if ref_pv else None,
                     })
-                    print_row(rows[-1], len(pvrs) > 1)
+                    print_row(rows[-1], len(binaries) > 1, args.cores is not None)
                     sys.stdout.flush()
     if args.csv:
         with open(args.csv, "w", newline="") as f:
@@ -120,19 +128,19 @@ def main():
 HEADER_PRINTED = []
 
 
-def print_row(r, show_binary):
+def print_row(r, show_binary, show_core):
     if not HEADER_PRINTED:
         print("median s: median over the views of each view's median over runs (VTK's protocol); view 1 s: the "
               "first view alone (ParaView's); samples and rates at the first view")
         print(f"{'data set':19s} {'size':9s} {'integrator':10s} {'median s':>8s} {'view 1 s':>8s} {'setup s':>7s} "
               f"{'samples':>10s} {'Msamples/s':>10s} {'Msteps/s':>8s} {'/VTK':>6s} {'/PV':>6s} lost  per view"
-              + ("  binary" if show_binary else ""))
+              + ("  core" if show_core else "") + ("  binary" if show_binary else ""))
         HEADER_PRINTED.append(True)
     fmt = lambda x: f"{x:6.2f}" if x is not None else "     -"
     print(f"{r['dataset']:19s} {r['size']:9s} {r['integrator']:10s} {r['median_s']:8.3f} {r['first_view_s']:8.3f} "
           f"{r['setup_s']:7.3f} {r['samples']:10d} {r['samples_per_s'] / 1e6:10.2f} {r['steps_per_s'] / 1e6:8.2f} "
           f"{fmt(r['vs_vtk'])} {fmt(r['vs_paraview'])} {r['lost_rays']:4d}  {r['per_view_s']}"
-          + (f"  {r['pvr']}" if show_binary else ""))
+          + (f"  {r['core']:4}" if show_core else "") + (f"  {r['pvr']}" if show_binary else ""))
 
 
 if __name__ == "__main__":
