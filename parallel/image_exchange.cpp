@@ -29,17 +29,20 @@ void check(int code, const char* what) {
 
 }  // namespace
 
-pvr::Image gatherImage(MPI_Comm comm, const pvr::Image& local, const pvr::PixelSet& mine) {
+pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& mine) {
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
   const bool root = rank == 0;
-  // Pack: 3 ints per span, 4 floats per pixel.
+  // Pack: 3 ints per span, 4 floats per pixel. Rank 0's own pixels are already in place in its
+  // image, which becomes the result: it sends nothing (at 1200x1200 that saved packing and copying
+  // back half the frame, and a fresh 23 MB image).
   std::vector<int> spans;
   std::vector<float> pixels;
-  for (const pvr::PixelSpan& s : mine.spans()) {
-    spans.insert(spans.end(), {s.y, s.x0, s.x1});
-    if (s.x1 > s.x0) {
+  if (!root) {
+    for (const pvr::PixelSpan& s : mine.spans()) {
+      if (s.x1 <= s.x0) continue;
+      spans.insert(spans.end(), {s.y, s.x0, s.x1});
       const float* first = local.pixel(s.x0, s.y);
       pixels.insert(pixels.end(), first, first + 4 * static_cast<size_t>(s.x1 - s.x0));
     }
@@ -72,15 +75,13 @@ pvr::Image gatherImage(MPI_Comm comm, const pvr::Image& local, const pvr::PixelS
         "MPI_Gatherv (pixels)");
   if (!root) return {};
 
-  pvr::Image image(local.width(), local.height());
   std::size_t p = 0;
   for (std::size_t i = 0; i + 2 < all_spans.size(); i += 3) {
     const int y = all_spans[i], x0 = all_spans[i + 1], x1 = all_spans[i + 2];
-    if (x1 <= x0) continue;
-    std::memcpy(image.pixel(x0, y), all_pixels.data() + p, sizeof(float) * 4 * static_cast<size_t>(x1 - x0));
+    std::memcpy(local.pixel(x0, y), all_pixels.data() + p, sizeof(float) * 4 * static_cast<size_t>(x1 - x0));
     p += 4 * static_cast<size_t>(x1 - x0);
   }
-  return image;
+  return local;
 }
 
 }  // namespace par

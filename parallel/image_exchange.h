@@ -19,8 +19,9 @@ pvr::PixelSet rowBlock(Rank rank, int ranks, int width, int height);
 // balances the load statistically without any estimate (the static split used until the remap).
 pvr::PixelSet interleavedRows(Rank rank, int ranks, int width, int height);
 
-// Every rank passes the image it rendered (full size, only `mine` filled) and its pixel set;
-// rank 0 returns the assembled image (the pixel sets must not overlap), other ranks an empty one.
-pvr::Image gatherImage(MPI_Comm comm, const pvr::Image& local, const pvr::PixelSet& mine);
+// Every rank passes the image it rendered (full size, only `mine` filled, zero elsewhere) and its
+// pixel set; rank 0 returns its own image with every other rank's pixels written in (the pixel sets
+// must not overlap), other ranks an empty one.
+pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& mine);
 
 }  // namespace par

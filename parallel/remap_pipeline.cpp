@@ -400,7 +400,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     }
   }
   const auto gather_start = Clock::now();
-  out.image = gatherImage(_comm, local.image, mine);
+  out.image = gatherImage(_comm, std::move(local.image), mine);
   const double t_gather = secondsSince(gather_start);
   const double t_frame = secondsSince(frame_start);
   const double times[9] = {t_wlc, t_hf, out.remapped ? _last.t_hp : 0.0, t_cm, t_lr, t_gather, t_frame,

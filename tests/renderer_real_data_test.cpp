@@ -5,7 +5,9 @@
 // conformity as the README states them. Skipped with a MESSAGE when shared/ is absent.
 #include <chrono>
 
+#include "renderer/error_report.h"
 #include "renderer/mesh_io.h"
+#include "renderer/render.h"
 #include "renderer_test_util.h"
 
 using namespace pvr;
@@ -149,5 +151,39 @@ TEST_CASE("The unstructured VTK example meshes load with the README's counts") {
     CHECK(l.mesh.valueRange().min == doctest::Approx(0.000253383).epsilon(1e-5));
     CHECK(l.mesh.valueRange().max == doctest::Approx(1.22188).epsilon(1e-5));
     CHECK(test::totalVolume(l.mesh) == doctest::Approx(1.589094).epsilon(1e-6));
+  }
+}
+
+// The accuracy target on the real data: the exact integrator within 1e-3 RMSE of
+// samples:64 (and, tighter, within 1e-7 of the converged quadrature reference), with no lost ray,
+// on an oblique view where rays cross the grids' faces at every angle. 160x160 keeps samples:64
+// to a second or two.
+TEST_CASE("On Blunt Fin and the Combustion chamber exact agrees with samples:64 and the converged reference") {
+  const auto dir = test::datasetsDir();
+  if (dir.empty()) {
+    MESSAGE("shared/datasets not found: skipping");
+    return;
+  }
+  for (const std::string name : {"bluntfin", "comb"}) {
+    CAPTURE(name);
+    TetMesh mesh = readMesh({dir / "plot3d" / (name + "xyz.bin"), dir / "plot3d" / (name + "q.bin"), ""});
+    const Camera camera = Camera::fitted(mesh.bounds(), 160, 160, ViewAngles{30.0, 20.0, 1.0});
+    const TransferFunction tf = TransferFunction::preset("default");
+    auto renderWith = [&](const char* integrator) {
+      RenderOptions options;
+      options.integrator = IntegratorSpec::parse(integrator);
+      return render(mesh, camera, tf, options, PixelSet::fullFrame(160, 160));
+    };
+    const RenderResult exact = renderWith("exact");
+    const RenderResult samples = renderWith("samples:64");
+    const RenderResult reference = renderWith("exact-reference");
+    CHECK(exact.stats.lost_rays == 0);
+    CHECK(exact.stats.rays > 5000);  // about 9,300 of the 25,600 pixels see the mesh
+    const double vs_samples = imageErrors(exact.image, samples.image).worstRmse();
+    const double vs_reference = imageErrors(exact.image, reference.image).worstRmse();
+    MESSAGE(name << ": exact vs samples:64 RMSE " << vs_samples << ", vs exact-reference " << vs_reference);
+    CHECK(vs_samples < 1e-3);
+    CHECK(vs_samples > 0.0);  // two different integrators: equal images would mean one was not run
+    CHECK(vs_reference < 1e-7);
   }
 }
