@@ -15,25 +15,40 @@ option(PVR_HEAVY_ASSERTIONS "Enable costly from-scratch consistency checks (FM g
 option(PVR_BUILD_TESTS "Build the doctest suite" ON)
 set(PVR_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared data (datasets, hypergraphs)")
 
-# The instruction set. The setup script builds on the machine that runs the binary, so the default
-# is that machine's own (-march=native: FMA, AVX2; the exact integrator is 6-12% faster than with
-# plain x86-64). A cluster whose nodes differ from the build host wants -DPVR_ARCH=x86-64-v3 or
-# another level every node has; -DPVR_ARCH= (empty) builds for any x86-64.
-set(PVR_ARCH "native" CACHE STRING "Target for -march (empty: the compiler's default)")
+# The instruction set. Default "auto": x86-64-v3 (AVX2, FMA; every x86 CPU since 2013-2015) when
+# the compiler and the building machine both have it, the compiler's default target otherwise. The
+# exact integrator is 12-16% faster with it than with plain x86-64; -march=native was no faster on
+# this machine (AVX-512) and breaks valgrind. -DPVR_ARCH=native, another -march level, or empty
+# (the compiler's default, for any x86-64) override it.
+set(PVR_ARCH "auto" CACHE STRING "-march target: auto, empty for the compiler's default, or a -march value")
+set(pvr_march "${PVR_ARCH}")
+if(pvr_march STREQUAL "auto")
+  set(pvr_march "")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    file(WRITE "${CMAKE_BINARY_DIR}/pvr_cpu_check.cpp"
+         "int main() { return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }\n")
+    try_run(pvr_cpu_run pvr_cpu_compiled "${CMAKE_BINARY_DIR}/pvr_cpu_check" "${CMAKE_BINARY_DIR}/pvr_cpu_check.cpp")
+    if(pvr_cpu_compiled AND pvr_cpu_run EQUAL 0)
+      set(pvr_march "x86-64-v3")
+    endif()
+  endif()
+endif()
 
 # Warnings, target and sanitizers go through one INTERFACE target instead of global flags.
 add_library(pvr_compile_flags INTERFACE)
 target_compile_options(pvr_compile_flags INTERFACE -Wall -Wextra -Wpedantic)
-if(PVR_ARCH)
+if(pvr_march)
   include(CheckCXXCompilerFlag)
-  string(MAKE_C_IDENTIFIER "PVR_HAS_MARCH_${PVR_ARCH}" pvr_march_ok)
-  check_cxx_compiler_flag("-march=${PVR_ARCH}" ${pvr_march_ok})
+  string(MAKE_C_IDENTIFIER "PVR_HAS_MARCH_${pvr_march}" pvr_march_ok)
+  check_cxx_compiler_flag("-march=${pvr_march}" ${pvr_march_ok})
   if(${pvr_march_ok})
-    target_compile_options(pvr_compile_flags INTERFACE "-march=${PVR_ARCH}")
+    target_compile_options(pvr_compile_flags INTERFACE "-march=${pvr_march}")
   else()
-    message(WARNING "the compiler does not accept -march=${PVR_ARCH}; building for its default target")
+    message(WARNING "the compiler does not accept -march=${pvr_march}; building for its default target")
+    set(pvr_march "")
   endif()
 endif()
+message(STATUS "pvr: -march=${pvr_march} (PVR_ARCH=${PVR_ARCH})")
 # No silent fused multiply-adds: g++ would contract a * b + c differently in each place an inline
 # function lands, and the entry scan and the walk must compute a face's depth to the same bit
 # (the exact predicates' expansion arithmetic needs separate roundings, too). Hot loops that gain
