@@ -154,7 +154,7 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
     case remap::Model::kHp1:
       if (_options.warm_starts) {
         const remap::ScreenAssignment none;
-        const remap::ScreenAssignment two = options.two_phase_start ? remap::runHp2(rh, _holders, _size, options) : none;
+        const remap::ScreenAssignment two = options.two_phase_start ? remap::runTwoPhaseStart(rh, _holders, _size, options) : none;
         const remap::ScreenAssignment jag =
             options.jagged_start ? remap::runJagged(workload, _clustering, _holders, _size) : none;
         a = remap::runHp1Warm(rh, workload, _holders, _size, options, two, jag);

@@ -7,10 +7,12 @@
 // so one sweep over v's nets gives the gains to every adjacent part at once.
 #include "partitioner/kway_refiner.h"
 
-#include "partitioner/gain_queue.h"
-
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <stdexcept>
+
+#include "partitioner/gain_queue.h"
 
 namespace hgp {
 
@@ -38,11 +40,20 @@ class MoveFinder {
       incident += c;
       if (phg.pinCount(n, from) == 1) benefit += c;
       if (phg.connectivity(n) == 1) continue;  // only `from`
-      if (hg.netSize(n) <= k) {
-        for (VertexId u : hg.pins(n)) add(phg.partOf(u), from, n, c);
+      // The parts holding pins of n: from a bit mask of its pin counts, built without a branch, or
+      // from its pins when the net is small against k. (Walking the pins of every net, as this did
+      // for nets of at most k pins, was most of the K-way refinement's time at K = 24: a dependent
+      // load and an unpredictable branch per pin.)
+      if (4 * static_cast<std::int64_t>(hg.netSize(n)) >= k) {
+        const std::int32_t* count = phg.pinCounts(n);
+        for (PartId first = 0; first < k; first += 32) {
+          const PartId last = std::min<PartId>(k, first + 32);
+          std::uint32_t mask = 0;
+          for (PartId b = first; b < last; ++b) mask |= static_cast<std::uint32_t>(count[b] > 0) << (b - first);
+          for (; mask != 0; mask &= mask - 1) add(first + std::countr_zero(mask), from, n, c);
+        }
       } else {
-        for (PartId b = 0; b < k; ++b)
-          if (phg.pinCount(n, b) > 0) add(b, from, n, c);
+        for (VertexId u : hg.pins(n)) add(phg.partOf(u), from, n, c);
       }
     }
     Move best;

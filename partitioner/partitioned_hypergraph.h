@@ -24,6 +24,8 @@ class PartitionedHypergraph {
   const std::vector<PartId>& parts() const { return _parts; }
   Weight partWeight(PartId p) const { return _part_weight[p]; }
   std::int32_t pinCount(NetId n, PartId p) const { return _pin_count[static_cast<size_t>(n) * _k + p]; }
+  // The k pin counts of n, contiguous: pinCounts(n)[p] == pinCount(n, p).
+  const std::int32_t* pinCounts(NetId n) const { return _pin_count.data() + static_cast<size_t>(n) * _k; }
   PartId connectivity(NetId n) const { return _connectivity[n]; }
   Weight km1() const { return _km1; }
 

@@ -126,12 +126,20 @@ std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel
   std::vector<std::int32_t> pixels(load.size(), 0);
   forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
     const size_t row = static_cast<size_t>(y) * grid.width;
-    for (int x = x0; x < x1; ++x) {
+    // A run of one rank's pixels is summed before it is added to the cell's slot: jagged's regions
+    // are rectangles, so a run rarely changes rank (the per-pixel slot update cost 3 ms a frame at
+    // 800x800).
+    for (int x = x0; x < x1;) {
       const Rank r = pixel_rank[row + x];
-      if (r == kNoRank) continue;
-      const size_t slot = static_cast<size_t>(cell) * k + r;
-      load[slot] += pixel_load[row + x];
-      ++pixels[slot];
+      int end = x + 1;
+      double sum = pixel_load[row + x];
+      while (end < x1 && pixel_rank[row + end] == r) sum += pixel_load[row + end++];
+      if (r != kNoRank) {
+        const size_t slot = static_cast<size_t>(cell) * k + r;
+        load[slot] += sum;
+        pixels[slot] += end - x;
+      }
+      x = end;
     }
   });
   std::vector<Rank> cell_rank(grid.numCells(), kNoRank);
@@ -179,6 +187,13 @@ ScreenAssignment runHp2(const RemapHypergraph& rh, const ClusterRanks& holders, 
   return a;
 }
 
+ScreenAssignment runTwoPhaseStart(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k,
+                                  const ModelOptions& options) {
+  ModelOptions start = options;
+  if (options.start_initial_tries > 0) start.initial_tries = options.start_initial_tries;
+  return runHp2(rh, holders, k, start);
+}
+
 Rank jaggedStripes(Rank k) {
   Rank p = 1;
   for (Rank d = 1; static_cast<std::int64_t>(d) * d <= k; ++d)
@@ -222,8 +237,18 @@ JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity) {
   std::vector<double> col_load(bands_x);
   for (Rank s = 0; s < p; ++s) {
     std::fill(col_load.begin(), col_load.end(), 0.0);
-    for (int y = cuts.rows[s]; y < cuts.rows[s + 1]; ++y)
-      for (int x = 0; x < width; ++x) col_load[x / granularity] += workload.pixel_load[static_cast<size_t>(y) * width + x];
+    for (int y = cuts.rows[s]; y < cuts.rows[s + 1]; ++y) {
+      const double* row = workload.pixel_load.data() + static_cast<size_t>(y) * width;
+      if (granularity == 1) {
+        for (int x = 0; x < width; ++x) col_load[x] += row[x];
+      } else {  // band by band: no division per pixel
+        for (int b = 0, x = 0; b < bands_x; ++b) {
+          double sum = 0.0;
+          for (const int end = std::min(width, x + granularity); x < end; ++x) sum += row[x];
+          col_load[b] += sum;
+        }
+      }
+    }
     cuts.cols.push_back(toPixels(cutByLoad(col_load, q), width));
   }
   return cuts;

@@ -68,6 +68,11 @@ struct ModelOptions {
   // the Combustion chamber and +0.6% (replicas dropped) / +2.2% (kept) on Blunt Fin, for t_hp
   // without hp2's 15-20 ms.
   bool two_phase_start = true;
+  // Initial bisection tries of that two-phase start (its own preset value when 0). hp1's result
+  // hardly depends on how good its start is: at K = 24, 12 frames, replicas kept, aligned grid, 2
+  // tries instead of 4 gave TVoC 14.32 / 14.32 MB (Combustion) and 9.21-9.24 / 9.40 MB (Blunt Fin),
+  // and the start costs 40% less (hp2 as a model of its own keeps initial_tries).
+  int start_initial_tries = 2;
 };
 
 struct ScreenAssignment {
@@ -82,6 +87,9 @@ struct ScreenAssignment {
 ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options,
                         std::span<const std::vector<Rank>> warm_starts = {});
 ScreenAssignment runHp2(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options);
+// hp2 as hp1's warm start: with options.start_initial_tries.
+ScreenAssignment runTwoPhaseStart(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k,
+                                  const ModelOptions& options);
 // granularity: cuts on multiples of this many pixels (1 = jagged, grid.g = jagged-grid).
 ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
                            Rank k, int granularity = 1);

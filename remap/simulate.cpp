@@ -91,9 +91,9 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       const double t_hf = secondsSince(start);
 
       // ---- the models: hp2 and jagged first, since with warm starts they seed hp1 ----
-      // hp1's warm starts are always hp2 and jagged (snapped to the grid; exact on an aligned one),
-      // whether or not those are requested, so that hp1's result does not depend on the model list;
-      // hp1 is charged their time.
+      // hp1's warm starts are always hp2 (with fewer initial tries: runTwoPhaseStart) and jagged
+      // (snapped to the grid; exact on an aligned one), whether or not those are requested, so that
+      // hp1's result does not depend on the model list; hp1 is charged their time.
       // With replicas kept each model has its own holders (what its last frame left where), and
       // hp1's warm starts are computed on hp1's.
       const bool want_hp1 = std::find(options.models.begin(), options.models.end(), Model::kHp1) != options.models.end();
@@ -113,10 +113,12 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       if (want_hp1) {
         const ClusterRanks& h = holdersOf(Model::kHp1);
         const ScreenAssignment none;
+        const ScreenAssignment two = options.warm_starts && options.model.two_phase_start
+                                         ? runTwoPhaseStart(rh, h, k, options.model)
+                                         : none;
         done.emplace(std::make_pair(Model::kHp1, &h),
                      options.warm_starts
-                         ? runHp1Warm(rh, workload, h, k, options.model,
-                                      options.model.two_phase_start ? get(Model::kHp2, h) : none,
+                         ? runHp1Warm(rh, workload, h, k, options.model, two,
                                       options.model.jagged_start ? get(Model::kJagged, h) : none)
                          : runHp1(rh, h, k, options.model));
       }
