@@ -306,11 +306,13 @@ std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> 
 ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, const ClusterRanks& holders, Rank k,
                             const ModelOptions& options, const ScreenAssignment& two_phase,
                             const ScreenAssignment& jagged) {
+  const auto start = std::chrono::steady_clock::now();
   std::vector<std::vector<Rank>> starts;
   if (options.two_phase_start) starts.push_back(two_phase.cell_rank);
   if (options.jagged_start) starts.push_back(snapToGrid(rh.grid, jagged.pixel_rank, workload.pixel_load, k));
+  const double t_snap = secondsSince(start);
   ScreenAssignment one = runHp1(rh, holders, k, options, starts);
-  one.t_hp += (options.two_phase_start ? two_phase.t_hp : 0.0) + (options.jagged_start ? jagged.t_hp : 0.0);
+  one.t_hp += t_snap + (options.two_phase_start ? two_phase.t_hp : 0.0) + (options.jagged_start ? jagged.t_hp : 0.0);
   return one;
 }
 

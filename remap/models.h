@@ -96,9 +96,9 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
 
 // hp1 as --simulate and the MPI pipeline run it: warm-started from the two-phase solution and the
 // jagged one snapped to the grid (computed by the caller with the same options and holders; either
-// may be left empty when its start is off in `options`), charged their time. (The last frame's
-// regions as a further start, where kept replicas are, never won over 48 frames at K = 24 and
-// were dropped.)
+// may be left empty when its start is off in `options`), charged their time and the snapping's.
+// (The last frame's regions as a further start, where kept replicas are, never won over 48
+// frames at K = 24 and were dropped.)
 ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, const ClusterRanks& holders, Rank k,
                             const ModelOptions& options, const ScreenAssignment& two_phase,
                             const ScreenAssignment& jagged);
