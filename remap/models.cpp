@@ -156,7 +156,10 @@ std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel
   return cell_rank;
 }
 
-ScreenAssignment runHp2(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options) {
+namespace {
+
+// hp2 up to the screen cells' ranks (no pixel map: a warm start does not need one).
+ScreenAssignment hp2Cells(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options) {
   ScreenAssignment a;
   a.model = Model::kHp2;
   a.k = k;
@@ -183,6 +186,13 @@ ScreenAssignment runHp2(const RemapHypergraph& rh, const ClusterRanks& holders, 
   a.cell_rank.assign(rh.grid.numCells(), kNoRank);
   for (hgp::VertexId v = 0; v < rh.numScreenVertices(); ++v)
     a.cell_rank[rh.vertex_cell[v]] = processor_of_part[result.parts[v]];
+  return a;
+}
+
+}  // namespace
+
+ScreenAssignment runHp2(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options) {
+  ScreenAssignment a = hp2Cells(rh, holders, k, options);
   a.pixel_rank = pixelsFromCells(rh.grid, a.cell_rank);
   return a;
 }
@@ -191,7 +201,7 @@ ScreenAssignment runTwoPhaseStart(const RemapHypergraph& rh, const ClusterRanks&
                                   const ModelOptions& options) {
   ModelOptions start = options;
   if (options.start_initial_tries > 0) start.initial_tries = options.start_initial_tries;
-  return runHp2(rh, holders, k, start);
+  return hp2Cells(rh, holders, k, start);
 }
 
 Rank jaggedStripes(Rank k) {

@@ -87,7 +87,7 @@ struct ScreenAssignment {
 ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options,
                         std::span<const std::vector<Rank>> warm_starts = {});
 ScreenAssignment runHp2(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k, const ModelOptions& options);
-// hp2 as hp1's warm start: with options.start_initial_tries.
+// hp2 as hp1's warm start: with options.start_initial_tries, and cell_rank only (no pixel_rank).
 ScreenAssignment runTwoPhaseStart(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k,
                                   const ModelOptions& options);
 // granularity: cuts on multiples of this many pixels (1 = jagged, grid.g = jagged-grid).
