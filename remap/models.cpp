@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
@@ -98,17 +99,28 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, 
     if (own) candidates.push_back(result.parts);
     for (const std::vector<Rank>& cell_rank : warm_starts) candidates.push_back(onePhaseParts(rh, cell_rank, k));
     hgp::Random rng(options.seed);
+    // One label-propagation pass on every candidate, the remaining passes on the best of them only:
+    // the passes were most of hp1's time, and at K = 24 over 12 frames (replicas kept, aligned grid)
+    // this gave TVoC 14.32 / 9.23 MB against 14.32 / 9.24 with every pass on every candidate
+    // (Combustion / Blunt Fin) for 10% less t_hp.
+    const int first_passes = 1;
+    std::optional<hgp::PartitionedHypergraph> leader;
     for (auto& parts : candidates) {
       hgp::PartitionedHypergraph phg(hg, k, std::move(parts));
       const bool feasible = hgp::rebalance(phg, max_weight);
-      if (options.lp_passes > 0) hgp::kwayRefine(phg, max_weight, options.lp_passes, rng);
-      if (options.fm_passes > 0) hgp::kwayFm(phg, max_weight, options.fm_passes, 250, rng);
+      if (options.lp_passes > 0) hgp::kwayRefine(phg, max_weight, std::min(first_passes, options.lp_passes), rng);
       const hgp::Weight km1 = phg.km1();
       if (best_km1 < 0 || (feasible && !best_feasible) || (feasible == best_feasible && km1 < best_km1)) {
-        best = phg.parts();
         best_km1 = km1;
         best_feasible = feasible;
+        leader.emplace(std::move(phg));
       }
+    }
+    if (leader) {
+      if (options.lp_passes > first_passes) hgp::kwayRefine(*leader, max_weight, options.lp_passes - first_passes, rng);
+      if (options.fm_passes > 0) hgp::kwayFm(*leader, max_weight, options.fm_passes, 250, rng);
+      best = leader->parts();
+      best_km1 = leader->km1();
     }
   }
   a.t_hp = secondsSince(start);
