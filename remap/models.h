@@ -53,7 +53,7 @@ struct ModelOptions {
   int initial_tries = 4;
   int bisection_fm_passes = 1;
   int kway_passes = 2;
-  int lp_passes = 4;                        // K-way label-propagation passes of the hp1 polish
+  int lp_passes = 4;                        // K-way label-propagation passes of the hp1 polish (one on every warm start, the rest on the best)
   int fm_passes = 0;                        // K-way FM passes after them (~0.2 s a pass at K = 24, 450 cells)
   // hp1 with warm starts: also partition the one-phase hypergraph itself. Off: its result was
   // never the best of the candidates on the data sets (K = 24, 6 frames: TVoC 33.24 MB without it,
