@@ -41,9 +41,9 @@ std::vector<int> displacements(const std::vector<int>& counts) {
   return displs;
 }
 
-// FNV-1a over the assignment: ranks compare it to prove they computed the same one.
-// FNV-1a in four interleaved lanes: one lane's chain of dependent multiplies took 3 ms a frame
-// over the 1.44 M pixels of a 1200x1200 image; four independent chains overlap.
+// FNV-1a over the assignment, which ranks compare to prove they computed the same one; in four
+// interleaved lanes, because one chain of dependent multiplies took 3 ms a frame over the 1.44 M
+// pixels of a 1200x1200 image.
 std::uint64_t hashOf(std::span<const remap::Rank> values) {
   constexpr std::uint64_t kPrime = 1099511628211ull;
   std::uint64_t lane[4] = {1469598103934665603ull, 1469598103934665603ull ^ 1, 1469598103934665603ull ^ 2,

@@ -32,7 +32,7 @@ struct SimulationOptions {
   std::vector<WorkloadScheme> schemes{WorkloadScheme::kInsideOutside};
   int target_cells = 450;
   bool refine_grid = true;
-  bool align_grid = true;  // add jagged's cut lines to the screen grid (models.h alignedToJagged)
+  bool align_grid = true;  // add jagged's cut lines to the screen grid (models.h remapGrid)
   ClusterOptions clusters;
   Distribution distribution = Distribution::kSca;
   ModelOptions model;

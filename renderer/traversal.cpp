@@ -211,15 +211,14 @@ void EntryTable::build(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
   // within boundaryIsConvex's tolerance) give only a few pixels two or more entries in a view;
   // those pixels move their hits to a side list, sorted by depth afterwards, and the slot points
   // there. (A second full scan into a general table, as this once did, cost a tenth of a frame.)
-  constexpr std::int32_t kNone = -1, kCollecting = -2;
-  _packed.assign(pixels, kNone);
+  _packed.assign(pixels, kNoHit);
   _count = 0;
   std::vector<std::pair<std::int64_t, EntryHit>> multi;
   const Camera& cam = pm.camera();
   scanBoundaryFaces(pm, mask, [&](std::int64_t pixel, const EntryHit& hit) {
     ++_count;
     std::int32_t& slot = _packed[pixel];
-    if (slot == kNone) {
+    if (slot == kNoHit) {
       slot = hit.cell * 4 + hit.face;
     } else {
       if (slot >= 0) {

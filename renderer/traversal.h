@@ -116,7 +116,7 @@ class EntryTable {
     const std::int32_t packed = _packed[pixel];
     if (packed >= 0) [[likely]]
       return EntryHits(EntryHit{packed >> 2, static_cast<FaceId>(packed & 3), 0.0});
-    if (packed == -1) return EntryHits();
+    if (packed == kNoHit) return EntryHits();
     const std::int64_t list = kFirstList - packed;
     return {_hits.data() + _offsets[list], static_cast<size_t>(_offsets[list + 1] - _offsets[list])};
   }
@@ -124,7 +124,9 @@ class EntryTable {
   std::int64_t pixelsWithSeveral() const { return static_cast<std::int64_t>(_offsets.size()) - 1; }
 
  private:
-  static constexpr std::int32_t kFirstList = -3;  // -1: no hit; -2: marks a pixel while building
+  static constexpr std::int32_t kNoHit = -1;
+  static constexpr std::int32_t kCollecting = -2;  // marks a pixel while building
+  static constexpr std::int32_t kFirstList = -3;
   std::int64_t _count = 0;
   std::vector<std::int32_t> _packed;   // per pixel: cell * 4 + face, -1 for none, kFirstList - i for list i
   std::vector<EntryHit> _hits;         // the lists of the pixels with several hits, each by depth
