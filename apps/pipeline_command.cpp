@@ -31,7 +31,7 @@ void printHeader(const Frames& s, const par::RemapPipeline& pipeline, const std:
 }  // namespace
 
 int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
-                const std::string& mesh_name, const pvr::TransferFunction& tf) {
+        const pvr::Plot3dPair* pair, const std::string& mesh_name, const pvr::TransferFunction& tf) {
   const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "hp1");
   if (flags.models.size() != 1 || flags.schemes.size() != 1)
     throw cli::UsageError("--model and --scheme: under mpirun give one of each");
@@ -48,11 +48,13 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.adapt_speed = args.has("adapt-speed");
   o.keep_replicas = flags.keep_replicas;
   o.align_grid = flags.align_grid;
-  if (session.isRoot() && mesh->numCells() < session.size())
+  const pvr::CellId cells = pair ? pair->numCells() : (session.isRoot() ? mesh->numCells() : session.size());
+  if (cells < session.size())
     throw cli::UsageError("mpirun -np " + std::to_string(session.size()) + ": " + mesh_name + " has " +
-                          std::to_string(mesh->numCells()) + " cells, fewer than the ranks; start fewer ranks");
-  par::RemapPipeline pipeline(session.comm(), session.isRoot() ? mesh : nullptr, o);
-  if (session.isRoot()) *mesh = pvr::TetMesh();  // every rank now holds its own clusters only
+                          std::to_string(cells) + " cells, fewer than the ranks; start fewer ranks");
+  par::RemapPipeline pipeline = pair ? par::RemapPipeline(session.comm(), *pair, o)
+                                     : par::RemapPipeline(session.comm(), session.isRoot() ? mesh : nullptr, o);
+  if (session.isRoot() && mesh) *mesh = pvr::TetMesh();  // every rank now holds its own clusters only
   const bool root = session.isRoot();
   const bool progress = root && s.views.size() > 1 && isatty(fileno(stderr)) && !isatty(fileno(stdout));
   if (root && !s.json) printHeader(s, pipeline, mesh_name, session.size(), o);

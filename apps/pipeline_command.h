@@ -15,6 +15,7 @@
 #include "parallel/mpi_session.h"
 #include "renderer/camera.h"
 #include "renderer/integrator.h"
+#include "renderer/plot3d_reader.h"
 #include "renderer/tet_mesh.h"
 #include "renderer/transfer_function.h"
 
@@ -30,8 +31,9 @@ struct Frames {
   bool json = false;
 };
 
-// Collective. `mesh` is the mesh as read on rank 0 (emptied once every rank holds its clusters).
+// Collective. Either `pair` on every rank (PLOT3D: each rank reads its own chunk) or `mesh`, the
+// mesh as read on rank 0 (emptied once every rank holds its clusters).
 int run(const Frames& frames, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
-        const std::string& mesh_name, const pvr::TransferFunction& tf);
+        const pvr::Plot3dPair* pair, const std::string& mesh_name, const pvr::TransferFunction& tf);
 
 }  // namespace pipeline_command

@@ -280,13 +280,25 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);
   pvr::TetMesh mesh;
   std::string mesh_name = s.mesh ? s.mesh->path.filename().string() : "default-scene";
-  // Under mpirun rank 0 reads the mesh and hands every rank its clusters.
-  if (parallel && !session.isRoot()) return pipeline_command::run(pipelineRun(s), args, session, &mesh, mesh_name, tf);
+  // Under mpirun a PLOT3D pair is read by every rank, each its own chunk (rank 0 checks the headers
+  // first, so a bad file gives one message); any other mesh rank 0 reads and hands out.
+  if (parallel && s.mesh && !s.mesh->q_path.empty()) {
+    std::optional<pvr::Plot3dPair> pair;
+    if (session.isRoot()) {
+      pair.emplace(s.mesh->path, s.mesh->q_path, s.mesh->scalar);
+      for (const std::string& w : pair->warnings()) std::cerr << "pvr: warning: " << w << "\n";
+    }
+    MPI_Barrier(session.comm());
+    if (!session.isRoot()) pair.emplace(s.mesh->path, s.mesh->q_path, s.mesh->scalar);
+    return pipeline_command::run(pipelineRun(s), args, session, nullptr, &*pair, mesh_name, tf);
+  }
+  if (parallel && !session.isRoot())
+    return pipeline_command::run(pipelineRun(s), args, session, &mesh, nullptr, mesh_name, tf);
   if (s.mesh) {
     pvr::MeshReport report;
     mesh = pvr::readMesh(*s.mesh, &report);
     for (const std::string& w : report.warnings)
-      std::cerr << "pvr: warning: " << s.mesh->path.string() << ": " << w << "\n";
+      std::cerr << "pvr: warning: " << w << "\n";  // each names its file
     if (!report.conforming())
       std::cerr << "pvr: warning: " << s.mesh->path.string() << ": " << report.summary() << "\n";
   } else {
@@ -296,7 +308,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   if (simulate_command::requested(args))
     return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""));
 
-  if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, mesh_name, tf);
+  if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, nullptr, mesh_name, tf);
 
   // A property of the mesh, not of the view: decided once, outside the timed render calls.
   const bool convex = pvr::boundaryIsConvex(mesh);

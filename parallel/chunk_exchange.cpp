@@ -117,6 +117,26 @@ LocalChunk scatterChunks(MPI_Comm comm, const pvr::TetMesh* mesh) {
   return unpackChunk(mine, name);
 }
 
+LocalChunk readChunk(MPI_Comm comm, const pvr::Plot3dPair& pair) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  if (pair.numCells() < size)
+    throw std::invalid_argument("the mesh has " + std::to_string(pair.numCells()) + " cells, fewer than the " +
+                                std::to_string(size) + " ranks");
+  const remap::Chunks chunks(pair.numCells(), size);
+  pvr::Plot3dPair::Cells cells = pair.readCells(chunks.begin(rank), chunks.end(rank));
+  int seen = cells.energy_seen ? 1 : 0, seen_anywhere = 0;
+  MPI_Allreduce(&seen, &seen_anywhere, 1, MPI_INT, MPI_LOR, comm);
+  if (rank == 0) pair.requireEnergy(seen_anywhere != 0);
+  LocalChunk chunk;
+  chunk.first_cell = chunks.begin(rank);
+  chunk.mesh = std::move(cells.mesh);
+  chunk.global_nodes = std::move(cells.global_nodes);
+  pvr::buildFaceAdjacency(chunk.mesh);  // the faces inside the chunk
+  return chunk;
+}
+
 std::vector<CutFace> matchChunkFaces(MPI_Comm comm, const LocalChunk& chunk) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
@@ -154,6 +174,104 @@ std::vector<CutFace> matchChunkFaces(MPI_Comm comm, const LocalChunk& chunk) {
     return a.cell != b.cell ? a.cell < b.cell : a.face < b.face;
   });
   return cuts;
+}
+
+std::vector<std::uint8_t> chunkInvertedCells(MPI_Comm comm, const LocalChunk& chunk, const std::vector<CutFace>& cuts) {
+  // pvr::invertedCells' rounds, with the neighbours across cut faces voting from their chunks:
+  // their listing of the face once, their state every round.
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const pvr::TetMesh& mesh = chunk.mesh;
+  constexpr std::uint8_t kUndecided = 0, kKept = 1, kFlipped = 2;
+  std::vector<std::uint8_t> state(static_cast<size_t>(mesh.numCells()), kKept);
+  std::vector<pvr::CellId> doubt;
+  for (pvr::CellId c = 0; c < mesh.numCells(); ++c)
+    if (pvr::orientationInDoubt(mesh, c)) state[c] = kUndecided, doubt.push_back(c);
+  int any = doubt.empty() ? 0 : 1;
+  MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_LOR, comm);
+  if (!any) return {};
+
+  auto global_face = [&](pvr::CellId c, int f) {
+    std::array<pvr::NodeId, 3> nodes = mesh.faceNodes(c, f);
+    for (pvr::NodeId& n : nodes) n = chunk.global_nodes[n];
+    return nodes;
+  };
+  std::vector<std::int32_t> cut_at(static_cast<size_t>(mesh.numCells()) * 4, -1);  // (cell, face) -> index in cuts
+  for (size_t i = 0; i < cuts.size(); ++i) cut_at[static_cast<size_t>(cuts[i].cell) * 4 + cuts[i].face] = static_cast<std::int32_t>(i);
+  auto cut_of = [&](pvr::CellId cell, std::int32_t face) {
+    if (cell < 0 || cell >= mesh.numCells() || face < 0 || face > 3 || cut_at[static_cast<size_t>(cell) * 4 + face] < 0)
+      throw std::runtime_error("inverted cells: a neighbour named a cut face this chunk does not have");
+    return cut_at[static_cast<size_t>(cell) * 4 + face];
+  };
+
+  // Every cut face's listing on the other side, in global node ids: the vote it casts.
+  struct Listing {
+    pvr::CellId cell;  // the receiver's side
+    std::int32_t face;
+    std::array<pvr::NodeId, 3> nodes;
+  };
+  std::vector<std::vector<Listing>> listings(size);
+  for (const CutFace& cut : cuts) listings[cut.rank].push_back({cut.other_cell, cut.other_face, global_face(cut.cell, cut.face)});
+  std::vector<int> cut_vote(cuts.size(), 0);
+  for (const Listing& l : exchangeAll(comm, listings)) cut_vote[cut_of(l.cell, l.face)] = pvr::faceOrientationVote(global_face(l.cell, l.face), l.nodes);
+
+  struct State {
+    pvr::CellId cell;  // the receiver's side
+    std::int32_t face;
+    std::uint8_t state;
+  };
+  std::vector<std::uint8_t> across(cuts.size(), kKept);  // the state of the cell across each cut face
+  std::vector<std::pair<pvr::CellId, std::uint8_t>> decided;
+  for (int progress = 1; progress;) {
+    std::vector<std::vector<State>> states(size);
+    for (const CutFace& cut : cuts) states[cut.rank].push_back({cut.other_cell, cut.other_face, state[cut.cell]});
+    for (const State& st : exchangeAll(comm, states)) across[cut_of(st.cell, st.face)] = st.state;
+    decided.clear();
+    for (pvr::CellId c : doubt) {
+      if (state[c] != kUndecided) continue;
+      int votes = 0, voters = 0;
+      for (int f = 0; f < 4; ++f) {
+        const pvr::CellId d = mesh.neighbor(c, f);
+        std::uint8_t other = kUndecided;
+        int vote = 0;
+        if (d != pvr::kNoCell) {
+          other = state[d];
+          if (other != kUndecided) vote = pvr::faceOrientationVote(mesh.faceNodes(c, f), mesh.faceNodes(d, mesh.neighborFace(c, f)));
+        } else if (const std::int32_t i = cut_at[static_cast<size_t>(c) * 4 + f]; i >= 0) {
+          other = across[i];
+          vote = cut_vote[i];
+        }
+        if (other == kUndecided) continue;
+        votes += other == kFlipped ? -vote : vote;
+        ++voters;
+      }
+      if (voters > 0) decided.emplace_back(c, votes < 0 ? kFlipped : kKept);
+    }
+    for (const auto& [c, st] : decided) state[c] = st;
+    progress = decided.empty() ? 0 : 1;
+    MPI_Allreduce(MPI_IN_PLACE, &progress, 1, MPI_INT, MPI_LOR, comm);
+  }
+  // A flat region no certain cell reaches: its neighbours' listings vote as they are.
+  for (pvr::CellId c : doubt) {
+    if (state[c] != kUndecided) continue;
+    int votes = 0;
+    for (int f = 0; f < 4; ++f) {
+      const pvr::CellId d = mesh.neighbor(c, f);
+      if (d != pvr::kNoCell) {
+        votes += pvr::faceOrientationVote(mesh.faceNodes(c, f), mesh.faceNodes(d, mesh.neighborFace(c, f)));
+      } else if (const std::int32_t i = cut_at[static_cast<size_t>(c) * 4 + f]; i >= 0) {
+        votes += cut_vote[i];
+      }
+    }
+    state[c] = votes < 0 ? kFlipped : kKept;
+  }
+  std::vector<std::uint8_t> inverted;
+  for (pvr::CellId c : doubt) {
+    if (state[c] != kFlipped) continue;
+    if (inverted.empty()) inverted.assign(static_cast<size_t>(mesh.numCells()), 0);
+    inverted[c] = 1;
+  }
+  return inverted;
 }
 
 }  // namespace par

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "parallel/mpi_session.h"
+#include "renderer/plot3d_reader.h"
 #include "renderer/tet_mesh.h"
 
 namespace par {
@@ -33,6 +34,13 @@ struct LocalChunk {
 // flags only), the others nullptr. Throws std::invalid_argument when the mesh has fewer cells than ranks.
 LocalChunk scatterChunks(MPI_Comm comm, const pvr::TetMesh* mesh);
 
+// Collective, instead of scatterChunks where the format lets every rank read its own part (PLOT3D):
+// rank p reads the cells [p·N/K, (p+1)·N/K) and the node planes they touch, so no rank holds the
+// whole mesh. The same chunk as scatterChunks would give, except `inverted`, which needs the faces
+// across chunks: chunkInvertedCells. Throws the reader's MeshError (the energy check on rank 0 only,
+// since it is about the whole grid) and std::invalid_argument when the mesh has fewer cells than ranks.
+LocalChunk readChunk(MPI_Comm comm, const pvr::Plot3dPair& pair);
+
 // A face of a local cell whose neighbour lives in another chunk.
 struct CutFace {
   pvr::CellId cell = pvr::kNoCell;  // local
@@ -44,6 +52,10 @@ struct CutFace {
 
 // Collective: the cross-chunk faces of this rank's chunk, sorted by (cell, face).
 std::vector<CutFace> matchChunkFaces(MPI_Comm comm, const LocalChunk& chunk);
+
+// Collective: pvr::invertedCells of the whole mesh, for this chunk's cells. A cell in doubt votes
+// with every neighbour, those across a cut face sending their listing of the face in global node ids.
+std::vector<std::uint8_t> chunkInvertedCells(MPI_Comm comm, const LocalChunk& chunk, const std::vector<CutFace>& cuts);
 
 // Helpers for the other exchanges of the setup: every rank sends `send[r]` to rank r (any
 // trivially copyable T) and gets what each rank sent it, concatenated in rank order.

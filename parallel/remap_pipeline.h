@@ -4,7 +4,7 @@
 // The system of thesis chapter 6 on MPI: image-space parallel ray casting with a remap per frame.
 //
 // Once (the constructor, collective): rank 0 holds the mesh as read and sends every rank one
-// chunk (chunk_exchange.h); each rank completes its chunk's faces with its neighbours, clusters
+// chunk (chunk_exchange.h), or, for PLOT3D, every rank reads its own chunk; each rank completes its chunk's faces with its neighbours, clusters
 // its chunk with METIS and eliminates disconnected clusters (remap::buildClusters on the chunk:
 // the same clusters, with the same ids, as `pvr --simulate` makes over the whole mesh); the
 // clusters' sizes are allgathered, every rank computes the same static distribution (NCA or SCA)
@@ -33,6 +33,7 @@
 #include <optional>
 #include <vector>
 
+#include "parallel/chunk_exchange.h"
 #include "parallel/cluster_packet.h"
 #include "parallel/local_volume.h"
 #include "parallel/mpi_session.h"
@@ -93,6 +94,9 @@ class RemapPipeline {
  public:
   // Collective. `mesh` (with face adjacency) is read on rank 0 only; other ranks pass nullptr.
   RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const PipelineOptions& options);
+  // Collective: every rank reads its own chunk of the PLOT3D pair (par::readChunk). The same
+  // clusters, distribution and frames as rank 0 reading the whole pair and passing the mesh.
+  RemapPipeline(MPI_Comm comm, const pvr::Plot3dPair& pair, const PipelineOptions& options);
 
   PipelineFrame frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
                       pvr::RenderOptions render_options);
@@ -113,6 +117,8 @@ class RemapPipeline {
     std::int64_t km1 = -1;
     double t_hp = 0.0;
   };
+  // The rest of the view-independent phase, once every rank has its chunk and its cut faces.
+  void setUp(const LocalChunk& chunk, const std::vector<CutFace>& cuts);
   remap::Workload gatherWorkload(const pvr::Camera& camera);
   Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh);
   // Sends the plan; with keep_replicas drops the replicas `coverage` no longer gives this rank.

@@ -61,10 +61,39 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
   _bounds.hi = {header[3], header[4], header[5]};
   _value_range = {header[6], header[7]};
 
-  // ---- one chunk per rank, its faces completed across chunks, clustered locally ----
   const LocalChunk chunk = scatterChunks(comm, mesh);
-  _scalar_name = chunk.mesh.scalarName();
+  setUp(chunk, matchChunkFaces(comm, chunk));
+  _t_setup = secondsSince(start);
+}
+
+RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::Plot3dPair& pair, const PipelineOptions& options)
+    : _comm(comm), _options(options) {
+  const auto start = std::chrono::steady_clock::now();
+  MPI_Comm_rank(comm, &_rank);
+  MPI_Comm_size(comm, &_size);
+  if (_options.scheme == remap::WorkloadScheme::kExact)
+    throw std::invalid_argument("the exact work-load scheme needs a full render per frame: use it with --simulate");
+  LocalChunk chunk = readChunk(comm, pair);
   const std::vector<CutFace> cuts = matchChunkFaces(comm, chunk);
+  chunk.inverted = chunkInvertedCells(comm, chunk, cuts);
+
+  // ---- bounds and value range over the chunks: every node of a PLOT3D grid is in some cell ----
+  const pvr::Bounds& b = chunk.mesh.bounds();
+  const pvr::ValueRange r = chunk.mesh.valueRange();
+  double lo[4] = {b.lo.x, b.lo.y, b.lo.z, r.min}, hi[4] = {b.hi.x, b.hi.y, b.hi.z, r.max};
+  MPI_Allreduce(MPI_IN_PLACE, lo, 4, MPI_DOUBLE, MPI_MIN, comm);
+  MPI_Allreduce(MPI_IN_PLACE, hi, 4, MPI_DOUBLE, MPI_MAX, comm);
+  _bounds.lo = {lo[0], lo[1], lo[2]};
+  _bounds.hi = {hi[0], hi[1], hi[2]};
+  _value_range = {lo[3], hi[3]};
+
+  setUp(chunk, cuts);
+  _t_setup = secondsSince(start);
+}
+
+void RemapPipeline::setUp(const LocalChunk& chunk, const std::vector<CutFace>& cuts) {
+  // ---- each chunk clustered locally ----
+  _scalar_name = chunk.mesh.scalarName();
   const remap::Clustering local =
       remap::buildClusters(chunk.mesh, remap::Chunks(chunk.mesh.numCells(), 1), _options.clusters);
 
@@ -72,7 +101,7 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
   // clusters chunk by chunk, then the gathered components' clusters in chunk order.
   const int mine[2] = {local.numClusters() - local.gathered_clusters, local.gathered_clusters};
   std::vector<int> counts(2 * _size);
-  MPI_Allgather(mine, 2, MPI_INT, counts.data(), 2, MPI_INT, comm);
+  MPI_Allgather(mine, 2, MPI_INT, counts.data(), 2, MPI_INT, _comm);
   remap::ClusterId metis_before = 0, metis_total = 0, gathered_before = 0, gathered_total = 0;
   for (int r = 0; r < _size; ++r) {
     if (r < _rank) metis_before += counts[2 * r], gathered_before += counts[2 * r + 1];
@@ -93,7 +122,7 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
     tell[cut.rank].push_back({cut.other_cell, cut.other_face, ids[local.cluster_of_cell[cut.cell]],
                               index_in_cluster[cut.cell], cut.face});
   std::vector<NeighborRef> outside(static_cast<size_t>(chunk.mesh.numCells()) * 4);
-  for (const CutReply& r : exchangeAll(comm, tell)) {
+  for (const CutReply& r : exchangeAll(_comm, tell)) {
     if (r.cell < 0 || r.cell >= chunk.mesh.numCells() || r.face < 0 || r.face > 3)
       throw std::runtime_error("chunk faces: a neighbour named a cell this chunk does not have");
     outside[static_cast<size_t>(r.cell) * 4 + r.face] = {r.cluster, r.index, static_cast<std::uint8_t>(r.face_there)};
@@ -109,7 +138,7 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
   std::vector<std::vector<ClusterSizes>> to_all(_size, sizes);
   _clustering.clusters.resize(n);
   remap::ClusterId seen = 0;
-  for (const ClusterSizes& z : exchangeAll(comm, to_all)) {
+  for (const ClusterSizes& z : exchangeAll(_comm, to_all)) {
     if (z.id < 0 || z.id >= n) throw std::runtime_error("clustering: a cluster id outside the numbering");
     remap::Cluster& cl = _clustering.clusters[z.id];
     cl.chunk = z.chunk;
@@ -131,7 +160,7 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
       appendPacket(moving[_owner[p.id]], p);
     }
   }
-  const std::vector<std::byte> arrived = exchangeAll(comm, moving);
+  const std::vector<std::byte> arrived = exchangeAll(_comm, moving);
   for (size_t offset = 0; offset < arrived.size();) _own.push_back(readPacket(arrived, offset));
   std::sort(_own.begin(), _own.end(), [](const PackedCluster& a, const PackedCluster& b) { return a.id < b.id; });
   remap::ClusterId expected = 0;
@@ -139,7 +168,6 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
   if (static_cast<remap::ClusterId>(_own.size()) != expected)
     throw std::runtime_error("cluster distribution: rank " + std::to_string(_rank) + " holds " +
                              std::to_string(_own.size()) + " clusters, expected " + std::to_string(expected));
-  _t_setup = secondsSince(start);
 }
 
 }  // namespace par

@@ -1,12 +1,15 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// PLOT3D grid + solution reading, scalar derivation from Q, and the 5-tet split.
+// PLOT3D grid + solution reading (whole or by node planes), scalar derivation from Q, and the
+// 5-tet split.
 #include "renderer/plot3d_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "renderer/cell_split.h"
@@ -39,19 +42,18 @@ std::string dimsText(const Dims& d) {
 }
 
 // The grid file decides the byte order: the one whose dims give exactly 12 + 12 N bytes.
-bool gridByteOrder(const std::filesystem::path& file, const std::string& bytes) {
-  if (bytes.size() < 12) throw MeshError(file, 0, "XYZ header", "file has " + std::to_string(bytes.size()) + " bytes, needs 12 for ni, nj, nk");
+bool gridByteOrder(const std::filesystem::path& file, const std::string& header, std::uint64_t file_size) {
   for (bool big : {true, false}) {
-    const Dims d = readDims(bytes, big);
-    if (plausible(d) && bytes.size() >= static_cast<size_t>(12 + 12 * d.count())) return big;
+    const Dims d = readDims(header, big);
+    if (plausible(d) && file_size >= static_cast<std::uint64_t>(12 + 12 * d.count())) return big;
   }
-  const Dims d = readDims(bytes, true);
+  const Dims d = readDims(header, true);
   if (d.ni == 12) {
     throw MeshError(file, 0, "XYZ header", "starts with 12, a Fortran record marker: only files without record markers are supported");
   }
   if (plausible(d)) {
     throw MeshError(file, 0, "XYZ data", "dims " + dimsText(d) + " need 12 + 12*N = " + std::to_string(12 + 12 * d.count()) +
-                                             " bytes, the file has " + std::to_string(bytes.size()));
+                                             " bytes, the file has " + std::to_string(file_size));
   }
   throw MeshError(file, 0, "XYZ header", "no plausible single-grid 3-D dims (read " + dimsText(d) + " big-endian)");
 }
@@ -60,81 +62,89 @@ bool gridByteOrder(const std::filesystem::path& file, const std::string& bytes) 
 
 std::span<const std::string_view> plot3dScalarNames() { return kScalarNames; }
 
-TetMesh readPlot3d(const std::filesystem::path& xyz_file, const std::filesystem::path& q_file, std::string_view scalar,
-                   MeshReport* report_out) {
-  MeshReport report;
-  const std::string xyz = io::readFileBytes(xyz_file);
-  const std::string q = io::readFileBytes(q_file);
-
-  // ---- sizes and byte order ----
-  const bool big = gridByteOrder(xyz_file, xyz);
-  const Dims dims = readDims(xyz, big);
+Plot3dPair::Plot3dPair(std::filesystem::path xyz_file, std::filesystem::path q_file, std::string_view scalar)
+    : _xyz(std::move(xyz_file)), _q(std::move(q_file)) {
+  // ---- sizes and byte order, from the headers alone ----
+  const io::FileRange xyz(_xyz);
+  if (xyz.size() < 12) throw MeshError(_xyz, 0, "XYZ header", "file has " + std::to_string(xyz.size()) + " bytes, needs 12 for ni, nj, nk");
+  const std::string xyz_header = xyz.read(0, 12);
+  _big_endian = gridByteOrder(_xyz, xyz_header, xyz.size());
+  const Dims dims = readDims(xyz_header, _big_endian);
   const std::int64_t n = dims.count();
-  const auto xyz_size = static_cast<size_t>(12 + 12 * n);
-  if (xyz.size() > xyz_size) {
-    report.warnings.push_back(xyz_file.string() + ": " + std::to_string(xyz.size() - xyz_size) + " bytes after the grid data ignored");
-  }
-  if (q.size() < 12) throw MeshError(q_file, 0, "Q header", "file has " + std::to_string(q.size()) + " bytes, needs 12 for ni, nj, nk");
-  const Dims qdims = readDims(q, big);
+  const auto xyz_size = static_cast<std::uint64_t>(12 + 12 * n);
+  if (xyz.size() > xyz_size) _warnings.push_back(_xyz.string() + ": " + std::to_string(xyz.size() - xyz_size) + " bytes after the grid data ignored");
+  const io::FileRange q(_q);
+  if (q.size() < 12) throw MeshError(_q, 0, "Q header", "file has " + std::to_string(q.size()) + " bytes, needs 12 for ni, nj, nk");
+  const Dims qdims = readDims(q.read(0, 12), _big_endian);
   if (qdims.ni != dims.ni || qdims.nj != dims.nj || qdims.nk != dims.nk) {
-    throw MeshError(q_file, 0, "Q header", "dims " + dimsText(qdims) + " differ from the grid's " + dimsText(dims));
+    throw MeshError(_q, 0, "Q header", "dims " + dimsText(qdims) + " differ from the grid's " + dimsText(dims));
   }
-  const auto q_size = static_cast<size_t>(28 + 20 * n);
+  const auto q_size = static_cast<std::uint64_t>(28 + 20 * n);
   if (q.size() < q_size) {
-    throw MeshError(q_file, 0, "Q data", "file has " + std::to_string(q.size()) + " bytes, needs 28 + 20*N = " + std::to_string(q_size));
+    throw MeshError(_q, 0, "Q data", "file has " + std::to_string(q.size()) + " bytes, needs 28 + 20*N = " + std::to_string(q_size));
   }
   if (q.size() > q_size) {
     // bluntfinq.bin carries 484 zero bytes of padding; anything else is suspicious but harmless.
-    bool zeros = true;
-    for (size_t i = q_size; i < q.size() && zeros; ++i) zeros = q[i] == 0;
-    report.warnings.push_back(q_file.string() + ": " + std::to_string(q.size() - q_size) + (zeros ? " zero" : "") +
-                              " bytes after the Q data ignored");
+    const std::string tail = q.read(q_size, q.size() - q_size);
+    const bool zeros = std::all_of(tail.begin(), tail.end(), [](char c) { return c == 0; });
+    _warnings.push_back(_q.string() + ": " + std::to_string(tail.size()) + (zeros ? " zero" : "") + " bytes after the Q data ignored");
   }
+  _ni = dims.ni;
+  _nj = dims.nj;
+  _nk = dims.nk;
+  _hexes = std::max<std::int64_t>(_ni - 1, 0) * std::max<std::int64_t>(_nj - 1, 0) * std::max<std::int64_t>(_nk - 1, 0);
+  if (_hexes == 0) throw MeshError(_xyz, 0, "XYZ header", "dims " + dimsText(dims) + " hold no hexahedron");
+  if (5 * _hexes > std::numeric_limits<CellId>::max()) throw MeshError(_xyz, 0, "XYZ header", "dims " + dimsText(dims) + " give more tets than 32-bit cell ids");
 
-  // ---- positions ----
-  std::vector<Vec3> positions(static_cast<size_t>(n));
-  const char* x = xyz.data() + 12;
-  for (std::int64_t p = 0; p < n; ++p) {
-    positions[p] = {io::loadBytes<float>(x + 4 * p, big), io::loadBytes<float>(x + 4 * (n + p), big),
-                    io::loadBytes<float>(x + 4 * (2 * n + p), big)};
-    if (!isFinite(positions[p])) {
-      const std::int64_t i = p % dims.ni;
-      const std::int64_t j = (p / dims.ni) % dims.nj;
-      const std::int64_t k = p / (dims.ni * dims.nj);
-      throw MeshError(xyz_file, 0, "XYZ data",
-                      "node (i,j,k) = (" + std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(k) + ") is not finite");
-    }
-  }
-
-  // ---- scalar from Q ----
-  std::string name = scalar.empty() ? std::string(kScalarNames[0]) : std::string(scalar);
-  int which = -1;
+  // ---- the scalar ----
+  _scalar = scalar.empty() ? std::string(kScalarNames[0]) : std::string(scalar);
+  _which = -1;
   for (size_t s = 0; s < kScalarNames.size(); ++s) {
-    if (kScalarNames[s] == name) which = static_cast<int>(s);
+    if (kScalarNames[s] == _scalar) _which = static_cast<int>(s);
   }
-  if (which < 0) {
+  if (_which < 0) {
     std::string list;
     for (auto s : kScalarNames) list += (list.empty() ? "" : ", ") + std::string(s);
-    throw MeshError(q_file, 0, "scalar", "no PLOT3D scalar named '" + name + "'; available: " + list);
+    throw MeshError(_q, 0, "scalar", "no PLOT3D scalar named '" + _scalar + "'; available: " + list);
   }
-  const char* qd = q.data() + 28;
-  auto qv = [&](int var, std::int64_t p) { return static_cast<double>(io::loadBytes<float>(qd + 4 * (var * n + p), big)); };
-  if (which >= 7) {
-    bool any_energy = false;
-    for (std::int64_t p = 0; p < n && !any_energy; ++p) any_energy = qv(4, p) != 0.0;
-    if (!any_energy) throw MeshError(q_file, 0, "Q energy", "'" + name + "' needs the energy Q[4], which is zero at every node");
-  }
-  std::vector<double> values(static_cast<size_t>(n));
-  for (std::int64_t p = 0; p < n; ++p) {
-    const double rho = qv(0, p);
-    const Vec3 m{qv(1, p), qv(2, p), qv(3, p)};
-    const double e = qv(4, p);
-    if (which >= 5 && !(rho > 0.0)) {
-      throw MeshError(q_file, 0, "Q density", "'" + name + "' divides by the density, which is " + std::to_string(rho) + " at node " + std::to_string(p));
+}
+
+Plot3dPair::Cells Plot3dPair::readCells(CellId begin, CellId end) const {
+  if (begin < 0 || end > numCells() || begin >= end) throw std::invalid_argument("Plot3dPair::readCells: an empty or out-of-range cell range");
+  // The node planes k0 .. k1 + 1 hold every node of the hexahedra of planes k0 .. k1.
+  const std::int64_t plane_hexes = (_ni - 1) * (_nj - 1), plane_nodes = _ni * _nj, n = _ni * _nj * _nk;
+  const std::int64_t k0 = (begin / 5) / plane_hexes, k1 = ((end - 1) / 5) / plane_hexes;
+  const std::int64_t first = k0 * plane_nodes, count = (k1 + 2 - k0) * plane_nodes;
+
+  // ---- positions and the scalar of those nodes ----
+  const io::FileRange xyz(_xyz), q(_q);
+  std::array<std::string, 3> axes;
+  for (int a = 0; a < 3; ++a) axes[a] = xyz.read(12 + 4 * static_cast<std::uint64_t>(a * n + first), 4 * static_cast<std::uint64_t>(count));
+  std::array<std::string, 5> vars;
+  for (int v = 0; v < 5; ++v) vars[v] = q.read(28 + 4 * static_cast<std::uint64_t>(v * n + first), 4 * static_cast<std::uint64_t>(count));
+  const bool big = _big_endian;
+  auto load = [big](const std::string& bytes, std::int64_t at) { return io::loadBytes<float>(bytes.data() + 4 * at, big); };
+  std::vector<Vec3> plane_positions(static_cast<size_t>(count));
+  std::vector<double> plane_values(static_cast<size_t>(count));
+  Cells out;
+  for (std::int64_t at = 0; at < count; ++at) {
+    const std::int64_t p = first + at;
+    plane_positions[at] = {load(axes[0], at), load(axes[1], at), load(axes[2], at)};
+    if (!isFinite(plane_positions[at])) {
+      const std::int64_t i = p % _ni, j = (p / _ni) % _nj, k = p / (_ni * _nj);
+      throw MeshError(_xyz, 0, "XYZ data",
+                      "node (i,j,k) = (" + std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(k) + ") is not finite");
+    }
+    const double rho = load(vars[0], at);
+    const Vec3 m{load(vars[1], at), load(vars[2], at), load(vars[3], at)};
+    const double e = load(vars[4], at);
+    out.energy_seen = out.energy_seen || e != 0.0;
+    if (_which >= 5 && !(rho > 0.0)) {
+      throw MeshError(_q, 0, "Q density", "'" + _scalar + "' divides by the density, which is " + std::to_string(rho) + " at node " + std::to_string(p));
     }
     const double pressure = (kGamma - 1.0) * (e - 0.5 * dot(m, m) / rho);
     double v = 0.0;
-    switch (which) {
+    switch (_which) {
       case 0: v = rho; break;
       case 1: v = m.x; break;
       case 2: v = m.y; break;
@@ -145,17 +155,51 @@ TetMesh readPlot3d(const std::filesystem::path& xyz_file, const std::filesystem:
       case 7: v = pressure; break;
       default: v = pressure > 0.0 ? (length(m) / rho) / std::sqrt(kGamma * pressure / rho) : 0.0; break;
     }
-    if (!std::isfinite(v)) throw MeshError(q_file, 0, "Q data", "'" + name + "' is not finite at node " + std::to_string(p));
-    values[p] = v;
+    if (!std::isfinite(v)) throw MeshError(_q, 0, "Q data", "'" + _scalar + "' is not finite at node " + std::to_string(p));
+    plane_values[at] = v;
   }
 
-  // ---- 5 tets per hexahedron ----
-  const auto ni = static_cast<int>(dims.ni);
-  const auto nj = static_cast<int>(dims.nj);
+  // ---- 5 tets per hexahedron of those planes, then the requested range ----
+  const auto ni = static_cast<int>(_ni), nj = static_cast<int>(_nj);
   auto node_of = [ni, nj](int i, int j, int k) { return static_cast<NodeId>(i + ni * (j + nj * k)); };
-  std::vector<std::array<NodeId, 4>> tets = splitStructuredGrid(ni, nj, static_cast<int>(dims.nk), HexSplit::kFive, node_of);
-  if (tets.empty()) throw MeshError(xyz_file, 0, "XYZ header", "dims " + dimsText(dims) + " hold no hexahedron");
-  TetMesh mesh(std::move(positions), std::move(tets), std::move(values), name);
+  auto in_planes = [k0, k1](int, int, int k) { return k >= k0 && k <= k1; };
+  std::vector<std::array<NodeId, 4>> tets = splitStructuredGrid(ni, nj, static_cast<int>(_nk), HexSplit::kFive, node_of, in_planes);
+  const std::int64_t offset = 5 * k0 * plane_hexes;
+  tets.erase(tets.begin() + (end - offset), tets.end());
+  tets.erase(tets.begin(), tets.begin() + (begin - offset));
+
+  // ---- only the nodes those cells use, numbered in increasing global order ----
+  std::vector<NodeId> local(static_cast<size_t>(count), -1);
+  for (const auto& t : tets)
+    for (NodeId g : t) local[g - first] = 0;
+  std::vector<Vec3> positions;
+  std::vector<double> values;
+  for (std::int64_t at = 0; at < count; ++at) {
+    if (local[at] < 0) continue;
+    local[at] = static_cast<NodeId>(out.global_nodes.size());
+    out.global_nodes.push_back(static_cast<NodeId>(first + at));
+    positions.push_back(plane_positions[at]);
+    values.push_back(plane_values[at]);
+  }
+  for (auto& t : tets)
+    for (NodeId& g : t) g = local[g - first];
+  out.mesh = TetMesh(std::move(positions), std::move(tets), std::move(values), _scalar);
+  return out;
+}
+
+void Plot3dPair::requireEnergy(bool seen_anywhere) const {
+  if (_which >= 7 && !seen_anywhere)
+    throw MeshError(_q, 0, "Q energy", "'" + _scalar + "' needs the energy Q[4], which is zero at every node");
+}
+
+TetMesh readPlot3d(const std::filesystem::path& xyz_file, const std::filesystem::path& q_file, std::string_view scalar,
+                   MeshReport* report_out) {
+  const Plot3dPair pair(xyz_file, q_file, scalar);
+  Plot3dPair::Cells all = pair.readCells(0, pair.numCells());
+  pair.requireEnergy(all.energy_seen);
+  MeshReport report;
+  report.warnings = pair.warnings();
+  TetMesh mesh = std::move(all.mesh);
   io::finishMesh(mesh, report);
   if (report_out) *report_out = std::move(report);
   return mesh;

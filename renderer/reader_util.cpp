@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -18,21 +19,52 @@
 
 namespace pvr::io {
 
-std::string readFileBytes(const std::filesystem::path& file) {
+namespace {
+
+std::ifstream openBinary(const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec)) {
     throw MeshError(file, 0, "file", "not a regular file");
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw MeshError(file, 0, "file", std::string("cannot open: ") + std::strerror(errno));
-  std::string bytes;
+  return in;
+}
+
+std::streamoff sizeOf(const std::filesystem::path& file, std::ifstream& in) {
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0) throw MeshError(file, 0, "file", "cannot determine the size (not a regular file?)");
-  bytes.resize(static_cast<size_t>(size));
   in.seekg(0, std::ios::beg);
+  return size;
+}
+
+}  // namespace
+
+std::string readFileBytes(const std::filesystem::path& file) {
+  std::ifstream in = openBinary(file);
+  const std::streamoff size = sizeOf(file, in);
+  std::string bytes(static_cast<size_t>(size), '\0');
   in.read(bytes.data(), size);
   if (in.gcount() != size) throw MeshError(file, 0, "file", "read error after " + std::to_string(in.gcount()) + " bytes");
+  return bytes;
+}
+
+FileRange::FileRange(const std::filesystem::path& file) : _file(file) {
+  std::ifstream in = openBinary(file);
+  _size = static_cast<std::uint64_t>(sizeOf(file, in));
+}
+
+std::string FileRange::read(std::uint64_t offset, std::uint64_t count) const {
+  if (offset > _size || count > _size - offset)
+    throw MeshError(_file, 0, "file", "needs bytes " + std::to_string(offset) + " to " + std::to_string(offset + count) +
+                                          ", the file has " + std::to_string(_size));
+  std::ifstream in = openBinary(_file);
+  std::string bytes(static_cast<size_t>(count), '\0');
+  in.seekg(static_cast<std::streamoff>(offset), std::ios::beg);
+  in.read(bytes.data(), static_cast<std::streamsize>(count));
+  if (static_cast<std::uint64_t>(in.gcount()) != count)
+    throw MeshError(_file, 0, "file", "read error after " + std::to_string(offset + in.gcount()) + " bytes");
   return bytes;
 }
 

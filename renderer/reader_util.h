@@ -24,6 +24,20 @@ namespace pvr::io {
 // Whole file; MeshError(file, 0, "file", ...) when it cannot be opened or read.
 std::string readFileBytes(const std::filesystem::path& file);
 
+// A file read piece by piece, for readers that need only part of a large file (each MPI rank its
+// own chunk of a PLOT3D grid). The same MeshError as readFileBytes when it cannot be opened.
+class FileRange {
+ public:
+  explicit FileRange(const std::filesystem::path& file);
+  std::uint64_t size() const { return _size; }
+  // Bytes [offset, offset + count); MeshError when they are not all there.
+  std::string read(std::uint64_t offset, std::uint64_t count) const;
+
+ private:
+  std::filesystem::path _file;
+  std::uint64_t _size = 0;
+};
+
 template <class T>
 T loadBytes(const char* p, bool big_endian) {
   static_assert(std::is_trivially_copyable_v<T>);

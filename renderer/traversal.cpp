@@ -87,30 +87,64 @@ void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
 
 // ---- projection ----------------------------------------------------------------------------
 
+bool orientationInDoubt(const TetMesh& mesh, CellId c) {
+  // Only (nearly) flat cells can be misoriented; a solid cell's volume sign is reliable.
+  const auto& n = mesh.cellNodes(c);
+  double longest = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i + 1; j < 4; ++j) longest = std::max(longest, length(mesh.position(n[i]) - mesh.position(n[j])));
+  }
+  return 6.0 * std::abs(mesh.signedVolume(c)) <= 1e-9 * longest * longest * longest;
+}
+
+int faceOrientationVote(const std::array<NodeId, 3>& mine, const std::array<NodeId, 3>& theirs) {
+  // Opposite direction: theirs is a rotation of (mine[0], mine[2], mine[1]).
+  const int i = theirs[0] == mine[0] ? 0 : (theirs[1] == mine[0] ? 1 : 2);
+  return theirs[(i + 1) % 3] == mine[2] ? 1 : -1;
+}
+
 std::vector<std::uint8_t> invertedCells(const TetMesh& mesh) {
-  std::vector<std::uint8_t> inverted;
-  for (CellId c = 0; c < mesh.numCells(); ++c) {
-    // Only (nearly) flat cells can be misoriented; a solid cell's volume sign is reliable.
-    const auto& n = mesh.cellNodes(c);
-    double longest = 0.0;
-    for (int i = 0; i < 4; ++i) {
-      for (int j = i + 1; j < 4; ++j) longest = std::max(longest, length(mesh.position(n[i]) - mesh.position(n[j])));
+  // Rounds outward from the cells whose orientation is certain: a cell in doubt is decided by the
+  // votes of its decided neighbours (their own decision applied) in the first round that has any;
+  // all cells of a round decide together, so the result does not depend on the cell order.
+  constexpr std::uint8_t kUndecided = 0, kKept = 1, kFlipped = 2;
+  std::vector<std::uint8_t> state(static_cast<size_t>(mesh.numCells()), kKept);
+  std::vector<CellId> doubt;
+  for (CellId c = 0; c < mesh.numCells(); ++c)
+    if (orientationInDoubt(mesh, c)) state[c] = kUndecided, doubt.push_back(c);
+  std::vector<std::pair<CellId, std::uint8_t>> decided;
+  for (bool progress = !doubt.empty(); progress;) {
+    decided.clear();
+    for (CellId c : doubt) {
+      if (state[c] != kUndecided) continue;
+      int votes = 0, voters = 0;
+      for (int f = 0; f < 4; ++f) {
+        const CellId d = mesh.neighbor(c, f);
+        if (d == kNoCell || state[d] == kUndecided) continue;
+        const int vote = faceOrientationVote(mesh.faceNodes(c, f), mesh.faceNodes(d, mesh.neighborFace(c, f)));
+        votes += state[d] == kFlipped ? -vote : vote;
+        ++voters;
+      }
+      if (voters > 0) decided.emplace_back(c, votes < 0 ? kFlipped : kKept);
     }
-    if (6.0 * std::abs(mesh.signedVolume(c)) > 1e-9 * longest * longest * longest) continue;
-    int agree = 0, disagree = 0;
+    for (const auto& [c, s] : decided) state[c] = s;
+    progress = !decided.empty();
+  }
+  // A flat region no certain cell reaches: its own neighbours' listings vote as they are.
+  for (CellId c : doubt) {
+    if (state[c] != kUndecided) continue;
+    int votes = 0;
     for (int f = 0; f < 4; ++f) {
       const CellId d = mesh.neighbor(c, f);
-      if (d == kNoCell) continue;
-      const auto mine = mesh.faceNodes(c, f);
-      const auto theirs = mesh.faceNodes(d, mesh.neighborFace(c, f));
-      // Opposite direction: theirs is a rotation of (mine[0], mine[2], mine[1]).
-      const int i = theirs[0] == mine[0] ? 0 : (theirs[1] == mine[0] ? 1 : 2);
-      (theirs[(i + 1) % 3] == mine[2] ? agree : disagree) += 1;
+      if (d != kNoCell) votes += faceOrientationVote(mesh.faceNodes(c, f), mesh.faceNodes(d, mesh.neighborFace(c, f)));
     }
-    if (disagree > agree) {
-      if (inverted.empty()) inverted.assign(mesh.numCells(), 0);
-      inverted[c] = 1;
-    }
+    state[c] = votes < 0 ? kFlipped : kKept;
+  }
+  std::vector<std::uint8_t> inverted;
+  for (CellId c : doubt) {
+    if (state[c] != kFlipped) continue;
+    if (inverted.empty()) inverted.assign(static_cast<size_t>(mesh.numCells()), 0);
+    inverted[c] = 1;
   }
   return inverted;
 }

@@ -57,6 +57,11 @@ struct ProjectedNode {
 // the wrong sign); such a cell is marked when most of its interior faces disagree, and the walk
 // then reads its faces the other way round. Empty when no cell needs it.
 std::vector<std::uint8_t> invertedCells(const TetMesh& mesh);
+// Its two parts, for a mesh split over processes (par::chunkInvertedCells): whether a cell is flat
+// enough to need the vote, and one face's vote: +1 when `theirs` (the neighbour's listing of the
+// shared face) runs opposite to `mine`, as it must, -1 when it runs the same way.
+bool orientationInDoubt(const TetMesh& mesh, CellId c);
+int faceOrientationVote(const std::array<NodeId, 3>& mine, const std::array<NodeId, 3>& theirs);
 
 class ProjectedMesh {
  public:

@@ -68,8 +68,10 @@ endif()
 
 # MPI layer, run under mpiexec with several rank counts (oversubscribing the two cores is fine).
 if(TARGET parallel)
-add_executable(mpi_tests mpi_main.cpp mpi_render_test.cpp mpi_pipeline_test.cpp)
+add_executable(mpi_tests mpi_main.cpp mpi_render_test.cpp mpi_pipeline_test.cpp mpi_chunk_read_test.cpp)
 target_link_libraries(mpi_tests PRIVATE parallel renderer doctest::doctest pvr_compile_flags)
+target_compile_definitions(mpi_tests PRIVATE PVR_SHARED_DIR="${PVR_SHARED_DIR}"
+  PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 foreach(ranks 1 2 3 4)
   add_test(NAME mpi_render_np${ranks} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks}
     $<TARGET_FILE:mpi_tests>)
