@@ -96,6 +96,40 @@ def same_bytes(a, b):
         return fa.read() == fb.read()
 
 
+def probe_cores(a):
+    """How fast each core renders alone and with the other core busy too: the ceiling of -n 2."""
+    def command(core):
+        return ["taskset", "-c", str(core), a.pvr] + mesh_args(a.shared, "bluntfin") + [
+            "--size", "800x800", "--view", "0,0", "--integrator", a.integrator, "--json"]
+
+    def time_of(out):
+        return json.loads(out.splitlines()[0])["time_s"]
+
+    alone, together = {}, {}
+    for _ in range(a.runs):
+        for core in (0, 1):
+            out = subprocess.run(command(core), check=True, capture_output=True, text=True).stdout
+            alone.setdefault(core, []).append(time_of(out))
+        both = [subprocess.Popen(command(core), stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+                for core in (0, 1)]
+        for core, proc in zip((0, 1), both):
+            out, _ = proc.communicate()
+            if proc.returncode != 0:
+                raise subprocess.CalledProcessError(proc.returncode, command(core))
+            together.setdefault(core, []).append(time_of(out))
+    solo = {c: statistics.median(v) for c, v in alone.items()}
+    pair = {c: statistics.median(v) for c, v in together.items()}
+    fast = min(solo.values())
+    # Two ranks splitting by speed finish together after 1 / (1/t0 + 1/t1); against one rank on
+    # the fast core that is this ratio (0.5 on equal, uncontended cores), before any remap or gather.
+    def best(t):
+        return (1.0 / (1.0 / t[0] + 1.0 / t[1])) / fast
+    print(f"alone:    core 0: {solo[0]:.3f}  core 1: {solo[1]:.3f}  slow/fast {max(solo.values()) / fast:.2f}; "
+          f"the best -n 2 / -n 1 ratio these cores allow: {best(solo):.2f} (vs -n 1 on the fast core)")
+    print(f"together: core 0: {pair[0]:.3f}  core 1: {pair[1]:.3f}  slowdown {pair[0] / solo[0]:.2f} / "
+          f"{pair[1] / solo[1]:.2f}; the best ratio with both cores busy: {best(pair):.2f}\n")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--pvr", default=os.path.join(REPO, "build", "apps", "pvr"))
@@ -119,21 +153,8 @@ def main():
     rotation = ["--frames", str(a.frames), "--rotate", "30", "--model", a.model]
 
     print("## 0. The cores: the sequential renderer pinned to each (taskset), Blunt Fin 800x800, view 0,0, "
-          f"{a.runs} alternated runs, median render time [s]")
-    pinned = {}
-    for _ in range(a.runs):
-        for core in (0, 1):
-            cmd = ["taskset", "-c", str(core), a.pvr] + mesh_args(a.shared, "bluntfin") + [
-                "--size", "800x800", "--view", "0,0", "--integrator", a.integrator, "--json"]
-            out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-            pinned.setdefault(core, []).append(json.loads(out.splitlines()[0])["time_s"])
-    core_time = {c: statistics.median(v) for c, v in pinned.items()}
-    slow, fast = max(core_time.values()), min(core_time.values())
-    # Two ranks splitting by speed finish together after 1 / (1/fast + 1/slow); against one rank on
-    # the fast core that is this ratio (0.5 on equal cores), before any remap or gather cost.
-    best = (1.0 / (1.0 / fast + 1.0 / slow)) / fast
-    print(f"core 0: {core_time[0]:.3f}  core 1: {core_time[1]:.3f}  slow/fast {slow / fast:.2f}; "
-          f"the best -n 2 / -n 1 ratio these cores allow: {best:.2f} (vs -n 1 on the fast core)\n")
+          f"{a.runs} alternated runs, median render time [s]; alone, then both cores rendering at once")
+    probe_cores(a)
 
     results = {}  # (name, size, ranks) -> list of frame records (first frame of each run dropped)
     for name, data in DATA.items():
@@ -145,6 +166,9 @@ def main():
                         extra = rotation
                     records = run_pvr(a, r, data, size, extra)
                     results.setdefault((name, size, r), []).extend(records[1:])
+
+    print("## 0b. The cores again, after the frame-time runs (the machine's speed drifts)")
+    probe_cores(a)
 
     print(f"## 1. Frame time, {a.integrator}, rotation of {a.frames} views from 0,0 by 30 deg, {a.runs} runs per "
           f"rank count (interleaved), median over frames 1..{a.frames - 1} [s]; -n 1 is the sequential renderer, "
