@@ -151,39 +151,43 @@ TEST_CASE("A layer of 1e-12-thick slivers inside a regular mesh loses no ray and
   }
 }
 
-TEST_CASE("A layer of exactly flat hexes in a mirrored grid, nodes shifted within the plane, loses no ray") {
-  // The middle layer of a 4x4x3 box has zero thickness and its upper nodes moved by 0.3 of a hex
-  // in x: five flat tets per hex. The box is mirrored (z downwards), so TetMesh flips every solid
-  // tet but cannot tell for the flat ones, and the central tet of each flat hex has only flat
-  // neighbours. invertedCells orients them outward from the solid layers, round by round; voting
-  // each against its own (equally unoriented) neighbours lost rays here.
-  auto scalar = [](const Vec3& p) { return 0.3 * p.x + 0.5 * p.y + 0.2 * p.z; };
-  BoxMeshOptions three;
-  three.nx = three.ny = 4;
-  three.nz = 3;
-  const TetMesh raw = makeBoxMesh(three);
-  std::vector<Vec3> positions(raw.positions().begin(), raw.positions().end());
-  for (Vec3& p : positions) {
-    const int layer = static_cast<int>(std::lround(p.z * 3.0));
-    if (layer == 2) p.x += 0.3 / 4.0;
-    p.z = layer == 0 ? 0.0 : layer == 1 || layer == 2 ? -0.5 : -1.0;
-  }
-  std::vector<double> values(positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i) values[i] = scalar(positions[i]);
-  TetMesh flat(positions, {raw.cells().begin(), raw.cells().end()}, values, "s");
-  buildFaceAdjacency(flat);
-  int zero = 0;
-  for (CellId c = 0; c < flat.numCells(); ++c) zero += flat.signedVolume(c) == 0.0;
-  CHECK(zero == 5 * 4 * 4);
-  const TransferFunction tf = TransferFunction::preset("default").scaledExtinction(5.0);
-  for (const ViewAngles view : {ViewAngles{0, 0, 1}, ViewAngles{35, 25, 1}, ViewAngles{160, -40, 1}}) {
-    CAPTURE(view.azimuth);
-    const Camera camera = Camera::fitted(flat.bounds(), 64, 64, view);
-    for (const std::string integrator : {"midpoint", "exact"}) {
-      CAPTURE(integrator);
-      const RenderResult a = renderWith(flat, camera, tf, integrator);
-      CHECK(a.stats.lost_rays == 0);
-      CHECK(finite(a.image));
+TEST_CASE("A layer of exactly flat hexes in a mirrored grid, shifted or collapsed onto the layer below, loses no ray") {
+  // The middle layer of a 4x4x3 box has zero thickness: its upper nodes either moved by 0.3 of a
+  // hex in x within the plane, or put exactly on the nodes below (tets with two nodes at one
+  // point). Five flat tets per hex. The box is mirrored (z downwards), so TetMesh flips every
+  // solid tet but cannot tell for the flat ones, and the central tet of each flat hex has only
+  // flat neighbours. invertedCells orients them outward from the solid layers, round by round;
+  // voting each against its own (equally unoriented) neighbours lost rays here.
+  for (const double shift : {0.3, 0.0}) {
+    CAPTURE(shift);
+    auto scalar = [](const Vec3& p) { return 0.3 * p.x + 0.5 * p.y + 0.2 * p.z; };
+    BoxMeshOptions three;
+    three.nx = three.ny = 4;
+    three.nz = 3;
+    const TetMesh raw = makeBoxMesh(three);
+    std::vector<Vec3> positions(raw.positions().begin(), raw.positions().end());
+    for (Vec3& p : positions) {
+      const int layer = static_cast<int>(std::lround(p.z * 3.0));
+      if (layer == 2) p.x += shift / 4.0;
+      p.z = layer == 0 ? 0.0 : layer == 1 || layer == 2 ? -0.5 : -1.0;
+    }
+    std::vector<double> values(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i) values[i] = scalar(positions[i]);
+    TetMesh flat(positions, {raw.cells().begin(), raw.cells().end()}, values, "s");
+    buildFaceAdjacency(flat);
+    int zero = 0;
+    for (CellId c = 0; c < flat.numCells(); ++c) zero += flat.signedVolume(c) == 0.0;
+    CHECK(zero == 5 * 4 * 4);
+    const TransferFunction tf = TransferFunction::preset("default").scaledExtinction(5.0);
+    for (const ViewAngles view : {ViewAngles{0, 0, 1}, ViewAngles{35, 25, 1}, ViewAngles{160, -40, 1}}) {
+      CAPTURE(view.azimuth);
+      const Camera camera = Camera::fitted(flat.bounds(), 64, 64, view);
+      for (const std::string integrator : {"midpoint", "exact"}) {
+        CAPTURE(integrator);
+        const RenderResult a = renderWith(flat, camera, tf, integrator);
+        CHECK(a.stats.lost_rays == 0);
+        CHECK(finite(a.image));
+      }
     }
   }
 }
