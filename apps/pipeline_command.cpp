@@ -48,10 +48,14 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.adapt_speed = args.has("adapt-speed");
   o.keep_replicas = flags.keep_replicas;
   o.align_grid = flags.align_grid;
+  // Rank 0 alone says so (it aborts the others, which wait), so the message comes once.
   const pvr::CellId cells = pair ? pair->numCells() : (session.isRoot() ? mesh->numCells() : session.size());
-  if (cells < session.size())
-    throw cli::UsageError("mpirun -np " + std::to_string(session.size()) + ": " + mesh_name + " has " +
-                          std::to_string(cells) + " cells, fewer than the ranks; start fewer ranks");
+  if (cells < session.size()) {
+    if (session.isRoot())
+      throw cli::UsageError("mpirun -np " + std::to_string(session.size()) + ": " + mesh_name + " has " +
+                            std::to_string(cells) + " cells, fewer than the ranks; start fewer ranks");
+    MPI_Barrier(session.comm());
+  }
   par::RemapPipeline pipeline = pair ? par::RemapPipeline(session.comm(), *pair, o)
                                      : par::RemapPipeline(session.comm(), session.isRoot() ? mesh : nullptr, o);
   if (session.isRoot() && mesh) *mesh = pvr::TetMesh();  // every rank now holds its own clusters only
