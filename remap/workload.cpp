@@ -134,33 +134,51 @@ Workload assembleWorkload(int width, int height, WorkloadScheme scheme, std::vec
     for (size_t i = 0; i < num_pixels; ++i) w.pixel_load[i] = intersections[i];
     return w;
   }
-  // Each footprint spreads its load uniformly over its pixels, added through per-row difference
-  // arrays (cost Σ footprint rows); `cover` counts footprints exactly so that round-off of the
-  // running sum cannot leave a ghost load where no footprint is.
-  std::vector<double> diff(static_cast<size_t>(width + 1) * height, 0.0);
-  std::vector<std::int32_t> cover(diff.size(), 0);
+  // Each footprint spreads its load uniformly over its pixels, added through a difference array per
+  // row (cost Σ footprint rows); `cover` counts footprints exactly so that round-off of the running
+  // sum cannot leave a ghost load where no footprint is. The spans are first bucketed by row,
+  // keeping cluster order within a row, so one row's arrays (in cache) serve at a time and every
+  // pixel gets the same additions in the same order as with whole-image arrays.
+  struct RowSpan {
+    int x0, x1;
+    double density;
+  };
+  std::vector<std::int64_t> row_start(static_cast<size_t>(height) + 1, 0);
+  for (const pvr::PixelSpan& s : w.spans) {
+    if (s.y < 0 || s.y >= height || s.x0 < 0 || s.x1 > width || s.x0 >= s.x1)
+      throw std::invalid_argument("assembleWorkload: a footprint span lies outside the image");
+    ++row_start[static_cast<size_t>(s.y) + 1];
+  }
+  for (int y = 0; y < height; ++y) row_start[y + 1] += row_start[y];
+  std::vector<RowSpan> by_row(w.spans.size());
+  std::vector<std::int64_t> next(row_start.begin(), row_start.end() - 1);
   for (ClusterId c = 0; c < w.numClusters(); ++c) {
     const auto footprint = w.footprint(c);
     std::int64_t pixels = 0;
     for (const pvr::PixelSpan& s : footprint) pixels += s.x1 - s.x0;
     if (pixels == 0) continue;
     const double density = w.cluster_load[c] / static_cast<double>(pixels);
-    for (const pvr::PixelSpan& s : footprint) {
-      if (s.y < 0 || s.y >= height || s.x0 < 0 || s.x1 > width || s.x0 >= s.x1)
-        throw std::invalid_argument("assembleWorkload: a footprint span lies outside the image");
-      diff[static_cast<size_t>(s.y) * (width + 1) + s.x0] += density;
-      diff[static_cast<size_t>(s.y) * (width + 1) + s.x1] -= density;
-      ++cover[static_cast<size_t>(s.y) * (width + 1) + s.x0];
-      --cover[static_cast<size_t>(s.y) * (width + 1) + s.x1];
-    }
+    for (const pvr::PixelSpan& s : footprint) by_row[next[s.y]++] = {s.x0, s.x1, density};
   }
+  std::vector<double> diff(static_cast<size_t>(width) + 1);
+  std::vector<std::int32_t> cover(diff.size());
   for (int y = 0; y < height; ++y) {
+    std::fill(diff.begin(), diff.end(), 0.0);
+    std::fill(cover.begin(), cover.end(), 0);
+    for (std::int64_t i = row_start[y]; i < next[y]; ++i) {
+      const RowSpan& r = by_row[i];
+      diff[r.x0] += r.density;
+      diff[r.x1] -= r.density;
+      ++cover[r.x0];
+      --cover[r.x1];
+    }
     double run = 0.0;
     std::int32_t covered = 0;
+    double* out = w.pixel_load.data() + static_cast<size_t>(y) * width;
     for (int x = 0; x < width; ++x) {
-      run += diff[static_cast<size_t>(y) * (width + 1) + x];
-      covered += cover[static_cast<size_t>(y) * (width + 1) + x];
-      w.pixel_load[static_cast<size_t>(y) * width + x] = covered > 0 ? std::max(run, 0.0) : 0.0;
+      run += diff[x];
+      covered += cover[x];
+      out[x] = covered > 0 ? std::max(run, 0.0) : 0.0;
     }
   }
   return w;
