@@ -3,8 +3,9 @@
 # SPDX-License-Identifier: Apache-2.0
 """Reproduce the thesis's chapter-7 experiments with the remap simulation (issue 4).
 
-Runs the remap for K virtual processors (build/tests/remap_simulate today, `pvr --simulate`
-later: the invocation lives in run_simulation() only) on Blunt Fin (mesh=bluntfin) and Combustion
+Runs the remap for K virtual processors with build/tests/remap_simulate (the experiment driver:
+`pvr --simulate` with the knobs a user does not need, such as the clustering graph's weighting
+schemes of table 7.4 and the partitioner's; the invocation lives in run_simulation() only) on Blunt Fin (mesh=bluntfin) and Combustion
 chamber (mesh=comb) and prints text tables in the spirit of the thesis's
 
   table 7.3   clusters per processor C in {50, 100, 200} against K: LI and normalised T_pre
@@ -116,7 +117,7 @@ def run_simulation(sim, mesh, k, frames, rotate, size, models="hp1,hp2,jagged",
                    scheme="inside-outside", clusters=100, vw="1", ew="FA", dist="sca", extra=None):
     """Runs one simulation; returns (records, info). records: list of the JSON objects the driver
     prints per frame and model; info: wall time and the clustering line of stderr.
-    Today: build/tests/remap_simulate key=value ...; later `pvr --simulate K --json ...`."""
+    The driver is build/tests/remap_simulate key=value ... (its header lists the keys)."""
     args = {"mesh": mesh, "k": k, "frames": frames, "rotate": rotate, "size": size,
             "models": models, "scheme": scheme, "clusters": clusters, "vw": vw, "ew": ew,
             "dist": dist}

@@ -1,9 +1,10 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// A stop-gap driver for remap::simulate until `pvr --simulate K` is wired up: runs the remap for K
-// virtual processors on the default scene or a PLOT3D dataset and prints one JSON line per frame
-// and model, then the per-model averages on stderr. Arguments are key=value:
+// The experiment driver of remap::simulate: what `pvr --simulate K` runs, with the knobs a user does
+// not need (the clustering graph's weighting schemes, partitioner settings, warm starts), on the
+// default scene or a PLOT3D dataset; one JSON line per frame and model, then the per-model
+// averages on stderr. bench/reproduce_thesis.py drives it. Arguments are key=value:
 //   mesh=default|comb|bluntfin  k=4  frames=12  rotate=30  az=0  el=0  size=800
 //   models=hp1,hp2,jagged,jagged-grid  scheme=inside-outside  cells=450  clusters=100  dist=sca  eps=0.05
 //   truth=1  refine=1  vw=1  ew=FA  preset=default|fast|quality  seed=1  fm=0  lp=4  warm=1
