@@ -5,7 +5,9 @@
 #include "remap/screen_grid.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -83,12 +85,57 @@ ScreenCellId loadedCells(const ScreenGrid& grid, std::span<const double> pixel_l
   return n;
 }
 
+namespace {
+
+// Loaded pixels of every rectangle [0, x) × [0, y), built once per frame, so that counting the
+// loaded cells of each grid the search tries costs a few lookups per cell instead of a pass over
+// the pixels. Counts, not loads: exactly "some pixel > 0", as loadedCells decides.
+class LoadedTable {
+ public:
+  LoadedTable(int width, int height, std::span<const double> pixel_load)
+      : _stride(static_cast<size_t>(width) + 1), _sum(_stride * (static_cast<size_t>(height) + 1), 0) {
+    for (int y = 0; y < height; ++y) {
+      const double* row = pixel_load.data() + static_cast<size_t>(y) * width;
+      std::uint32_t run = 0;
+      const std::uint32_t* above = _sum.data() + static_cast<size_t>(y) * _stride;
+      std::uint32_t* here = _sum.data() + static_cast<size_t>(y + 1) * _stride;
+      for (int x = 0; x < width; ++x) {
+        run += row[x] > 0.0;
+        here[x + 1] = above[x + 1] + run;
+      }
+    }
+  }
+  std::uint32_t total() const { return _sum.back(); }
+  // Loaded pixels of [x0, x1) × [y0, y1).
+  std::uint32_t count(int x0, int x1, int y0, int y1) const {
+    const std::uint32_t* a = _sum.data() + static_cast<size_t>(y0) * _stride;
+    const std::uint32_t* b = _sum.data() + static_cast<size_t>(y1) * _stride;
+    return b[x1] - b[x0] - a[x1] + a[x0];
+  }
+  ScreenCellId loadedCells(const ScreenGrid& grid) const {
+    ScreenCellId n = 0;
+    for (int r = 0; r < grid.rows; ++r)
+      for (int c = 0; c < grid.cols; ++c)
+        n += count(grid.col_start[c], grid.col_start[c + 1], grid.row_start[r], grid.row_start[r + 1]) > 0;
+    return n;
+  }
+
+ private:
+  size_t _stride;
+  std::vector<std::uint32_t> _sum;
+};
+
+}  // namespace
+
 ScreenGrid adaptiveGrid(int width, int height, std::span<const double> pixel_load, int target_cells, bool refine,
                         std::span<const int> xs, std::span<const int> ys) {
   if (static_cast<std::int64_t>(pixel_load.size()) != static_cast<std::int64_t>(width) * height)
     throw std::invalid_argument("adaptiveGrid: the load image has " + std::to_string(pixel_load.size()) +
                                 " pixels, expected " + std::to_string(static_cast<std::int64_t>(width) * height));
-  const double a = static_cast<double>(loadedPixels(pixel_load));
+  if (static_cast<std::uint64_t>(width) * height > UINT32_MAX)
+    throw std::invalid_argument("adaptiveGrid: more than 2^32 pixels");
+  const LoadedTable table(width, height, pixel_load);
+  const double a = static_cast<double>(table.total());
   const int max_g = std::max(width, height);
   int g = std::clamp(static_cast<int>(std::lround(granularity(a, target_cells))), 1, max_g);
   const bool lines = !xs.empty() || !ys.empty();
@@ -100,21 +147,21 @@ ScreenGrid adaptiveGrid(int width, int height, std::span<const double> pixel_loa
     // count is at most the target (the count falls with g, nearly monotonically), then take
     // whichever of it and g - 1 is closer.
     int lo = std::max(1, g / 2), hi = std::min(max_g, 2 * g);
-    while (hi < max_g && loadedCells(make(hi), pixel_load) > target_cells) hi = std::min(max_g, 2 * hi);
-    if (lo > 1 && loadedCells(make(lo), pixel_load) <= target_cells) lo = 1;
+    while (hi < max_g && table.loadedCells(make(hi)) > target_cells) hi = std::min(max_g, 2 * hi);
+    if (lo > 1 && table.loadedCells(make(lo)) <= target_cells) lo = 1;
     while (lo < hi) {
       const int mid = lo + (hi - lo) / 2;
-      if (loadedCells(make(mid), pixel_load) <= target_cells) hi = mid;
+      if (table.loadedCells(make(mid)) <= target_cells) hi = mid;
       else lo = mid + 1;
     }
     g = lo;
-    if (g > 1 && std::abs(loadedCells(make(g - 1), pixel_load) - target_cells) <
-                     std::abs(loadedCells(make(g), pixel_load) - target_cells))
+    if (g > 1 && std::abs(table.loadedCells(make(g - 1)) - target_cells) <
+                     std::abs(table.loadedCells(make(g)) - target_cells))
       --g;
     return make(g);
   }
   // Loaded-cell count decreases with g: step towards the target while the error shrinks.
-  auto error = [&](int gg) { return std::abs(loadedCells(make(gg), pixel_load) - target_cells); };
+  auto error = [&](int gg) { return std::abs(table.loadedCells(make(gg)) - target_cells); };
   int best = error(g);
   for (int step : {-1, +1}) {
     while (g + step >= 1 && g + step <= max_g) {
