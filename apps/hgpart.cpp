@@ -37,7 +37,7 @@ constexpr hgp::PartId kDemoK = 8;
 constexpr std::uint64_t kDemoInstanceSeed = 2026;  // the instance is fixed; --seed varies the partitioner
 
 cli::Parser makeParser() {
-  cli::Parser parser("hgpart", {"FILE.hgr -k K [-e EPS] [-f FILE.fix] [--seed S] [--preset P] [-o OUT.part] [--json]",
+  cli::Parser parser("hgpart", {"FILE.hgr -k K [-e EPS] [-f FILE.fix] [--seed S] [--preset P] [--threads N] [-o OUT.part] [--json]",
                                 "--demo [-k K] [-e EPS] [--seed S] [--preset P] [-o OUT.part] [--json]",
                                 "--help"});
   parser.addValue("k", "", "K", "number of parts (required with FILE.hgr)", "8 with --demo");
@@ -45,6 +45,7 @@ cli::Parser makeParser() {
   parser.addValue("f", "fix", "FILE.fix", "fixed vertices: |V| lines of -1 (free) or a part in [0, K)");
   parser.addValue("", "seed", "S", "random seed; the same seed gives the same partition", "1");
   parser.addValue("", "preset", "P", "fast, default or quality", "default");
+  parser.addValue("", "threads", "N", "threads of the recursive bisection (the partition is the same for any N)", "1");
   parser.addValue("o", "output", "OUT.part", "write the partition, one 0-based part per line (default: no file)");
   parser.addSwitch("", "json", "print exactly one JSON object on stdout instead of the summary");
   parser.addSwitch("", "demo",
@@ -84,6 +85,9 @@ Settings settingsFrom(const cli::Args& args) {
   const auto parsed = hgp::parsePreset(preset);
   if (!parsed) throw cli::UsageError("--preset: unknown preset '" + preset + "' (expected fast, default or quality)");
   s.options.preset = *parsed;
+  const std::int64_t threads = args.integer("threads", 1);
+  if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024], got " + std::to_string(threads));
+  s.options.threads = static_cast<int>(threads);
   s.fix_file = args.value("fix");
   s.output = args.value("output");
   s.json = args.has("json");

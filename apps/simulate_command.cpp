@@ -4,12 +4,14 @@
 
 #include "apps/frame_names.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "remap/region_map.h"
 #include "remap/simulate.h"
@@ -57,6 +59,9 @@ void addFlags(cli::Parser& parser) {
                    "screen cells of g x g pixels only (the thesis's grid; default: jagged's cut lines are added, so "
                    "that hp1 can start from jagged itself) (--simulate, mpirun)");
   parser.addSwitch("", "no-true-load", "skip the per-frame render that measures li_true (--simulate)");
+  parser.addValue("", "threads", "N",
+                  "threads of the partitioner's recursive bisection (--simulate; default: the machine's cores; the "
+                  "partition is the same for any N; under mpirun every rank uses one)");
 }
 
 bool requested(const cli::Args& args) { return args.has("simulate"); }
@@ -103,6 +108,10 @@ int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& 
   o.distribution = flags.distribution;
   o.model = flags.model;
   o.true_load = !args.has("no-true-load");
+  const std::int64_t cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::int64_t threads = args.integer("threads", cores);
+  if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
+  o.model.threads = static_cast<int>(threads);
 
   o.keep_regions = !regions.empty();
   o.keep_replicas = flags.keep_replicas;

@@ -26,7 +26,9 @@ target_include_directories(partitioner PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(partitioner PUBLIC cxx_std_20)
-target_link_libraries(partitioner PRIVATE $<BUILD_INTERFACE:pvr_compile_flags>)
+# std::thread for Options::threads (the two halves of a bisection at once).
+find_package(Threads REQUIRED)
+target_link_libraries(partitioner PUBLIC Threads::Threads PRIVATE $<BUILD_INTERFACE:pvr_compile_flags>)
 
 # cmake --install: library, headers and a package so that find_package(hgpartitioner) works.
 include(GNUInstallDirs)

@@ -63,6 +63,7 @@ void Options::validate() const {
   if (initial_tries < 0 || fm_passes < 0 || fm_stop_moves < 0 || bisection_runs < 0 || kway_passes < 0 ||
       contraction_limit < 0)
     throw std::invalid_argument("partitioner knobs must not be negative");
+  if (threads < 1 || threads > 1024) throw std::invalid_argument("threads must be in [1, 1024] (got " + std::to_string(threads) + ")");
 }
 
 }  // namespace hgp

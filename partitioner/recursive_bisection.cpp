@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 #include "partitioner/fm_refiner.h"
 #include "partitioner/multilevel.h"
@@ -90,17 +92,47 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
     }
   }
 
-  for (Side s = 0; s < 2; ++s) {
+  // The two halves are independent: each gets its own generator, split from `rng` in side order
+  // before either runs, and writes disjoint entries of `parts`. So with options.threads > 1 side 0
+  // runs on a thread of its own (and splits the threads further), and the partition is the same
+  // for any number of threads.
+  Random sub_rng[2] = {rng.split(), rng.split()};
+  auto half = [&](Side s, const Options& half_options) {
     std::vector<VertexId> to_parent;
     const Hypergraph sub = extractSide(hg, side, s, to_parent);
     std::vector<PartId> sub_communities;
     if (!communities.empty())
       for (VertexId v : to_parent) sub_communities.push_back(communities[v]);
     for (VertexId& v : to_parent) v = to_original[v];
-    Random sub_rng = rng.split();
     recursiveBisection(sub, to_parent, sub_communities, s == 0 ? first_part : first_part + k0, s == 0 ? k0 : k - k0,
-                       targets, options, sub_rng, parts);
+                       targets, half_options, sub_rng[s], parts);
+  };
+  // A thread costs tens of microseconds to start: only for halves that still have work in them.
+  constexpr std::int64_t kPinsWorthAThread = 2000;
+  if (options.threads > 1 && k0 > 1 && hg.numPins() >= kPinsWorthAThread) {
+    Options first = options, second = options;
+    first.threads = options.threads / 2;
+    second.threads = options.threads - first.threads;
+    std::exception_ptr failure;
+    std::thread worker([&] {
+      try {
+        half(0, first);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    });
+    try {
+      half(1, second);
+    } catch (...) {
+      worker.join();
+      throw;
+    }
+    worker.join();
+    if (failure) std::rethrow_exception(failure);
+    return;
   }
+  half(0, options);
+  half(1, options);
 }
 
 }  // namespace hgp

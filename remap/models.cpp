@@ -34,6 +34,7 @@ hgp::Options partitionerOptions(Rank k, const ModelOptions& options) {
   o.initial_tries = options.initial_tries;
   o.fm_passes = options.bisection_fm_passes;
   o.kway_passes = options.kway_passes;
+  o.threads = options.threads;
   return o;
 }
 

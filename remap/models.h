@@ -73,6 +73,9 @@ struct ModelOptions {
   // tries instead of 4 gave TVoC 14.32 / 14.32 MB (Combustion) and 9.21-9.24 / 9.40 MB (Blunt Fin),
   // and the start costs 40% less (hp2 as a model of its own keeps initial_tries).
   int start_initial_tries = 2;
+  // Threads of the partitioner's recursive bisection (hgp::Options::threads; the same partition
+  // for any number). pvr --simulate uses the machine's cores, each MPI rank one.
+  int threads = 1;
 };
 
 struct ScreenAssignment {

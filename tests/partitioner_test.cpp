@@ -100,6 +100,34 @@ TEST_CASE("The same seed gives the same partition and another seed may not") {
   checkResult(hg, options, partition(hg, options), true);
 }
 
+TEST_CASE("The partition is the same for any number of threads, with and without fixed vertices") {
+  // Big enough that the halves of the first bisections run on threads (recursive_bisection.cpp).
+  const Hypergraph free_hg = randomHypergraph(3000, 4000, 6, 23);
+  const Hypergraph remap_hg = remapDemoHypergraph(96, 64, 12, 5);  // 12 fixed processor vertices
+  REQUIRE(free_hg.numPins() >= 2000);
+  REQUIRE(remap_hg.numPins() >= 2000);
+  for (const Hypergraph* hg : {&free_hg, &remap_hg}) {
+    for (PartId k : {5, 12, 24}) {
+      if (hg == &remap_hg && k < 12) continue;  // its processors are fixed to parts 0..11
+      CAPTURE(k);
+      Options options;
+      options.k = k;
+      options.preset = Preset::Fast;
+      const Result one = partition(*hg, options);
+      for (int threads : {2, 3, 8}) {
+        CAPTURE(threads);
+        options.threads = threads;
+        const Result many = partition(*hg, options);
+        CHECK(many.parts == one.parts);
+        CHECK(many.km1 == one.km1);
+      }
+    }
+  }
+  Options bad;
+  bad.threads = 0;
+  CHECK_THROWS_AS(partition(free_hg, bad), std::invalid_argument);
+}
+
 TEST_CASE("Fixed vertices stay in their parts, also with zero weight") {
   for (Weight processor_weight : {Weight{0}, Weight{1}}) {
     const Hypergraph base = randomHypergraph(800, 1200, 6, 5);
