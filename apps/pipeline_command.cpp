@@ -44,6 +44,10 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.clusters = flags.clusters;
   o.distribution = flags.distribution;
   o.partition = flags.model;
+  // Each rank usually has one core of its own; --threads gives its partitioner more.
+  const std::int64_t threads = args.integer("threads", 1);
+  if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
+  o.partition.threads = static_cast<int>(threads);
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");
   o.keep_replicas = flags.keep_replicas;

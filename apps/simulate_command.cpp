@@ -60,8 +60,8 @@ void addFlags(cli::Parser& parser) {
                    "that hp1 can start from jagged itself) (--simulate, mpirun)");
   parser.addSwitch("", "no-true-load", "skip the per-frame render that measures li_true (--simulate)");
   parser.addValue("", "threads", "N",
-                  "threads of the partitioner's recursive bisection (--simulate; default: the machine's cores; the "
-                  "partition is the same for any N; under mpirun every rank uses one)");
+                  "threads of the partitioner's recursive bisection (the partition is the same for any N; "
+                  "--simulate: default the machine's cores; mpirun: per rank, default 1)");
 }
 
 bool requested(const cli::Args& args) { return args.has("simulate"); }
