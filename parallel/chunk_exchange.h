@@ -53,8 +53,9 @@ struct CutFace {
 // Collective: the cross-chunk faces of this rank's chunk, sorted by (cell, face).
 std::vector<CutFace> matchChunkFaces(MPI_Comm comm, const LocalChunk& chunk);
 
-// Collective: pvr::invertedCells of the whole mesh, for this chunk's cells. A cell in doubt votes
-// with every neighbour, those across a cut face sending their listing of the face in global node ids.
+// Collective: pvr::invertedCells of the whole mesh, for this chunk's cells. Its rounds run across
+// chunks: the neighbour across a cut face sends its listing of the face (global node ids) once and
+// its decision every round; the rounds end when no rank decided a cell (an allreduce).
 std::vector<std::uint8_t> chunkInvertedCells(MPI_Comm comm, const LocalChunk& chunk, const std::vector<CutFace>& cuts);
 
 // Helpers for the other exchanges of the setup: every rank sends `send[r]` to rank r (any
