@@ -47,6 +47,8 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   // Each rank usually has one core of its own; --threads gives its partitioner more.
   const std::int64_t threads = args.integer("threads", 1);
   if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
+  if (threads > 1 && !session.threadsAllowed())
+    throw cli::UsageError("--threads: this MPI library does not support threads beside MPI (MPI_THREAD_FUNNELED)");
   o.partition.threads = static_cast<int>(threads);
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");

@@ -10,7 +10,10 @@
 namespace par {
 
 MpiSession::MpiSession(int* argc, char*** argv) {
-  MPI_Init(argc, argv);
+  // FUNNELED: the partitioner may run helper threads (--threads); only the main thread calls MPI.
+  int provided = MPI_THREAD_SINGLE;
+  MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
+  _threads_allowed = provided >= MPI_THREAD_FUNNELED;
   // Errors in MPI calls come back as codes we can report, instead of MPICH's own abort.
   MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
   MPI_Comm_rank(MPI_COMM_WORLD, &_rank);

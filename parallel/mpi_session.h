@@ -27,6 +27,8 @@ class MpiSession {
   int size() const { return _size; }
   bool isRoot() const { return _rank == 0; }
   MPI_Comm comm() const { return MPI_COMM_WORLD; }
+  // Whether the MPI library lets this process run threads beside the one calling MPI.
+  bool threadsAllowed() const { return _threads_allowed; }
 
   // Prints "PROGRAM: rank R: message" on stderr and aborts all ranks with `code`.
   [[noreturn]] void abort(const std::string& program, const std::string& message, int code) const;
@@ -34,6 +36,7 @@ class MpiSession {
  private:
   Rank _rank = 0;
   int _size = 1;
+  bool _threads_allowed = false;
 };
 
 // Runs `body` on every rank; an exception escaping it on any rank aborts the whole run with
