@@ -94,6 +94,35 @@ if [ -n "$shared" ] && [ -f "$shared/datasets/plot3d/combxyz.bin" ]; then
 else
   echo "skip  real-data pipeline runs: no datasets under PVR_SHARED_DIR='$shared'"
 fi
+# PLOT3D under mpiexec: every rank reads its own chunk. A NaN in the last rank's part is reported
+# by that rank and ends every rank; a truncated Q file is reported once, by rank 0.
+if [ -n "$shared" ] && [ -f "$shared/datasets/plot3d/combxyz.bin" ]; then
+  python3 - "$shared/datasets/plot3d/combxyz.bin" "$work/nanxyz.bin" <<'PY'
+import struct, sys
+data = bytearray(open(sys.argv[1], "rb").read())
+ni, nj, nk = struct.unpack(">3i", data[:12])
+p = ni * nj * nk - 10  # a node of the last k-plane: in the last rank's chunk
+data[12 + 4 * p:16 + 4 * p] = struct.pack(">f", float("nan"))
+open(sys.argv[2], "wb").write(data)
+PY
+  timeout 60 "$mpiexec" -n 2 "$pvr" --mesh "$work/nanxyz.bin" --q "$shared/datasets/plot3d/combq.bin" --size 64x64 \
+    >"$work/out" 2>"$work/err"
+  rc=$?
+  if [ "$rc" -eq 1 ] && grep -q "pvr: rank 1: .*nanxyz.bin: XYZ data: node (i,j,k) = (.*) is not finite" "$work/err"; then
+    ok "a NaN in rank 1's own PLOT3D chunk ends every rank with rank 1's message (exit 1)"
+  else
+    bad "a NaN in rank 1's own PLOT3D chunk: exit $rc"
+  fi
+  head -c 100000 "$shared/datasets/plot3d/combq.bin" >"$work/shortq.bin"
+  timeout 60 "$mpiexec" -n 2 "$pvr" --mesh "$shared/datasets/plot3d/combxyz.bin" --q "$work/shortq.bin" --size 64x64 \
+    >"$work/out" 2>"$work/err"
+  rc=$?
+  if [ "$rc" -eq 1 ] && [ "$(grep -c "shortq.bin: Q data" "$work/err")" -eq 1 ] && grep -q "pvr: rank 0: " "$work/err"; then
+    ok "a truncated PLOT3D Q file under mpiexec is reported once, by rank 0 (exit 1)"
+  else
+    bad "a truncated PLOT3D Q file under mpiexec: exit $rc"
+  fi
+fi
 timeout 60 "$mpiexec" -n 2 "$pvr" --mesh "$(dirname "$0")/data/mesh/node_id_out_of_range.vtk" >"$work/out" 2>"$work/err"
 rc=$?
 if [ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "pvr: rank 0: .*node_id_out_of_range.vtk" "$work/err"; then
