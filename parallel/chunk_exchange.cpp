@@ -215,21 +215,39 @@ std::vector<std::uint8_t> chunkInvertedCells(MPI_Comm comm, const LocalChunk& ch
   std::vector<int> cut_vote(cuts.size(), 0);
   for (const Listing& l : exchangeAll(comm, listings)) cut_vote[cut_of(l.cell, l.face)] = pvr::faceOrientationVote(global_face(l.cell, l.face), l.nodes);
 
+  // Each round decides a frontier, as pvr::invertedCells does, the frontier also growing from the
+  // decisions the other chunks send: every round a rank sends the state of each cell it decided
+  // in the round before (in the first, of every certain cell) across that cell's cut faces.
   struct State {
     pvr::CellId cell;  // the receiver's side
     std::int32_t face;
     std::uint8_t state;
   };
-  std::vector<std::uint8_t> across(cuts.size(), kKept);  // the state of the cell across each cut face
+  std::vector<std::uint8_t> across(cuts.size(), kUndecided);  // the state of the cell across each cut face
+  std::vector<std::uint8_t> queued(static_cast<size_t>(mesh.numCells()), 0);
+  std::vector<pvr::CellId> frontier, next;
+  auto enqueue = [&](std::vector<pvr::CellId>& into, pvr::CellId c) {
+    if (state[c] == kUndecided && !queued[c]) {
+      queued[c] = 1;
+      into.push_back(c);
+    }
+  };
+  for (pvr::CellId c : doubt)
+    for (int f = 0; f < 4; ++f)
+      if (const pvr::CellId d = mesh.neighbor(c, f); d != pvr::kNoCell && state[d] != kUndecided) enqueue(frontier, c);
+  std::vector<std::vector<State>> states(size);
+  for (const CutFace& cut : cuts)
+    if (state[cut.cell] != kUndecided) states[cut.rank].push_back({cut.other_cell, cut.other_face, state[cut.cell]});
   std::vector<std::pair<pvr::CellId, std::uint8_t>> decided;
   for (int progress = 1; progress;) {
-    std::vector<std::vector<State>> states(size);
-    for (const CutFace& cut : cuts) states[cut.rank].push_back({cut.other_cell, cut.other_face, state[cut.cell]});
-    for (const State& st : exchangeAll(comm, states)) across[cut_of(st.cell, st.face)] = st.state;
+    for (const State& st : exchangeAll(comm, states)) {
+      const std::int32_t i = cut_of(st.cell, st.face);
+      across[i] = st.state;
+      enqueue(frontier, cuts[i].cell);
+    }
     decided.clear();
-    for (pvr::CellId c : doubt) {
-      if (state[c] != kUndecided) continue;
-      int votes = 0, voters = 0;
+    for (pvr::CellId c : frontier) {
+      int votes = 0;
       for (int f = 0; f < 4; ++f) {
         const pvr::CellId d = mesh.neighbor(c, f);
         std::uint8_t other = kUndecided;
@@ -241,13 +259,21 @@ std::vector<std::uint8_t> chunkInvertedCells(MPI_Comm comm, const LocalChunk& ch
           other = across[i];
           vote = cut_vote[i];
         }
-        if (other == kUndecided) continue;
-        votes += other == kFlipped ? -vote : vote;
-        ++voters;
+        if (other != kUndecided) votes += other == kFlipped ? -vote : vote;
       }
-      if (voters > 0) decided.emplace_back(c, votes < 0 ? kFlipped : kKept);
+      decided.emplace_back(c, votes < 0 ? kFlipped : kKept);
     }
     for (const auto& [c, st] : decided) state[c] = st;
+    next.clear();
+    for (auto& list : states) list.clear();
+    for (const auto& [c, st] : decided) {
+      for (int f = 0; f < 4; ++f) {
+        if (const pvr::CellId d = mesh.neighbor(c, f); d != pvr::kNoCell) enqueue(next, d);
+        if (const std::int32_t i = cut_at[static_cast<size_t>(c) * 4 + f]; i >= 0)
+          states[cuts[i].rank].push_back({cuts[i].other_cell, cuts[i].other_face, st});
+      }
+    }
+    frontier.swap(next);
     progress = decided.empty() ? 0 : 1;
     MPI_Allreduce(MPI_IN_PLACE, &progress, 1, MPI_INT, MPI_LOR, comm);
   }

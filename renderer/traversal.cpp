@@ -112,23 +112,39 @@ std::vector<std::uint8_t> invertedCells(const TetMesh& mesh) {
   std::vector<CellId> doubt;
   for (CellId c = 0; c < mesh.numCells(); ++c)
     if (orientationInDoubt(mesh, c)) state[c] = kUndecided, doubt.push_back(c);
+  // Each round decides its frontier: the cells in doubt next to a cell decided in the round before
+  // (the certain ones for the first). So every cell in doubt is looked at about once.
+  std::vector<std::uint8_t> queued(static_cast<size_t>(mesh.numCells()), 0);
+  std::vector<CellId> frontier, next;
+  for (CellId c : doubt)
+    for (int f = 0; f < 4; ++f)
+      if (const CellId d = mesh.neighbor(c, f); d != kNoCell && state[d] != kUndecided) {
+        frontier.push_back(c);
+        queued[c] = 1;
+        break;
+      }
   std::vector<std::pair<CellId, std::uint8_t>> decided;
-  for (bool progress = !doubt.empty(); progress;) {
+  while (!frontier.empty()) {
     decided.clear();
-    for (CellId c : doubt) {
-      if (state[c] != kUndecided) continue;
-      int votes = 0, voters = 0;
+    for (CellId c : frontier) {
+      int votes = 0;
       for (int f = 0; f < 4; ++f) {
         const CellId d = mesh.neighbor(c, f);
         if (d == kNoCell || state[d] == kUndecided) continue;
         const int vote = faceOrientationVote(mesh.faceNodes(c, f), mesh.faceNodes(d, mesh.neighborFace(c, f)));
         votes += state[d] == kFlipped ? -vote : vote;
-        ++voters;
       }
-      if (voters > 0) decided.emplace_back(c, votes < 0 ? kFlipped : kKept);
+      decided.emplace_back(c, votes < 0 ? kFlipped : kKept);
     }
     for (const auto& [c, s] : decided) state[c] = s;
-    progress = !decided.empty();
+    next.clear();
+    for (const auto& [c, s] : decided)
+      for (int f = 0; f < 4; ++f)
+        if (const CellId d = mesh.neighbor(c, f); d != kNoCell && state[d] == kUndecided && !queued[d]) {
+          queued[d] = 1;
+          next.push_back(d);
+        }
+    frontier.swap(next);
   }
   // A flat region no certain cell reaches: its own neighbours' listings vote as they are.
   for (CellId c : doubt) {
