@@ -41,6 +41,7 @@
 #include "renderer/render.h"
 #include "renderer/transfer_function.h"
 #include "renderer/traversal.h"
+#include "renderer/visibility.h"
 
 namespace {
 
@@ -310,21 +311,33 @@ int run(int argc, char** argv, const par::MpiSession& session) {
 
   if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, nullptr, mesh_name, tf);
 
-  // A property of the mesh, not of the view: decided once, outside the timed render calls.
-  const bool convex = pvr::boundaryIsConvex(mesh);
-  if (s.error_report) return errorReport(s, mesh, mesh_name, tf, convex);
-  const std::vector<std::uint8_t> inverted = pvr::invertedCells(mesh);
+  if (s.error_report) return errorReport(s, mesh, mesh_name, tf, pvr::boundaryIsConvex(mesh));
+  // Cells the transfer function makes fully transparent are left out (renderer/visibility.h); the
+  // camera keeps the whole mesh's bounds and the transfer function its value range.
+  const pvr::Bounds bounds = mesh.bounds();
+  const pvr::ValueRange range = mesh.valueRange();
+  const std::vector<pvr::CellId> visible = pvr::visibleCells(mesh, tf, range);
+  pvr::SubMesh visible_part;
+  const pvr::TetMesh* volume = &mesh;
+  if (visible.size() < static_cast<size_t>(mesh.numCells())) {
+    visible_part = pvr::extractSubMesh(mesh, visible);
+    volume = &visible_part.mesh;
+  }
+  // Properties of the volume, not of the view: decided once, outside the timed render calls.
+  const bool convex = pvr::boundaryIsConvex(*volume);
+  const std::vector<std::uint8_t> inverted = pvr::invertedCells(*volume);
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
-    const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), s.width, s.height, s.views[frame]);
+    const pvr::Camera camera = pvr::Camera::fitted(bounds, s.width, s.height, s.views[frame]);
     pvr::RenderOptions options;
     options.integrator = s.integrator;
     options.ert = s.ert;
+    options.range = range;
     options.convex = convex;
     options.inverted = std::span<const std::uint8_t>(inverted);
     options.count_intersections = s.counts.has_value();
     const auto start = std::chrono::steady_clock::now();
     const pvr::RenderResult result =
-        pvr::render(mesh, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
+        pvr::render(*volume, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
     const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const pvr::RenderStats& st = result.stats;
     std::string image_name;
@@ -354,6 +367,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
            cli::jsonNumber(s.views[frame].zoom) + "]";
       o += ", \"integrator\": " + cli::jsonString(s.integrator.name()) + ", \"ert\": " + cli::jsonNumber(s.ert);
       o += ", \"cells\": " + std::to_string(mesh.numCells()) + ", \"nodes\": " + std::to_string(mesh.numNodes());
+      o += ", \"visible_cells\": " + std::to_string(volume->numCells());
       o += std::string(", \"convex\": ") + (st.convex ? "true" : "false");
       o += ", \"time_s\": " + cli::jsonNumber(time_s) + ", \"setup_s\": " + cli::jsonNumber(st.setup_s) +
            ", \"walk_s\": " + cli::jsonNumber(st.walk_s);
@@ -367,7 +381,10 @@ int run(int argc, char** argv, const par::MpiSession& session) {
       o += "}";
       std::cout << o << std::endl;
     } else {
-      std::cout << "frame " << frame << ": " << mesh_name << " " << mesh.numCells() << " cells, " << s.width << "x"
+      const std::string cells = volume == &mesh ? std::to_string(mesh.numCells()) + " cells"
+                                                : std::to_string(volume->numCells()) + " of " +
+                                                      std::to_string(mesh.numCells()) + " cells visible";
+      std::cout << "frame " << frame << ": " << mesh_name << " " << cells << ", " << s.width << "x"
                 << s.height << ", " << s.integrator.name() << ", " << time_s << " s, " << st.samples << " samples, "
                 << st.segments << " segments, " << st.lost_rays << " lost rays"
                 << (image_name.empty() ? "" : ", wrote " + image_name) << "\n";

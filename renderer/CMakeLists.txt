@@ -23,6 +23,7 @@ add_library(renderer
   render.cpp
   plot.cpp
   error_report.cpp
+  visibility.cpp
 )
 add_library(pvr::renderer ALIAS renderer)
 target_include_directories(renderer PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
