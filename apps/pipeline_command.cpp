@@ -20,7 +20,10 @@ namespace {
 // The per-frame table under mpirun (without --json).
 void printHeader(const Frames& s, const par::RemapPipeline& pipeline, const std::string& mesh_name, int k,
                          const par::PipelineOptions& o) {
-  std::cout << "pvr: " << mesh_name << " on " << k << " ranks, " << pipeline.numClusters() << " clusters ("
+  std::cout << "pvr: " << mesh_name << " on " << k << " ranks, ";
+  if (pipeline.visibleCells() < pipeline.totalCells())
+    std::cout << pipeline.visibleCells() << " of " << pipeline.totalCells() << " cells visible, ";
+  std::cout << pipeline.numClusters() << " clusters ("
             << remap::distributionName(o.distribution) << ", setup " << pipeline.setupSeconds() << " s), model "
             << remap::modelName(o.model) << ", scheme " << remap::workloadSchemeName(o.scheme) << ", " << s.width << "x"
             << s.height << ", " << s.integrator.name() << "\n";
@@ -50,6 +53,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   if (threads > 1 && !session.threadsAllowed())
     throw cli::UsageError("--threads: this MPI library does not support threads beside MPI (MPI_THREAD_FUNNELED)");
   o.partition.threads = static_cast<int>(threads);
+  o.visible_under = &tf;  // the frames below use the same transfer function
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");
   o.keep_replicas = flags.keep_replicas;

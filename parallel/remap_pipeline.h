@@ -66,6 +66,10 @@ struct PipelineOptions {
   // rank lacks (remap::nextHolders); the models see every holder. Off: the thesis's model, every
   // frame sends each needed cluster from its static owner again.
   bool keep_replicas = true;
+  // Leave out the cells this transfer function makes fully transparent (renderer/visibility.h),
+  // before clustering: they are neither rendered nor migrated. The frames must use the same
+  // transfer function (the caller keeps it alive); the image does not change. Null: keep all.
+  const pvr::TransferFunction* visible_under = nullptr;
 };
 
 // Per frame, on rank 0 (other ranks get timings of their own only).
@@ -110,6 +114,9 @@ class RemapPipeline {
   const pvr::Bounds& bounds() const { return _bounds; }
   const pvr::ValueRange& valueRange() const { return _value_range; }
   const std::string& scalarName() const { return _scalar_name; }
+  // Cells left after visible_under over all ranks (the mesh's cells without it).
+  std::int64_t visibleCells() const { return _visible_cells; }
+  std::int64_t totalCells() const { return _total_cells; }
 
  private:
   struct Assignment {
@@ -118,7 +125,7 @@ class RemapPipeline {
     double t_hp = 0.0;
   };
   // The rest of the view-independent phase, once every rank has its chunk and its cut faces.
-  void setUp(const LocalChunk& chunk, const std::vector<CutFace>& cuts);
+  void setUp(LocalChunk chunk, std::vector<CutFace> cuts);
   remap::Workload gatherWorkload(const pvr::Camera& camera);
   Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh);
   // Sends the plan; with keep_replicas drops the replicas `coverage` no longer gives this rank.
@@ -138,6 +145,7 @@ class RemapPipeline {
   pvr::ValueRange _value_range;
   std::string _scalar_name;
   double _t_setup = 0.0;
+  std::int64_t _visible_cells = 0, _total_cells = 0;
   // The previous frame, for skipping the remap when the view did not change.
   std::optional<pvr::ViewAngles> _last_view;
   int _last_width = 0, _last_height = 0;

@@ -11,6 +11,7 @@
 #include "parallel/chunk_exchange.h"
 #include "parallel/remap_pipeline.h"
 #include "remap/chunks.h"
+#include "renderer/visibility.h"
 
 namespace par {
 
@@ -61,8 +62,9 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
   _bounds.hi = {header[3], header[4], header[5]};
   _value_range = {header[6], header[7]};
 
-  const LocalChunk chunk = scatterChunks(comm, mesh);
-  setUp(chunk, matchChunkFaces(comm, chunk));
+  LocalChunk chunk = scatterChunks(comm, mesh);
+  std::vector<CutFace> cuts = matchChunkFaces(comm, chunk);
+  setUp(std::move(chunk), std::move(cuts));
   _t_setup = secondsSince(start);
 }
 
@@ -74,7 +76,7 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::Plot3dPair& pair, const P
   if (_options.scheme == remap::WorkloadScheme::kExact)
     throw std::invalid_argument("the exact work-load scheme needs a full render per frame: use it with --simulate");
   LocalChunk chunk = readChunk(comm, pair);
-  const std::vector<CutFace> cuts = matchChunkFaces(comm, chunk);
+  std::vector<CutFace> cuts = matchChunkFaces(comm, chunk);
   chunk.inverted = chunkInvertedCells(comm, chunk, cuts);
 
   // ---- bounds and value range over the chunks: every node of a PLOT3D grid is in some cell ----
@@ -87,15 +89,39 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::Plot3dPair& pair, const P
   _bounds.hi = {hi[0], hi[1], hi[2]};
   _value_range = {lo[3], hi[3]};
 
-  setUp(chunk, cuts);
+  setUp(std::move(chunk), std::move(cuts));
   _t_setup = secondsSince(start);
 }
 
-void RemapPipeline::setUp(const LocalChunk& chunk, const std::vector<CutFace>& cuts) {
-  // ---- each chunk clustered locally ----
+void RemapPipeline::setUp(LocalChunk chunk, std::vector<CutFace> cuts) {
   _scalar_name = chunk.mesh.scalarName();
-  const remap::Clustering local =
-      remap::buildClusters(chunk.mesh, remap::Chunks(chunk.mesh.numCells(), 1), _options.clusters);
+  // ---- cells the transfer function makes fully transparent leave here: nothing walks them,
+  // nothing clusters or migrates them (unless no cell anywhere is visible: then nothing changes) ----
+  {
+    std::vector<pvr::CellId> visible;
+    if (_options.visible_under) visible = pvr::visibleCells(chunk.mesh, *_options.visible_under, _value_range);
+    std::int64_t counts[2] = {_options.visible_under ? static_cast<std::int64_t>(visible.size()) : chunk.mesh.numCells(),
+                              chunk.mesh.numCells()};
+    MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_INT64_T, MPI_SUM, _comm);
+    _visible_cells = counts[0] > 0 ? counts[0] : counts[1];
+    _total_cells = counts[1];
+    if (counts[0] > 0 && counts[0] < counts[1]) {
+      pvr::SubMesh part = pvr::extractSubMesh(chunk.mesh, visible);
+      LocalChunk reduced;
+      reduced.first_cell = chunk.first_cell;
+      reduced.mesh = std::move(part.mesh);
+      reduced.global_nodes.reserve(part.global_nodes.size());
+      for (pvr::NodeId n : part.global_nodes) reduced.global_nodes.push_back(chunk.global_nodes[n]);
+      chunk = std::move(reduced);
+      cuts = matchChunkFaces(_comm, chunk);
+      chunk.inverted = chunkInvertedCells(_comm, chunk, cuts);
+    }
+  }
+
+  // ---- each chunk clustered locally ----
+  const remap::Clustering local = chunk.mesh.numCells() > 0
+                                      ? remap::buildClusters(chunk.mesh, remap::Chunks(chunk.mesh.numCells(), 1), _options.clusters)
+                                      : remap::Clustering{};
 
   // Global cluster ids as remap::buildClusters numbers them over the whole mesh: the METIS
   // clusters chunk by chunk, then the gathered components' clusters in chunk order.

@@ -261,3 +261,35 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
     }
   }
 }
+
+TEST_CASE("Cells the transfer function makes transparent are neither migrated nor rendered, and the image stays") {
+  const pvr::TetMesh mesh = pvr::makeDefaultScene();
+  // Transparent below a third of the range: most of the scene.
+  const pvr::TransferFunction tf({{0.0, 0, 0, 1, 0.0}, {0.45, 0, 0, 1, 0.0}, {0.6, 0, 1, 0, 2.0}, {1.0, 1, 0, 0, 8.0}});
+  const int width = 90, height = 70;
+  const std::vector<pvr::ViewAngles> views = {{30, 20, 1.0}, {100, -30, 1.0}};
+  std::vector<pvr::Image> expected;
+  if (worldRank() == 0)
+    for (const auto& v : views) expected.push_back(sequentialImage(mesh, v, width, height, tf));
+  std::int64_t held[2] = {0, 0};
+  for (bool drop : {false, true}) {
+    CAPTURE(drop);
+    par::PipelineOptions options;
+    options.clusters.clusters_per_chunk = 20;
+    options.target_cells = 60;
+    if (drop) options.visible_under = &tf;
+    par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
+    if (drop) CHECK(pipeline.visibleCells() < pipeline.totalCells() / 2);
+    else CHECK(pipeline.visibleCells() == pipeline.totalCells());
+    for (size_t f = 0; f < views.size(); ++f) {
+      const par::PipelineFrame frame = pipeline.frame(views[f], width, height, tf, pvr::RenderOptions{});
+      if (worldRank() != 0) continue;
+      CHECK(sameBits(frame.image, expected[f]));
+      CHECK(frame.missing_cells == 0);
+      CHECK(frame.migrated_bytes == frame.tvoc_bytes);
+      CHECK(frame.totals.lost_rays == 0);
+      for (std::int64_t cells : frame.rank_cells) held[drop] += cells;
+    }
+  }
+  if (worldRank() == 0) CHECK(held[1] < held[0]);
+}
