@@ -307,7 +307,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   }
 
   if (simulate_command::requested(args))
-    return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""));
+    return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""), &tf);
 
   if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, nullptr, mesh_name, tf);
 

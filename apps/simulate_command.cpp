@@ -15,6 +15,7 @@
 
 #include "remap/region_map.h"
 #include "remap/simulate.h"
+#include "renderer/visibility.h"
 
 namespace simulate_command {
 
@@ -88,8 +89,8 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models) 
   return f;
 }
 
-int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,
-        bool json, const std::string& regions) {
+int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles& view, int width, int height,
+        bool json, const std::string& regions, const pvr::TransferFunction* tf) {
   remap::SimulationOptions o;
   const std::int64_t k = args.integer("simulate", 0);
   if (k < 1 || k > 1 << 20) throw cli::UsageError("--simulate: K must be in [1, 1048576], got " + std::to_string(k));
@@ -116,6 +117,19 @@ int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& 
   o.keep_regions = !regions.empty();
   o.keep_replicas = flags.keep_replicas;
   o.align_grid = flags.align_grid;
+  // As under mpirun, the cells the transfer function makes fully transparent are not simulated
+  // (no rank would render or migrate them); the camera keeps the whole mesh's box.
+  pvr::SubMesh visible_part;
+  const pvr::TetMesh* volume = &whole;
+  if (tf) {
+    const std::vector<pvr::CellId> visible = pvr::visibleCells(whole, *tf, whole.valueRange());
+    if (visible.size() >= static_cast<size_t>(o.k) && visible.size() < static_cast<size_t>(whole.numCells())) {
+      visible_part = pvr::extractSubMesh(whole, visible);
+      volume = &visible_part.mesh;
+      o.camera_bounds = whole.bounds();
+    }
+  }
+  const pvr::TetMesh& mesh = *volume;
   const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
   auto records = remap::simulate(mesh, o, setup);
   for (remap::SimulationRecord& r : records) {
@@ -130,7 +144,9 @@ int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& 
     for (const auto& r : records) remap::printJson(std::cout, r);
     return cli::kExitOk;
   }
-  std::cout << "simulate: K = " << o.k << ", " << setup.clustering.numClusters() << " clusters ("
+  std::cout << "simulate: K = " << o.k << ", ";
+  if (volume != &whole) std::cout << mesh.numCells() << " of " << whole.numCells() << " cells visible, ";
+  std::cout << setup.clustering.numClusters() << " clusters ("
             << setup.t_cluster << " s), " << o.frames << " frames of " << o.rotate_deg << " deg\n";
   std::cout << "frame  model        scheme          cells   nets  li_est  li_true  tvoc_MB   t_wlc    t_hf    t_hp\n";
   for (const auto& r : records) {

@@ -15,6 +15,7 @@
 #include "remap/workload.h"
 #include "renderer/camera.h"
 #include "renderer/tet_mesh.h"
+#include "renderer/transfer_function.h"
 
 namespace simulate_command {
 
@@ -37,7 +38,8 @@ bool requested(const cli::Args& args);
 // `view` is frame 0 (azimuth, elevation, zoom); frame f looks from azimuth AZ + f·DEG.
 // regions: a PNG name pattern with one integer field for the frame (or empty); each frame and
 // model gets PATTERN(frame) with "_MODEL" before the extension.
+// tf: the cells it makes fully transparent are left out, as the renderer leaves them (null: none).
 int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,
-        bool json, const std::string& regions = {});
+        bool json, const std::string& regions = {}, const pvr::TransferFunction* tf = nullptr);
 
 }  // namespace simulate_command

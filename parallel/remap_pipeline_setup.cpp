@@ -62,9 +62,25 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
   _bounds.hi = {header[3], header[4], header[5]};
   _value_range = {header[6], header[7]};
 
+  // Transparent cells leave before the chunks do, so that the chunks are those `pvr --simulate`
+  // makes of the visible cells (the same clusters, the same TVoC).
+  pvr::SubMesh visible_part;
+  std::int64_t total_cells = 0;
+  if (_rank == 0) {
+    total_cells = mesh->numCells();
+    if (_options.visible_under) {
+      const std::vector<pvr::CellId> visible = pvr::visibleCells(*mesh, *_options.visible_under, _value_range);
+      if (visible.size() >= static_cast<size_t>(_size) && visible.size() < static_cast<size_t>(mesh->numCells())) {
+        visible_part = pvr::extractSubMesh(*mesh, visible);
+        mesh = &visible_part.mesh;
+      }
+    }
+  }
+  MPI_Bcast(&total_cells, 1, MPI_INT64_T, 0, comm);
   LocalChunk chunk = scatterChunks(comm, mesh);
   std::vector<CutFace> cuts = matchChunkFaces(comm, chunk);
   setUp(std::move(chunk), std::move(cuts));
+  _total_cells = total_cells;
   _t_setup = secondsSince(start);
 }
 

@@ -72,7 +72,8 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
   for (int f = 0; f < options.frames; ++f) {
     pvr::ViewAngles view = options.view;
     view.azimuth += f * options.rotate_deg;
-    const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), options.width, options.height, view);
+    const pvr::Camera camera =
+        pvr::Camera::fitted(options.camera_bounds.value_or(mesh.bounds()), options.width, options.height, view);
     std::vector<std::uint32_t> intersections;
     if (need_render) {
       intersections =

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <ostream>
+#include <optional>
 #include <vector>
 
 #include "remap/clusters.h"
@@ -28,6 +29,9 @@ struct SimulationOptions {
   double rotate_deg = 30.0;
   pvr::ViewAngles view;  // frame 0
   int width = 800, height = 800;
+  // The box the camera is fitted to; default the mesh's. A caller that simulates only the cells a
+  // transfer function can see (renderer/visibility.h) passes the whole mesh's, as the renderer does.
+  std::optional<pvr::Bounds> camera_bounds;
   std::vector<Model> models{Model::kHp1, Model::kHp2, Model::kJagged};
   std::vector<WorkloadScheme> schemes{WorkloadScheme::kInsideOutside};
   int target_cells = 450;

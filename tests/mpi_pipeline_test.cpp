@@ -21,6 +21,7 @@
 #include "renderer/generators.h"
 #include "renderer/render.h"
 #include "renderer/traversal.h"
+#include "renderer/visibility.h"
 
 namespace {
 
@@ -292,4 +293,45 @@ TEST_CASE("Cells the transfer function makes transparent are neither migrated no
     }
   }
   if (worldRank() == 0) CHECK(held[1] < held[0]);
+}
+
+TEST_CASE("With transparent cells left out, the pipeline migrates what the simulation of the visible cells predicts") {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size == 1) return;  // no remap with one rank
+  const pvr::TetMesh mesh = pvr::makeDefaultScene();
+  const pvr::TransferFunction tf({{0.0, 0, 0, 1, 0.0}, {0.45, 0, 0, 1, 0.0}, {0.6, 0, 1, 0, 2.0}, {1.0, 1, 0, 0, 8.0}});
+  const std::vector<pvr::CellId> visible = pvr::visibleCells(mesh, tf, mesh.valueRange());
+  REQUIRE(visible.size() < static_cast<size_t>(mesh.numCells()));
+  const pvr::SubMesh part = pvr::extractSubMesh(mesh, visible);
+  remap::SimulationOptions sim;
+  sim.k = size;
+  sim.keep_replicas = true;
+  sim.frames = 3;
+  sim.rotate_deg = 40.0;
+  sim.view = {20, 10, 1.0};
+  sim.width = 100;
+  sim.height = 90;
+  sim.models = {remap::Model::kHp1};
+  sim.true_load = false;
+  sim.clusters.clusters_per_chunk = 25;
+  sim.target_cells = 80;
+  sim.camera_bounds = mesh.bounds();  // the whole mesh's box, as the renderer keeps it
+  const auto records = remap::simulate(part.mesh, sim);
+  par::PipelineOptions options;
+  options.clusters = sim.clusters;
+  options.target_cells = sim.target_cells;
+  options.visible_under = &tf;
+  par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
+  CHECK(pipeline.visibleCells() == static_cast<std::int64_t>(visible.size()));
+  for (int f = 0; f < sim.frames; ++f) {
+    pvr::ViewAngles view = sim.view;
+    view.azimuth += f * sim.rotate_deg;
+    const par::PipelineFrame frame = pipeline.frame(view, sim.width, sim.height, tf, pvr::RenderOptions{});
+    if (worldRank() != 0) continue;
+    CAPTURE(f);
+    CHECK(frame.tvoc_bytes == records[f].tvoc_bytes);
+    CHECK(frame.migrated_bytes == frame.tvoc_bytes);
+    CHECK(frame.screen_cells == records[f].screen_cells);
+  }
 }
