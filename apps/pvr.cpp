@@ -238,11 +238,13 @@ pipeline_command::Frames pipelineRun(const Settings& s) {
 }
 
 // --error-report: table on stdout, CSV and plot beside each other.
-int errorReport(const Settings& s, const pvr::TetMesh& mesh, const std::string& mesh_name,
+// `volume`: the cells of `mesh` the transfer function can see (or `mesh` itself).
+int errorReport(const Settings& s, const pvr::TetMesh& mesh, const pvr::TetMesh& volume, const std::string& mesh_name,
                 const pvr::TransferFunction& tf, bool convex) {
   const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), s.width, s.height, s.views.front());
   const auto settings = pvr::defaultErrorSettings(s.report_ert);
-  const pvr::ErrorReport report = pvr::runErrorReport(mesh, camera, tf, settings, s.report_repeats, convex);
+  const pvr::ErrorReport report =
+      pvr::runErrorReport(volume, camera, tf, settings, s.report_repeats, convex, mesh.valueRange());
   std::filesystem::path plot = s.report_csv;
   plot.replace_extension(".png");
   const std::string tmp = s.report_csv.string() + ".tmp";
@@ -253,7 +255,10 @@ int errorReport(const Settings& s, const pvr::TetMesh& mesh, const std::string& 
   }
   std::filesystem::rename(tmp, s.report_csv);
   pvr::errorReportPlot(report).writePng(plot);
-  std::cout << "error report: " << mesh_name << " " << mesh.numCells() << " cells, " << s.width << "x" << s.height
+  const std::string cells = &volume == &mesh ? std::to_string(mesh.numCells()) + " cells"
+                                             : std::to_string(volume.numCells()) + " of " +
+                                                   std::to_string(mesh.numCells()) + " cells visible";
+  std::cout << "error report: " << mesh_name << " " << cells << ", " << s.width << "x" << s.height
             << ", view " << s.views.front().azimuth << "," << s.views.front().elevation << ", median of "
             << s.report_repeats << " renders; errors against " << report.reference.setting.name() << "\n"
             << pvr::errorReportTable(report) << "wrote " << s.report_csv.string() << " and " << plot.string() << "\n";
@@ -311,7 +316,6 @@ int run(int argc, char** argv, const par::MpiSession& session) {
 
   if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, nullptr, mesh_name, tf);
 
-  if (s.error_report) return errorReport(s, mesh, mesh_name, tf, pvr::boundaryIsConvex(mesh));
   // Cells the transfer function makes fully transparent are left out (renderer/visibility.h); the
   // camera keeps the whole mesh's bounds and the transfer function its value range.
   const pvr::Bounds bounds = mesh.bounds();
@@ -325,6 +329,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   }
   // Properties of the volume, not of the view: decided once, outside the timed render calls.
   const bool convex = pvr::boundaryIsConvex(*volume);
+  if (s.error_report) return errorReport(s, mesh, *volume, mesh_name, tf, convex);
   const std::vector<std::uint8_t> inverted = pvr::invertedCells(*volume);
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
     const pvr::Camera camera = pvr::Camera::fitted(bounds, s.width, s.height, s.views[frame]);

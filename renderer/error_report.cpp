@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "renderer/plot.h"
@@ -22,8 +23,9 @@ struct Timed {
 };
 
 Timed renderTimed(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf, const ErrorSetting& setting,
-                  int repeats, bool convex) {
+                  int repeats, bool convex, std::optional<ValueRange> range) {
   RenderOptions options;
+  options.range = range;
   options.integrator = setting.integrator;
   options.ert = setting.ert;
   options.convex = convex;
@@ -92,18 +94,19 @@ ChannelErrors imageErrors(const Image& image, const Image& reference) {
 }
 
 ErrorReport runErrorReport(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf,
-                           std::span<const ErrorSetting> settings, int repeats, bool convex) {
+                           std::span<const ErrorSetting> settings, int repeats, bool convex,
+                           std::optional<ValueRange> range) {
   ErrorReport report;
   report.width = camera.width();
   report.height = camera.height();
   // The reference is rendered once for the comparisons and timed over `repeats` more renders;
   // its own row compares a second render with the first (zero unless rendering is not deterministic).
   const ErrorSetting ref = referenceSetting();
-  const Timed first = renderTimed(mesh, camera, tf, ref, 1, convex);
-  const Timed again = renderTimed(mesh, camera, tf, ref, repeats, convex);
+  const Timed first = renderTimed(mesh, camera, tf, ref, 1, convex, range);
+  const Timed again = renderTimed(mesh, camera, tf, ref, repeats, convex, range);
   report.reference = rowOf(ref, again, first.result.image);
   for (const ErrorSetting& s : settings)
-    report.rows.push_back(rowOf(s, renderTimed(mesh, camera, tf, s, repeats, convex), first.result.image));
+    report.rows.push_back(rowOf(s, renderTimed(mesh, camera, tf, s, repeats, convex, range), first.result.image));
   return report;
 }
 

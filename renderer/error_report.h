@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -60,8 +61,11 @@ struct ErrorReport {
 };
 
 // Renders the reference, then every setting `repeats` (>= 1) times, full frame.
+// range: the transfer function's scalar range (default the mesh's; give the whole mesh's when
+// `mesh` is the part of it the transfer function can see).
 ErrorReport runErrorReport(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf,
-                           std::span<const ErrorSetting> settings, int repeats, bool convex);
+                           std::span<const ErrorSetting> settings, int repeats, bool convex,
+                           std::optional<ValueRange> range = std::nullopt);
 
 std::string errorReportTable(const ErrorReport& report);
 std::string errorReportCsv(const ErrorReport& report);
