@@ -77,7 +77,7 @@ cli::Parser makeParser() {
   parser.addSwitch("", "adapt-speed",
                    "under mpirun, hp1/hp2: split the load by each rank's measured rendering speed (the partition "
                    "then depends on timing; the image does not)");
-  parser.addValue("", "counts", "IMG.pfm", "write the ray-cell intersections per pixel as a grey PFM");
+  parser.addValue("", "counts", "IMG.pfm", "write the ray-cell intersections per pixel as a grey PFM (cells the transfer function can see)");
   parser.addSwitch("", "json", "print one JSON object per frame on stdout");
   parser.addSwitch("", "error-report",
                    "render the first view with every integrator setting and print time and error against the "
