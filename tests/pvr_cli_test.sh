@@ -113,6 +113,18 @@ PY
   else
     bad "a NaN in rank 1's own PLOT3D chunk: exit $rc"
   fi
+  # Cells the transfer function makes transparent are dropped by every rank from its own chunk.
+  tf="$(dirname "$0")/../bench/tf_transparent_below_0.3.txt"
+  "$pvr" --mesh "$shared/datasets/plot3d/combxyz.bin" --q "$shared/datasets/plot3d/combq.bin" --tf "$tf" --size 160x160 \
+    --view 30,20 --frames 2 --rotate 40 --out "$work/tseq_%d.pfm" >"$work/out" 2>&1
+  if timeout 120 "$mpiexec" -n 2 "$pvr" --mesh "$shared/datasets/plot3d/combxyz.bin" --q "$shared/datasets/plot3d/combq.bin" \
+       --tf "$tf" --size 160x160 --view 30,20 --frames 2 --rotate 40 --out "$work/tpar_%d.pfm" >"$work/out" 2>&1 &&
+     grep -q "of 215040 cells visible" "$work/out" && grep -q " 0 missing cells" "$work/out" &&
+     cmp -s "$work/tseq_0.pfm" "$work/tpar_0.pfm" && cmp -s "$work/tseq_1.pfm" "$work/tpar_1.pfm"; then
+    ok "transparent cells left out under mpiexec -n 2 (PLOT3D read per rank): frames bit for bit"
+  else
+    bad "transparent cells left out under mpiexec -n 2 (PLOT3D read per rank)"
+  fi
   head -c 100000 "$shared/datasets/plot3d/combq.bin" >"$work/shortq.bin"
   timeout 60 "$mpiexec" -n 2 "$pvr" --mesh "$shared/datasets/plot3d/combxyz.bin" --q "$work/shortq.bin" --size 64x64 \
     >"$work/out" 2>"$work/err"
