@@ -16,6 +16,7 @@
 #   3. speedup and efficiency (table 7.8) for the rank counts given;
 #   4. accuracy: the -n K image against the -n 1 image (bitwise?) and the midpoint image against
 #      a converged exact-integrator reference (RMSE over RGBA);
+#  4b. frame times with a transfer function that makes cells transparent (they are left out)
 #   5. LI and TVoC for larger K, simulated in one process (`pvr --simulate K`), with replicas kept
 #      (the default) and dropped (the thesis's model).
 # Before part 1 the two cores' speeds are measured (the shared VM's vCPUs have differed by up to
@@ -245,6 +246,26 @@ def main():
                 run_pvr(a, r, data, 800, ["--out", par, "--model", a.model])
                 print(f"{name:<20} -n {r} vs -n 1: {'bitwise identical' if same_bytes(par, seq) else 'RMSE %.3g' % rmse(par, seq)}"
                       f"; {a.integrator} vs exact reference: RMSE {rmse(seq, ref):.3g}")
+
+    # ---- 4b. cells the transfer function makes transparent, left out (renderer/visibility.h) ----
+    tf = os.path.join(REPO, "bench", "tf_transparent_below_0.3.txt")
+    print(f"\n## 4b. Transfer function {os.path.relpath(tf, REPO)} (transparent below 30% of the range), 800x800, "
+          f"{a.frames} views, {a.runs} runs: median t_frame [s], cells walked, MB migrated a frame (-n 2)")
+    print(f"{'data set':<20} {'-n 1':>8} {'-n 2':>8} {'ratio':>6} {'visible cells':>14} {'migrated MB':>12}")
+    for name, data in DATA.items():
+        times = {1: [], 2: []}
+        visible, migrated = 0, []
+        for _ in range(a.runs):
+            for r in (1, 2):
+                records = run_pvr(a, r, data, 800, ["--tf", tf, "--frames", str(a.frames), "--rotate", "30"] +
+                                  (["--model", a.model] if r > 1 else []))
+                times[r].extend(rec["t_frame"] for rec in records[1:])
+                if r == 1:
+                    visible = records[0]["visible_cells"]
+                else:
+                    migrated.extend(rec["migrated_bytes"] / 1e6 for rec in records[1:])
+        t1, t2 = statistics.median(times[1]), statistics.median(times[2])
+        print(f"{name:<20} {t1:>8.3f} {t2:>8.3f} {t2 / t1:>6.2f} {visible:>14} {statistics.mean(migrated):>12.2f}")
 
     ks = [int(k) for k in a.simulate.split(",") if k]
     if ks:
