@@ -35,7 +35,8 @@ void printHeader(const Frames& s, const par::RemapPipeline& pipeline, const std:
 
 int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
         const pvr::Plot3dPair* pair, const std::string& mesh_name, const pvr::TransferFunction& tf) {
-  const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "hp1");
+  // Each rank usually has one core of its own: one partitioner thread unless --threads says more.
+  const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "hp1", 1);
   if (flags.models.size() != 1 || flags.schemes.size() != 1)
     throw cli::UsageError("--model and --scheme: under mpirun give one of each");
   par::PipelineOptions o;
@@ -47,12 +48,8 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.clusters = flags.clusters;
   o.distribution = flags.distribution;
   o.partition = flags.model;
-  // Each rank usually has one core of its own; --threads gives its partitioner more.
-  const std::int64_t threads = args.integer("threads", 1);
-  if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
-  if (threads > 1 && !session.threadsAllowed())
+  if (o.partition.threads > 1 && !session.threadsAllowed())
     throw cli::UsageError("--threads: this MPI library does not support threads beside MPI (MPI_THREAD_FUNNELED)");
-  o.partition.threads = static_cast<int>(threads);
   o.visible_under = &tf;  // the frames below use the same transfer function
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");

@@ -237,6 +237,12 @@ pipeline_command::Frames pipelineRun(const Settings& s) {
   return {s.views, s.width, s.height, s.integrator, s.ert, s.out, s.regions, s.json};
 }
 
+// "N cells", or "V of N cells visible" when the transfer function hides some.
+std::string cellsText(const pvr::TetMesh& mesh, const pvr::TetMesh& volume) {
+  if (&volume == &mesh) return std::to_string(mesh.numCells()) + " cells";
+  return std::to_string(volume.numCells()) + " of " + std::to_string(mesh.numCells()) + " cells visible";
+}
+
 // --error-report: table on stdout, CSV and plot beside each other.
 // `volume`: the cells of `mesh` the transfer function can see (or `mesh` itself).
 int errorReport(const Settings& s, const pvr::TetMesh& mesh, const pvr::TetMesh& volume, const std::string& mesh_name,
@@ -255,10 +261,7 @@ int errorReport(const Settings& s, const pvr::TetMesh& mesh, const pvr::TetMesh&
   }
   std::filesystem::rename(tmp, s.report_csv);
   pvr::errorReportPlot(report).writePng(plot);
-  const std::string cells = &volume == &mesh ? std::to_string(mesh.numCells()) + " cells"
-                                             : std::to_string(volume.numCells()) + " of " +
-                                                   std::to_string(mesh.numCells()) + " cells visible";
-  std::cout << "error report: " << mesh_name << " " << cells << ", " << s.width << "x" << s.height
+  std::cout << "error report: " << mesh_name << " " << cellsText(mesh, volume) << ", " << s.width << "x" << s.height
             << ", view " << s.views.front().azimuth << "," << s.views.front().elevation << ", median of "
             << s.report_repeats << " renders; errors against " << report.reference.setting.name() << "\n"
             << pvr::errorReportTable(report) << "wrote " << s.report_csv.string() << " and " << plot.string() << "\n";
@@ -320,13 +323,8 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   // camera keeps the whole mesh's bounds and the transfer function its value range.
   const pvr::Bounds bounds = mesh.bounds();
   const pvr::ValueRange range = mesh.valueRange();
-  const std::vector<pvr::CellId> visible = pvr::visibleCells(mesh, tf, range);
-  pvr::SubMesh visible_part;
-  const pvr::TetMesh* volume = &mesh;
-  if (visible.size() < static_cast<size_t>(mesh.numCells())) {
-    visible_part = pvr::extractSubMesh(mesh, visible);
-    volume = &visible_part.mesh;
-  }
+  const std::optional<pvr::SubMesh> visible_part = pvr::visiblePart(mesh, tf, range);
+  const pvr::TetMesh* volume = visible_part ? &visible_part->mesh : &mesh;
   // Properties of the volume, not of the view: decided once, outside the timed render calls.
   const bool convex = pvr::boundaryIsConvex(*volume);
   if (s.error_report) return errorReport(s, mesh, *volume, mesh_name, tf, convex);
@@ -386,10 +384,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
       o += "}";
       std::cout << o << std::endl;
     } else {
-      const std::string cells = volume == &mesh ? std::to_string(mesh.numCells()) + " cells"
-                                                : std::to_string(volume->numCells()) + " of " +
-                                                      std::to_string(mesh.numCells()) + " cells visible";
-      std::cout << "frame " << frame << ": " << mesh_name << " " << cells << ", " << s.width << "x"
+      std::cout << "frame " << frame << ": " << mesh_name << " " << cellsText(mesh, *volume) << ", " << s.width << "x"
                 << s.height << ", " << s.integrator.name() << ", " << time_s << " s, " << st.samples << " samples, "
                 << st.segments << " segments, " << st.lost_rays << " lost rays"
                 << (image_name.empty() ? "" : ", wrote " + image_name) << "\n";

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -67,7 +68,7 @@ void addFlags(cli::Parser& parser) {
 
 bool requested(const cli::Args& args) { return args.has("simulate"); }
 
-RemapFlags remapFlags(const cli::Args& args, const std::string& default_models) {
+RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, int default_threads) {
   RemapFlags f;
   for (const auto& m : splitList(args.string("model", default_models)))
     f.models.push_back(parseFlag("model", m, remap::parseModel));
@@ -86,6 +87,9 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models) 
   f.align_grid = !args.has("uniform-grid");
   f.model.epsilon = args.real("eps", 0.05);
   if (!(f.model.epsilon >= 0.0 && f.model.epsilon < 10.0)) throw cli::UsageError("--eps: E must be in [0, 10)");
+  const std::int64_t threads = args.integer("threads", default_threads);
+  if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
+  f.model.threads = static_cast<int>(threads);
   return f;
 }
 
@@ -101,7 +105,8 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   o.view = view;
   o.width = width;
   o.height = height;
-  const RemapFlags flags = remapFlags(args, "hp1,hp2,jagged");
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const RemapFlags flags = remapFlags(args, "hp1,hp2,jagged", cores);
   o.models = flags.models;
   o.schemes = flags.schemes;
   o.target_cells = flags.target_cells;
@@ -109,26 +114,16 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   o.distribution = flags.distribution;
   o.model = flags.model;
   o.true_load = !args.has("no-true-load");
-  const std::int64_t cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::int64_t threads = args.integer("threads", cores);
-  if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
-  o.model.threads = static_cast<int>(threads);
 
   o.keep_regions = !regions.empty();
   o.keep_replicas = flags.keep_replicas;
   o.align_grid = flags.align_grid;
   // As under mpirun, the cells the transfer function makes fully transparent are not simulated
   // (no rank would render or migrate them); the camera keeps the whole mesh's box.
-  pvr::SubMesh visible_part;
-  const pvr::TetMesh* volume = &whole;
-  if (tf) {
-    const std::vector<pvr::CellId> visible = pvr::visibleCells(whole, *tf, whole.valueRange());
-    if (visible.size() >= static_cast<size_t>(o.k) && visible.size() < static_cast<size_t>(whole.numCells())) {
-      visible_part = pvr::extractSubMesh(whole, visible);
-      volume = &visible_part.mesh;
-      o.camera_bounds = whole.bounds();
-    }
-  }
+  std::optional<pvr::SubMesh> visible_part;
+  if (tf) visible_part = pvr::visiblePart(whole, *tf, whole.valueRange(), static_cast<size_t>(o.k));
+  if (visible_part) o.camera_bounds = whole.bounds();
+  const pvr::TetMesh* volume = visible_part ? &visible_part->mesh : &whole;
   const pvr::TetMesh& mesh = *volume;
   const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
   auto records = remap::simulate(mesh, o, setup);

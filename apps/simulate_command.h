@@ -33,7 +33,8 @@ struct RemapFlags {
   bool keep_replicas = true;  // --drop-replicas turns it off
   bool align_grid = true;     // --uniform-grid turns it off
 };
-RemapFlags remapFlags(const cli::Args& args, const std::string& default_models);
+// default_threads: of the partitioner (--threads), when the flag is absent.
+RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, int default_threads);
 bool requested(const cli::Args& args);
 // `view` is frame 0 (azimuth, elevation, zoom); frame f looks from azimuth AZ + f·DEG.
 // regions: a PNG name pattern with one integer field for the frame (or empty); each frame and

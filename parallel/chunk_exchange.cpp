@@ -9,6 +9,7 @@
 
 #include "remap/chunks.h"
 #include "renderer/face_adjacency.h"
+#include "renderer/orientation.h"
 #include "renderer/traversal.h"
 
 namespace par {
@@ -177,17 +178,14 @@ std::vector<CutFace> matchChunkFaces(MPI_Comm comm, const LocalChunk& chunk) {
 }
 
 std::vector<std::uint8_t> chunkInvertedCells(MPI_Comm comm, const LocalChunk& chunk, const std::vector<CutFace>& cuts) {
-  // pvr::invertedCells' rounds, with the neighbours across cut faces voting from their chunks:
-  // their listing of the face once, their state every round.
+  // pvr::OrientationRounds on this chunk, the neighbour across each cut face voting from its chunk:
+  // its listing of the face once, then every round the decisions made in the round before (in the
+  // first, every certain cell's state).
   int size = 1;
   MPI_Comm_size(comm, &size);
   const pvr::TetMesh& mesh = chunk.mesh;
-  constexpr std::uint8_t kUndecided = 0, kKept = 1, kFlipped = 2;
-  std::vector<std::uint8_t> state(static_cast<size_t>(mesh.numCells()), kKept);
-  std::vector<pvr::CellId> doubt;
-  for (pvr::CellId c = 0; c < mesh.numCells(); ++c)
-    if (pvr::orientationInDoubt(mesh, c)) state[c] = kUndecided, doubt.push_back(c);
-  int any = doubt.empty() ? 0 : 1;
+  pvr::OrientationRounds rounds(mesh);
+  int any = rounds.anyInDoubt() ? 1 : 0;
   MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_LOR, comm);
   if (!any) return {};
 
@@ -198,106 +196,47 @@ std::vector<std::uint8_t> chunkInvertedCells(MPI_Comm comm, const LocalChunk& ch
   };
   std::vector<std::int32_t> cut_at(static_cast<size_t>(mesh.numCells()) * 4, -1);  // (cell, face) -> index in cuts
   for (size_t i = 0; i < cuts.size(); ++i) cut_at[static_cast<size_t>(cuts[i].cell) * 4 + cuts[i].face] = static_cast<std::int32_t>(i);
-  auto cut_of = [&](pvr::CellId cell, std::int32_t face) {
+  auto check = [&](pvr::CellId cell, std::int32_t face) {
     if (cell < 0 || cell >= mesh.numCells() || face < 0 || face > 3 || cut_at[static_cast<size_t>(cell) * 4 + face] < 0)
       throw std::runtime_error("inverted cells: a neighbour named a cut face this chunk does not have");
-    return cut_at[static_cast<size_t>(cell) * 4 + face];
   };
 
-  // Every cut face's listing on the other side, in global node ids: the vote it casts.
   struct Listing {
     pvr::CellId cell;  // the receiver's side
     std::int32_t face;
-    std::array<pvr::NodeId, 3> nodes;
+    std::array<pvr::NodeId, 3> nodes;  // global
   };
   std::vector<std::vector<Listing>> listings(size);
   for (const CutFace& cut : cuts) listings[cut.rank].push_back({cut.other_cell, cut.other_face, global_face(cut.cell, cut.face)});
-  std::vector<int> cut_vote(cuts.size(), 0);
-  for (const Listing& l : exchangeAll(comm, listings)) cut_vote[cut_of(l.cell, l.face)] = pvr::faceOrientationVote(global_face(l.cell, l.face), l.nodes);
+  for (const Listing& l : exchangeAll(comm, listings)) {
+    check(l.cell, l.face);
+    rounds.outsideVote(l.cell, l.face, pvr::faceOrientationVote(global_face(l.cell, l.face), l.nodes));
+  }
 
-  // Each round decides a frontier, as pvr::invertedCells does, the frontier also growing from the
-  // decisions the other chunks send: every round a rank sends the state of each cell it decided
-  // in the round before (in the first, of every certain cell) across that cell's cut faces.
   struct State {
     pvr::CellId cell;  // the receiver's side
     std::int32_t face;
     std::uint8_t state;
   };
-  std::vector<std::uint8_t> across(cuts.size(), kUndecided);  // the state of the cell across each cut face
-  std::vector<std::uint8_t> queued(static_cast<size_t>(mesh.numCells()), 0);
-  std::vector<pvr::CellId> frontier, next;
-  auto enqueue = [&](std::vector<pvr::CellId>& into, pvr::CellId c) {
-    if (state[c] == kUndecided && !queued[c]) {
-      queued[c] = 1;
-      into.push_back(c);
-    }
-  };
-  for (pvr::CellId c : doubt)
-    for (int f = 0; f < 4; ++f)
-      if (const pvr::CellId d = mesh.neighbor(c, f); d != pvr::kNoCell && state[d] != kUndecided) enqueue(frontier, c);
   std::vector<std::vector<State>> states(size);
   for (const CutFace& cut : cuts)
-    if (state[cut.cell] != kUndecided) states[cut.rank].push_back({cut.other_cell, cut.other_face, state[cut.cell]});
-  std::vector<std::pair<pvr::CellId, std::uint8_t>> decided;
+    if (rounds.state(cut.cell) != pvr::OrientationRounds::kUndecided)
+      states[cut.rank].push_back({cut.other_cell, cut.other_face, rounds.state(cut.cell)});
   for (int progress = 1; progress;) {
     for (const State& st : exchangeAll(comm, states)) {
-      const std::int32_t i = cut_of(st.cell, st.face);
-      across[i] = st.state;
-      enqueue(frontier, cuts[i].cell);
+      check(st.cell, st.face);
+      rounds.outsideDecided(st.cell, st.face, static_cast<pvr::OrientationRounds::State>(st.state));
     }
-    decided.clear();
-    for (pvr::CellId c : frontier) {
-      int votes = 0;
-      for (int f = 0; f < 4; ++f) {
-        const pvr::CellId d = mesh.neighbor(c, f);
-        std::uint8_t other = kUndecided;
-        int vote = 0;
-        if (d != pvr::kNoCell) {
-          other = state[d];
-          if (other != kUndecided) vote = pvr::faceOrientationVote(mesh.faceNodes(c, f), mesh.faceNodes(d, mesh.neighborFace(c, f)));
-        } else if (const std::int32_t i = cut_at[static_cast<size_t>(c) * 4 + f]; i >= 0) {
-          other = across[i];
-          vote = cut_vote[i];
-        }
-        if (other != kUndecided) votes += other == kFlipped ? -vote : vote;
-      }
-      decided.emplace_back(c, votes < 0 ? kFlipped : kKept);
-    }
-    for (const auto& [c, st] : decided) state[c] = st;
-    next.clear();
     for (auto& list : states) list.clear();
-    for (const auto& [c, st] : decided) {
-      for (int f = 0; f < 4; ++f) {
-        if (const pvr::CellId d = mesh.neighbor(c, f); d != pvr::kNoCell) enqueue(next, d);
+    const auto decided = rounds.round();
+    for (const auto& [c, st] : decided)
+      for (int f = 0; f < 4; ++f)
         if (const std::int32_t i = cut_at[static_cast<size_t>(c) * 4 + f]; i >= 0)
           states[cuts[i].rank].push_back({cuts[i].other_cell, cuts[i].other_face, st});
-      }
-    }
-    frontier.swap(next);
     progress = decided.empty() ? 0 : 1;
     MPI_Allreduce(MPI_IN_PLACE, &progress, 1, MPI_INT, MPI_LOR, comm);
   }
-  // A flat region no certain cell reaches: its neighbours' listings vote as they are.
-  for (pvr::CellId c : doubt) {
-    if (state[c] != kUndecided) continue;
-    int votes = 0;
-    for (int f = 0; f < 4; ++f) {
-      const pvr::CellId d = mesh.neighbor(c, f);
-      if (d != pvr::kNoCell) {
-        votes += pvr::faceOrientationVote(mesh.faceNodes(c, f), mesh.faceNodes(d, mesh.neighborFace(c, f)));
-      } else if (const std::int32_t i = cut_at[static_cast<size_t>(c) * 4 + f]; i >= 0) {
-        votes += cut_vote[i];
-      }
-    }
-    state[c] = votes < 0 ? kFlipped : kKept;
-  }
-  std::vector<std::uint8_t> inverted;
-  for (pvr::CellId c : doubt) {
-    if (state[c] != kFlipped) continue;
-    if (inverted.empty()) inverted.assign(static_cast<size_t>(mesh.numCells()), 0);
-    inverted[c] = 1;
-  }
-  return inverted;
+  return rounds.finish();
 }
 
 }  // namespace par

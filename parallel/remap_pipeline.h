@@ -124,6 +124,8 @@ class RemapPipeline {
     std::int64_t km1 = -1;
     double t_hp = 0.0;
   };
+  // Both constructors' start: this rank's number, the ranks, the options that cannot work.
+  void joinRanks();
   // The rest of the view-independent phase, once every rank has its chunk and its cut faces.
   void setUp(LocalChunk chunk, std::vector<CutFace> cuts);
   remap::Workload gatherWorkload(const pvr::Camera& camera);

@@ -5,6 +5,7 @@
 // chunks, clusters per chunk with their global ids, the static distribution, one move per cluster.
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -40,13 +41,17 @@ struct ClusterSizes {
 
 }  // namespace
 
+void RemapPipeline::joinRanks() {
+  MPI_Comm_rank(_comm, &_rank);
+  MPI_Comm_size(_comm, &_size);
+  if (_options.scheme == remap::WorkloadScheme::kExact)
+    throw std::invalid_argument("the exact work-load scheme needs a full render per frame: use it with --simulate");
+}
+
 RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const PipelineOptions& options)
     : _comm(comm), _options(options) {
   const auto start = std::chrono::steady_clock::now();
-  MPI_Comm_rank(comm, &_rank);
-  MPI_Comm_size(comm, &_size);
-  if (_options.scheme == remap::WorkloadScheme::kExact)
-    throw std::invalid_argument("the exact work-load scheme needs a full render per frame: use it with --simulate");
+  joinRanks();
 
   // ---- the whole mesh's bounds and value range, which the camera and the colours use ----
   double header[8] = {};
@@ -64,17 +69,13 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
 
   // Transparent cells leave before the chunks do, so that the chunks are those `pvr --simulate`
   // makes of the visible cells (the same clusters, the same TVoC).
-  pvr::SubMesh visible_part;
+  std::optional<pvr::SubMesh> visible_part;
   std::int64_t total_cells = 0;
   if (_rank == 0) {
     total_cells = mesh->numCells();
-    if (_options.visible_under) {
-      const std::vector<pvr::CellId> visible = pvr::visibleCells(*mesh, *_options.visible_under, _value_range);
-      if (visible.size() >= static_cast<size_t>(_size) && visible.size() < static_cast<size_t>(mesh->numCells())) {
-        visible_part = pvr::extractSubMesh(*mesh, visible);
-        mesh = &visible_part.mesh;
-      }
-    }
+    if (_options.visible_under)
+      visible_part = pvr::visiblePart(*mesh, *_options.visible_under, _value_range, static_cast<size_t>(_size));
+    if (visible_part) mesh = &visible_part->mesh;
   }
   MPI_Bcast(&total_cells, 1, MPI_INT64_T, 0, comm);
   LocalChunk chunk = scatterChunks(comm, mesh);
@@ -87,10 +88,7 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
 RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::Plot3dPair& pair, const PipelineOptions& options)
     : _comm(comm), _options(options) {
   const auto start = std::chrono::steady_clock::now();
-  MPI_Comm_rank(comm, &_rank);
-  MPI_Comm_size(comm, &_size);
-  if (_options.scheme == remap::WorkloadScheme::kExact)
-    throw std::invalid_argument("the exact work-load scheme needs a full render per frame: use it with --simulate");
+  joinRanks();
   LocalChunk chunk = readChunk(comm, pair);
   std::vector<CutFace> cuts = matchChunkFaces(comm, chunk);
   chunk.inverted = chunkInvertedCells(comm, chunk, cuts);

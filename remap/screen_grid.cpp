@@ -68,23 +68,6 @@ std::int64_t loadedPixels(std::span<const double> pixel_load) {
   return n;
 }
 
-ScreenCellId loadedCells(const ScreenGrid& grid, std::span<const double> pixel_load) {
-  std::vector<char> loaded(grid.numCells(), 0);
-  forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
-    if (loaded[cell]) return;
-    const double* row = pixel_load.data() + static_cast<size_t>(y) * grid.width;
-    for (int x = x0; x < x1; ++x) {
-      if (row[x] > 0.0) {
-        loaded[cell] = 1;
-        return;
-      }
-    }
-  });
-  ScreenCellId n = 0;
-  for (char l : loaded) n += l;
-  return n;
-}
-
 namespace {
 
 // Loaded pixels of every rectangle [0, x) × [0, y), built once per frame, so that counting the
@@ -126,6 +109,10 @@ class LoadedTable {
 };
 
 }  // namespace
+
+ScreenCellId loadedCells(const ScreenGrid& grid, std::span<const double> pixel_load) {
+  return LoadedTable(grid.width, grid.height, pixel_load).loadedCells(grid);
+}
 
 ScreenGrid adaptiveGrid(int width, int height, std::span<const double> pixel_load, int target_cells, bool refine,
                         std::span<const int> xs, std::span<const int> ys) {

@@ -17,6 +17,7 @@ add_library(renderer
   camera.cpp
   transfer_function.cpp
   predicates.cpp
+  orientation.cpp
   traversal.cpp
   integrator.cpp
   image.cpp

@@ -18,6 +18,7 @@
 #include <string>
 #include <utility>
 
+#include "renderer/orientation.h"
 #include "renderer/predicates.h"
 
 namespace pvr {
@@ -87,82 +88,11 @@ void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
 
 // ---- projection ----------------------------------------------------------------------------
 
-bool orientationInDoubt(const TetMesh& mesh, CellId c) {
-  // Only (nearly) flat cells can be misoriented; a solid cell's volume sign is reliable.
-  const auto& n = mesh.cellNodes(c);
-  double longest = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = i + 1; j < 4; ++j) longest = std::max(longest, length(mesh.position(n[i]) - mesh.position(n[j])));
-  }
-  return 6.0 * std::abs(mesh.signedVolume(c)) <= 1e-9 * longest * longest * longest;
-}
-
-int faceOrientationVote(const std::array<NodeId, 3>& mine, const std::array<NodeId, 3>& theirs) {
-  // Opposite direction: theirs is a rotation of (mine[0], mine[2], mine[1]).
-  const int i = theirs[0] == mine[0] ? 0 : (theirs[1] == mine[0] ? 1 : 2);
-  return theirs[(i + 1) % 3] == mine[2] ? 1 : -1;
-}
-
 std::vector<std::uint8_t> invertedCells(const TetMesh& mesh) {
-  // Rounds outward from the cells whose orientation is certain: a cell in doubt is decided by the
-  // votes of its decided neighbours (their own decision applied) in the first round that has any;
-  // all cells of a round decide together, so the result does not depend on the cell order.
-  constexpr std::uint8_t kUndecided = 0, kKept = 1, kFlipped = 2;
-  std::vector<std::uint8_t> state(static_cast<size_t>(mesh.numCells()), kKept);
-  std::vector<CellId> doubt;
-  for (CellId c = 0; c < mesh.numCells(); ++c)
-    if (orientationInDoubt(mesh, c)) state[c] = kUndecided, doubt.push_back(c);
-  // Each round decides its frontier: the cells in doubt next to a cell decided in the round before
-  // (the certain ones for the first). So every cell in doubt is looked at about once.
-  std::vector<std::uint8_t> queued(static_cast<size_t>(mesh.numCells()), 0);
-  std::vector<CellId> frontier, next;
-  for (CellId c : doubt)
-    for (int f = 0; f < 4; ++f)
-      if (const CellId d = mesh.neighbor(c, f); d != kNoCell && state[d] != kUndecided) {
-        frontier.push_back(c);
-        queued[c] = 1;
-        break;
-      }
-  std::vector<std::pair<CellId, std::uint8_t>> decided;
-  while (!frontier.empty()) {
-    decided.clear();
-    for (CellId c : frontier) {
-      int votes = 0;
-      for (int f = 0; f < 4; ++f) {
-        const CellId d = mesh.neighbor(c, f);
-        if (d == kNoCell || state[d] == kUndecided) continue;
-        const int vote = faceOrientationVote(mesh.faceNodes(c, f), mesh.faceNodes(d, mesh.neighborFace(c, f)));
-        votes += state[d] == kFlipped ? -vote : vote;
-      }
-      decided.emplace_back(c, votes < 0 ? kFlipped : kKept);
-    }
-    for (const auto& [c, s] : decided) state[c] = s;
-    next.clear();
-    for (const auto& [c, s] : decided)
-      for (int f = 0; f < 4; ++f)
-        if (const CellId d = mesh.neighbor(c, f); d != kNoCell && state[d] == kUndecided && !queued[d]) {
-          queued[d] = 1;
-          next.push_back(d);
-        }
-    frontier.swap(next);
+  OrientationRounds rounds(mesh);
+  while (!rounds.round().empty()) {
   }
-  // A flat region no certain cell reaches: its own neighbours' listings vote as they are.
-  for (CellId c : doubt) {
-    if (state[c] != kUndecided) continue;
-    int votes = 0;
-    for (int f = 0; f < 4; ++f) {
-      const CellId d = mesh.neighbor(c, f);
-      if (d != kNoCell) votes += faceOrientationVote(mesh.faceNodes(c, f), mesh.faceNodes(d, mesh.neighborFace(c, f)));
-    }
-    state[c] = votes < 0 ? kFlipped : kKept;
-  }
-  std::vector<std::uint8_t> inverted;
-  for (CellId c : doubt) {
-    if (state[c] != kFlipped) continue;
-    if (inverted.empty()) inverted.assign(static_cast<size_t>(mesh.numCells()), 0);
-    inverted[c] = 1;
-  }
-  return inverted;
+  return rounds.finish();
 }
 
 ProjectedMesh::ProjectedMesh(const TetMesh& mesh, const Camera& camera, std::vector<std::uint8_t> inverted)

@@ -52,20 +52,9 @@ struct ProjectedNode {
 // WalkCell (tet_mesh.h) is what the walk reads of a cell; the mesh keeps the table.
 
 // Cells whose node order disagrees with their neighbours' (each shared face must be listed in
-// opposite directions by its two cells). TetMesh orients cells by the sign of their volume, which
-// says nothing for a flat cell (det = 0) and may be wrong for a nearly flat one (det rounded to
-// the wrong sign). Such cells are decided in rounds outward from the cells whose orientation is
-// certain: in the first round in which a cell in doubt has decided neighbours, it takes the
-// orientation most of them vote for (each vote read through that neighbour's own decision); all
-// cells of a round decide together, so the result does not depend on the cell order. A flat
-// region no certain cell reaches votes with its neighbours' listings as they are. The walk reads
-// a marked cell's faces the other way round. Empty when no cell needs it.
+// opposite directions by its two cells), which the walk then reads the other way round; decided
+// as renderer/orientation.h explains. Empty when no cell needs it.
 std::vector<std::uint8_t> invertedCells(const TetMesh& mesh);
-// Its parts, for a mesh split over processes (par::chunkInvertedCells): whether a cell is flat
-// enough to be in doubt, and one face's vote: +1 when `theirs` (the neighbour's listing of the
-// shared face) runs opposite to `mine`, as it must, -1 when it runs the same way.
-bool orientationInDoubt(const TetMesh& mesh, CellId c);
-int faceOrientationVote(const std::array<NodeId, 3>& mine, const std::array<NodeId, 3>& theirs);
 
 class ProjectedMesh {
  public:

@@ -37,4 +37,11 @@ std::vector<CellId> visibleCells(const TetMesh& mesh, const TransferFunction& tf
   return visible;
 }
 
+std::optional<SubMesh> visiblePart(const TetMesh& mesh, const TransferFunction& tf, ValueRange range, size_t min_cells) {
+  const std::vector<CellId> visible = visibleCells(mesh, tf, range);
+  if (visible.size() < std::max<size_t>(min_cells, 1) || visible.size() == static_cast<size_t>(mesh.numCells()))
+    return std::nullopt;
+  return extractSubMesh(mesh, visible);
+}
+
 }  // namespace pvr

@@ -8,6 +8,7 @@
 // that is usually not convex; the entry scan then starts a walk at every visible stretch of a ray.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "renderer/tet_mesh.h"
@@ -23,5 +24,11 @@ bool transparentOver(const TransferFunction& tf, double t0, double t1);
 // The cells of `mesh` that `tf` over the scalar range `range` can make visible, in increasing id
 // order (all of them when none is transparent).
 std::vector<CellId> visibleCells(const TetMesh& mesh, const TransferFunction& tf, ValueRange range);
+
+// The visible cells cut out of `mesh` (with face adjacency when `mesh` has it), or nothing when
+// every cell is visible or fewer than `min_cells` are (then rendering all of them is the answer:
+// a caller that splits the mesh over ranks needs a cell per rank).
+std::optional<SubMesh> visiblePart(const TetMesh& mesh, const TransferFunction& tf, ValueRange range,
+                                   size_t min_cells = 1);
 
 }  // namespace pvr

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <vector>
 
 #include "parallel/cluster_packet.h"
@@ -40,6 +41,29 @@ pvr::Image sequentialImage(const pvr::TetMesh& mesh, const pvr::ViewAngles& view
                            const pvr::TransferFunction& tf) {
   const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), width, height, view);
   return pvr::render(mesh, camera, tf, pvr::RenderOptions{}, pvr::PixelSet::fullFrame(width, height)).image;
+}
+
+// Three frames of 40°, 100x90, about 80 screen cells, 25 clusters a chunk: what the pipeline
+// tests compare with the one-process simulation.
+remap::SimulationOptions smallSimulation(int k, bool keep_replicas, std::vector<remap::Model> models) {
+  remap::SimulationOptions sim;
+  sim.k = k;
+  sim.keep_replicas = keep_replicas;
+  sim.frames = 3;
+  sim.rotate_deg = 40.0;
+  sim.view = {20, 10, 1.0};
+  sim.width = 100;
+  sim.height = 90;
+  sim.models = std::move(models);
+  sim.true_load = false;
+  sim.clusters.clusters_per_chunk = 25;
+  sim.target_cells = 80;
+  return sim;
+}
+
+// Transparent below 45% of the range: most of the default scene.
+pvr::TransferFunction hidingTf() {
+  return pvr::TransferFunction({{0.0, 0, 0, 1, 0.0}, {0.45, 0, 0, 1, 0.0}, {0.6, 0, 1, 0, 2.0}, {1.0, 1, 0, 0, 8.0}});
 }
 
 }  // namespace
@@ -214,18 +238,7 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
   if (size == 1) return;  // no remap with one rank
   for (bool keep : {true, false}) {
     CAPTURE(keep);
-    remap::SimulationOptions sim;
-    sim.k = size;
-    sim.keep_replicas = keep;
-    sim.frames = 3;
-    sim.rotate_deg = 40.0;
-    sim.view = {20, 10, 1.0};
-    sim.width = 100;
-    sim.height = 90;
-    sim.models = {remap::Model::kHp1, remap::Model::kJagged};
-    sim.true_load = false;
-    sim.clusters.clusters_per_chunk = 25;
-    sim.target_cells = 80;
+    const remap::SimulationOptions sim = smallSimulation(size, keep, {remap::Model::kHp1, remap::Model::kJagged});
     const remap::SimulationSetup setup = remap::prepareSimulation(mesh, sim);
     const auto records = remap::simulate(mesh, sim, setup);
     for (remap::Model model : sim.models) {
@@ -265,8 +278,7 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
 
 TEST_CASE("Cells the transfer function makes transparent are neither migrated nor rendered, and the image stays") {
   const pvr::TetMesh mesh = pvr::makeDefaultScene();
-  // Transparent below a third of the range: most of the scene.
-  const pvr::TransferFunction tf({{0.0, 0, 0, 1, 0.0}, {0.45, 0, 0, 1, 0.0}, {0.6, 0, 1, 0, 2.0}, {1.0, 1, 0, 0, 8.0}});
+  const pvr::TransferFunction tf = hidingTf();
   const int width = 90, height = 70;
   const std::vector<pvr::ViewAngles> views = {{30, 20, 1.0}, {100, -30, 1.0}};
   std::vector<pvr::Image> expected;
@@ -300,30 +312,18 @@ TEST_CASE("With transparent cells left out, the pipeline migrates what the simul
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (size == 1) return;  // no remap with one rank
   const pvr::TetMesh mesh = pvr::makeDefaultScene();
-  const pvr::TransferFunction tf({{0.0, 0, 0, 1, 0.0}, {0.45, 0, 0, 1, 0.0}, {0.6, 0, 1, 0, 2.0}, {1.0, 1, 0, 0, 8.0}});
-  const std::vector<pvr::CellId> visible = pvr::visibleCells(mesh, tf, mesh.valueRange());
-  REQUIRE(visible.size() < static_cast<size_t>(mesh.numCells()));
-  const pvr::SubMesh part = pvr::extractSubMesh(mesh, visible);
-  remap::SimulationOptions sim;
-  sim.k = size;
-  sim.keep_replicas = true;
-  sim.frames = 3;
-  sim.rotate_deg = 40.0;
-  sim.view = {20, 10, 1.0};
-  sim.width = 100;
-  sim.height = 90;
-  sim.models = {remap::Model::kHp1};
-  sim.true_load = false;
-  sim.clusters.clusters_per_chunk = 25;
-  sim.target_cells = 80;
+  const pvr::TransferFunction tf = hidingTf();
+  const std::optional<pvr::SubMesh> part = pvr::visiblePart(mesh, tf, mesh.valueRange());
+  REQUIRE(part.has_value());
+  remap::SimulationOptions sim = smallSimulation(size, true, {remap::Model::kHp1});
   sim.camera_bounds = mesh.bounds();  // the whole mesh's box, as the renderer keeps it
-  const auto records = remap::simulate(part.mesh, sim);
+  const auto records = remap::simulate(part->mesh, sim);
   par::PipelineOptions options;
   options.clusters = sim.clusters;
   options.target_cells = sim.target_cells;
   options.visible_under = &tf;
   par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
-  CHECK(pipeline.visibleCells() == static_cast<std::int64_t>(visible.size()));
+  CHECK(pipeline.visibleCells() == part->mesh.numCells());
   for (int f = 0; f < sim.frames; ++f) {
     pvr::ViewAngles view = sim.view;
     view.azimuth += f * sim.rotate_deg;

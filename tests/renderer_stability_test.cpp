@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "renderer/face_adjacency.h"
@@ -41,6 +42,22 @@ bool finite(const Image& image) {
 TransferFunction stepTf() {
   return TransferFunction({{0.0, 0.2, 0.4, 1.0, 0.0}, {0.5, 0.2, 0.4, 1.0, 0.0}, {0.5 + 1e-6, 1.0, 0.5, 0.1, 4.0},
                            {1.0, 1.0, 0.5, 0.1, 4.0}});
+}
+
+double linearScalar(const Vec3& p) { return 0.3 * p.x + 0.5 * p.y + 0.2 * p.z; }
+
+// A 4x4x3 box of hexes (5 tets each) whose nodes `move` places, given each node and its layer
+// 0..3, with linearScalar at the moved nodes; no face adjacency yet.
+TetMesh layeredBox(const std::function<void(Vec3&, int)>& move) {
+  BoxMeshOptions three;
+  three.nx = three.ny = 4;
+  three.nz = 3;
+  const TetMesh raw = makeBoxMesh(three);
+  std::vector<Vec3> positions(raw.positions().begin(), raw.positions().end());
+  for (Vec3& p : positions) move(p, static_cast<int>(std::lround(p.z * 3.0)));
+  std::vector<double> values(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) values[i] = linearScalar(positions[i]);
+  return TetMesh(positions, {raw.cells().begin(), raw.cells().end()}, values, "s");
 }
 
 }  // namespace
@@ -107,19 +124,7 @@ TEST_CASE("Cells of constant scalar, and a mesh whose value range is a single nu
 TEST_CASE("A layer of 1e-12-thick slivers inside a regular mesh loses no ray and changes the image by < 1e-5") {
   // Three layers of hexes whose middle one is squeezed to 1e-12 in z, against the same box in two
   // layers; the scalar is linear, so both meshes represent the same field.
-  auto scalar = [](const Vec3& p) { return 0.3 * p.x + 0.5 * p.y + 0.2 * p.z; };
-  BoxMeshOptions three;
-  three.nx = three.ny = 4;
-  three.nz = 3;
-  const TetMesh raw = makeBoxMesh(three);
-  std::vector<Vec3> positions(raw.positions().begin(), raw.positions().end());
-  for (Vec3& p : positions) {
-    const int layer = static_cast<int>(std::lround(p.z * 3.0));
-    p.z = layer == 0 ? 0.0 : layer == 1 ? 0.5 : layer == 2 ? 0.5 + 1e-12 : 1.0;
-  }
-  std::vector<double> values(positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i) values[i] = scalar(positions[i]);
-  TetMesh slivers(positions, {raw.cells().begin(), raw.cells().end()}, values, "s");
+  TetMesh slivers = layeredBox([](Vec3& p, int layer) { p.z = layer == 0 ? 0.0 : layer == 1 ? 0.5 : layer == 2 ? 0.5 + 1e-12 : 1.0; });
   const MeshReport report = buildFaceAdjacency(slivers);
   CHECK(report.conforming());
   double smallest = 1.0;
@@ -129,7 +134,7 @@ TEST_CASE("A layer of 1e-12-thick slivers inside a regular mesh loses no ray and
   BoxMeshOptions two;
   two.nx = two.ny = 4;
   two.nz = 2;
-  two.scalar = scalar;
+  two.scalar = linearScalar;
   const TetMesh plain = makeBoxMesh(two);
   const TransferFunction tf = TransferFunction::preset("default").scaledExtinction(5.0);
   // Across the layer, obliquely, and along its plane (azimuth 90: rays run along x at fixed z).
@@ -160,20 +165,10 @@ TEST_CASE("A layer of exactly flat hexes in a mirrored grid, shifted or collapse
   // voting each against its own (equally unoriented) neighbours lost rays here.
   for (const double shift : {0.3, 0.0}) {
     CAPTURE(shift);
-    auto scalar = [](const Vec3& p) { return 0.3 * p.x + 0.5 * p.y + 0.2 * p.z; };
-    BoxMeshOptions three;
-    three.nx = three.ny = 4;
-    three.nz = 3;
-    const TetMesh raw = makeBoxMesh(three);
-    std::vector<Vec3> positions(raw.positions().begin(), raw.positions().end());
-    for (Vec3& p : positions) {
-      const int layer = static_cast<int>(std::lround(p.z * 3.0));
+    TetMesh flat = layeredBox([shift](Vec3& p, int layer) {
       if (layer == 2) p.x += shift / 4.0;
       p.z = layer == 0 ? 0.0 : layer == 1 || layer == 2 ? -0.5 : -1.0;
-    }
-    std::vector<double> values(positions.size());
-    for (std::size_t i = 0; i < positions.size(); ++i) values[i] = scalar(positions[i]);
-    TetMesh flat(positions, {raw.cells().begin(), raw.cells().end()}, values, "s");
+    });
     buildFaceAdjacency(flat);
     int zero = 0;
     for (CellId c = 0; c < flat.numCells(); ++c) zero += flat.signedVolume(c) == 0.0;
