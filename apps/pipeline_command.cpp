@@ -120,7 +120,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
       j += ", \"rank_samples\": " + list(f.rank_samples) + ", \"rank_segments\": " + list(f.rank_segments);
       j += ", \"rank_cells\": " + list(f.rank_cells) + ", \"rank_t_lr\": " + list(f.rank_t_lr);
       j += ", \"speeds\": " + list(f.speeds);
-      j += ", \"lost_rays\": " + std::to_string(st.lost_rays);
+      j += ", \"lost_rays\": " + std::to_string(st.lost_rays) + ", \"recast_rays\": " + std::to_string(st.recast_rays);
       j += ", \"t_wlc\": " + cli::jsonNumber(f.t_wlc) + ", \"t_hf\": " + cli::jsonNumber(f.t_hf) +
            ", \"t_hp\": " + cli::jsonNumber(f.t_hp) + ", \"t_cm\": " + cli::jsonNumber(f.t_cm) +
            ", \"t_lr\": " + cli::jsonNumber(f.t_lr) + ", \"t_idle\": " + cli::jsonNumber(f.t_idle) +

@@ -376,7 +376,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
            ", \"walk_s\": " + cli::jsonNumber(st.walk_s);
       o += ", \"rays\": " + std::to_string(st.rays) + ", \"samples\": " + std::to_string(st.samples);
       o += ", \"segments\": " + std::to_string(st.segments) + ", \"steps\": " + std::to_string(st.steps);
-      o += ", \"lost_rays\": " + std::to_string(st.lost_rays) +
+      o += ", \"lost_rays\": " + std::to_string(st.lost_rays) + ", \"recast_rays\": " + std::to_string(st.recast_rays) +
            ", \"terminated_rays\": " + std::to_string(st.terminated_rays);
       o += ", \"steps_per_s\": " + cli::jsonNumber(time_s > 0.0 ? st.steps / time_s : 0.0);
       o += ", \"t_lr\": " + cli::jsonNumber(time_s) + ", \"t_frame\": " + cli::jsonNumber(time_s);
@@ -386,7 +386,10 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     } else {
       std::cout << "frame " << frame << ": " << mesh_name << " " << cellsText(mesh, *volume) << ", " << s.width << "x"
                 << s.height << ", " << s.integrator.name() << ", " << time_s << " s, " << st.samples << " samples, "
-                << st.segments << " segments, " << st.lost_rays << " lost rays"
+                << st.segments << " segments"
+                << (st.recast_rays ? ", " + std::to_string(st.recast_rays) + " rays recast cell by cell (" +
+                                         std::to_string(st.lost_rays) + " walks lost)"
+                                   : ", " + std::to_string(st.lost_rays) + " lost rays")
                 << (image_name.empty() ? "" : ", wrote " + image_name) << "\n";
     }
   }

@@ -367,10 +367,10 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
 
   // ---- totals at rank 0 ----
   const pvr::RenderStats& st = local.stats;
-  const std::int64_t counters[9] = {st.pixels, st.rays, st.samples, st.segments, st.steps, st.lost_rays,
-                                    st.terminated_rays, missing, sent};
-  std::int64_t sums[9] = {};
-  MPI_Reduce(counters, sums, 9, MPI_INT64_T, MPI_SUM, 0, _comm);
+  const std::int64_t counters[10] = {st.pixels, st.rays, st.samples, st.segments, st.steps, st.lost_rays,
+                                     st.terminated_rays, missing, sent, st.recast_rays};
+  std::int64_t sums[10] = {};
+  MPI_Reduce(counters, sums, 10, MPI_INT64_T, MPI_SUM, 0, _comm);
   // Per rank, for the dissection: samples, segments, cells held, render time.
   const double per_rank[4] = {static_cast<double>(st.samples), static_cast<double>(st.segments),
                               static_cast<double>(_volume->mesh.numCells()), t_lr};
@@ -421,6 +421,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   out.totals = st;
   out.totals.pixels = sums[0], out.totals.rays = sums[1], out.totals.samples = sums[2], out.totals.segments = sums[3];
   out.totals.steps = sums[4], out.totals.lost_rays = sums[5], out.totals.terminated_rays = sums[6];
+  out.totals.recast_rays = sums[9];
   out.missing_cells = sums[7];
   out.migrated_bytes = sums[8];
   if (!out.remapped) out.tvoc_bytes = 0;  // nothing moved: the replicas of the last remap stay

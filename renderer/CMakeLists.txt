@@ -21,6 +21,7 @@ add_library(renderer
   traversal.cpp
   integrator.cpp
   image.cpp
+  recast.cpp
   render.cpp
   plot.cpp
   error_report.cpp

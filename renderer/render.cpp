@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "renderer/recast.h"
 #include "renderer/traversal.h"
 
 namespace pvr {
@@ -56,6 +59,9 @@ template <IntegratorSpec::Kind kKind, bool kPerspective>
 void walkOneByOne(const FrameContext& frame, RenderResult& result) {
   RenderStats& stats = result.stats;
   const int width = frame.camera.width(), height = frame.camera.height();
+  const std::vector<std::uint8_t> fold_pixels = foldPixels(frame.projected);
+  std::optional<RecastGrid> recast;  // built when the first pixel needs it
+  std::vector<Segment> recast_segments;
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const std::int64_t pixel = static_cast<std::int64_t>(y) * width + x;
@@ -67,10 +73,16 @@ void walkOneByOne(const FrameContext& frame, RenderResult& result) {
       const double length_scale = kPerspective ? frame.camera.rayLengthScale(q) * frame.camera.eyeDistance() : 1.0;
       RayColor colour;
       std::int64_t crossed = 0, walks = 0;
-      bool going = true;
+      // recast: the ray crosses a fold of the mesh, a walk got lost or went back, or it began
+      // before the last one ended (parts of the mesh pressed through each other: the two walks'
+      // cells interleave in depth, and compositing them one walk after the other gets the order
+      // wrong).
+      bool going = true, recast_pixel = !fold_pixels.empty() && fold_pixels[pixel];
+      double walk_end = -INFINITY;  // the furthest t a walk reached, in the walk's units
       for (const EntryHit& hit : hits) {
         if (!going) break;
         ++walks;
+        if (walks > 1 && hit.t < walk_end - 1e-9 * std::fabs(walk_end)) recast_pixel = true;
         CellWalker walker(frame.projected, q, hit, frame.maxSteps());
         Segment segment;
         ExactCarry carry;
@@ -85,12 +97,32 @@ void walkOneByOne(const FrameContext& frame, RenderResult& result) {
         }
         stats.steps += walker.steps();
         stats.lost_rays += walker.lost();
+        walk_end = std::max(walk_end, walker.depth());
+        recast_pixel = recast_pixel || walker.lost() || walker.backward();
         if (frame.cut_faces) {
           // The ray came in from, or goes on into, a cell this volume does not hold.
           if (frame.cut_faces[hit.cell * 4 + hit.face]) result.cut_crossings.push_back({hit.cell, hit.face});
           const CellFace out = walker.exitFace();
           if (going && !walker.lost() && out.cell != kNoCell && frame.cut_faces[out.cell * 4 + out.face])
             result.cut_crossings.push_back(out);
+        }
+      }
+      if (recast_pixel) {  // the whole ray again, cell by cell (recast.h)
+        if (!recast) recast.emplace(frame.projected);
+        recast->segments(q, x, y, recast_segments);
+        colour = RayColor{};
+        crossed = 0;
+        walks = 1;
+        ++stats.recast_rays;
+        if (!going) --stats.terminated_rays;
+        for (Segment segment : recast_segments) {
+          ++crossed;
+          if constexpr (kPerspective) perspectiveSegment(segment, length_scale);
+          ExactCarry carry;  // segments may overlap: none continues another
+          if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
+            ++stats.terminated_rays;
+            break;
+          }
         }
       }
       finishPixel(frame, pixel, colour, crossed, walks, result);

@@ -9,7 +9,8 @@
 // Counters: samples = ray-cell intersections (cell segments handed to the integrator);
 // segments = ray segments, i.e. walks started from an entry face (one per pixel for a convex
 // mesh, more where a ray leaves and re-enters); steps = exit-face tests; lost_rays = walks that
-// hit the step bound or found no exit face (0 for a conforming mesh).
+// hit the step bound or found no exit face (0 for a conforming mesh); recast_rays = pixels with a
+// lost walk, drawn again cell by cell (recast.h), whose counters then count the recast.
 #pragma once
 
 #include <cstdint>
@@ -66,6 +67,7 @@ struct RenderStats {
   std::int64_t segments = 0;
   std::int64_t steps = 0;
   std::int64_t lost_rays = 0;
+  std::int64_t recast_rays = 0;
   std::int64_t terminated_rays = 0;  // stopped by ert
   bool convex = false;
   double setup_s = 0.0;  // projection + entry faces

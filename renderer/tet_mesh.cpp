@@ -73,6 +73,19 @@ void TetMesh::setScalar(std::vector<double> values, std::string name) {
   _scalar_name = std::move(name);
 }
 
+namespace {
+
+// The side of plane (a, b, c) that d lies on: +1 or -1, 0 within rounding (relative 1e-12), so
+// that a flat cell (collapsed hexahedra) never counts as folded.
+int planeSide(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 n = cross(b - a, c - a), r = d - a;
+  const double det = dot(n, r);
+  if (det * det <= 1e-24 * dot(n, n) * dot(r, r)) return 0;
+  return det > 0.0 ? 1 : -1;
+}
+
+}  // namespace
+
 void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                            std::vector<CellFace> boundary_faces) {
   if (neighbors.size() != _cells.size() || neighbor_faces.size() != _cells.size()) {
@@ -84,6 +97,7 @@ void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::ve
   if (_cells.size() > static_cast<size_t>(std::numeric_limits<std::int32_t>::max() >> 2)) {
     throw std::invalid_argument("TetMesh::setAdjacency: too many cells to pack neighbour links in 32 bits");
   }
+  _fold_faces.clear();
   _walk_cells.resize(_cells.size());
   for (size_t c = 0; c < _cells.size(); ++c) {
     WalkCell& w = _walk_cells[c];
@@ -91,8 +105,20 @@ void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::ve
     for (int f = 0; f < 4; ++f) {
       const CellId d = _neighbors[c][f];
       w.links[f] = d == kNoCell ? WalkCell::kNoLink : d * 4 + _neighbor_faces[c][f];
+      if (d != kNoCell && static_cast<CellId>(c) < d) {
+        const auto face = faceNodes(static_cast<CellId>(c), f);
+        const Vec3 &a = _positions[face[0]], &b = _positions[face[1]], &e = _positions[face[2]];
+        const int own = planeSide(a, b, e, _positions[_cells[c][f]]);
+        if (own != 0 && own == planeSide(a, b, e, _positions[_cells[d][_neighbor_faces[c][f]]])) {
+          _fold_faces.push_back({static_cast<CellId>(c), static_cast<FaceId>(f)});
+          _fold_faces.push_back({d, _neighbor_faces[c][f]});
+        }
+      }
     }
   }
+  for (const CellFace& face : _fold_faces) _walk_cells[face.cell].links[face.face] = WalkCell::kNoLink;
+  std::sort(_fold_faces.begin(), _fold_faces.end(),
+            [](const CellFace& x, const CellFace& y) { return x.cell != y.cell ? x.cell < y.cell : x.face < y.face; });
 }
 
 SubMesh extractSubMesh(const TetMesh& mesh, std::span<const CellId> cells) {

@@ -117,8 +117,13 @@ class TetMesh {
   std::span<const std::array<FaceId, 4>> neighborFaces() const { return _neighbor_faces; }
   std::span<const CellFace> boundaryFaces() const { return _boundary_faces; }
   // Nodes and packed neighbour links per cell, built with the adjacency: the same for every view,
-  // so a frame does not copy it.
+  // so a frame does not copy it. A fold face has no link here (see foldFaces).
   std::span<const WalkCell> walkCells() const { return _walk_cells; }
+  // Interior faces whose two cells lie on the same side of them (both listings, sorted): the
+  // mesh folds over itself there, as where a node was pushed through the cells in front of it
+  // (warped or crushed hexahedra). Empty for a mesh that does not fold. The walk stops at them,
+  // and the renderer recasts every ray that crosses one (recast.h).
+  std::span<const CellFace> foldFaces() const { return _fold_faces; }
   void setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                     std::vector<CellFace> boundary_faces);
 
@@ -135,6 +140,7 @@ class TetMesh {
   std::vector<std::array<FaceId, 4>> _neighbor_faces;
   std::vector<CellFace> _boundary_faces;
   std::vector<WalkCell> _walk_cells;
+  std::vector<CellFace> _fold_faces;
 };
 
 // A set of cells cut out of a bigger mesh, renumbered locally (nodes in increasing global order,

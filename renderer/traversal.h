@@ -27,6 +27,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -142,6 +143,11 @@ class CellWalker {
   // The next cell's segment; false once the ray has left the mesh or is lost.
   bool next(Segment& segment);
   bool lost() const { return _lost; }
+  // A cell's exit came before its entry, by more than rounding (a ray through an edge can come
+  // out a few ulps early): the ray went back through a fold of the mesh.
+  bool backward() const { return _back > 1e-9 * std::fabs(_t); }
+  // How far the walk got: the t where it left its last cell (walk units).
+  double depth() const { return _t; }
   std::int64_t steps() const { return _steps; }
   // After the walk ended normally: the boundary face the ray left through.
   CellFace exitFace() const { return _exit; }
@@ -158,6 +164,7 @@ class CellWalker {
   std::int64_t _max_steps = 0;
   bool _done = true;
   bool _lost = false;
+  double _back = 0.0;  // the most a cell's exit came before its entry
   CellFace _exit;
 };
 
@@ -276,18 +283,19 @@ inline bool CellWalker::next(Segment& segment) {
   double t_out, s_out;
   detail::interpolate(P, A, N, -value[side.next], -orient2dValue(N.u, N.v, P.u, P.v, _qu, _qv), value[side.prev], &t_out,
               &s_out);
+  _back = std::max(_back, _t - t_out);
   t_out = std::max(t_out, _t);
   segment = {_cell, _t, t_out, _s, s_out};
   // Step 4: cross the exit face.
   const std::int32_t link = cell.links[exit];
+  _t = t_out;
+  _s = s_out;
   if (link == WalkCell::kNoLink) {
     _exit = {_cell, static_cast<FaceId>(exit)};
     _done = true;
   } else {
     _face = link & 3;
     _cell = link >> 2;
-    _t = t_out;
-    _s = s_out;
   }
   return true;
 }

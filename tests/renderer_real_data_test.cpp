@@ -3,11 +3,14 @@
 //
 // The real data sets of shared/datasets (README there): counts, ranges, boundary closure and
 // conformity as the README states them. Skipped with a MESSAGE when shared/ is absent.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "renderer/error_report.h"
 #include "renderer/mesh_io.h"
 #include "renderer/render.h"
+#include "renderer/traversal.h"
 #include "renderer_test_util.h"
 
 using namespace pvr;
@@ -185,5 +188,39 @@ TEST_CASE("On Blunt Fin and the Combustion chamber exact agrees with samples:64 
     CHECK(vs_samples < 1e-3);
     CHECK(vs_samples > 0.0);  // two different integrators: equal images would mean one was not run
     CHECK(vs_reference < 1e-7);
+  }
+}
+
+// can.vtu is a crushed can: warped hexahedra whose split leaves 77 tets inside out, walls pressed
+// into each other. The cell walk gets lost or runs backwards in about 8% of its rays there (before
+// the recast, the image was 1.6e-3 to 4.1e-3 RMSE from every cell composited in depth order at
+// these views); those pixels are recast cell by cell and the image is then that composite.
+TEST_CASE("can.vtu, a mesh that folds over itself, renders as all of its cells in depth order") {
+  const auto dir = test::datasetsDir();
+  if (dir.empty()) {
+    MESSAGE("shared/datasets not found: skipping");
+    return;
+  }
+  const TetMesh mesh = readMesh({dir / "unstructured/can.vtu", "", ""});
+  const TransferFunction tf = TransferFunction::preset("default");
+  const ScalarTransfer transfer(tf, mesh.valueRange());
+  RenderOptions options;
+  options.integrator = IntegratorSpec::parse("midpoint");
+  const Integrator integrator(transfer, options.integrator, 1.0);
+  for (const ViewAngles view : {ViewAngles{0, 0, 1}, ViewAngles{90, 45, 1}}) {
+    CAPTURE(view.azimuth);
+    const Camera camera = Camera::fitted(mesh.bounds(), 64, 64, view);
+    const RenderResult r = render(mesh, camera, tf, options, PixelSet::fullFrame(64, 64));
+    CHECK(r.stats.recast_rays > 20);
+    double worst = 0.0;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        RayColor c;
+        for (const Segment& s : bruteForceSegments(mesh, camera.ray(x, y))) integrator.add(s, c);
+        const float* p = r.image.pixel(x, y);
+        worst = std::max({worst, std::fabs(p[0] - c.r), std::fabs(p[1] - c.g), std::fabs(p[2] - c.b), std::fabs(p[3] - c.a)});
+      }
+    MESSAGE("can.vtu " << view.azimuth << "," << view.elevation << ": " << r.stats.recast_rays << " rays recast, worst difference " << worst);
+    CHECK(worst < 1e-5);
   }
 }
