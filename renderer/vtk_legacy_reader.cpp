@@ -5,9 +5,20 @@
 // keyword loop. Assembly into tets is shared with the .vtu reader (reader_util).
 #include "renderer/vtk_legacy_reader.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
 
+#include "renderer/cell_split.h"
+#include "renderer/mesh_error.h"
 #include "renderer/reader_util.h"
 
 namespace pvr {
@@ -56,6 +67,10 @@ class Parser {
   int line() const { return _line; }
   bool binary = false;
   int keyword_line = 0;  // line of the keyword whose data is being read
+  // Locate mode (binary files only): arrays are not decoded, only found; reals() and ints() then
+  // return nothing and leave where the data lies in `last_block`.
+  bool locate = false;
+  VtkBlock last_block;
 
   [[noreturn]] void fail(const std::string& field, const std::string& what, int at_line = -1) const {
     throw MeshError(_file, at_line < 0 ? _line : at_line, field, what);
@@ -123,6 +138,10 @@ class Parser {
 
   std::vector<double> reals(Scalar type, std::int64_t n, const std::string& field) {
     checkRoom(type, n, field);
+    if (binary && locate) {
+      skipBlock(type, n, field);
+      return {};
+    }
     std::vector<double> out(static_cast<size_t>(n));
     if (binary) {
       const char* p = binaryBlock(type, n, field);
@@ -141,6 +160,10 @@ class Parser {
   std::vector<std::int64_t> ints(Scalar type, std::int64_t n, const std::string& field) {
     if (isFloating(type)) fail(field, "expected an integer data type");
     checkRoom(type, n, field);
+    if (binary && locate) {
+      skipBlock(type, n, field);
+      return {};
+    }
     std::vector<std::int64_t> out(static_cast<size_t>(n));
     if (binary) {
       const char* p = binaryBlock(type, n, field);
@@ -223,6 +246,12 @@ class Parser {
     _pos += bytes;
     return p;
   }
+  void skipBlock(Scalar type, std::int64_t n, const std::string& field) {
+    last_block = {_pos, static_cast<int>(type), n, keyword_line};
+    binaryBlock(type, n, field);
+  }
+
+ public:
   static double loadAsDouble(Scalar t, const char* p) {
     if (t == Scalar::kF32) return io::loadBytes<float>(p, true);
     if (t == Scalar::kF64) return io::loadBytes<double>(p, true);
@@ -242,6 +271,7 @@ class Parser {
     }
   }
 
+ private:
   const std::filesystem::path& _file;
   std::string_view _data;
   size_t _pos = 0;
@@ -276,10 +306,22 @@ void classicCells(Parser& in, const std::vector<std::int64_t>& list, std::int64_
   }
 }
 
-}  // namespace
 
-TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar, MeshReport* report_out) {
-  const std::string bytes = io::readFileBytes(file);
+// What locate mode finds (VtkLegacyParts::open).
+struct Located {
+  bool readable_in_parts = false;
+  VtkBlock classic_list;  // before version 5: the CELLS list of "n id0 .. id(n-1)" records
+  std::int64_t classic_cells = -1;
+  VtkBlock points, offsets, connectivity, types, scalar;
+  int scalar_components = 1, scalar_component = -1;
+  std::string scalar_name;
+  int points_line = 0, cells_line = 0, types_line = 0;
+};
+
+// The whole reader over the file's bytes; with `located`, the sections of a binary file are only
+// found (their data is not decoded) and the mesh returned is empty.
+TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, std::string_view scalar,
+                    MeshReport* report_out, Located* located) {
   Parser in(file, bytes);
 
   // ---- fixed header: version line, title, ASCII|BINARY, DATASET ----
@@ -302,6 +344,10 @@ TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar
   const std::string mode = upper(in.next());
   if (mode != "ASCII" && mode != "BINARY") in.fail("header", "expected ASCII or BINARY, found " + Parser::quoted(mode));
   in.binary = mode == "BINARY";
+  if (located && !in.binary) return TetMesh();  // not readable in parts
+  in.locate = located != nullptr;
+  std::vector<VtkBlock> array_blocks;  // locate mode: per point array of `arrays`
+  std::int64_t num_points = 0;
   if (upper(in.next()) != "DATASET") in.fail("DATASET", "expected the DATASET line");
   const std::string kind = upper(in.word("DATASET", "data set type"));
   if (kind != "UNSTRUCTURED_GRID") in.fail("DATASET", "only UNSTRUCTURED_GRID is supported, found " + Parser::quoted(kind));
@@ -323,6 +369,7 @@ TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar
   auto keep = [&](const std::string& name, int components, Scalar type, std::vector<double> data) {
     if (section == Section::kPoint) {
       arrays.push_back({{io::percentDecode(name), components, isFloating(type)}, std::move(data)});
+      array_blocks.push_back(in.last_block);
     } else if (section == Section::kCell) {
       cell_arrays.push_back(io::percentDecode(name));
     }
@@ -340,8 +387,13 @@ TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar
       const Scalar t = in.type(kw);
       in.endLine(kw);
       const std::vector<double> xyz = in.reals(t, 3 * n, kw);
-      points.resize(static_cast<size_t>(n));
-      for (size_t p = 0; p < points.size(); ++p) points[p] = {xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]};
+      if (located) {
+        located->points = in.last_block;
+      } else {
+        points.resize(static_cast<size_t>(n));
+        for (size_t p = 0; p < points.size(); ++p) points[p] = {xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]};
+      }
+      num_points = n;
       have_points = true;
       where.points_line = line;
     } else if (kw == "CELLS") {
@@ -353,11 +405,17 @@ TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar
         const Scalar to = in.type("OFFSETS");
         in.endLine("OFFSETS");
         cells.offsets = in.ints(to, a, "OFFSETS");
+        if (located) located->offsets = in.last_block;
         if (upper(in.next()) != "CONNECTIVITY") in.fail(kw, "expected CONNECTIVITY after OFFSETS");
         const Scalar tc = in.type("CONNECTIVITY");
         in.endLine("CONNECTIVITY");
         cells.connectivity = in.ints(tc, b, "CONNECTIVITY");
-        if (cells.offsets.empty()) in.fail("OFFSETS", "needs at least one offset", line);
+        if (located) located->connectivity = in.last_block;
+        if (a == 0) in.fail("OFFSETS", "needs at least one offset", line);
+      } else if (located) {
+        in.ints(Scalar::kI32, b, kw);
+        located->classic_list = in.last_block;
+        located->classic_cells = a;
       } else {
         classicCells(in, in.ints(Scalar::kI32, b, kw), a, cells, line);
       }
@@ -367,14 +425,15 @@ TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar
       const std::int64_t n = in.count(kw, "cell count");
       in.endLine(kw);
       cells.types = in.ints(Scalar::kI32, n, kw);
+      if (located) located->types = in.last_block;
       have_types = true;
       where.types_line = line;
     } else if (kw == "POINT_DATA" || kw == "CELL_DATA") {
       section_size = in.count(kw, "tuple count");
       in.endLine(kw);
       section = kw == "POINT_DATA" ? Section::kPoint : Section::kCell;
-      if (section == Section::kPoint && (!have_points || section_size != static_cast<std::int64_t>(points.size()))) {
-        in.fail(kw, std::to_string(section_size) + " tuples, but the file has " + std::to_string(points.size()) + " points", line);
+      if (section == Section::kPoint && (!have_points || section_size != num_points)) {
+        in.fail(kw, std::to_string(section_size) + " tuples, but the file has " + std::to_string(num_points) + " points", line);
       }
     } else if (kw == "SCALARS") {
       needSection(kw);
@@ -459,6 +518,19 @@ TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar
   std::vector<io::ArrayInfo> infos;
   for (const auto& a : arrays) infos.push_back(a.info);
   const io::ScalarPick pick = io::pickScalar(file, infos, scalar, cell_arrays);
+  if (located) {
+    located->readable_in_parts = true;
+    if (pick.found) {
+      located->scalar = array_blocks[pick.array];
+      located->scalar_components = arrays[pick.array].info.components;
+      located->scalar_component = pick.component;
+    }
+    located->scalar_name = pick.name;
+    located->points_line = where.points_line;
+    located->cells_line = where.cells_line;
+    located->types_line = where.types_line;
+    return TetMesh();
+  }
   std::vector<double> values;
   if (pick.found) {
     const PointArray& a = arrays[pick.array];
@@ -469,6 +541,198 @@ TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar
   TetMesh mesh = io::assembleVtkMesh(where, std::move(points), cells, std::move(values), pick.name, report);
   if (report_out) *report_out = std::move(report);
   return mesh;
+}
+
+}  // namespace
+
+TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar, MeshReport* report_out) {
+  const std::string bytes = io::readFileBytes(file);
+  return parseLegacy(file, bytes, scalar, report_out, nullptr);
+}
+
+}  // namespace pvr
+
+// ---- in parts ------------------------------------------------------------------------------
+
+namespace pvr {
+namespace {
+
+std::int64_t intAt(std::string_view data, const VtkBlock& block, std::int64_t i) {
+  const auto type = static_cast<Scalar>(block.type);
+  return Parser::loadAsInt(type, data.data() + block.offset + static_cast<size_t>(i) * scalarSize(type));
+}
+double realAt(std::string_view data, const VtkBlock& block, std::int64_t i) {
+  const auto type = static_cast<Scalar>(block.type);
+  return Parser::loadAsDouble(type, data.data() + block.offset + static_cast<size_t>(i) * scalarSize(type));
+}
+
+}  // namespace
+
+std::optional<VtkLegacyParts> VtkLegacyParts::open(const std::filesystem::path& file, std::string_view scalar) {
+  const io::FileRange range(file);  // the readers' message for a file that cannot be opened
+  const auto size = static_cast<size_t>(range.size());
+  std::shared_ptr<const void> map;
+  std::string_view data;
+  if (size > 0) {
+    const int fd = ::open(file.c_str(), O_RDONLY);
+    if (fd < 0) throw MeshError(file, 0, "file", std::string("cannot open: ") + std::strerror(errno));
+    void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    const int map_errno = errno;
+    ::close(fd);
+    if (p == MAP_FAILED) throw MeshError(file, 0, "file", std::string("cannot map: ") + std::strerror(map_errno));
+    map = std::shared_ptr<const void>(p, [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
+    data = std::string_view(static_cast<const char*>(p), size);
+  }
+  Located located;
+  parseLegacy(file, data, scalar, nullptr, &located);
+  if (!located.readable_in_parts) return std::nullopt;
+  VtkLegacyParts parts;
+  parts._file = file;
+  parts._map = std::move(map);
+  parts._data = data;
+  parts._points = located.points;
+  parts._offsets = located.offsets;
+  parts._connectivity = located.connectivity;
+  parts._types = located.types;
+  parts._scalar = located.scalar;
+  parts._scalar_components = located.scalar_components;
+  parts._scalar_component = located.scalar_component;
+  parts._scalar_name = located.scalar_name;
+  parts._points_line = located.points_line;
+  parts._cells_line = located.cells_line;
+  parts._types_line = located.types_line;
+  if (located.classic_cells >= 0) {
+    // A classic list is read in parts only when every record is a tet ("4 a b c d"): record c is
+    // then at 5c, which each part checks as it reads.
+    if (located.classic_cells != parts._types.count || located.classic_list.count != 5 * located.classic_cells) return std::nullopt;
+    for (std::int64_t c = 0; c < parts._types.count; ++c)
+      if (intAt(data, parts._types, c) != 10) return std::nullopt;
+    parts._classic_list = located.classic_list;
+    return parts;
+  }
+  if (parts._offsets.count != parts._types.count + 1)
+    throw MeshError(file, parts._types_line, "CELL_TYPES",
+                    std::to_string(parts._types.count) + " cell types for " + std::to_string(parts._offsets.count - 1) + " cells");
+  return parts;
+}
+
+VtkLegacyParts::Cells VtkLegacyParts::readCells(std::int64_t begin, std::int64_t end) const {
+  if (begin < 0 || end < begin || end > numFileCells()) throw std::invalid_argument("VtkLegacyParts::readCells: bad cell range");
+  const std::int64_t points = numPoints(), size = _classic_list.type >= 0 ? _classic_list.count : _connectivity.count;
+  auto cellsError = [&](const std::string& what) { return MeshError(_file, _cells_line, "CELLS", what); };
+  // Step 1: the cells' node lists, checked as assembleVtkMesh checks them.
+  struct Cell {
+    int type;
+    std::int64_t first;  // into `ids`
+    int corners;
+  };
+  std::vector<Cell> cells;
+  std::vector<NodeId> ids;
+  const bool classic = _classic_list.type >= 0;
+  // Where cell c's nodes start in the connectivity (classic: after the count of its record).
+  auto offset = [&](std::int64_t c) { return classic ? 5 * c + 1 : intAt(_data, _offsets, c); };
+  const VtkBlock& connectivity = classic ? _classic_list : _connectivity;
+  if (!classic && begin == 0 && offset(0) != 0)
+    throw cellsError("offsets run from " + std::to_string(offset(0)) + ", expected 0");
+  if (!classic && end == numFileCells() && offset(end) != size)
+    throw cellsError("offsets run to " + std::to_string(offset(end)) + ", expected the connectivity size " + std::to_string(size));
+  for (std::int64_t c = begin; c < end; ++c) {
+    const std::int64_t from = offset(c), to = classic ? from + 4 : offset(c + 1);
+    if (classic && intAt(_data, connectivity, from - 1) != 4)
+      throw cellsError("cell " + std::to_string(c) + " claims " + std::to_string(intAt(_data, connectivity, from - 1)) +
+                       " nodes, but its type says tetra");
+    if (to < from) throw cellsError("offsets decrease at cell " + std::to_string(c));
+    if (from < 0 || to > size) throw cellsError("cell " + std::to_string(c) + " reaches past the connectivity");
+    const std::int64_t type = intAt(_data, _types, c);
+    const VtkCellInfo info = vtkCellInfo(type < 0 || type > 255 ? -1 : static_cast<int>(type));
+    const std::string cell = "cell " + std::to_string(c);
+    switch (info.kind) {
+      case VtkCellKind::kUnknown:
+        throw MeshError(_file, _types_line, "CELL_TYPES", cell + " has unknown cell type id " + std::to_string(type));
+      case VtkCellKind::kUnsupported:
+        throw MeshError(_file, _types_line, "CELL_TYPES",
+                        cell + " is a " + std::string(info.name) + " (type " + std::to_string(type) +
+                            "), a volume cell this reader cannot split into tetrahedra");
+      case VtkCellKind::kSkipped:
+        continue;
+      case VtkCellKind::kLinear:
+      case VtkCellKind::kQuadratic:
+        break;
+    }
+    const std::int64_t count = to - from;
+    const int corners = vtkCellInfo(info.linear_type).nodes;
+    if ((info.nodes != 0 && count != info.nodes) || count < corners) {
+      throw cellsError(cell + " (" + std::string(info.name) + ") has " + std::to_string(count) + " nodes, expected " +
+                       std::to_string(info.nodes != 0 ? info.nodes : corners) + (info.nodes != 0 ? "" : " or more"));
+    }
+    cells.push_back({info.linear_type, static_cast<std::int64_t>(ids.size()), corners});
+    for (int k = 0; k < corners; ++k) {
+      const std::int64_t id = intAt(_data, connectivity, from + k);
+      if (id < 0 || id >= points)
+        throw cellsError(cell + " (" + std::string(info.name) + ") refers to node " + std::to_string(id) + ", but there are " +
+                         std::to_string(points) + " points");
+      ids.push_back(static_cast<NodeId>(id));
+    }
+  }
+  // Step 2: the points they use, in increasing order, so that local ids keep the global order
+  // the split's smallest-id diagonals go by.
+  Cells out;
+  out.global_nodes = ids;
+  std::sort(out.global_nodes.begin(), out.global_nodes.end());
+  out.global_nodes.erase(std::unique(out.global_nodes.begin(), out.global_nodes.end()), out.global_nodes.end());
+  std::vector<Vec3> positions(out.global_nodes.size());
+  std::vector<double> values(out.global_nodes.size(), 0.0);
+  std::vector<double> tuple(static_cast<size_t>(_scalar_components));
+  for (size_t i = 0; i < out.global_nodes.size(); ++i) {
+    const NodeId p = out.global_nodes[i];
+    positions[i] = {realAt(_data, _points, 3 * p), realAt(_data, _points, 3 * p + 1), realAt(_data, _points, 3 * p + 2)};
+    if (!isFinite(positions[i])) {
+      std::ostringstream s;
+      s << "point " << p << " is (" << positions[i].x << ", " << positions[i].y << ", " << positions[i].z << "), not finite";
+      throw MeshError(_file, _points_line, "POINTS", s.str());
+    }
+    if (_scalar.type >= 0) {
+      for (int k = 0; k < _scalar_components; ++k) tuple[k] = realAt(_data, _scalar, static_cast<std::int64_t>(p) * _scalar_components + k);
+      values[i] = io::extractScalar(tuple, _scalar_components, _scalar_component, 1)[0];
+      if (!std::isfinite(values[i]))
+        throw MeshError(_file, 0, "point data", "scalar '" + _scalar_name + "' is not finite at point " + std::to_string(p));
+    }
+  }
+  for (NodeId& id : ids)
+    id = static_cast<NodeId>(std::lower_bound(out.global_nodes.begin(), out.global_nodes.end(), id) - out.global_nodes.begin());
+  // Step 3: split, as the whole-file reader does.
+  std::vector<std::array<NodeId, 4>> tets;
+  for (const Cell& c : cells)
+    splitVtkCell(c.type, std::span<const NodeId>(ids.data() + c.first, static_cast<size_t>(c.corners)), positions, tets);
+  out.mesh = TetMesh(std::move(positions), std::move(tets), std::move(values), _scalar_name);
+  return out;
+}
+
+VtkLegacyParts::Points VtkLegacyParts::readPoints(std::int64_t begin, std::int64_t end) const {
+  if (begin < 0 || end < begin || end > numPoints()) throw std::invalid_argument("VtkLegacyParts::readPoints: bad point range");
+  Points out;
+  bool first = true;
+  std::vector<double> tuple(static_cast<size_t>(_scalar_components));
+  for (std::int64_t p = begin; p < end; ++p) {
+    const Vec3 x{realAt(_data, _points, 3 * p), realAt(_data, _points, 3 * p + 1), realAt(_data, _points, 3 * p + 2)};
+    if (!isFinite(x)) {
+      std::ostringstream s;
+      s << "point " << p << " is (" << x.x << ", " << x.y << ", " << x.z << "), not finite";
+      throw MeshError(_file, _points_line, "POINTS", s.str());
+    }
+    out.bounds.extend(x);
+    double v = 0.0;
+    if (_scalar.type >= 0) {
+      for (int k = 0; k < _scalar_components; ++k) tuple[k] = realAt(_data, _scalar, p * _scalar_components + k);
+      v = io::extractScalar(tuple, _scalar_components, _scalar_component, 1)[0];
+      if (!std::isfinite(v))
+        throw MeshError(_file, 0, "point data", "scalar '" + _scalar_name + "' is not finite at point " + std::to_string(p));
+    }
+    out.range.min = first ? v : std::min(out.range.min, v);
+    out.range.max = first ? v : std::max(out.range.max, v);
+    first = false;
+  }
+  return out;
 }
 
 }  // namespace pvr

@@ -9,17 +9,75 @@
 // block as one line, the way a person reads the file's keyword lines.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "renderer/face_adjacency.h"
 #include "renderer/tet_mesh.h"
 
 namespace pvr {
 
+// Where one binary array of a legacy file lies: byte offset of its first value, value type (the
+// reader's own numbering), value count, and the line of its keyword (for errors).
+struct VtkBlock {
+  size_t offset = 0;
+  int type = -1;
+  std::int64_t count = 0;
+  int line = 0;
+};
+
 // scalar: "" for the first point array, else a name as io::pickScalar takes it ("Pressure",
 // "VEL:magnitude", "VEL:2"). Names are matched after decoding VTK's %XX escapes.
 // Throws MeshError on any bad input. `report` (optional) receives counts and diagnostics.
 TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar = {}, MeshReport* report = nullptr);
+
+// A BINARY legacy file (OFFSETS / CONNECTIVITY arrays, or a classic CELLS list of tets) with its sections
+// found and its data not yet read, so that each MPI rank can read only its own part: the cells
+// [begin, end) of the file and the points they use (readCells), or a range of points for the
+// bounds and the value range (readPoints). The file is mapped, not read: a part touches only its
+// own pages. Cells and scalar are exactly those readVtkLegacy gives, and the same errors (a bad
+// value is found by the part that reads it).
+class VtkLegacyParts {
+ public:
+  // nullopt for a file this cannot read in parts (ASCII, or a classic CELLS list before version
+  // 5 with other cells than tets, whose records are found only by reading them all): read it
+  // whole. Throws
+  // MeshError for what readVtkLegacy would reject in the file's structure.
+  static std::optional<VtkLegacyParts> open(const std::filesystem::path& file, std::string_view scalar = {});
+
+  std::int64_t numFileCells() const { return _types.count; }
+  std::int64_t numPoints() const { return _points.count / 3; }
+  const std::string& scalarName() const { return _scalar_name; }
+  const std::filesystem::path& file() const { return _file; }
+
+  struct Cells {
+    TetMesh mesh;                      // the tets of the cells, over the points they use; no adjacency
+    std::vector<NodeId> global_nodes;  // local node -> point of the file, increasing
+  };
+  // The tets of the file's cells [begin, end), in readVtkLegacy's order (cells without volume
+  // skipped, degenerate tets dropped).
+  Cells readCells(std::int64_t begin, std::int64_t end) const;
+
+  struct Points {
+    Bounds bounds;
+    ValueRange range;  // of the scalar (zero when the file has no point data)
+  };
+  // Bounds and scalar range of the points [begin, end); MeshError for a non-finite one.
+  Points readPoints(std::int64_t begin, std::int64_t end) const;
+
+ private:
+  std::filesystem::path _file;
+  std::shared_ptr<const void> _map;  // the mapped file
+  std::string_view _data;
+  VtkBlock _points, _offsets, _connectivity, _types, _scalar, _classic_list;
+  int _scalar_components = 1, _scalar_component = -1;
+  std::string _scalar_name;
+  int _points_line = 0, _cells_line = 0, _types_line = 0;
+};
 
 }  // namespace pvr

@@ -35,6 +35,7 @@ add_executable(renderer_tests
   renderer_error_report_test.cpp
   renderer_stability_test.cpp
   renderer_recast_test.cpp
+  renderer_vtk_parts_test.cpp
   renderer_visibility_test.cpp
 )
 target_link_libraries(renderer_tests PRIVATE renderer ZLIB::ZLIB doctest::doctest pvr_compile_flags)
