@@ -34,7 +34,7 @@ void printHeader(const Frames& s, const par::RemapPipeline& pipeline, const std:
 }  // namespace
 
 int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
-        const pvr::Plot3dPair* pair, const std::string& mesh_name, const pvr::TransferFunction& tf) {
+        OwnChunks chunks, const std::string& mesh_name, const pvr::TransferFunction& tf) {
   // Each rank usually has one core of its own: one partitioner thread unless --threads says more.
   const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "hp1", 1);
   if (flags.models.size() != 1 || flags.schemes.size() != 1)
@@ -56,15 +56,18 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.keep_replicas = flags.keep_replicas;
   o.align_grid = flags.align_grid;
   // Rank 0 alone says so (it aborts the others, which wait), so the message comes once.
-  const pvr::CellId cells = pair ? pair->numCells() : (session.isRoot() ? mesh->numCells() : session.size());
+  const std::int64_t cells = chunks.plot3d ? chunks.plot3d->numCells()
+                             : chunks.vtk  ? chunks.vtk->numFileCells()
+                                           : (session.isRoot() ? mesh->numCells() : session.size());
   if (cells < session.size()) {
     if (session.isRoot())
       throw cli::UsageError("mpirun -np " + std::to_string(session.size()) + ": " + mesh_name + " has " +
                             std::to_string(cells) + " cells, fewer than the ranks; start fewer ranks");
     MPI_Barrier(session.comm());
   }
-  par::RemapPipeline pipeline = pair ? par::RemapPipeline(session.comm(), *pair, o)
-                                     : par::RemapPipeline(session.comm(), session.isRoot() ? mesh : nullptr, o);
+  par::RemapPipeline pipeline = chunks.plot3d ? par::RemapPipeline(session.comm(), *chunks.plot3d, o)
+                                : chunks.vtk  ? par::RemapPipeline(session.comm(), *chunks.vtk, o)
+                                              : par::RemapPipeline(session.comm(), session.isRoot() ? mesh : nullptr, o);
   if (session.isRoot() && mesh) *mesh = pvr::TetMesh();  // every rank now holds its own clusters only
   const bool root = session.isRoot();
   const bool progress = root && s.views.size() > 1 && isatty(fileno(stderr)) && !isatty(fileno(stdout));

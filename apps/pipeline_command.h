@@ -16,6 +16,7 @@
 #include "renderer/camera.h"
 #include "renderer/integrator.h"
 #include "renderer/plot3d_reader.h"
+#include "renderer/vtk_legacy_reader.h"
 #include "renderer/tet_mesh.h"
 #include "renderer/transfer_function.h"
 
@@ -31,9 +32,16 @@ struct Frames {
   bool json = false;
 };
 
-// Collective. Either `pair` on every rank (PLOT3D: each rank reads its own chunk) or `mesh`, the
-// mesh as read on rank 0 (emptied once every rank holds its clusters).
+// A file every rank reads its own chunk of: a PLOT3D pair or a binary legacy VTK file (one set).
+struct OwnChunks {
+  const pvr::Plot3dPair* plot3d = nullptr;
+  const pvr::VtkLegacyParts* vtk = nullptr;
+  bool any() const { return plot3d || vtk; }
+};
+
+// Collective. Either `chunks` on every rank (each rank reads its own chunk) or `mesh`, the mesh as
+// read on rank 0 (emptied once every rank holds its clusters).
 int run(const Frames& frames, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
-        const pvr::Plot3dPair* pair, const std::string& mesh_name, const pvr::TransferFunction& tf);
+        OwnChunks chunks, const std::string& mesh_name, const pvr::TransferFunction& tf);
 
 }  // namespace pipeline_command

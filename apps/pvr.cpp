@@ -19,6 +19,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -44,6 +46,12 @@
 #include "renderer/visibility.h"
 
 namespace {
+
+bool isLegacyVtk(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".vtk";
+}
 
 cli::Parser makeParser() {
   cli::Parser parser(
@@ -299,10 +307,26 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     }
     MPI_Barrier(session.comm());
     if (!session.isRoot()) pair.emplace(s.mesh->path, s.mesh->q_path, s.mesh->scalar);
-    return pipeline_command::run(pipelineRun(s), args, session, nullptr, &*pair, mesh_name, tf);
+    return pipeline_command::run(pipelineRun(s), args, session, nullptr, {.plot3d = &*pair}, mesh_name, tf);
+  }
+  // A binary legacy VTK file too (rank 0 finds its sections first, so that a bad file gives one
+  // message); ASCII files and other formats rank 0 reads whole.
+  if (parallel && s.mesh && s.mesh->q_path.empty() && isLegacyVtk(s.mesh->path)) {
+    std::optional<pvr::VtkLegacyParts> parts;
+    int in_parts = 0;
+    if (session.isRoot()) {
+      parts = pvr::VtkLegacyParts::open(s.mesh->path, s.mesh->scalar);
+      in_parts = parts ? 1 : 0;
+    }
+    MPI_Bcast(&in_parts, 1, MPI_INT, 0, session.comm());
+    if (in_parts) {
+      if (!session.isRoot()) parts = pvr::VtkLegacyParts::open(s.mesh->path, s.mesh->scalar);
+      if (!parts) throw std::runtime_error(s.mesh->path.string() + ": changed while the ranks opened it");
+      return pipeline_command::run(pipelineRun(s), args, session, nullptr, {.vtk = &*parts}, mesh_name, tf);
+    }
   }
   if (parallel && !session.isRoot())
-    return pipeline_command::run(pipelineRun(s), args, session, &mesh, nullptr, mesh_name, tf);
+    return pipeline_command::run(pipelineRun(s), args, session, &mesh, {}, mesh_name, tf);
   if (s.mesh) {
     pvr::MeshReport report;
     mesh = pvr::readMesh(*s.mesh, &report);
@@ -317,7 +341,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   if (simulate_command::requested(args))
     return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""), &tf);
 
-  if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, nullptr, mesh_name, tf);
+  if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, {}, mesh_name, tf);
 
   // Cells the transfer function makes fully transparent are left out (renderer/visibility.h); the
   // camera keeps the whole mesh's bounds and the transfer function its value range.

@@ -138,6 +138,35 @@ LocalChunk readChunk(MPI_Comm comm, const pvr::Plot3dPair& pair) {
   return chunk;
 }
 
+LocalChunk readChunk(MPI_Comm comm, const pvr::VtkLegacyParts& parts) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  if (parts.numFileCells() < size) {
+    if (rank == 0)
+      throw std::invalid_argument("the mesh has " + std::to_string(parts.numFileCells()) + " cells, fewer than the " +
+                                  std::to_string(size) + " ranks");
+    MPI_Barrier(comm);  // rank 0 ends every rank with its message
+  }
+  const remap::Chunks chunks(static_cast<pvr::CellId>(parts.numFileCells()), size);
+  pvr::VtkLegacyParts::Cells cells = parts.readCells(chunks.begin(rank), chunks.end(rank));
+  std::int64_t mine = cells.mesh.numCells(), before = 0, fewest = mine;
+  MPI_Exscan(&mine, &before, 1, MPI_INT64_T, MPI_SUM, comm);
+  if (rank == 0) before = 0;  // MPI_Exscan leaves rank 0's result undefined
+  MPI_Allreduce(MPI_IN_PLACE, &fewest, 1, MPI_INT64_T, MPI_MIN, comm);
+  if (fewest == 0) {
+    if (rank == 0)
+      throw std::invalid_argument(parts.file().string() + ": a rank's share of the cells holds no volume cell; start fewer ranks");
+    MPI_Barrier(comm);
+  }
+  LocalChunk chunk;
+  chunk.first_cell = static_cast<pvr::CellId>(before);
+  chunk.mesh = std::move(cells.mesh);
+  chunk.global_nodes = std::move(cells.global_nodes);
+  pvr::buildFaceAdjacency(chunk.mesh);  // the faces inside the chunk
+  return chunk;
+}
+
 std::vector<CutFace> matchChunkFaces(MPI_Comm comm, const LocalChunk& chunk) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);

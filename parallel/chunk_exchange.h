@@ -20,6 +20,7 @@
 #include "parallel/mpi_session.h"
 #include "renderer/plot3d_reader.h"
 #include "renderer/tet_mesh.h"
+#include "renderer/vtk_legacy_reader.h"
 
 namespace par {
 
@@ -40,6 +41,12 @@ LocalChunk scatterChunks(MPI_Comm comm, const pvr::TetMesh* mesh);
 // across chunks: chunkInvertedCells. Throws the reader's MeshError (the energy check on rank 0 only,
 // since it is about the whole grid) and std::invalid_argument when the mesh has fewer cells than ranks.
 LocalChunk readChunk(MPI_Comm comm, const pvr::Plot3dPair& pair);
+// The same for a binary legacy VTK file: rank p reads the file's cells [p·M/K, (p+1)·M/K) (M file
+// cells, each split into tets as the whole-file reader splits it) and the points they use;
+// first_cell counts the tets of the ranks before. Throws the reader's MeshError, and (rank 0)
+// std::invalid_argument when the file has fewer cells than ranks or a rank's share holds no
+// volume cell.
+LocalChunk readChunk(MPI_Comm comm, const pvr::VtkLegacyParts& parts);
 
 // A face of a local cell whose neighbour lives in another chunk.
 struct CutFace {

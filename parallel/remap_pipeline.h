@@ -101,6 +101,10 @@ class RemapPipeline {
   // Collective: every rank reads its own chunk of the PLOT3D pair (par::readChunk). The same
   // clusters, distribution and frames as rank 0 reading the whole pair and passing the mesh.
   RemapPipeline(MPI_Comm comm, const pvr::Plot3dPair& pair, const PipelineOptions& options);
+  // Collective: every rank reads its own part of a binary legacy VTK file (par::readChunk); bounds
+  // and value range over every point of the file, each rank reading a slice, as the whole-file
+  // reader's mesh has them.
+  RemapPipeline(MPI_Comm comm, const pvr::VtkLegacyParts& parts, const PipelineOptions& options);
 
   PipelineFrame frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
                       pvr::RenderOptions render_options);
@@ -128,6 +132,9 @@ class RemapPipeline {
   void joinRanks();
   // The rest of the view-independent phase, once every rank has its chunk and its cut faces.
   void setUp(LocalChunk chunk, std::vector<CutFace> cuts);
+  // The rest of the two constructors that read chunks: faces across chunks, inverted flags, the
+  // allreduced bounds and range (lo: x, y, z, min; hi: x, y, z, max), setUp.
+  void setUpRead(LocalChunk chunk, double lo[4], double hi[4]);
   remap::Workload gatherWorkload(const pvr::Camera& camera);
   Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh);
   // Sends the plan; with keep_replicas drops the replicas `coverage` no longer gives this rank.

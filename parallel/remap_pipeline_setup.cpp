@@ -5,6 +5,7 @@
 // chunks, clusters per chunk with their global ids, the static distribution, one move per cluster.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -90,21 +91,39 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::Plot3dPair& pair, const P
   const auto start = std::chrono::steady_clock::now();
   joinRanks();
   LocalChunk chunk = readChunk(comm, pair);
-  std::vector<CutFace> cuts = matchChunkFaces(comm, chunk);
-  chunk.inverted = chunkInvertedCells(comm, chunk, cuts);
-
   // ---- bounds and value range over the chunks: every node of a PLOT3D grid is in some cell ----
   const pvr::Bounds& b = chunk.mesh.bounds();
   const pvr::ValueRange r = chunk.mesh.valueRange();
   double lo[4] = {b.lo.x, b.lo.y, b.lo.z, r.min}, hi[4] = {b.hi.x, b.hi.y, b.hi.z, r.max};
-  MPI_Allreduce(MPI_IN_PLACE, lo, 4, MPI_DOUBLE, MPI_MIN, comm);
-  MPI_Allreduce(MPI_IN_PLACE, hi, 4, MPI_DOUBLE, MPI_MAX, comm);
+  setUpRead(std::move(chunk), lo, hi);
+  _t_setup = secondsSince(start);
+}
+
+RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::VtkLegacyParts& parts, const PipelineOptions& options)
+    : _comm(comm), _options(options) {
+  const auto start = std::chrono::steady_clock::now();
+  joinRanks();
+  LocalChunk chunk = readChunk(comm, parts);
+  // ---- bounds and value range over every point (a VTK file may have points no cell uses, and
+  // the whole-file reader's mesh counts them), a slice per rank ----
+  const std::int64_t points = parts.numPoints();
+  const pvr::VtkLegacyParts::Points slice = parts.readPoints(points * _rank / _size, points * (_rank + 1) / _size);
+  const bool empty = slice.bounds.empty();
+  double lo[4] = {slice.bounds.lo.x, slice.bounds.lo.y, slice.bounds.lo.z, empty ? INFINITY : slice.range.min};
+  double hi[4] = {slice.bounds.hi.x, slice.bounds.hi.y, slice.bounds.hi.z, empty ? -INFINITY : slice.range.max};
+  setUpRead(std::move(chunk), lo, hi);
+  _t_setup = secondsSince(start);
+}
+
+void RemapPipeline::setUpRead(LocalChunk chunk, double lo[4], double hi[4]) {
+  std::vector<CutFace> cuts = matchChunkFaces(_comm, chunk);
+  chunk.inverted = chunkInvertedCells(_comm, chunk, cuts);
+  MPI_Allreduce(MPI_IN_PLACE, lo, 4, MPI_DOUBLE, MPI_MIN, _comm);
+  MPI_Allreduce(MPI_IN_PLACE, hi, 4, MPI_DOUBLE, MPI_MAX, _comm);
   _bounds.lo = {lo[0], lo[1], lo[2]};
   _bounds.hi = {hi[0], hi[1], hi[2]};
   _value_range = {lo[3], hi[3]};
-
   setUp(std::move(chunk), std::move(cuts));
-  _t_setup = secondsSince(start);
 }
 
 void RemapPipeline::setUp(LocalChunk chunk, std::vector<CutFace> cuts) {

@@ -16,7 +16,9 @@
 
 #include "parallel/chunk_exchange.h"
 #include "parallel/remap_pipeline.h"
+#include "renderer/mesh_io.h"
 #include "renderer/plot3d_reader.h"
+#include "renderer/vtk_legacy_reader.h"
 #include "renderer/render.h"
 #include "renderer/traversal.h"
 #include "renderer_test_util.h"
@@ -103,7 +105,8 @@ void checkSameChunk(const par::LocalChunk& read, const par::LocalChunk& sent) {
   CHECK(flags(read) == flags(sent));
 }
 
-par::LocalChunk readWithFlags(const pvr::Plot3dPair& pair) {
+template <class Parts>
+par::LocalChunk readWithFlags(const Parts& pair) {
   par::LocalChunk chunk = par::readChunk(MPI_COMM_WORLD, pair);
   chunk.inverted = par::chunkInvertedCells(MPI_COMM_WORLD, chunk, par::matchChunkFaces(MPI_COMM_WORLD, chunk));
   return chunk;
@@ -163,5 +166,55 @@ TEST_CASE("On the real PLOT3D data every rank's own chunk is the chunk rank 0 wo
     std::optional<pvr::TetMesh> whole;
     if (worldRank() == 0) whole = pvr::readPlot3d(xyz, q);
     checkSameChunk(readWithFlags(pair), par::scatterChunks(MPI_COMM_WORLD, whole ? &*whole : nullptr));
+  }
+}
+
+TEST_CASE("On binary legacy VTK files of tets every rank's own part is the chunk rank 0 would have sent") {
+  const std::filesystem::path d = pvr::test::datasetsDir();
+  if (d.empty()) {
+    MESSAGE("shared/datasets not found: skipping");
+    return;
+  }
+  for (const char* file : {"tet/comb_density.vtk", "unstructured/lbracket_holes_tet.vtk"}) {
+    CAPTURE(file);
+    const auto parts = pvr::VtkLegacyParts::open(d / file);
+    REQUIRE(parts.has_value());
+    std::optional<pvr::TetMesh> whole;
+    if (worldRank() == 0) whole = pvr::readMesh({d / file, "", ""});
+    checkSameChunk(readWithFlags(*parts), par::scatterChunks(MPI_COMM_WORLD, whole ? &*whole : nullptr));
+  }
+}
+
+TEST_CASE("The pipeline over parts of a VTK file of hexes and wedges renders the sequential image") {
+  // Parts are ranges of the file's cells, each split into 6 (hexahedron) or 3 (wedge) tets, so the
+  // ranks' tet counts differ from an even split of the tets and first_cell comes from a scan.
+  const std::filesystem::path d = pvr::test::datasetsDir();
+  if (d.empty()) {
+    MESSAGE("shared/datasets not found: skipping");
+    return;
+  }
+  const std::filesystem::path file = d / "unstructured/notch_stress_fixed.vtk";
+  const auto parts = pvr::VtkLegacyParts::open(file);
+  REQUIRE(parts.has_value());
+  const pvr::TetMesh whole = pvr::readMesh({file, "", ""});
+  const pvr::TransferFunction tf = pvr::TransferFunction::load("default");
+  par::PipelineOptions options;
+  options.clusters.clusters_per_chunk = 12;
+  options.target_cells = 60;
+  par::RemapPipeline pipeline(MPI_COMM_WORLD, *parts, options);
+  CHECK(pipeline.bounds().lo.y == whole.bounds().lo.y);
+  CHECK(pipeline.bounds().hi.z == whole.bounds().hi.z);
+  CHECK(pipeline.valueRange().min == whole.valueRange().min);
+  CHECK(pipeline.valueRange().max == whole.valueRange().max);
+  for (const pvr::ViewAngles view : {pvr::ViewAngles{25, 15, 1.0}, pvr::ViewAngles{110, -30, 1.0}}) {
+    CAPTURE(view.azimuth);
+    const par::PipelineFrame frame = pipeline.frame(view, 64, 48, tf, pvr::RenderOptions{});
+    if (worldRank() != 0) continue;
+    const pvr::Camera camera = pvr::Camera::fitted(whole.bounds(), 64, 48, view);
+    const pvr::RenderResult expected = pvr::render(whole, camera, tf, pvr::RenderOptions{}, pvr::PixelSet::fullFrame(64, 48));
+    CHECK(sameBits(frame.image, expected.image));
+    CHECK(frame.missing_cells == 0);
+    CHECK(frame.migrated_bytes == frame.tvoc_bytes);
+    CHECK(expected.stats.rays > 300);  // of 3,072 pixels the mesh covers 410-600
   }
 }

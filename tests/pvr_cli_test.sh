@@ -113,6 +113,31 @@ PY
   else
     bad "a NaN in rank 1's own PLOT3D chunk: exit $rc"
   fi
+  # A binary legacy VTK file is read in parts too: a NaN in the last point, which only rank 1's
+  # cells use, is rank 1's to report; the frames equal the sequential ones bit for bit.
+  python3 - "$shared/datasets/tet/comb_density.vtk" "$work/nan.vtk" <<'PY'
+import struct, sys
+data = bytearray(open(sys.argv[1], "rb").read())
+head = b"POINTS 47025 float\n"
+at = data.index(head) + len(head) + 47024 * 12 + 4
+data[at:at + 4] = struct.pack(">f", float("nan"))
+open(sys.argv[2], "wb").write(data)
+PY
+  timeout 60 "$mpiexec" -n 2 "$pvr" --mesh "$work/nan.vtk" --size 64x64 --frames 1 >"$work/out" 2>"$work/err"
+  rc=$?
+  if [ "$rc" -eq 1 ] && grep -q "pvr: rank 1: .*nan.vtk:5: POINTS: point 47024 is (.*), not finite" "$work/err"; then
+    ok "a NaN in rank 1's part of a binary VTK file ends every rank with rank 1's message (exit 1)"
+  else
+    bad "a NaN in rank 1's part of a binary VTK file: exit $rc"
+  fi
+  "$pvr" --mesh "$shared/datasets/tet/comb_density.vtk" --size 120x120 --view "30,20;70,20" --out "$work/vseq.pfm" >"$work/out" 2>&1
+  if timeout 120 "$mpiexec" -n 2 "$pvr" --mesh "$shared/datasets/tet/comb_density.vtk" --size 120x120 --view 30,20 \
+       --frames 2 --rotate 40 --out "$work/vpar_%d.pfm" >"$work/out" 2>&1 &&
+     cmp -s "$work/vseq.0.pfm" "$work/vpar_0.pfm" && cmp -s "$work/vseq.1.pfm" "$work/vpar_1.pfm"; then
+    ok "mpiexec -n 2 over a binary VTK file read in parts: frames equal the sequential ones bit for bit"
+  else
+    bad "mpiexec -n 2 over a binary VTK file read in parts differs from the sequential frames"
+  fi
   # Cells the transfer function makes transparent are dropped by every rank from its own chunk.
   tf="$(dirname "$0")/../bench/tf_transparent_below_0.3.txt"
   "$pvr" --mesh "$shared/datasets/plot3d/combxyz.bin" --q "$shared/datasets/plot3d/combq.bin" --tf "$tf" --size 160x160 \
