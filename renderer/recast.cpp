@@ -122,6 +122,24 @@ void RecastGrid::segments(ScreenPoint q, int x, int y, std::vector<Segment>& out
   sortDepthOrder(out);
 }
 
+void RecastGrid::cutCrossings(ScreenPoint q, int x, int y, const std::uint8_t* cut_faces, std::vector<CellFace>& out) const {
+  const size_t bin = static_cast<size_t>(y / kBin) * _bins_x + x / kBin;
+  const WalkCell* cells = _projected->cells();
+  for (std::int64_t i = _offsets[bin]; i < _offsets[bin + 1]; ++i) {
+    const CellId c = _cells[i];
+    for (int f = 0; f < 4; ++f) {
+      if (!cut_faces[static_cast<size_t>(c) * 4 + f]) continue;
+      const auto& fn = kFaceNodes[f];
+      const ProjectedNode &a = _projected->node(cells[c].nodes[fn[0]]), &b = _projected->node(cells[c].nodes[fn[1]]),
+                          &d = _projected->node(cells[c].nodes[fn[2]]);
+      const double wa = orient2dValue(b.u, b.v, d.u, d.v, q.u, q.v);
+      const double wb = orient2dValue(d.u, d.v, a.u, a.v, q.u, q.v);
+      const double wd = orient2dValue(a.u, a.v, b.u, b.v, q.u, q.v);
+      if ((wa > 0.0 && wb > 0.0 && wd > 0.0) || (wa < 0.0 && wb < 0.0 && wd < 0.0)) out.push_back({c, static_cast<FaceId>(f)});
+    }
+  }
+}
+
 void sortDepthOrder(std::vector<Segment>& segments) {
   std::sort(segments.begin(), segments.end(), [](const Segment& a, const Segment& b) {
     return a.t_in != b.t_in ? a.t_in < b.t_in : a.cell < b.cell;

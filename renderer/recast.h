@@ -45,6 +45,9 @@ class RecastGrid {
   // order (sortDepthOrder). Perspective segments are still in the walk's projected units
   // (perspectiveSegment converts them).
   void segments(ScreenPoint q, int x, int y, std::vector<Segment>& out) const;
+  // For a cut-out volume (RenderOptions::cut_faces): appends every cut face the ray through q
+  // passes strictly inside, i.e. a cell across it that the recast ray needed and the volume lacks.
+  void cutCrossings(ScreenPoint q, int x, int y, const std::uint8_t* cut_faces, std::vector<CellFace>& out) const;
 
  private:
   static constexpr int kBin = 8;  // pixels per bin side

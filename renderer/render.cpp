@@ -110,6 +110,7 @@ void walkOneByOne(const FrameContext& frame, RenderResult& result) {
       if (recast_pixel) {  // the whole ray again, cell by cell (recast.h)
         if (!recast) recast.emplace(frame.projected);
         recast->segments(q, x, y, recast_segments);
+        if (frame.cut_faces) recast->cutCrossings(q, x, y, frame.cut_faces, result.cut_crossings);
         colour = RayColor{};
         crossed = 0;
         walks = 1;

@@ -145,3 +145,38 @@ TEST_CASE("A conforming mesh is never recast") {
     }
   }
 }
+
+TEST_CASE("A recast ray through a cell the volume lacks is reported as a cut crossing") {
+  // The folded box cut out without one of the cells at its fold: every recast pixel over that
+  // cell must say the volume lacks it (RenderResult::cut_crossings), as a walk does when it
+  // meets a cut face.
+  const TetMesh mesh = movedBox([](Vec3& p) {
+    if (std::fabs(p.x - 0.5) < 1e-9 && std::fabs(p.y - 0.5) < 1e-9 && std::fabs(p.z - 0.5) < 1e-9) p.z = 0.9;
+  });
+  REQUIRE(!mesh.foldFaces().empty());
+  const Camera camera = Camera::fitted(mesh.bounds(), 48, 48, ViewAngles{30, 20, 1});
+  int checked = 0;
+  for (const CellFace& fold : mesh.foldFaces()) {
+    std::vector<CellId> kept;
+    for (CellId c = 0; c < mesh.numCells(); ++c)
+      if (c != fold.cell) kept.push_back(c);
+    const SubMesh part = extractSubMesh(mesh, kept);
+    std::vector<std::uint8_t> cut(static_cast<size_t>(part.mesh.numCells()) * 4, 0);
+    for (CellId c = 0; c < part.mesh.numCells(); ++c)
+      for (int f = 0; f < 4; ++f) cut[static_cast<size_t>(c) * 4 + f] = part.cut_neighbors[c][f] != kNoCell;
+    RenderOptions options;
+    options.integrator = IntegratorSpec::parse("midpoint");
+    options.inverted = std::span<const std::uint8_t>{};
+    options.cut_faces = cut;
+    const RenderResult r = render(part.mesh, camera, denseTf(), options, PixelSet::fullFrame(48, 48));
+    // Pixels whose centre the missing cell's projection holds strictly: some of them are recast,
+    // and then a cut face next to the missing cell must have been reported.
+    if (r.stats.recast_rays == 0) continue;
+    ++checked;
+    bool lacks_reported = false;
+    for (const CellFace& crossing : r.cut_crossings)
+      lacks_reported = lacks_reported || part.cut_neighbors[crossing.cell][crossing.face] == fold.cell;
+    CHECK(lacks_reported);
+  }
+  CHECK(checked > 0);
+}
