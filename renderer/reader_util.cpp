@@ -183,6 +183,32 @@ void finishMesh(TetMesh& mesh, MeshReport& report) {
   report = std::move(adjacency);
 }
 
+int checkVtkCell(const SourceLocation& where, std::int64_t cell, std::int64_t type, std::int64_t count, int& linear_type) {
+  const VtkCellInfo info = vtkCellInfo(type < 0 || type > 255 ? -1 : static_cast<int>(type));
+  const std::string name = "cell " + std::to_string(cell);
+  switch (info.kind) {
+    case VtkCellKind::kUnknown:
+      throw MeshError(where.file, where.types_line, where.types_field, name + " has unknown cell type id " + std::to_string(type));
+    case VtkCellKind::kUnsupported:
+      throw MeshError(where.file, where.types_line, where.types_field,
+                      name + " is a " + std::string(info.name) + " (type " + std::to_string(type) +
+                          "), a volume cell this reader cannot split into tetrahedra");
+    case VtkCellKind::kSkipped:
+      return 0;
+    case VtkCellKind::kLinear:
+    case VtkCellKind::kQuadratic:
+      break;
+  }
+  const int corners = vtkCellInfo(info.linear_type).nodes;
+  if ((info.nodes != 0 && count != info.nodes) || count < corners) {
+    throw MeshError(where.file, where.cells_line, where.cells_field,
+                    name + " (" + std::string(info.name) + ") has " + std::to_string(count) + " nodes, expected " +
+                        std::to_string(info.nodes != 0 ? info.nodes : corners) + (info.nodes != 0 ? "" : " or more"));
+  }
+  linear_type = info.linear_type;
+  return corners;
+}
+
 TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, const RawCells& cells,
                         std::vector<double> scalar, std::string scalar_name, MeshReport& report) {
   const auto& file = where.file;
@@ -221,41 +247,25 @@ TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, c
       throw MeshError(file, where.cells_line, where.cells_field, "offsets decrease at cell " + std::to_string(c));
     }
     const std::int64_t type = cells.types[c];
-    const VtkCellInfo info = vtkCellInfo(type < 0 || type > 255 ? -1 : static_cast<int>(type));
-    const std::string cell = "cell " + std::to_string(c);
-    switch (info.kind) {
-      case VtkCellKind::kUnknown:
-        throw MeshError(file, where.types_line, where.types_field, cell + " has unknown cell type id " + std::to_string(type));
-      case VtkCellKind::kUnsupported:
-        throw MeshError(file, where.types_line, where.types_field,
-                        cell + " is a " + std::string(info.name) + " (type " + std::to_string(type) +
-                            "), a volume cell this reader cannot split into tetrahedra");
-      case VtkCellKind::kSkipped:
-        ++report.skipped_cells;
-        continue;
-      case VtkCellKind::kLinear:
-      case VtkCellKind::kQuadratic:
-        break;
+    int linear_type = 0;
+    const int corners = checkVtkCell(where, static_cast<std::int64_t>(c), type, end - begin, linear_type);
+    if (corners == 0) {
+      ++report.skipped_cells;
+      continue;
     }
-    const std::int64_t count = end - begin;
-    const int corners = vtkCellInfo(info.linear_type).nodes;
-    if ((info.nodes != 0 && count != info.nodes) || count < corners) {
-      throw MeshError(file, where.cells_line, where.cells_field,
-                      cell + " (" + std::string(info.name) + ") has " + std::to_string(count) + " nodes, expected " +
-                          std::to_string(info.nodes != 0 ? info.nodes : corners) + (info.nodes != 0 ? "" : " or more"));
-    }
-    if (info.kind == VtkCellKind::kQuadratic) ++report.linearized_cells;
+    if (linear_type != type) ++report.linearized_cells;
     ids.clear();
     for (int k = 0; k < corners; ++k) {
       const std::int64_t id = cells.connectivity[static_cast<size_t>(begin + k)];
       if (id < 0 || id >= num_points) {
         throw MeshError(file, where.cells_line, where.cells_field,
-                        cell + " (" + std::string(info.name) + ") refers to node " + std::to_string(id) + ", but there are " +
-                            std::to_string(num_points) + " points");
+                        "cell " + std::to_string(c) + " (" + std::string(vtkCellInfo(static_cast<int>(type)).name) +
+                            ") refers to node " + std::to_string(id) + ", but there are " + std::to_string(num_points) +
+                            " points");
       }
       ids.push_back(static_cast<NodeId>(id));
     }
-    report.dropped_degenerate_tets += splitVtkCell(info.linear_type, ids, points, tets);
+    report.dropped_degenerate_tets += splitVtkCell(linear_type, ids, points, tets);
   }
   if (tets.empty()) {
     throw MeshError(file, where.cells_line, where.cells_field,

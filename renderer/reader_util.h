@@ -99,6 +99,11 @@ struct SourceLocation {
   std::string types_field = "CELL_TYPES";
 };
 
+// The checks every VTK reader makes of one cell (number `cell`): its type, MeshError for an
+// unknown one or a volume cell without a split, and its node count. Returns the corners to split
+// (with the type to split them as in `linear_type`), 0 for a cell without volume, which is skipped.
+int checkVtkCell(const SourceLocation& where, std::int64_t cell, std::int64_t type, std::int64_t count, int& linear_type);
+
 // Checks points (finite), cells (structure, ids in range, known types), splits volume cells
 // into tets, builds the TetMesh and its face adjacency. `report` receives the reader counts and
 // the adjacency diagnostics; reader warnings already in it are kept.

@@ -619,6 +619,11 @@ std::optional<VtkLegacyParts> VtkLegacyParts::open(const std::filesystem::path& 
 VtkLegacyParts::Cells VtkLegacyParts::readCells(std::int64_t begin, std::int64_t end) const {
   if (begin < 0 || end < begin || end > numFileCells()) throw std::invalid_argument("VtkLegacyParts::readCells: bad cell range");
   const std::int64_t points = numPoints(), size = _classic_list.type >= 0 ? _classic_list.count : _connectivity.count;
+  io::SourceLocation where;
+  where.file = _file;
+  where.points_line = _points_line;
+  where.cells_line = _cells_line;
+  where.types_line = _types_line;
   auto cellsError = [&](const std::string& what) { return MeshError(_file, _cells_line, "CELLS", what); };
   // Step 1: the cells' node lists, checked as assembleVtkMesh checks them.
   struct Cell {
@@ -643,34 +648,16 @@ VtkLegacyParts::Cells VtkLegacyParts::readCells(std::int64_t begin, std::int64_t
                        " nodes, but its type says tetra");
     if (to < from) throw cellsError("offsets decrease at cell " + std::to_string(c));
     if (from < 0 || to > size) throw cellsError("cell " + std::to_string(c) + " reaches past the connectivity");
+    int linear_type = 0;
     const std::int64_t type = intAt(_data, _types, c);
-    const VtkCellInfo info = vtkCellInfo(type < 0 || type > 255 ? -1 : static_cast<int>(type));
-    const std::string cell = "cell " + std::to_string(c);
-    switch (info.kind) {
-      case VtkCellKind::kUnknown:
-        throw MeshError(_file, _types_line, "CELL_TYPES", cell + " has unknown cell type id " + std::to_string(type));
-      case VtkCellKind::kUnsupported:
-        throw MeshError(_file, _types_line, "CELL_TYPES",
-                        cell + " is a " + std::string(info.name) + " (type " + std::to_string(type) +
-                            "), a volume cell this reader cannot split into tetrahedra");
-      case VtkCellKind::kSkipped:
-        continue;
-      case VtkCellKind::kLinear:
-      case VtkCellKind::kQuadratic:
-        break;
-    }
-    const std::int64_t count = to - from;
-    const int corners = vtkCellInfo(info.linear_type).nodes;
-    if ((info.nodes != 0 && count != info.nodes) || count < corners) {
-      throw cellsError(cell + " (" + std::string(info.name) + ") has " + std::to_string(count) + " nodes, expected " +
-                       std::to_string(info.nodes != 0 ? info.nodes : corners) + (info.nodes != 0 ? "" : " or more"));
-    }
-    cells.push_back({info.linear_type, static_cast<std::int64_t>(ids.size()), corners});
+    const int corners = io::checkVtkCell(where, c, type, to - from, linear_type);
+    if (corners == 0) continue;  // no volume
+    cells.push_back({linear_type, static_cast<std::int64_t>(ids.size()), corners});
     for (int k = 0; k < corners; ++k) {
       const std::int64_t id = intAt(_data, connectivity, from + k);
       if (id < 0 || id >= points)
-        throw cellsError(cell + " (" + std::string(info.name) + ") refers to node " + std::to_string(id) + ", but there are " +
-                         std::to_string(points) + " points");
+        throw cellsError("cell " + std::to_string(c) + " (" + std::string(vtkCellInfo(static_cast<int>(type)).name) +
+                         ") refers to node " + std::to_string(id) + ", but there are " + std::to_string(points) + " points");
       ids.push_back(static_cast<NodeId>(id));
     }
   }
