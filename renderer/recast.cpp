@@ -34,6 +34,18 @@ PixelBox pixelBox(const ProjectedMesh& pm, const WalkCell& cell) {
           std::max(0, static_cast<int>(std::ceil(fy0))), std::min(camera.height() - 1, static_cast<int>(fy1))};
 }
 
+// The barycentric weights of q in the projected triangle (a, b, c), unnormalised (their sum is
+// twice its signed area), and whether q is inside (on an edge counts) or strictly inside.
+struct Weights {
+  double a, b, c;
+  bool inside() const { return (a >= 0.0 && b >= 0.0 && c >= 0.0) || (a <= 0.0 && b <= 0.0 && c <= 0.0); }
+  bool strictlyInside() const { return (a > 0.0 && b > 0.0 && c > 0.0) || (a < 0.0 && b < 0.0 && c < 0.0); }
+};
+Weights weightsAt(const ProjectedNode& a, const ProjectedNode& b, const ProjectedNode& c, ScreenPoint q) {
+  return {orient2dValue(b.u, b.v, c.u, c.v, q.u, q.v), orient2dValue(c.u, c.v, a.u, a.v, q.u, q.v),
+          orient2dValue(a.u, a.v, b.u, b.v, q.u, q.v)};
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> foldPixels(const ProjectedMesh& projected) {
@@ -51,12 +63,7 @@ std::vector<std::uint8_t> foldPixels(const ProjectedMesh& projected) {
     if (!(x1 >= 0.0 && y1 >= 0.0 && x0 < camera.width() && y0 < camera.height())) continue;
     for (int y = std::max(0, static_cast<int>(std::ceil(y0))); y <= std::min(camera.height() - 1, static_cast<int>(y1)); ++y)
       for (int x = std::max(0, static_cast<int>(std::ceil(x0))); x <= std::min(camera.width() - 1, static_cast<int>(x1)); ++x) {
-        const ScreenPoint q = camera.pixelCenter(x, y);
-        const double wa = orient2dValue(b.u, b.v, c.u, c.v, q.u, q.v);
-        const double wb = orient2dValue(c.u, c.v, a.u, a.v, q.u, q.v);
-        const double wc = orient2dValue(a.u, a.v, b.u, b.v, q.u, q.v);
-        if ((wa >= 0.0 && wb >= 0.0 && wc >= 0.0) || (wa <= 0.0 && wb <= 0.0 && wc <= 0.0))
-          out[static_cast<size_t>(y) * camera.width() + x] = 1;
+        if (weightsAt(a, b, c, camera.pixelCenter(x, y)).inside()) out[static_cast<size_t>(y) * camera.width() + x] = 1;
       }
   }
   return out;
@@ -101,13 +108,10 @@ void RecastGrid::segments(ScreenPoint q, int x, int y, std::vector<Segment>& out
     for (const auto& fn : kFaceNodes) {
       const ProjectedNode &a = _projected->node(cn[fn[0]]), &b = _projected->node(cn[fn[1]]),
                           &d = _projected->node(cn[fn[2]]);
-      const double wa = orient2dValue(b.u, b.v, d.u, d.v, q.u, q.v);
-      const double wb = orient2dValue(d.u, d.v, a.u, a.v, q.u, q.v);
-      const double wd = orient2dValue(a.u, a.v, b.u, b.v, q.u, q.v);
-      const bool inside = (wa >= 0.0 && wb >= 0.0 && wd >= 0.0) || (wa <= 0.0 && wb <= 0.0 && wd <= 0.0);
-      const double sum = wa + wb + wd;
-      if (!inside || sum == 0.0) continue;  // outside, or a face seen edge-on
-      const double t = (wa * a.t + wb * b.t + wd * d.t) / sum, s = (wa * a.s + wb * b.s + wd * d.s) / sum;
+      const Weights w = weightsAt(a, b, d, q);
+      const double sum = w.a + w.b + w.c;
+      if (!w.inside() || sum == 0.0) continue;  // outside, or a face seen edge-on
+      const double t = (w.a * a.t + w.b * b.t + w.c * d.t) / sum, s = (w.a * a.s + w.b * b.s + w.c * d.s) / sum;
       if (t < seg.t_in) {
         seg.t_in = t;
         seg.s_in = s;
@@ -132,10 +136,7 @@ void RecastGrid::cutCrossings(ScreenPoint q, int x, int y, const std::uint8_t* c
       const auto& fn = kFaceNodes[f];
       const ProjectedNode &a = _projected->node(cells[c].nodes[fn[0]]), &b = _projected->node(cells[c].nodes[fn[1]]),
                           &d = _projected->node(cells[c].nodes[fn[2]]);
-      const double wa = orient2dValue(b.u, b.v, d.u, d.v, q.u, q.v);
-      const double wb = orient2dValue(d.u, d.v, a.u, a.v, q.u, q.v);
-      const double wd = orient2dValue(a.u, a.v, b.u, b.v, q.u, q.v);
-      if ((wa > 0.0 && wb > 0.0 && wd > 0.0) || (wa < 0.0 && wb < 0.0 && wd < 0.0)) out.push_back({c, static_cast<FaceId>(f)});
+      if (weightsAt(a, b, d, q).strictlyInside()) out.push_back({c, static_cast<FaceId>(f)});
     }
   }
 }
