@@ -44,7 +44,10 @@ class MoveFinder {
       // from its pins when the net is small against k. (Walking the pins of every net, as this did
       // for nets of at most k pins, was most of the K-way refinement's time at K = 24: a dependent
       // load and an unpredictable branch per pin.)
-      if (4 * static_cast<std::int64_t>(hg.netSize(n)) >= k) {
+      if (4 * static_cast<std::int64_t>(hg.netSize(n)) >= k && phg.hasPartMasks()) {
+        // The same parts in the same (ascending) order as the pin-count scan below, kept as bits.
+        for (std::uint64_t mask = phg.partMask(n); mask != 0; mask &= mask - 1) add(std::countr_zero(mask), from, n, c);
+      } else if (4 * static_cast<std::int64_t>(hg.netSize(n)) >= k) {
         const std::int32_t* count = phg.pinCounts(n);
         for (PartId first = 0; first < k; first += 32) {
           const PartId last = std::min<PartId>(k, first + 32);

@@ -24,6 +24,12 @@ PartitionedHypergraph::PartitionedHypergraph(const Hypergraph& hg, PartId k, std
       if (_pin_count[static_cast<size_t>(n) * k + _parts[v]]++ == 0) ++_connectivity[n];
     _km1 += hg.netCost(n) * (_connectivity[n] - 1);
   }
+  if (k <= 64) {
+    _part_mask.assign(hg.numNets(), 0);
+    for (NetId n = 0; n < hg.numNets(); ++n)
+      for (PartId p = 0; p < k; ++p)
+        if (_pin_count[static_cast<size_t>(n) * k + p] > 0) _part_mask[n] |= std::uint64_t{1} << p;
+  }
 }
 
 Weight PartitionedHypergraph::gain(VertexId v, PartId to) const {
@@ -45,10 +51,12 @@ void PartitionedHypergraph::move(VertexId v, PartId to) {
     if (--row[from] == 0) {
       --_connectivity[n];
       _km1 -= _hg->netCost(n);
+      if (!_part_mask.empty()) _part_mask[n] &= ~(std::uint64_t{1} << from);
     }
     if (row[to]++ == 0) {
       ++_connectivity[n];
       _km1 += _hg->netCost(n);
+      if (!_part_mask.empty()) _part_mask[n] |= std::uint64_t{1} << to;
     }
   }
   _parts[v] = to;
@@ -64,6 +72,11 @@ std::string PartitionedHypergraph::check() const {
     if (weights[p] != _part_weight[p])
       return "weight of part " + std::to_string(p) + " tracked " + std::to_string(_part_weight[p]) +
              " but recomputed " + std::to_string(weights[p]);
+  if (!_part_mask.empty())
+    for (NetId n = 0; n < _hg->numNets(); ++n)
+      for (PartId p = 0; p < _k; ++p)
+        if (((_part_mask[n] >> p) & 1) != static_cast<std::uint64_t>(pinCount(n, p) > 0))
+          return "part mask of net " + std::to_string(n) + " disagrees with its pin count in part " + std::to_string(p);
   std::vector<std::int32_t> counts(_pin_count.size(), 0);
   for (NetId n = 0; n < _hg->numNets(); ++n)
     for (VertexId v : _hg->pins(n)) ++counts[static_cast<size_t>(n) * _k + _parts[v]];

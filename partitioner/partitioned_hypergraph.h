@@ -7,6 +7,7 @@
 // of it from scratch.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ class PartitionedHypergraph {
   // The k pin counts of n, contiguous: pinCounts(n)[p] == pinCount(n, p).
   const std::int32_t* pinCounts(NetId n) const { return _pin_count.data() + static_cast<size_t>(n) * _k; }
   PartId connectivity(NetId n) const { return _connectivity[n]; }
+  // For k <= 64: bit p of partMask(n) is set when n has a pin in part p, so that the parts of a
+  // net are found without reading its k pin counts (the K-way refinement's inner loop).
+  bool hasPartMasks() const { return !_part_mask.empty(); }
+  std::uint64_t partMask(NetId n) const { return _part_mask[n]; }
   Weight km1() const { return _km1; }
 
   // km1 decrease if v moved to part `to`: Σ c(n)·([pc(n, from) = 1] − [pc(n, to) = 0]).
@@ -44,6 +49,7 @@ class PartitionedHypergraph {
   std::vector<Weight> _part_weight;
   std::vector<std::int32_t> _pin_count;
   std::vector<PartId> _connectivity;
+  std::vector<std::uint64_t> _part_mask;  // k <= 64 only
   Weight _km1 = 0;
 };
 
