@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -353,6 +354,9 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   const bool convex = pvr::boundaryIsConvex(*volume);
   if (s.error_report) return errorReport(s, mesh, *volume, mesh_name, tf, convex);
   const std::vector<std::uint8_t> inverted = pvr::invertedCells(*volume);
+  // Rendering threads: the machine's cores unless --threads says otherwise (the image is the same).
+  const std::int64_t threads = args.integer("threads", std::max(1u, std::thread::hardware_concurrency()));
+  if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
     const pvr::Camera camera = pvr::Camera::fitted(bounds, s.width, s.height, s.views[frame]);
     pvr::RenderOptions options;
@@ -362,6 +366,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     options.convex = convex;
     options.inverted = std::span<const std::uint8_t>(inverted);
     options.count_intersections = s.counts.has_value();
+    options.threads = static_cast<int>(threads);
     const auto start = std::chrono::steady_clock::now();
     const pvr::RenderResult result =
         pvr::render(*volume, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
@@ -396,6 +401,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
       o += ", \"cells\": " + std::to_string(mesh.numCells()) + ", \"nodes\": " + std::to_string(mesh.numNodes());
       o += ", \"visible_cells\": " + std::to_string(volume->numCells());
       o += std::string(", \"convex\": ") + (st.convex ? "true" : "false");
+      o += ", \"threads\": " + std::to_string(threads);
       o += ", \"time_s\": " + cli::jsonNumber(time_s) + ", \"setup_s\": " + cli::jsonNumber(st.setup_s) +
            ", \"walk_s\": " + cli::jsonNumber(st.walk_s);
       o += ", \"rays\": " + std::to_string(st.rays) + ", \"samples\": " + std::to_string(st.samples);

@@ -69,7 +69,7 @@ def run_pvr(a, ranks, data, size, extra, view="0,0"):
     # stays the speed of its core; -n 1 is left to the scheduler, as a user would run it.
     bind = ["-bind-to", a.bind] if rank_count(ranks) > 1 and a.bind != "none" else []
     cmd = [a.mpiexec] + bind + ["-n", str(rank_count(ranks)), a.pvr] + mesh_args(a.shared, data) + [
-        "--size", f"{size}x{size}", "--view", view, "--integrator", a.integrator, "--json"] + extra
+        "--size", f"{size}x{size}", "--view", view, "--integrator", a.integrator, "--json", "--threads", "1"] + extra
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     return [json.loads(line) for line in out.splitlines() if line.startswith("{")]
 
@@ -101,7 +101,7 @@ def probe_cores(a):
     """How fast each core renders alone and with the other core busy too: the ceiling of -n 2."""
     def command(core):
         return ["taskset", "-c", str(core), a.pvr] + mesh_args(a.shared, "bluntfin") + [
-            "--size", "800x800", "--view", "0,0", "--integrator", a.integrator, "--json"]
+            "--size", "800x800", "--view", "0,0", "--integrator", a.integrator, "--json", "--threads", "1"]
 
     def time_of(out):
         return json.loads(out.splitlines()[0])["time_s"]

@@ -61,7 +61,7 @@ def run_once(pvr, core, shared, dataset, size, integrator, views):
     d = os.path.join(shared, "datasets", "plot3d")
     pin = ["taskset", "-c", str(core)] if core is not None else []
     cmd = pin + [pvr, "--mesh", os.path.join(d, xyz), "--q", os.path.join(d, q), "--size", size,
-           "--integrator", integrator, "--view", ";".join([views[0]] + views), "--json"]
+           "--integrator", integrator, "--view", ";".join([views[0]] + views), "--json", "--threads", "1"]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     frames = [json.loads(line) for line in out.strip().splitlines() if line.startswith("{")]
     return dict(zip(views, frames[1:]))

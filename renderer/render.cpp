@@ -5,11 +5,16 @@
 #include "renderer/render.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "renderer/recast.h"
 #include "renderer/traversal.h"
@@ -21,6 +26,37 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The recast grid, built by the first thread whose pixel needs it (most frames: none).
+class SharedRecast {
+ public:
+  explicit SharedRecast(const ProjectedMesh& projected) : _projected(projected) {}
+  const RecastGrid& get() {
+    std::call_once(_once, [this] { _grid.emplace(_projected); });
+    return *_grid;
+  }
+
+ private:
+  const ProjectedMesh& _projected;
+  std::once_flag _once;
+  std::optional<RecastGrid> _grid;
+};
+
+// Blocks of rows handed out to the rendering threads in turn.
+class RowQueue {
+ public:
+  explicit RowQueue(int height) : _height(height) {}
+  bool next(int& y0, int& y1) {
+    y0 = _next.fetch_add(kBlock, std::memory_order_relaxed);
+    y1 = std::min(_height, y0 + kBlock);
+    return y0 < _height;
+  }
+
+ private:
+  static constexpr int kBlock = 4;
+  const int _height;
+  std::atomic<int> _next{0};
+};
+
 // What the per-pixel loops share.
 struct FrameContext {
   const Camera& camera;
@@ -30,15 +66,23 @@ struct FrameContext {
   const std::vector<std::uint8_t>& mask;
   bool count_intersections;
   const std::uint8_t* cut_faces;  // nullptr: the volume is the whole mesh
+  const std::vector<std::uint8_t>& fold_pixels;  // foldPixels (recast.h); empty when the mesh does not fold
+  SharedRecast& recast;
 
   // A straight line crosses each convex cell at most once.
   std::int64_t maxSteps() const { return static_cast<std::int64_t>(projected.mesh().numCells()) + 1; }
 };
 
+// What one thread adds up; the image and the per-pixel counts it writes in place (its own pixels).
+struct ThreadTally {
+  RenderStats stats;
+  std::vector<CellFace> cut_crossings;
+};
+
 void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& colour, std::int64_t crossed,
-                 std::int64_t walks, RenderResult& result) {
-  result.stats.samples += crossed;
-  result.stats.segments += walks;
+                 std::int64_t walks, RenderResult& result, RenderStats& stats) {
+  stats.samples += crossed;
+  stats.segments += walks;
   if (frame.count_intersections) {
     result.intersections[pixel] = static_cast<std::uint32_t>(crossed);
     result.segment_counts[pixel] = static_cast<std::uint32_t>(walks);
@@ -56,13 +100,13 @@ void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& 
 // their dependent loads was tried and was slower: the meshes fit in cache and the walker's
 // state then lives in memory instead of registers.)
 template <IntegratorSpec::Kind kKind, bool kPerspective>
-void walkOneByOne(const FrameContext& frame, RenderResult& result) {
-  RenderStats& stats = result.stats;
-  const int width = frame.camera.width(), height = frame.camera.height();
-  const std::vector<std::uint8_t> fold_pixels = foldPixels(frame.projected);
-  std::optional<RecastGrid> recast;  // built when the first pixel needs it
+void walkOneByOne(const FrameContext& frame, RowQueue& rows, RenderResult& result, ThreadTally& tally) {
+  RenderStats& stats = tally.stats;
+  const int width = frame.camera.width();
+  const std::vector<std::uint8_t>& fold_pixels = frame.fold_pixels;
   std::vector<Segment> recast_segments;
-  for (int y = 0; y < height; ++y) {
+  for (int y0 = 0, y1 = 0; rows.next(y0, y1);)
+  for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < width; ++x) {
       const std::int64_t pixel = static_cast<std::int64_t>(y) * width + x;
       if (!frame.mask[pixel]) continue;
@@ -101,16 +145,16 @@ void walkOneByOne(const FrameContext& frame, RenderResult& result) {
         recast_pixel = recast_pixel || walker.lost() || walker.backward();
         if (frame.cut_faces) {
           // The ray came in from, or goes on into, a cell this volume does not hold.
-          if (frame.cut_faces[hit.cell * 4 + hit.face]) result.cut_crossings.push_back({hit.cell, hit.face});
+          if (frame.cut_faces[hit.cell * 4 + hit.face]) tally.cut_crossings.push_back({hit.cell, hit.face});
           const CellFace out = walker.exitFace();
           if (going && !walker.lost() && out.cell != kNoCell && frame.cut_faces[out.cell * 4 + out.face])
-            result.cut_crossings.push_back(out);
+            tally.cut_crossings.push_back(out);
         }
       }
       if (recast_pixel) {  // the whole ray again, cell by cell (recast.h)
-        if (!recast) recast.emplace(frame.projected);
-        recast->segments(q, x, y, recast_segments);
-        if (frame.cut_faces) recast->cutCrossings(q, x, y, frame.cut_faces, result.cut_crossings);
+        const RecastGrid& recast = frame.recast.get();
+        recast.segments(q, x, y, recast_segments);
+        if (frame.cut_faces) recast.cutCrossings(q, x, y, frame.cut_faces, tally.cut_crossings);
         colour = RayColor{};
         crossed = 0;
         walks = 1;
@@ -126,7 +170,7 @@ void walkOneByOne(const FrameContext& frame, RenderResult& result) {
           }
         }
       }
-      finishPixel(frame, pixel, colour, crossed, walks, result);
+      finishPixel(frame, pixel, colour, crossed, walks, result, stats);
     }
   }
 }
@@ -196,28 +240,72 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
   stats.setup_s = secondsSince(start);
 
   // ---- 3. per pixel: walk from each entry, front to back, and composite ------------------------
+  // Every pixel is a function of its own ray only, so rows can go to any thread in any order: the
+  // image and the counts are the same for any number of threads.
   const auto walk_start = std::chrono::steady_clock::now();
+  const std::vector<std::uint8_t> fold_pixels = foldPixels(projected);
+  SharedRecast recast(projected);
   const FrameContext frame{camera,
                            projected,
                            entries,
                            integrator,
                            mask,
                            options.count_intersections,
-                           options.cut_faces.empty() ? nullptr : options.cut_faces.data()};
+                           options.cut_faces.empty() ? nullptr : options.cut_faces.data(),
+                           fold_pixels,
+                           recast};
   const bool perspective = camera.perspective();
-  switch (integrator.kind()) {
-    case IntegratorSpec::Kind::kMidpoint:
-      if (perspective) walkOneByOne<IntegratorSpec::Kind::kMidpoint, true>(frame, result);
-      else walkOneByOne<IntegratorSpec::Kind::kMidpoint, false>(frame, result);
-      break;
-    case IntegratorSpec::Kind::kSamples:
-      if (perspective) walkOneByOne<IntegratorSpec::Kind::kSamples, true>(frame, result);
-      else walkOneByOne<IntegratorSpec::Kind::kSamples, false>(frame, result);
-      break;
-    case IntegratorSpec::Kind::kExact:
-      if (perspective) walkOneByOne<IntegratorSpec::Kind::kExact, true>(frame, result);
-      else walkOneByOne<IntegratorSpec::Kind::kExact, false>(frame, result);
-      break;
+  RowQueue rows(height);
+  auto walk = [&](ThreadTally& tally) {
+    switch (integrator.kind()) {
+      case IntegratorSpec::Kind::kMidpoint:
+        if (perspective) walkOneByOne<IntegratorSpec::Kind::kMidpoint, true>(frame, rows, result, tally);
+        else walkOneByOne<IntegratorSpec::Kind::kMidpoint, false>(frame, rows, result, tally);
+        break;
+      case IntegratorSpec::Kind::kSamples:
+        if (perspective) walkOneByOne<IntegratorSpec::Kind::kSamples, true>(frame, rows, result, tally);
+        else walkOneByOne<IntegratorSpec::Kind::kSamples, false>(frame, rows, result, tally);
+        break;
+      case IntegratorSpec::Kind::kExact:
+        if (perspective) walkOneByOne<IntegratorSpec::Kind::kExact, true>(frame, rows, result, tally);
+        else walkOneByOne<IntegratorSpec::Kind::kExact, false>(frame, rows, result, tally);
+        break;
+    }
+  };
+  const int threads = std::clamp(options.threads, 1, std::max(1, height));
+  std::vector<ThreadTally> tallies(static_cast<size_t>(threads));
+  if (threads == 1) {
+    walk(tallies[0]);
+  } else {
+    std::vector<std::exception_ptr> failures(static_cast<size_t>(threads));
+    {
+      std::vector<std::jthread> helpers;
+      for (int t = 1; t < threads; ++t)
+        helpers.emplace_back([&, t] {
+          try {
+            walk(tallies[t]);
+          } catch (...) {
+            failures[t] = std::current_exception();
+          }
+        });
+      try {
+        walk(tallies[0]);
+      } catch (...) {
+        failures[0] = std::current_exception();
+      }
+    }  // joined
+    for (const std::exception_ptr& f : failures)
+      if (f) std::rethrow_exception(f);
+  }
+  for (const ThreadTally& t : tallies) {
+    stats.rays += t.stats.rays;
+    stats.samples += t.stats.samples;
+    stats.segments += t.stats.segments;
+    stats.steps += t.stats.steps;
+    stats.lost_rays += t.stats.lost_rays;
+    stats.recast_rays += t.stats.recast_rays;
+    stats.terminated_rays += t.stats.terminated_rays;
+    result.cut_crossings.insert(result.cut_crossings.end(), t.cut_crossings.begin(), t.cut_crossings.end());
   }
   stats.walk_s = secondsSince(walk_start);
   auto& cuts = result.cut_crossings;

@@ -58,6 +58,9 @@ struct RenderOptions {
   // ray had to cross (RenderResult::cut_crossings): a cell the volume needed but does not hold.
   std::optional<std::span<const std::uint8_t>> inverted;
   std::span<const std::uint8_t> cut_faces;
+  // Threads that share the frame's pixel rows; the image and every counter are the same for any
+  // number (each pixel is a function of its own ray).
+  int threads = 1;
 };
 
 struct RenderStats {

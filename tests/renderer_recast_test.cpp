@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <vector>
@@ -179,4 +180,50 @@ TEST_CASE("A recast ray through a cell the volume lacks is reported as a cut cro
     CHECK(lacks_reported);
   }
   CHECK(checked > 0);
+}
+
+TEST_CASE("Any number of rendering threads gives the same image and counters") {
+  const TetMesh scene = makeDefaultScene();
+  const TetMesh folded = movedBox([](Vec3& p) {
+    if (std::fabs(p.x - 0.5) < 1e-9 && std::fabs(p.y - 0.5) < 1e-9 && std::fabs(p.z - 0.5) < 1e-9) p.z = 0.9;
+  });
+  for (const TetMesh* mesh : {&scene, &folded}) {
+    for (const std::string kind : {"midpoint", "exact"}) {
+      CAPTURE(mesh->numCells());
+      CAPTURE(kind);
+      const Camera camera = Camera::fitted(mesh->bounds(), 61, 47, ViewAngles{30, 20, 1});
+      RenderOptions options;
+      options.integrator = IntegratorSpec::parse(kind);
+      options.count_intersections = true;
+      const RenderResult one = render(*mesh, camera, denseTf(), options, PixelSet::fullFrame(61, 47));
+      for (const int threads : {2, 3, 8}) {
+        CAPTURE(threads);
+        options.threads = threads;
+        const RenderResult many = render(*mesh, camera, denseTf(), options, PixelSet::fullFrame(61, 47));
+        CHECK(std::memcmp(one.image.data().data(), many.image.data().data(), one.image.data().size() * sizeof(float)) == 0);
+        CHECK(one.intersections == many.intersections);
+        CHECK(one.stats.samples == many.stats.samples);
+        CHECK(one.stats.steps == many.stats.steps);
+        CHECK(one.stats.rays == many.stats.rays);
+        CHECK(one.stats.recast_rays == many.stats.recast_rays);
+      }
+    }
+  }
+  // A cut-out volume lists the same cut crossings on any number of threads.
+  std::vector<CellId> kept;
+  for (CellId c = 0; c < folded.numCells(); ++c)
+    if (c % 7 != 3) kept.push_back(c);
+  const SubMesh part = extractSubMesh(folded, kept);
+  std::vector<std::uint8_t> cut(static_cast<size_t>(part.mesh.numCells()) * 4, 0);
+  for (CellId c = 0; c < part.mesh.numCells(); ++c)
+    for (int f = 0; f < 4; ++f) cut[static_cast<size_t>(c) * 4 + f] = part.cut_neighbors[c][f] != kNoCell;
+  RenderOptions options;
+  options.inverted = std::span<const std::uint8_t>{};
+  options.cut_faces = cut;
+  const Camera camera = Camera::fitted(folded.bounds(), 48, 48, ViewAngles{30, 20, 1});
+  const RenderResult one = render(part.mesh, camera, denseTf(), options, PixelSet::fullFrame(48, 48));
+  options.threads = 2;
+  const RenderResult two = render(part.mesh, camera, denseTf(), options, PixelSet::fullFrame(48, 48));
+  CHECK(!one.cut_crossings.empty());
+  CHECK(one.cut_crossings == two.cut_crossings);
 }
