@@ -62,10 +62,10 @@ void addFlags(cli::Parser& parser) {
                    "that hp1 can start from jagged itself) (--simulate, mpirun)");
   parser.addSwitch("", "no-true-load", "skip the per-frame render that measures li_true (--simulate)");
   parser.addValue("", "threads", "N",
-                  "threads of the partitioner's recursive bisection (the partition is the same for any N; "
-                  "--simulate: default the machine's cores; mpirun: per rank, default 1); without mpirun or --simulate, "
-                  "threads rendering the frame (the image is the same for any N; default the machine's cores; "
-                  "--error-report renders on one)");
+                  "threads of the partitioner's recursive bisection and of --simulate's per-frame render (the "
+                  "partition and the image are the same for any N; --simulate: default the machine's cores; mpirun: "
+                  "per rank, default 1); without mpirun or --simulate, threads rendering the frame (default the "
+                  "machine's cores; --error-report renders on one)");
 }
 
 bool requested(const cli::Args& args) { return args.has("simulate"); }

@@ -54,6 +54,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
   // The truth render's view-independent inputs, decided once rather than in every frame's render.
   pvr::RenderOptions truth_options;
   truth_options.count_intersections = true;
+  truth_options.threads = options.model.threads;  // the same counts on any number of threads
   std::vector<std::uint8_t> inverted;
   if (need_render) {
     truth_options.convex = pvr::boundaryIsConvex(mesh);
