@@ -61,8 +61,10 @@ std::vector<std::uint8_t> foldPixels(const ProjectedMesh& projected) {
     const double y0 = std::min({camera.pixelY(a.v), camera.pixelY(b.v), camera.pixelY(c.v)}) - 1.5;
     const double y1 = std::max({camera.pixelY(a.v), camera.pixelY(b.v), camera.pixelY(c.v)}) + 0.5;
     if (!(x1 >= 0.0 && y1 >= 0.0 && x0 < camera.width() && y0 < camera.height())) continue;
-    for (int y = std::max(0, static_cast<int>(std::ceil(y0))); y <= std::min(camera.height() - 1, static_cast<int>(y1)); ++y)
-      for (int x = std::max(0, static_cast<int>(std::ceil(x0))); x <= std::min(camera.width() - 1, static_cast<int>(x1)); ++x) {
+    const int first_x = std::max(0, static_cast<int>(std::ceil(x0))), last_x = std::min(camera.width() - 1, static_cast<int>(x1));
+    const int first_y = std::max(0, static_cast<int>(std::ceil(y0))), last_y = std::min(camera.height() - 1, static_cast<int>(y1));
+    for (int y = first_y; y <= last_y; ++y)
+      for (int x = first_x; x <= last_x; ++x) {
         if (weightsAt(a, b, c, camera.pixelCenter(x, y)).inside()) out[static_cast<size_t>(y) * camera.width() + x] = 1;
       }
   }
@@ -126,7 +128,8 @@ void RecastGrid::segments(ScreenPoint q, int x, int y, std::vector<Segment>& out
   sortDepthOrder(out);
 }
 
-void RecastGrid::cutCrossings(ScreenPoint q, int x, int y, const std::uint8_t* cut_faces, std::vector<CellFace>& out) const {
+void RecastGrid::cutCrossings(ScreenPoint q, int x, int y, const std::uint8_t* cut_faces,
+                              std::vector<CellFace>& out) const {
   const size_t bin = static_cast<size_t>(y / kBin) * _bins_x + x / kBin;
   const WalkCell* cells = _projected->cells();
   for (std::int64_t i = _offsets[bin]; i < _offsets[bin + 1]; ++i) {

@@ -105,72 +105,73 @@ void walkOneByOne(const FrameContext& frame, RowQueue& rows, RenderResult& resul
   const int width = frame.camera.width();
   const std::vector<std::uint8_t>& fold_pixels = frame.fold_pixels;
   std::vector<Segment> recast_segments;
-  for (int y0 = 0, y1 = 0; rows.next(y0, y1);)
-  for (int y = y0; y < y1; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const std::int64_t pixel = static_cast<std::int64_t>(y) * width + x;
-      if (!frame.mask[pixel]) continue;
-      const auto hits = frame.entries.at(pixel);
-      if (hits.empty()) continue;
-      ++stats.rays;
-      const ScreenPoint q = frame.camera.pixelCenter(x, y);
-      const double length_scale = kPerspective ? frame.camera.rayLengthScale(q) * frame.camera.eyeDistance() : 1.0;
-      RayColor colour;
-      std::int64_t crossed = 0, walks = 0;
-      // recast: the ray crosses a fold of the mesh, a walk got lost or went back, or it began
-      // before the last one ended (parts of the mesh pressed through each other: the two walks'
-      // cells interleave in depth, and compositing them one walk after the other gets the order
-      // wrong).
-      bool going = true, recast_pixel = !fold_pixels.empty() && fold_pixels[pixel];
-      double walk_end = -INFINITY;  // the furthest t a walk reached, in the walk's units
-      for (const EntryHit& hit : hits) {
-        if (!going) break;
-        ++walks;
-        if (walks > 1 && hit.t < walk_end - 1e-9 * std::fabs(walk_end)) recast_pixel = true;
-        CellWalker walker(frame.projected, q, hit, frame.maxSteps());
-        Segment segment;
-        ExactCarry carry;
-        while (walker.next(segment)) {
-          ++crossed;
-          if constexpr (kPerspective) perspectiveSegment(segment, length_scale);
-          if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
-            going = false;
-            ++stats.terminated_rays;
-            break;
+  for (int y0 = 0, y1 = 0; rows.next(y0, y1);) {  // a block of rows at a time
+    for (int y = y0; y < y1; ++y) {
+      for (int x = 0; x < width; ++x) {
+        const std::int64_t pixel = static_cast<std::int64_t>(y) * width + x;
+        if (!frame.mask[pixel]) continue;
+        const auto hits = frame.entries.at(pixel);
+        if (hits.empty()) continue;
+        ++stats.rays;
+        const ScreenPoint q = frame.camera.pixelCenter(x, y);
+        const double length_scale = kPerspective ? frame.camera.rayLengthScale(q) * frame.camera.eyeDistance() : 1.0;
+        RayColor colour;
+        std::int64_t crossed = 0, walks = 0;
+        // recast: the ray crosses a fold of the mesh, a walk got lost or went back, or it began
+        // before the last one ended (parts of the mesh pressed through each other: the two walks'
+        // cells interleave in depth, and compositing them one walk after the other gets the order
+        // wrong).
+        bool going = true, recast_pixel = !fold_pixels.empty() && fold_pixels[pixel];
+        double walk_end = -INFINITY;  // the furthest t a walk reached, in the walk's units
+        for (const EntryHit& hit : hits) {
+          if (!going) break;
+          ++walks;
+          if (walks > 1 && hit.t < walk_end - 1e-9 * std::fabs(walk_end)) recast_pixel = true;
+          CellWalker walker(frame.projected, q, hit, frame.maxSteps());
+          Segment segment;
+          ExactCarry carry;
+          while (walker.next(segment)) {
+            ++crossed;
+            if constexpr (kPerspective) perspectiveSegment(segment, length_scale);
+            if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
+              going = false;
+              ++stats.terminated_rays;
+              break;
+            }
+          }
+          stats.steps += walker.steps();
+          stats.lost_rays += walker.lost();
+          walk_end = std::max(walk_end, walker.depth());
+          recast_pixel = recast_pixel || walker.lost() || walker.backward();
+          if (frame.cut_faces) {
+            // The ray came in from, or goes on into, a cell this volume does not hold.
+            if (frame.cut_faces[hit.cell * 4 + hit.face]) tally.cut_crossings.push_back({hit.cell, hit.face});
+            const CellFace out = walker.exitFace();
+            if (going && !walker.lost() && out.cell != kNoCell && frame.cut_faces[out.cell * 4 + out.face])
+              tally.cut_crossings.push_back(out);
           }
         }
-        stats.steps += walker.steps();
-        stats.lost_rays += walker.lost();
-        walk_end = std::max(walk_end, walker.depth());
-        recast_pixel = recast_pixel || walker.lost() || walker.backward();
-        if (frame.cut_faces) {
-          // The ray came in from, or goes on into, a cell this volume does not hold.
-          if (frame.cut_faces[hit.cell * 4 + hit.face]) tally.cut_crossings.push_back({hit.cell, hit.face});
-          const CellFace out = walker.exitFace();
-          if (going && !walker.lost() && out.cell != kNoCell && frame.cut_faces[out.cell * 4 + out.face])
-            tally.cut_crossings.push_back(out);
-        }
-      }
-      if (recast_pixel) {  // the whole ray again, cell by cell (recast.h)
-        const RecastGrid& recast = frame.recast.get();
-        recast.segments(q, x, y, recast_segments);
-        if (frame.cut_faces) recast.cutCrossings(q, x, y, frame.cut_faces, tally.cut_crossings);
-        colour = RayColor{};
-        crossed = 0;
-        walks = 1;
-        ++stats.recast_rays;
-        if (!going) --stats.terminated_rays;
-        for (Segment segment : recast_segments) {
-          ++crossed;
-          if constexpr (kPerspective) perspectiveSegment(segment, length_scale);
-          ExactCarry carry;  // segments may overlap: none continues another
-          if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
-            ++stats.terminated_rays;
-            break;
+        if (recast_pixel) {  // the whole ray again, cell by cell (recast.h)
+          const RecastGrid& recast = frame.recast.get();
+          recast.segments(q, x, y, recast_segments);
+          if (frame.cut_faces) recast.cutCrossings(q, x, y, frame.cut_faces, tally.cut_crossings);
+          colour = RayColor{};
+          crossed = 0;
+          walks = 1;
+          ++stats.recast_rays;
+          if (!going) --stats.terminated_rays;
+          for (Segment segment : recast_segments) {
+            ++crossed;
+            if constexpr (kPerspective) perspectiveSegment(segment, length_scale);
+            ExactCarry carry;  // segments may overlap: none continues another
+            if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
+              ++stats.terminated_rays;
+              break;
+            }
           }
         }
+        finishPixel(frame, pixel, colour, crossed, walks, result, stats);
       }
-      finishPixel(frame, pixel, colour, crossed, walks, result, stats);
     }
   }
 }
