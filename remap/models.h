@@ -73,6 +73,10 @@ struct ModelOptions {
   // tries instead of 4 gave TVoC 14.32 / 14.32 MB (Combustion) and 9.21-9.24 / 9.40 MB (Blunt Fin),
   // and the start costs 40% less (hp2 as a model of its own keeps initial_tries).
   int start_initial_tries = 2;
+  // runHp1Warm: also start from the holders' vote, every screen cell to the rank holding the most
+  // bytes of the clusters that cover it. Off: it never won (K = 24, Combustion chamber, 6 frames,
+  // replicas kept, aligned grid: hp1 16.466 MB with it, 16.459 without; `remap_simulate hstart=1`).
+  bool holder_start = false;
   // Threads of the partitioner's recursive bisection (hgp::Options::threads; the same partition
   // for any number). pvr --simulate uses the machine's cores, each MPI rank one.
   int threads = 1;
