@@ -3,7 +3,8 @@
 # SPDX-License-Identifier: Apache-2.0
 #
 # Render benchmark for the issue's targets (python3 standard library only): runs `pvr --json`
-# several times per setting on Blunt Fin and Combustion chamber at 800x800 and 1200x1200, one core,
+# several times per setting on Blunt Fin and Combustion chamber at 800x800 and 1200x1200, one core
+# (or --threads 2: both cores, against VTK's and ParaView's two-thread / two-process figures),
 # and prints per setting the median render time, samples (sum of I_xy) and steps per second, and
 # the ratio to the reference times of datasets/REFERENCE.md, which is parsed at run time. Views
 # follow that file: VTK's time is the median over three views (along +z, along +y, an oblique one,
@@ -16,7 +17,7 @@
 # slow changes over the day): --cores 0,1 pins every run to each core in turn (taskset) and reports
 # each core as its own row, so a figure says which core it was measured on.
 #
-#   bench/render_bench.py [--pvr BUILD/apps/pvr ...] [--cores 0,1] [--runs 5] [--sizes 800x800,1200x1200]
+#   bench/render_bench.py [--pvr BUILD/apps/pvr ...] [--cores 0,1] [--runs 5] [--sizes 800x800,1200x1200] [--threads 1|2]
 #                         [--integrators midpoint,exact] [--datasets bluntfin,comb] [--views "0,0;0,90;30,30"] [--csv FILE]
 import argparse
 import csv
@@ -38,30 +39,35 @@ DATASETS = {  # key: (REFERENCE.md name, grid file, Q file)
 }
 
 
-def parse_reference(path):
-    """Returns ({(dataset, 'WxH'): vtk 1-thread seconds}, {dataset: ParaView projected tetra seconds})."""
+def parse_reference(path, threads=1):
+    """Returns ({(dataset, 'WxH'): vtk seconds}, {dataset: ParaView projected tetra seconds}): with one
+    thread VTK's 1-thread column and ParaView's default (one process), with two VTK's 2-thread column
+    and ParaView's 2 MPI processes; nothing for other counts."""
     vtk, paraview = {}, {}
+    vtk_column = {1: "1 thread [s]", 2: "2 threads [s]"}.get(threads)
     for row in table_rows(path):
         name = row.get("data set")
         if name is None:
             continue
-        if "image" in row and "1 thread [s]" in row:
+        if "image" in row and vtk_column in row:
             size = row["image"].replace("×", "x").replace(" ", "")
-            vtk[(name, size)] = float(row["1 thread [s]"])
+            vtk[(name, size)] = float(row[vtk_column])
         for key, value in row.items():
-            if key.startswith("projected tetra (paraview"):
+            two = "2 mpi processes" in key
+            if key.startswith("projected tetra") and (threads == 1 and key.startswith("projected tetra (paraview") or
+                                                      threads == 2 and two):
                 paraview[name] = float(value)
     return vtk, paraview
 
 
-def run_once(pvr, core, shared, dataset, size, integrator, views):
+def run_once(pvr, core, shared, dataset, size, integrator, views, threads=1):
     """One process (pinned to `core` unless None): a warm-up frame at the first view, then one frame per
     view; {view: frame record}."""
     _, xyz, q = DATASETS[dataset]
     d = os.path.join(shared, "datasets", "plot3d")
     pin = ["taskset", "-c", str(core)] if core is not None else []
     cmd = pin + [pvr, "--mesh", os.path.join(d, xyz), "--q", os.path.join(d, q), "--size", size,
-           "--integrator", integrator, "--view", ";".join([views[0]] + views), "--json", "--threads", "1"]
+           "--integrator", integrator, "--view", ";".join([views[0]] + views), "--json", "--threads", str(threads)]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     frames = [json.loads(line) for line in out.strip().splitlines() if line.startswith("{")]
     return dict(zip(views, frames[1:]))
@@ -80,12 +86,15 @@ def main():
                     help="views as REFERENCE.md measures VTK (along +z, along +y, an oblique one); the first is "
                          "ParaView's view (its ratio uses that view alone), the VTK ratio the median over all")
     ap.add_argument("--csv", help="also write the table as CSV")
+    ap.add_argument("--threads", type=int, default=1,
+                    help="pvr --threads (default 1, against VTK with 1 thread and ParaView with 1 process; with 2, "
+                         "against VTK with 2 threads and ParaView with 2 MPI processes)")
     args = ap.parse_args()
     binaries = args.pvr or [os.path.join(ROOT, "build", "apps", "pvr")]
     cores = [int(c) for c in args.cores.split(",")] if args.cores else [None]
     pvrs = [(b, c) for b in binaries for c in cores]  # one configuration per binary and core
     views = [v for v in args.views.split(";") if v]
-    vtk, paraview = parse_reference(os.path.join(args.shared, "datasets", "REFERENCE.md"))
+    vtk, paraview = parse_reference(os.path.join(args.shared, "datasets", "REFERENCE.md"), args.threads)
 
     rows = []
     for dataset in args.datasets.split(","):
@@ -95,7 +104,7 @@ def main():
                 runs = {p: [] for p in pvrs}
                 for _ in range(args.runs):
                     for p in pvrs:  # interleaved: every binary sees the same load
-                        runs[p].append(run_once(p[0], p[1], args.shared, dataset, size, integrator, views))
+                        runs[p].append(run_once(p[0], p[1], args.shared, dataset, size, integrator, views, args.threads))
                 for p in pvrs:
                     # per view the median over runs, then (as REFERENCE.md) the median over the views
                     per_view = {v: statistics.median(r[v]["time_s"] for r in runs[p]) for v in views}
