@@ -123,6 +123,27 @@ TEST_CASE("A binary legacy file read in parts gives the mesh the whole-file read
     for (const int k : {1, 2, 3, 7}) checkAgainstWhole(file, "", k);
     std::filesystem::remove(file);
   }
+  // A classic list of other cells than tets is read whole: its records are found only by reading
+  // them all. (One hexahedron, "8 0 1 2 3 4 5 6 7".)
+  {
+    std::string out = "# vtk DataFile Version 3.0\nhex\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 float\n";
+    for (int c = 0; c < 8; ++c) {
+      putBig(out, static_cast<float>(c & 1));
+      putBig(out, static_cast<float>((c >> 1) & 1));
+      putBig(out, static_cast<float>((c >> 2) & 1));
+    }
+    out += "\nCELLS 1 9\n";
+    putBig<std::int32_t>(out, 8);
+    for (int n : {0, 1, 3, 2, 4, 5, 7, 6}) putBig<std::int32_t>(out, n);
+    out += "\nCELL_TYPES 1\n";
+    putBig<std::int32_t>(out, 12);
+    out += "\n";
+    const auto hex = std::filesystem::temp_directory_path() / "pvr_parts_hex_v3.vtk";
+    std::ofstream(hex, std::ios::binary) << out;
+    CHECK(readVtkLegacy(hex).numCells() == 6);
+    CHECK_FALSE(VtkLegacyParts::open(hex).has_value());
+    std::filesystem::remove(hex);
+  }
   // ASCII files are read whole.
   const auto dir = std::filesystem::path(PVR_TEST_DATA_DIR) / "mesh";
   CHECK_FALSE(VtkLegacyParts::open(dir / "two_tets_v3_ascii.vtk").has_value());
