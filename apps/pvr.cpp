@@ -15,19 +15,18 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
-#include <thread>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "apps/cli.h"
@@ -48,11 +47,6 @@
 
 namespace {
 
-bool isLegacyVtk(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".vtk";
-}
 
 cli::Parser makeParser() {
   cli::Parser parser(
@@ -312,7 +306,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   }
   // A binary legacy VTK file too (rank 0 finds its sections first, so that a bad file gives one
   // message); ASCII files and other formats rank 0 reads whole.
-  if (parallel && s.mesh && s.mesh->q_path.empty() && isLegacyVtk(s.mesh->path)) {
+  if (parallel && s.mesh && s.mesh->q_path.empty() && pvr::meshExtension(s.mesh->path) == ".vtk") {
     std::optional<pvr::VtkLegacyParts> parts;
     int in_parts = 0;
     if (session.isRoot()) {

@@ -6,7 +6,7 @@
 // sortDepthOrder, exact integrator, one view. Slow (every cell per pixel): keep the image small.
 //
 //   g++ -std=c++20 -O2 -march=x86-64-v3 -I. bench/recast_vs_bruteforce.cpp build/renderer/librenderer.a -lz \
-//       -o build/recast_vs_bruteforce
+//       -pthread -o build/recast_vs_bruteforce
 //   build/recast_vs_bruteforce ../shared/datasets/unstructured/can.vtu 200 30,20
 #include <algorithm>
 #include <cmath>

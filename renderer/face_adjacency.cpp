@@ -158,20 +158,9 @@ MeshReport buildFaceAdjacency(TetMesh& mesh) {
         neighbors[d][g] = c;
         neighbor_faces[d][g] = static_cast<FaceId>(f);
         ++report.interior_faces;
-        // The opposite nodes must lie on different sides of the shared triangle.
-        const NodeId p = cells[c][f];
-        const NodeId q = cells[d][g];
-        if (p == q) {
-          ++report.duplicate_cells;  // counted per shared face, divided by 4 below
-        } else if (!flat[c] && !flat[d]) {
-          const auto t = mesh.faceNodes(c, f);
-          const Vec3& a = mesh.position(t[0]);
-          const Vec3& b = mesh.position(t[1]);
-          const Vec3& e = mesh.position(t[2]);
-          const double side_p = orient3d(a, b, e, mesh.position(p));
-          const double side_q = orient3d(a, b, e, mesh.position(q));
-          if ((side_p < 0.0) == (side_q < 0.0)) ++report.overlapping_faces;
-        }
+        // (Cells on the same side of the shared triangle are the mesh's fold faces, which
+        // setAdjacency finds below.)
+        if (cells[c][f] == cells[d][g]) ++report.duplicate_cells;  // counted per shared face, divided by 4 below
       } else if (stop - run > 2) {
         ++report.non_manifold_faces;
       }
@@ -184,6 +173,7 @@ MeshReport buildFaceAdjacency(TetMesh& mesh) {
   std::vector<CellFace> boundary = collectBoundary(neighbors);
   report.boundary_faces = static_cast<std::int64_t>(boundary.size());
   mesh.setAdjacency(std::move(neighbors), std::move(neighbor_faces), std::move(boundary));
+  report.overlapping_faces = static_cast<std::int64_t>(mesh.foldFaces().size());
   checkBoundarySurface(mesh, report);
 #ifdef PVR_HEAVY_ASSERTIONS
   if (const std::string problem = checkFaceAdjacency(mesh); !problem.empty()) {

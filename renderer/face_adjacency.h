@@ -38,7 +38,7 @@ struct MeshReport {
   std::int64_t boundary_faces = 0;       // includes the copies of non-manifold faces
   std::int64_t non_manifold_faces = 0;   // face keys shared by three or more cells
   std::int64_t duplicate_cells = 0;      // cells with the same four nodes as another cell
-  std::int64_t overlapping_faces = 0;    // interior faces with both cells on the same side
+  std::int64_t overlapping_faces = 0;    // interior faces with both cells on the same side (TetMesh::foldFaces)
   std::int64_t unpaired_boundary_edges = 0;  // boundary edges in 1 or 3+ boundary faces
   std::int64_t folded_boundary_edges = 0;    // boundary edges whose two faces fold back (< ~8 degrees)
 

@@ -13,10 +13,15 @@
 
 namespace pvr {
 
+std::string meshExtension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
 TetMesh readMesh(const MeshSource& source, MeshReport* report) {
   if (!source.q_path.empty()) return readPlot3d(source.path, source.q_path, source.scalar, report);
-  std::string ext = source.path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = meshExtension(source.path);
   if (ext == ".vtk") return readVtkLegacy(source.path, source.scalar, report);
   if (ext == ".vtu") return readVtu(source.path, source.scalar, report);
   if (ext == ".bin" || ext == ".xyz" || ext == ".x" || ext == ".g" || ext == ".grd") {

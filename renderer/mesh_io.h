@@ -24,6 +24,9 @@ struct MeshSource {
 
 TetMesh readMesh(const MeshSource& source, MeshReport* report = nullptr);
 
+// The path's extension in lower case (".vtk", ".vtu", ...), by which readMesh picks the reader.
+std::string meshExtension(const std::filesystem::path& path);
+
 // Throws MeshError naming the file and the first problem when the report shows a mesh that is
 // not a conforming tetrahedralisation (see MeshReport::conforming); for callers that want to fail.
 void requireConforming(const MeshSource& source, const MeshReport& report);

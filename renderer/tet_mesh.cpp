@@ -109,16 +109,16 @@ void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::ve
         const auto face = faceNodes(static_cast<CellId>(c), f);
         const Vec3 &a = _positions[face[0]], &b = _positions[face[1]], &e = _positions[face[2]];
         const int own = planeSide(a, b, e, _positions[_cells[c][f]]);
-        if (own != 0 && own == planeSide(a, b, e, _positions[_cells[d][_neighbor_faces[c][f]]])) {
+        if (own != 0 && own == planeSide(a, b, e, _positions[_cells[d][_neighbor_faces[c][f]]]))
           _fold_faces.push_back({static_cast<CellId>(c), static_cast<FaceId>(f)});
-          _fold_faces.push_back({d, _neighbor_faces[c][f]});
-        }
       }
     }
   }
-  for (const CellFace& face : _fold_faces) _walk_cells[face.cell].links[face.face] = WalkCell::kNoLink;
-  std::sort(_fold_faces.begin(), _fold_faces.end(),
-            [](const CellFace& x, const CellFace& y) { return x.cell != y.cell ? x.cell < y.cell : x.face < y.face; });
+  // The walk stops at a fold face, from either side.
+  for (const CellFace& face : _fold_faces) {
+    _walk_cells[face.cell].links[face.face] = WalkCell::kNoLink;
+    _walk_cells[_neighbors[face.cell][face.face]].links[_neighbor_faces[face.cell][face.face]] = WalkCell::kNoLink;
+  }
 }
 
 SubMesh extractSubMesh(const TetMesh& mesh, std::span<const CellId> cells) {

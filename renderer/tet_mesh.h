@@ -119,7 +119,7 @@ class TetMesh {
   // Nodes and packed neighbour links per cell, built with the adjacency: the same for every view,
   // so a frame does not copy it. A fold face has no link here (see foldFaces).
   std::span<const WalkCell> walkCells() const { return _walk_cells; }
-  // Interior faces whose two cells lie on the same side of them (both listings, sorted): the
+  // Interior faces whose two cells lie on the same side of them (each once, by its lower cell): the
   // mesh folds over itself there, as where a node was pushed through the cells in front of it
   // (warped or crushed hexahedra). Empty for a mesh that does not fold. The walk stops at them,
   // and the renderer recasts every ray that crosses one (recast.h).

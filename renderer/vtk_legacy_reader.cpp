@@ -307,21 +307,10 @@ void classicCells(Parser& in, const std::vector<std::int64_t>& list, std::int64_
 }
 
 
-// What locate mode finds (VtkLegacyParts::open).
-struct Located {
-  bool readable_in_parts = false;
-  VtkBlock classic_list;  // before version 5: the CELLS list of "n id0 .. id(n-1)" records
-  std::int64_t classic_cells = -1;
-  VtkBlock points, offsets, connectivity, types, scalar;
-  int scalar_components = 1, scalar_component = -1;
-  std::string scalar_name;
-  int points_line = 0, cells_line = 0, types_line = 0;
-};
-
 // The whole reader over the file's bytes; with `located`, the sections of a binary file are only
 // found (their data is not decoded) and the mesh returned is empty.
 TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, std::string_view scalar,
-                    MeshReport* report_out, Located* located) {
+                    MeshReport* report_out, VtkLegacyLayout* located) {
   Parser in(file, bytes);
 
   // ---- fixed header: version line, title, ASCII|BINARY, DATASET ----
@@ -583,48 +572,36 @@ std::optional<VtkLegacyParts> VtkLegacyParts::open(const std::filesystem::path& 
     map = std::shared_ptr<const void>(p, [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
     data = std::string_view(static_cast<const char*>(p), size);
   }
-  Located located;
-  parseLegacy(file, data, scalar, nullptr, &located);
-  if (!located.readable_in_parts) return std::nullopt;
   VtkLegacyParts parts;
+  VtkLegacyLayout& layout = parts._layout;
+  parseLegacy(file, data, scalar, nullptr, &layout);
+  if (!layout.readable_in_parts) return std::nullopt;
   parts._file = file;
   parts._map = std::move(map);
   parts._data = data;
-  parts._points = located.points;
-  parts._offsets = located.offsets;
-  parts._connectivity = located.connectivity;
-  parts._types = located.types;
-  parts._scalar = located.scalar;
-  parts._scalar_components = located.scalar_components;
-  parts._scalar_component = located.scalar_component;
-  parts._scalar_name = located.scalar_name;
-  parts._points_line = located.points_line;
-  parts._cells_line = located.cells_line;
-  parts._types_line = located.types_line;
-  if (located.classic_cells >= 0) {
+  if (layout.classic_cells >= 0) {
     // A classic list is read in parts only when every record is a tet ("4 a b c d"): record c is
     // then at 5c, which each part checks as it reads.
-    if (located.classic_cells != parts._types.count || located.classic_list.count != 5 * located.classic_cells) return std::nullopt;
-    for (std::int64_t c = 0; c < parts._types.count; ++c)
-      if (intAt(data, parts._types, c) != 10) return std::nullopt;
-    parts._classic_list = located.classic_list;
+    if (layout.classic_cells != layout.types.count || layout.classic_list.count != 5 * layout.classic_cells) return std::nullopt;
+    for (std::int64_t c = 0; c < layout.types.count; ++c)
+      if (intAt(data, layout.types, c) != 10) return std::nullopt;
     return parts;
   }
-  if (parts._offsets.count != parts._types.count + 1)
-    throw MeshError(file, parts._types_line, "CELL_TYPES",
-                    std::to_string(parts._types.count) + " cell types for " + std::to_string(parts._offsets.count - 1) + " cells");
+  if (layout.offsets.count != layout.types.count + 1)
+    throw MeshError(file, layout.types_line, "CELL_TYPES",
+                    std::to_string(layout.types.count) + " cell types for " + std::to_string(layout.offsets.count - 1) + " cells");
   return parts;
 }
 
 VtkLegacyParts::Cells VtkLegacyParts::readCells(std::int64_t begin, std::int64_t end) const {
   if (begin < 0 || end < begin || end > numFileCells()) throw std::invalid_argument("VtkLegacyParts::readCells: bad cell range");
-  const std::int64_t points = numPoints(), size = _classic_list.type >= 0 ? _classic_list.count : _connectivity.count;
+  const std::int64_t points = numPoints(), size = _layout.classic_list.type >= 0 ? _layout.classic_list.count : _layout.connectivity.count;
   io::SourceLocation where;
   where.file = _file;
-  where.points_line = _points_line;
-  where.cells_line = _cells_line;
-  where.types_line = _types_line;
-  auto cellsError = [&](const std::string& what) { return MeshError(_file, _cells_line, "CELLS", what); };
+  where.points_line = _layout.points_line;
+  where.cells_line = _layout.cells_line;
+  where.types_line = _layout.types_line;
+  auto cellsError = [&](const std::string& what) { return MeshError(_file, _layout.cells_line, "CELLS", what); };
   // Step 1: the cells' node lists, checked as assembleVtkMesh checks them.
   struct Cell {
     int type;
@@ -633,10 +610,10 @@ VtkLegacyParts::Cells VtkLegacyParts::readCells(std::int64_t begin, std::int64_t
   };
   std::vector<Cell> cells;
   std::vector<NodeId> ids;
-  const bool classic = _classic_list.type >= 0;
+  const bool classic = _layout.classic_list.type >= 0;
   // Where cell c's nodes start in the connectivity (classic: after the count of its record).
-  auto offset = [&](std::int64_t c) { return classic ? 5 * c + 1 : intAt(_data, _offsets, c); };
-  const VtkBlock& connectivity = classic ? _classic_list : _connectivity;
+  auto offset = [&](std::int64_t c) { return classic ? 5 * c + 1 : intAt(_data, _layout.offsets, c); };
+  const VtkBlock& connectivity = classic ? _layout.classic_list : _layout.connectivity;
   if (!classic && begin == 0 && offset(0) != 0)
     throw cellsError("offsets run from " + std::to_string(offset(0)) + ", expected 0");
   if (!classic && end == numFileCells() && offset(end) != size)
@@ -649,7 +626,7 @@ VtkLegacyParts::Cells VtkLegacyParts::readCells(std::int64_t begin, std::int64_t
     if (to < from) throw cellsError("offsets decrease at cell " + std::to_string(c));
     if (from < 0 || to > size) throw cellsError("cell " + std::to_string(c) + " reaches past the connectivity");
     int linear_type = 0;
-    const std::int64_t type = intAt(_data, _types, c);
+    const std::int64_t type = intAt(_data, _layout.types, c);
     const int corners = io::checkVtkCell(where, c, type, to - from, linear_type);
     if (corners == 0) continue;  // no volume
     cells.push_back({linear_type, static_cast<std::int64_t>(ids.size()), corners});
@@ -668,22 +645,10 @@ VtkLegacyParts::Cells VtkLegacyParts::readCells(std::int64_t begin, std::int64_t
   std::sort(out.global_nodes.begin(), out.global_nodes.end());
   out.global_nodes.erase(std::unique(out.global_nodes.begin(), out.global_nodes.end()), out.global_nodes.end());
   std::vector<Vec3> positions(out.global_nodes.size());
-  std::vector<double> values(out.global_nodes.size(), 0.0);
-  std::vector<double> tuple(static_cast<size_t>(_scalar_components));
+  std::vector<double> values(out.global_nodes.size());
   for (size_t i = 0; i < out.global_nodes.size(); ++i) {
-    const NodeId p = out.global_nodes[i];
-    positions[i] = {realAt(_data, _points, 3 * p), realAt(_data, _points, 3 * p + 1), realAt(_data, _points, 3 * p + 2)};
-    if (!isFinite(positions[i])) {
-      std::ostringstream s;
-      s << "point " << p << " is (" << positions[i].x << ", " << positions[i].y << ", " << positions[i].z << "), not finite";
-      throw MeshError(_file, _points_line, "POINTS", s.str());
-    }
-    if (_scalar.type >= 0) {
-      for (int k = 0; k < _scalar_components; ++k) tuple[k] = realAt(_data, _scalar, static_cast<std::int64_t>(p) * _scalar_components + k);
-      values[i] = io::extractScalar(tuple, _scalar_components, _scalar_component, 1)[0];
-      if (!std::isfinite(values[i]))
-        throw MeshError(_file, 0, "point data", "scalar '" + _scalar_name + "' is not finite at point " + std::to_string(p));
-    }
+    positions[i] = pointAt(out.global_nodes[i]);
+    values[i] = valueAt(out.global_nodes[i]);
   }
   for (NodeId& id : ids)
     id = static_cast<NodeId>(std::lower_bound(out.global_nodes.begin(), out.global_nodes.end(), id) - out.global_nodes.begin());
@@ -691,35 +656,42 @@ VtkLegacyParts::Cells VtkLegacyParts::readCells(std::int64_t begin, std::int64_t
   std::vector<std::array<NodeId, 4>> tets;
   for (const Cell& c : cells)
     splitVtkCell(c.type, std::span<const NodeId>(ids.data() + c.first, static_cast<size_t>(c.corners)), positions, tets);
-  out.mesh = TetMesh(std::move(positions), std::move(tets), std::move(values), _scalar_name);
+  out.mesh = TetMesh(std::move(positions), std::move(tets), std::move(values), _layout.scalar_name);
   return out;
 }
 
 VtkLegacyParts::Points VtkLegacyParts::readPoints(std::int64_t begin, std::int64_t end) const {
   if (begin < 0 || end < begin || end > numPoints()) throw std::invalid_argument("VtkLegacyParts::readPoints: bad point range");
   Points out;
-  bool first = true;
-  std::vector<double> tuple(static_cast<size_t>(_scalar_components));
   for (std::int64_t p = begin; p < end; ++p) {
-    const Vec3 x{realAt(_data, _points, 3 * p), realAt(_data, _points, 3 * p + 1), realAt(_data, _points, 3 * p + 2)};
-    if (!isFinite(x)) {
-      std::ostringstream s;
-      s << "point " << p << " is (" << x.x << ", " << x.y << ", " << x.z << "), not finite";
-      throw MeshError(_file, _points_line, "POINTS", s.str());
-    }
-    out.bounds.extend(x);
-    double v = 0.0;
-    if (_scalar.type >= 0) {
-      for (int k = 0; k < _scalar_components; ++k) tuple[k] = realAt(_data, _scalar, p * _scalar_components + k);
-      v = io::extractScalar(tuple, _scalar_components, _scalar_component, 1)[0];
-      if (!std::isfinite(v))
-        throw MeshError(_file, 0, "point data", "scalar '" + _scalar_name + "' is not finite at point " + std::to_string(p));
-    }
-    out.range.min = first ? v : std::min(out.range.min, v);
-    out.range.max = first ? v : std::max(out.range.max, v);
-    first = false;
+    out.bounds.extend(pointAt(p));
+    const double v = valueAt(p);
+    out.range.min = p == begin ? v : std::min(out.range.min, v);
+    out.range.max = p == begin ? v : std::max(out.range.max, v);
   }
   return out;
+}
+
+Vec3 VtkLegacyParts::pointAt(std::int64_t p) const {
+  const Vec3 x{realAt(_data, _layout.points, 3 * p), realAt(_data, _layout.points, 3 * p + 1),
+               realAt(_data, _layout.points, 3 * p + 2)};
+  if (!isFinite(x)) {
+    std::ostringstream s;
+    s << "point " << p << " is (" << x.x << ", " << x.y << ", " << x.z << "), not finite";
+    throw MeshError(_file, _layout.points_line, "POINTS", s.str());
+  }
+  return x;
+}
+
+double VtkLegacyParts::valueAt(std::int64_t p) const {
+  if (_layout.scalar.type < 0) return 0.0;  // no point data: zero, as the whole-file reader has it
+  const int components = _layout.scalar_components;
+  std::vector<double> tuple(static_cast<size_t>(components));
+  for (int k = 0; k < components; ++k) tuple[k] = realAt(_data, _layout.scalar, p * components + k);
+  const double v = io::extractScalar(tuple, components, _layout.scalar_component, 1)[0];
+  if (!std::isfinite(v))
+    throw MeshError(_file, 0, "point data", "scalar '" + _layout.scalar_name + "' is not finite at point " + std::to_string(p));
+  return v;
 }
 
 }  // namespace pvr

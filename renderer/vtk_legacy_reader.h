@@ -36,6 +36,18 @@ struct VtkBlock {
 // Throws MeshError on any bad input. `report` (optional) receives counts and diagnostics.
 TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar = {}, MeshReport* report = nullptr);
 
+// What the reader's locate mode finds in a binary file: where each array lies, the scalar it would
+// pick, the keyword lines for errors. (VtkLegacyParts's state; the reader fills it.)
+struct VtkLegacyLayout {
+  bool readable_in_parts = false;
+  VtkBlock classic_list;  // before version 5: the CELLS list of "n id0 .. id(n-1)" records
+  std::int64_t classic_cells = -1;
+  VtkBlock points, offsets, connectivity, types, scalar;
+  int scalar_components = 1, scalar_component = -1;  // scalar_component: as io::ScalarPick::component
+  std::string scalar_name;
+  int points_line = 0, cells_line = 0, types_line = 0;
+};
+
 // A BINARY legacy file (OFFSETS / CONNECTIVITY arrays, or a classic CELLS list of tets) with its sections
 // found and its data not yet read, so that each MPI rank can read only its own part: the cells
 // [begin, end) of the file and the points they use (readCells), or a range of points for the
@@ -50,9 +62,9 @@ class VtkLegacyParts {
   // MeshError for what readVtkLegacy would reject in the file's structure.
   static std::optional<VtkLegacyParts> open(const std::filesystem::path& file, std::string_view scalar = {});
 
-  std::int64_t numFileCells() const { return _types.count; }
-  std::int64_t numPoints() const { return _points.count / 3; }
-  const std::string& scalarName() const { return _scalar_name; }
+  std::int64_t numFileCells() const { return _layout.types.count; }
+  std::int64_t numPoints() const { return _layout.points.count / 3; }
+  const std::string& scalarName() const { return _layout.scalar_name; }
   const std::filesystem::path& file() const { return _file; }
 
   struct Cells {
@@ -71,13 +83,14 @@ class VtkLegacyParts {
   Points readPoints(std::int64_t begin, std::int64_t end) const;
 
  private:
+  // Point p and its scalar, MeshError when not finite (the whole-file reader's messages).
+  Vec3 pointAt(std::int64_t p) const;
+  double valueAt(std::int64_t p) const;
+
   std::filesystem::path _file;
   std::shared_ptr<const void> _map;  // the mapped file
   std::string_view _data;
-  VtkBlock _points, _offsets, _connectivity, _types, _scalar, _classic_list;
-  int _scalar_components = 1, _scalar_component = -1;
-  std::string _scalar_name;
-  int _points_line = 0, _cells_line = 0, _types_line = 0;
+  VtkLegacyLayout _layout;
 };
 
 }  // namespace pvr

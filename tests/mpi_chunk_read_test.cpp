@@ -18,9 +18,10 @@
 #include "parallel/remap_pipeline.h"
 #include "renderer/mesh_io.h"
 #include "renderer/plot3d_reader.h"
-#include "renderer/vtk_legacy_reader.h"
 #include "renderer/render.h"
 #include "renderer/traversal.h"
+#include "renderer/vtk_legacy_reader.h"
+#include "mpi_test_util.h"
 #include "renderer_test_util.h"
 
 namespace {
@@ -82,11 +83,6 @@ class SharedPair {
   std::optional<pvr::test::TempDir> _dir;
 };
 
-bool sameBits(const pvr::Image& a, const pvr::Image& b) {
-  return a.data().size() == b.data().size() &&
-         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
-}
-
 // The chunk a rank reads equals the one scatterChunks gives, node for node and cell for cell.
 void checkSameChunk(const par::LocalChunk& read, const par::LocalChunk& sent) {
   CHECK(read.first_cell == sent.first_cell);
@@ -146,10 +142,8 @@ TEST_CASE("The pipeline over PLOT3D chunks read by every rank renders the sequen
     pvr::RenderOptions sequential;
     sequential.inverted = inverted;
     const pvr::RenderResult expected = pvr::render(whole, camera, tf, sequential, pvr::PixelSet::fullFrame(64, 48));
-    CHECK(sameBits(frame.image, expected.image));
-    CHECK(frame.missing_cells == 0);
+    pvr::test::checkMatchesSequential(frame, expected.image);
     CHECK(expected.stats.lost_rays == 0);
-    CHECK(frame.totals.lost_rays == 0);
   }
 }
 
@@ -212,9 +206,7 @@ TEST_CASE("The pipeline over parts of a VTK file of hexes and wedges renders the
     if (worldRank() != 0) continue;
     const pvr::Camera camera = pvr::Camera::fitted(whole.bounds(), 64, 48, view);
     const pvr::RenderResult expected = pvr::render(whole, camera, tf, pvr::RenderOptions{}, pvr::PixelSet::fullFrame(64, 48));
-    CHECK(sameBits(frame.image, expected.image));
-    CHECK(frame.missing_cells == 0);
-    CHECK(frame.migrated_bytes == frame.tvoc_bytes);
+    pvr::test::checkMatchesSequential(frame, expected.image);
     CHECK(expected.stats.rays > 300);  // of 3,072 pixels the mesh covers 410-600
   }
 }

@@ -23,6 +23,7 @@
 #include "renderer/render.h"
 #include "renderer/traversal.h"
 #include "renderer/visibility.h"
+#include "mpi_test_util.h"
 
 namespace {
 
@@ -30,11 +31,6 @@ int worldRank() {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   return rank;
-}
-
-bool sameBits(const pvr::Image& a, const pvr::Image& b) {
-  return a.data().size() == b.data().size() &&
-         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
 }
 
 pvr::Image sequentialImage(const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,
@@ -102,7 +98,7 @@ TEST_CASE("Clusters packed, sent as bytes and glued back render the sequential i
   ro.inverted = std::span<const std::uint8_t>(volume.inverted);
   ro.cut_faces = volume.cut_faces;
   const pvr::RenderResult glued = pvr::render(volume.mesh, camera, tf, ro, pvr::PixelSet::fullFrame(width, height));
-  CHECK(sameBits(glued.image, sequentialImage(mesh, view, width, height, tf)));
+  CHECK(pvr::test::sameBits(glued.image, sequentialImage(mesh, view, width, height, tf)));
   CHECK(glued.cut_crossings.empty());
 
   // Without the clusters of chunk 1, rays that cross them report the cells they lacked.
@@ -182,10 +178,7 @@ TEST_CASE("Every model and distribution renders each frame bit for bit, migratin
       CAPTURE(f);
       const par::PipelineFrame frame = pipeline.frame(views[f], width, height, tf, pvr::RenderOptions{});
       if (worldRank() != 0) continue;
-      CHECK(sameBits(frame.image, expected[f]));
-      CHECK(frame.missing_cells == 0);
-      CHECK(frame.migrated_bytes == frame.tvoc_bytes);
-      CHECK(frame.totals.lost_rays == 0);
+      pvr::test::checkMatchesSequential(frame, expected[f]);
       CHECK(frame.remapped == (size > 1 && f < 2));
       if (f == 2) CHECK(frame.migrated_bytes == 0);
       if (c.adapt_speed && size > 1 && f == 1) CHECK(frame.speeds.size() == static_cast<size_t>(size));  // frame 0 measured them
@@ -297,10 +290,7 @@ TEST_CASE("Cells the transfer function makes transparent are neither migrated no
     for (size_t f = 0; f < views.size(); ++f) {
       const par::PipelineFrame frame = pipeline.frame(views[f], width, height, tf, pvr::RenderOptions{});
       if (worldRank() != 0) continue;
-      CHECK(sameBits(frame.image, expected[f]));
-      CHECK(frame.missing_cells == 0);
-      CHECK(frame.migrated_bytes == frame.tvoc_bytes);
-      CHECK(frame.totals.lost_rays == 0);
+      pvr::test::checkMatchesSequential(frame, expected[f]);
       for (std::int64_t cells : frame.rank_cells) held[drop] += cells;
     }
   }

@@ -115,6 +115,7 @@ TEST_CASE("The unstructured VTK example meshes load with the README's counts") {
     CHECK(l.report.boundary_faces == 1980);
     CHECK(l.report.conforming());
     CHECK(test::totalVolume(l.mesh) == doctest::Approx(27.795).epsilon(1e-4));
+    CHECK(l.mesh.foldFaces().empty());
   }
   SUBCASE("notch_stress_fixed.vtk: hexes and wedges, 5.1 layout") {
     const Loaded l = load({dir / "unstructured/notch_stress_fixed.vtk", "", "Nodal Stress-normed"});
@@ -139,7 +140,9 @@ TEST_CASE("The unstructured VTK example meshes load with the README's counts") {
     CHECK(l.report.unpaired_boundary_edges == 0);
     // The crushed can's warped hexes leave some tets inverted whatever split is chosen; the
     // report says so instead of hiding it.
-    MESSAGE("can.vtu: " << l.report.flipped_cells << " tets reoriented, " << l.report.overlapping_faces << " overlapping faces");
+    MESSAGE("can.vtu: " << l.report.flipped_cells << " tets reoriented, " << l.report.overlapping_faces << " overlapping faces, "
+                        << l.mesh.foldFaces().size() << " fold faces");
+    CHECK(!l.mesh.foldFaces().empty());  // it folds: the renderer recasts the rays through the folds
     const TetMesh displ = readMesh({dir / "unstructured/can.vtu", "", ""});
     CHECK(displ.scalarName() == "|DISPL|");
     CHECK(displ.valueRange().max == doctest::Approx(18.594444).epsilon(1e-6));
@@ -154,6 +157,7 @@ TEST_CASE("The unstructured VTK example meshes load with the README's counts") {
     CHECK(l.mesh.valueRange().min == doctest::Approx(0.000253383).epsilon(1e-5));
     CHECK(l.mesh.valueRange().max == doctest::Approx(1.22188).epsilon(1e-5));
     CHECK(test::totalVolume(l.mesh) == doctest::Approx(1.589094).epsilon(1e-6));
+    CHECK(l.mesh.foldFaces().empty());
   }
 }
 
@@ -170,6 +174,7 @@ TEST_CASE("On Blunt Fin and the Combustion chamber exact agrees with samples:64 
   for (const std::string name : {"bluntfin", "comb"}) {
     CAPTURE(name);
     TetMesh mesh = readMesh({dir / "plot3d" / (name + "xyz.bin"), dir / "plot3d" / (name + "q.bin"), ""});
+    CHECK(mesh.foldFaces().empty());  // collapsed and flat cells are not folds
     const Camera camera = Camera::fitted(mesh.bounds(), 160, 160, ViewAngles{30.0, 20.0, 1.0});
     const TransferFunction tf = TransferFunction::preset("default");
     auto renderWith = [&](const char* integrator) {

@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <functional>
 #include <string>
 #include <vector>
@@ -20,6 +19,7 @@
 #include "renderer/recast.h"
 #include "renderer/render.h"
 #include "renderer/traversal.h"
+#include "renderer_test_util.h"
 
 using namespace pvr;
 
@@ -200,7 +200,7 @@ TEST_CASE("Any number of rendering threads gives the same image and counters") {
         CAPTURE(threads);
         options.threads = threads;
         const RenderResult many = render(*mesh, camera, denseTf(), options, PixelSet::fullFrame(61, 47));
-        CHECK(std::memcmp(one.image.data().data(), many.image.data().data(), one.image.data().size() * sizeof(float)) == 0);
+        CHECK(test::sameBits(one.image, many.image));
         CHECK(one.intersections == many.intersections);
         CHECK(one.stats.samples == many.stats.samples);
         CHECK(one.stats.steps == many.stats.steps);

@@ -19,10 +19,17 @@
 #include <string>
 #include <unistd.h>
 
+#include "renderer/image.h"
 #include "renderer/mesh_error.h"
 #include "renderer/tet_mesh.h"
 
 namespace pvr::test {
+
+// Two images equal bit for bit (sizes too).
+inline bool sameBits(const Image& a, const Image& b) {
+  return a.data().size() == b.data().size() &&
+         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
+}
 
 inline std::filesystem::path testDataDir() { return std::filesystem::path(PVR_TEST_DATA_DIR) / "mesh"; }
 

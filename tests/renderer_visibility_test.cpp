@@ -12,6 +12,7 @@
 #include "renderer/render.h"
 #include "renderer/traversal.h"
 #include "renderer/visibility.h"
+#include "renderer_test_util.h"
 
 using namespace pvr;
 
@@ -20,10 +21,6 @@ namespace {
 // Transparent below t = 0.4, then a ramp.
 TransferFunction thresholded(double extinction) {
   return TransferFunction({{0.0, 0, 0, 1, 0.0}, {0.4, 0, 0, 1, 0.0}, {0.6, 0, 1, 0, 0.3 * extinction}, {1.0, 1, 0, 0, extinction}});
-}
-
-bool sameBits(const Image& a, const Image& b) {
-  return a.data().size() == b.data().size() && std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
 }
 
 }  // namespace
@@ -61,7 +58,7 @@ TEST_CASE("Rendering only the cells the transfer function can see gives the whol
       const RenderResult seen = render(part.mesh, camera, tf, options, PixelSet::fullFrame(96, 80));
       CHECK(seen.stats.lost_rays == 0);
       CHECK(seen.stats.steps < whole.stats.steps);
-      CHECK(sameBits(seen.image, whole.image));
+      CHECK(test::sameBits(seen.image, whole.image));
     }
   }
   // Nothing visible: nothing to walk, a black image.
