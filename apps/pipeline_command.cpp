@@ -55,6 +55,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.adapt_speed = args.has("adapt-speed");
   o.keep_replicas = flags.keep_replicas;
   o.align_grid = flags.align_grid;
+  if (args.has("no-sharing")) o.sharing = par::PipelineOptions::Sharing::kOff;
   // Rank 0 alone says so (it aborts the others, which wait), so the message comes once.
   const std::int64_t cells = chunks.plot3d ? chunks.plot3d->numCells()
                              : chunks.vtk  ? chunks.vtk->numFileCells()
@@ -124,6 +125,8 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
       j += ", \"rank_cells\": " + list(f.rank_cells) + ", \"rank_t_lr\": " + list(f.rank_t_lr);
       j += ", \"speeds\": " + list(f.speeds);
       j += ", \"lost_rays\": " + std::to_string(st.lost_rays) + ", \"recast_rays\": " + std::to_string(st.recast_rays);
+      j += ", \"shared_px\": " + std::to_string(f.shared_pixels) + ", \"helped_px\": " + std::to_string(f.helped_pixels) + ", \"redrawn_px\": " + std::to_string(f.redrawn_pixels);
+      j += ", \"t_share\": " + cli::jsonNumber(f.t_share);
       j += ", \"t_wlc\": " + cli::jsonNumber(f.t_wlc) + ", \"t_hf\": " + cli::jsonNumber(f.t_hf) +
            ", \"t_hp\": " + cli::jsonNumber(f.t_hp) + ", \"t_cm\": " + cli::jsonNumber(f.t_cm) +
            ", \"t_lr\": " + cli::jsonNumber(f.t_lr) + ", \"t_idle\": " + cli::jsonNumber(f.t_idle) +

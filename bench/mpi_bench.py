@@ -23,8 +23,9 @@
 # 1.5x), and after it the frame time at ParaView's own view (+z), each frame after a full remap.
 # Standard library only.
 #
-#   bench/mpi_bench.py [--ranks 1,2,2a] [--sizes 800,1200] [--runs 3] [--frames 6] [--simulate 8,16,24]
-# A rank count with an "a" (2a) runs the pipeline with --adapt-speed (load split by measured speed).
+#   bench/mpi_bench.py [--ranks 1,2,2s,2a] [--sizes 800,1200] [--runs 3] [--frames 6] [--simulate 8,16,24]
+# A rank count with an "a" (2a) runs the pipeline with --adapt-speed (load split by measured speed),
+# one with an "s" (2s) with --no-sharing (each rank draws its own region only, the thesis's system).
 import argparse
 import json
 import math
@@ -39,7 +40,7 @@ from markdown_tables import table_rows
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = {"Blunt Fin": "bluntfin", "Combustion chamber": "comb"}
-PHASES = ["t_wlc", "t_hf", "t_hp", "t_cm", "t_lr", "t_idle", "t_gather", "t_frame"]
+PHASES = ["t_wlc", "t_hf", "t_hp", "t_cm", "t_share", "t_lr", "t_idle", "t_gather", "t_frame"]
 
 
 def paraview_two_process(shared):
@@ -59,12 +60,14 @@ def mesh_args(shared, data):
 
 
 def rank_count(spec):
-    return int(str(spec).rstrip("a"))
+    return int(str(spec).rstrip("as"))
 
 
 def run_pvr(a, ranks, data, size, extra, view="0,0"):
     if str(ranks).endswith("a"):
         extra = extra + ["--adapt-speed"]
+    if str(ranks).endswith("s"):
+        extra = extra + ["--no-sharing"]
     # Ranks of a pipeline are bound one per core, so that the speed --adapt-speed learns of a rank
     # stays the speed of its core; -n 1 is left to the scheduler, as a user would run it.
     bind = ["-bind-to", a.bind] if rank_count(ranks) > 1 and a.bind != "none" else []
@@ -136,7 +139,7 @@ def main():
     p.add_argument("--pvr", default=os.path.join(REPO, "build", "apps", "pvr"))
     p.add_argument("--mpiexec", default="mpiexec")
     p.add_argument("--shared", default=os.path.normpath(os.path.join(REPO, "..", "shared")))
-    p.add_argument("--ranks", default="1,2,2a")
+    p.add_argument("--ranks", default="1,2,2s,2a")
     p.add_argument("--sizes", default="800,1200")
     p.add_argument("--runs", type=int, default=3)
     p.add_argument("--frames", type=int, default=6)
@@ -203,9 +206,10 @@ def main():
         print(f"{name:<20} " + " ".join(f"{statistics.median(x['t_frame'] for x in pv_view[(name, r)]):>8.3f}"
                                         for r in ranks) + f" {pv:>12}")
 
-    print("\n## 2. Dissection (thesis table 7.7): mean over frames [s]; prep = (t_wlc + t_hf + t_hp + t_cm) / t_frame")
+    print("\n## 2. Dissection (thesis table 7.7): mean over frames [s]; prep = (t_wlc + t_hf + t_hp + t_cm + t_share) / "
+          "t_frame; shared = pixels another rank could draw, helped = of those drawn by another rank, a frame")
     print(f"{'data set':<20} {'image':>9} {'K':>3} " + " ".join(f"{ph:>8}" for ph in PHASES) + f" {'prep':>6}"
-          f" {'li_true':>8} {'TVoC MB':>8} {'migr MB':>8} {'missing':>8}")
+          f" {'li_true':>8} {'TVoC MB':>8} {'migr MB':>8} {'missing':>8} {'shared':>8} {'helped':>8}")
     for name in DATA:
         for size in sizes:
             for r in ranks:
@@ -213,14 +217,16 @@ def main():
                     continue
                 recs = results[(name, size, r)]
                 mean = {ph: statistics.mean(rec[ph] for rec in recs) for ph in PHASES}
-                prep = statistics.median((rec["t_wlc"] + rec["t_hf"] + rec["t_hp"] + rec["t_cm"]) / rec["t_frame"]
-                                         for rec in recs)
+                prep = statistics.median((rec["t_wlc"] + rec["t_hf"] + rec["t_hp"] + rec["t_cm"] + rec["t_share"]) /
+                                         rec["t_frame"] for rec in recs)
+                shared = statistics.mean(rec["shared_px"] for rec in recs)
+                helped = statistics.mean(rec["helped_px"] for rec in recs)
                 li = statistics.mean(rec["li_true"] for rec in recs)
                 tvoc = statistics.mean(rec["tvoc_bytes"] for rec in recs) / 1e6
                 migr = statistics.mean(rec["migrated_bytes"] for rec in recs) / 1e6
                 missing = sum(rec["missing_cells"] for rec in recs)
                 print(f"{name:<20} {size:>4}x{size:<4} {r:>3} " + " ".join(f"{mean[ph]:>8.4f}" for ph in PHASES) +
-                      f" {100 * prep:>5.1f}% {li:>8.3f} {tvoc:>8.2f} {migr:>8.2f} {missing:>8}")
+                      f" {100 * prep:>5.1f}% {li:>8.3f} {tvoc:>8.2f} {migr:>8.2f} {missing:>8} {shared:>8.0f} {helped:>8.0f}")
 
     print("\n## 3. Speedup (thesis table 7.8): S = median t_frame(-n 1) / median t_frame(-n K), E = S / K")
     print(f"{'data set':<20} {'image':>9} " + " ".join(f"{'S ' + str(r):>7} {'E ' + str(r):>6}" for r in ranks[1:]))

@@ -6,6 +6,7 @@ add_library(parallel
   chunk_exchange.cpp
   cluster_packet.cpp
   local_volume.cpp
+  pixel_sharing.cpp
   remap_pipeline.cpp
   remap_pipeline_setup.cpp
 )

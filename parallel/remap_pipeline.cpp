@@ -247,15 +247,21 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
   received.resize(static_cast<size_t>(recv_displs.back() + recv_counts.back()));
   MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_BYTE, received.data(), recv_counts.data(),
                 recv_displs.data(), MPI_BYTE, _comm);
-  // Replicas this frame's region still needs stay (the plan did not send them again); the rest go.
+  // Replicas this frame's region still needs stay (the plan did not send them again). With
+  // sharing the others stay one frame longer, as stale copies this rank can draw other ranks'
+  // pixels from (pixel_sharing.h); the stale copies of the frame before go.
   std::vector<std::uint8_t> held(n, 0);
+  std::vector<PackedCluster> retired;
   if (_options.keep_replicas) {
-    std::erase_if(_replicas, [&](const PackedCluster& p) {
+    std::vector<PackedCluster> still;
+    for (PackedCluster& p : _replicas) {
       const auto covers = coverage.of(p.id);
-      return !std::binary_search(covers.begin(), covers.end(), _rank);
-    });
+      (std::binary_search(covers.begin(), covers.end(), _rank) ? still : retired).push_back(std::move(p));
+    }
+    _replicas = std::move(still);
     for (const PackedCluster& p : _replicas) held[p.id] = 1;
   } else {
+    retired = std::move(_replicas);
     _replicas.clear();
   }
   const size_t kept = _replicas.size();
@@ -267,15 +273,100 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
     held[p.id] = 1;
     _replicas.push_back(std::move(p));
   }
+  _stale.clear();
+  if (sharing())
+    for (PackedCluster& p : retired)
+      if (!held[p.id]) _stale.push_back(std::move(p));
   if (static_cast<remap::ClusterId>(_replicas.size() - kept) != incoming)
     throw std::runtime_error("cluster migration: received " + std::to_string(_replicas.size() - kept) +
                              " clusters, expected " + std::to_string(incoming));
 }
 
+std::int64_t RemapPipeline::settleShared(const pvr::Camera& camera, const pvr::TransferFunction& tf,
+                                        pvr::RenderOptions options, pvr::RenderResult& local,
+                                        std::vector<pvr::PixelSpan>& drawn, std::vector<std::int64_t>& samples_for,
+                                        std::int64_t* redrawn) {
+  const int width = camera.width();
+  // The cut pixels: the ray crossed a face whose cell this volume lacks. Drawn for another owner,
+  // the footprints missed a cluster there: the owner draws it again. Its own: a missing cell.
+  std::vector<std::vector<std::int64_t>> back(_size);
+  bool own_cut = false;
+  for (std::int64_t p : local.cut_pixels) {
+    const remap::Rank owner = _last.pixel_rank[p];
+    if (owner == _rank) own_cut = true;
+    else back[owner].push_back(p);
+  }
+  std::vector<int> send_counts(_size), recv_counts(_size);
+  for (int r = 0; r < _size; ++r) send_counts[r] = checkedCount(static_cast<std::int64_t>(back[r].size()), "pixel sharing");
+  MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, _comm);
+  const std::int64_t missing = own_cut ? missingCells(*_volume, local.cut_crossings) : 0;
+  const bool any_back = std::any_of(send_counts.begin(), send_counts.end(), [](int n) { return n > 0; });
+  const bool any_in = std::any_of(recv_counts.begin(), recv_counts.end(), [](int n) { return n > 0; });
+  int everyone = any_back || any_in;
+  MPI_Allreduce(MPI_IN_PLACE, &everyone, 1, MPI_INT, MPI_LOR, _comm);
+  *redrawn = 0;
+  if (!everyone) return missing;  // the usual case: one small collective
+  std::vector<std::int64_t> send, received;
+  for (const auto& b : back) send.insert(send.end(), b.begin(), b.end());
+  const std::vector<int> send_displs = displacements(send_counts), recv_displs = displacements(recv_counts);
+  received.resize(static_cast<size_t>(recv_displs.back() + recv_counts.back()));
+  MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_INT64_T, received.data(), recv_counts.data(),
+                recv_displs.data(), MPI_INT64_T, _comm);
+  if (any_back) {
+    // Leave the returned pixels out of what this rank sends to the image.
+    std::sort(send.begin(), send.end());
+    std::vector<pvr::PixelSpan> kept;
+    for (const pvr::PixelSpan& span : drawn) {
+      int x0 = span.x0;
+      const std::int64_t row = static_cast<std::int64_t>(span.y) * width;
+      for (auto it = std::lower_bound(send.begin(), send.end(), row + span.x0);
+           it != send.end() && *it < row + span.x1; ++it) {
+        const int x = static_cast<int>(*it - row);
+        if (x > x0) kept.push_back({span.y, x0, x});
+        x0 = x + 1;
+      }
+      if (span.x1 > x0) kept.push_back({span.y, x0, span.x1});
+    }
+    drawn = std::move(kept);
+  }
+  std::int64_t extra_missing = 0;
+  if (any_in) {
+    std::sort(received.begin(), received.end());
+    received.erase(std::unique(received.begin(), received.end()), received.end());
+    std::vector<pvr::PixelSpan> spans;
+    for (std::int64_t p : received) {
+      const int y = static_cast<int>(p / width), x = static_cast<int>(p % width);
+      if (!spans.empty() && spans.back().y == y && spans.back().x1 == x) ++spans.back().x1;
+      else spans.push_back({y, x, x + 1});
+    }
+    options.source = nullptr;
+    const pvr::RenderResult again = pvr::render(_volume->mesh, camera, tf, options, pvr::PixelSet::fromSpans(spans));
+    for (const pvr::PixelSpan& span : spans)
+      std::copy_n(again.image.pixel(span.x0, span.y), 4 * static_cast<size_t>(span.x1 - span.x0),
+                  local.image.pixel(span.x0, span.y));
+    drawn.insert(drawn.end(), spans.begin(), spans.end());
+    std::sort(drawn.begin(), drawn.end(), [](const pvr::PixelSpan& a, const pvr::PixelSpan& b) {
+      return a.y != b.y ? a.y < b.y : a.x0 < b.x0;
+    });
+    pvr::RenderStats& st = local.stats;
+    const pvr::RenderStats& more = again.stats;
+    st.rays += more.rays, st.samples += more.samples, st.segments += more.segments, st.steps += more.steps;
+    st.lost_rays += more.lost_rays, st.recast_rays += more.recast_rays, st.terminated_rays += more.terminated_rays;
+    samples_for[_rank] += more.samples;
+    if (!again.cut_crossings.empty()) extra_missing = missingCells(*_volume, again.cut_crossings);
+    *redrawn = static_cast<std::int64_t>(received.size());
+  }
+  return missing + extra_missing;
+}
+
 PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
                                    pvr::RenderOptions render_options) {
+  if (sharing()) {
+    if (!_share_counters) _share_counters = std::make_unique<ShareCounters>(_comm);  // collective
+    _share_counters->reset();  // the last frame's claims all ended at its barriers
+  }
   // Start together, so that a rank still busy with the last frame (rank 0 writes the images)
-  // is not charged to the first collective of this one.
+  // is not charged to the first collective of this one (and no claim reaches an unreset counter).
   MPI_Barrier(_comm);
   const auto frame_start = Clock::now();
   const pvr::Camera camera = pvr::Camera::fitted(_bounds, width, height, view);
@@ -315,16 +406,38 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     const remap::ClusterRanks coverage = remap::clusterCoverage(workload, _last.pixel_rank, _size);
     const remap::ClusterRanks plan = remap::migrationPlan(coverage, _holders);
     out.tvoc_bytes = remap::totalVolumeOfCommunication(plan, _clustering);
+    if (sharing()) {
+      // Who can draw what: a rank's volume holds its own clusters, the replicas this frame's
+      // region needs and, stale, those the last remap's region needed (migrate).
+      start = Clock::now();
+      remap::ClusterRanks volumes = remap::nextHolders(_owner, coverage);
+      if (_last_coverage) volumes = remap::mergeRanks(volumes, *_last_coverage);
+      _share = _share_planner.plan(workload, _last.pixel_rank, volumes, _size, _rank, _options.share_margin);
+      _share_volume_size = 0;
+      for (remap::ClusterId c = 0; c < numClusters(); ++c) {
+        const auto in = volumes.of(c);
+        _share_volume_size += std::binary_search(in.begin(), in.end(), _rank);
+      }
+      out.t_share = secondsSince(start);
+    }
 
     start = Clock::now();
     migrate(plan, coverage, &sent);
     if (_options.keep_replicas) _holders = remap::nextHolders(_owner, coverage);
-    // The volume: own clusters this rank's region needs, plus the replicas.
+    // The volume: own clusters this rank's region needs (with sharing: all of them), the replicas
+    // and the stale copies.
     for (const PackedCluster& p : _own) {
       const auto covers = coverage.of(p.id);
-      if (std::binary_search(covers.begin(), covers.end(), _rank)) held.push_back(&p);
+      if (sharing() || std::binary_search(covers.begin(), covers.end(), _rank)) held.push_back(&p);
     }
     for (const PackedCluster& p : _replicas) held.push_back(&p);
+    for (const PackedCluster& p : _stale) held.push_back(&p);
+    // The plan must know this rank's volume exactly, or a helper could draw from a volume that
+    // lacks a cell.
+    if (sharing() && static_cast<std::int64_t>(held.size()) != _share_volume_size)
+      throw std::runtime_error("pixel sharing: this rank holds " + std::to_string(held.size()) +
+                               " clusters, the plan assumed " + std::to_string(_share_volume_size));
+    _last_coverage = coverage;
     rebuild = true;
     t_cm = secondsSince(start);
   }
@@ -344,8 +457,15 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     t_cm += secondsSince(start);
   }
   // ---- local rendering ----
-  const pvr::PixelSet mine = _size == 1 ? pvr::PixelSet::fullFrame(width, height)
-                                        : pixelsOf(_last.pixel_rank, _rank, width, height);
+  const bool share_now = sharing() && _share;
+  const pvr::PixelSet mine = _size == 1  ? pvr::PixelSet::fullFrame(width, height)
+                             : share_now ? _share->drawable()
+                                         : pixelsOf(_last.pixel_rank, _rank, width, height);
+  std::optional<SharingSource> source;
+  if (share_now) {
+    source.emplace(*_share, *_share_counters, _comm, _options.sharing == PipelineOptions::Sharing::kOn);
+    render_options.source = &*source;
+  }
   render_options.range = _value_range;
   render_options.convex = false;  // a cut-out is not convex in general; the entry table copes either way
   render_options.inverted = std::span<const std::uint8_t>(_volume->inverted);
@@ -358,19 +478,37 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     local.image = pvr::Image(width, height);
   }
   const double t_lr = secondsSince(lr_start);
-  const std::int64_t missing = local.cut_crossings.empty() ? 0 : missingCells(*_volume, local.cut_crossings);
+
   // Waiting for the slowest renderer is idle time, measured here, before any other collective
   // would absorb it.
   const auto idle_start = Clock::now();
   MPI_Barrier(_comm);
   const double t_idle = secondsSince(idle_start);
+  std::int64_t missing = 0, redrawn = 0;
+  std::vector<pvr::PixelSpan> drawn;
+  std::vector<std::int64_t> samples_for;  // with sharing: the samples drawn for each owner's pixels
+  if (source) {
+    drawn = _volume->mesh.numCells() > 0 ? source->drawn() : _share->exclusive;  // nothing to draw from: empty pixels
+    samples_for = source->samplesFor();
+    missing = settleShared(camera, tf, render_options, local, drawn, samples_for, &redrawn);
+  } else if (!local.cut_crossings.empty()) {
+    missing = missingCells(*_volume, local.cut_crossings);
+  }
 
   // ---- totals at rank 0 ----
   const pvr::RenderStats& st = local.stats;
-  const std::int64_t counters[10] = {st.pixels, st.rays, st.samples, st.segments, st.steps, st.lost_rays,
-                                     st.terminated_rays, missing, sent, st.recast_rays};
-  std::int64_t sums[10] = {};
-  MPI_Reduce(counters, sums, 10, MPI_INT64_T, MPI_SUM, 0, _comm);
+  const std::int64_t helped = source ? source->helpedPixels() : 0;
+  // Under sharing the render's set is every pixel this rank could draw; count those it drew.
+  const std::int64_t pixels = source ? pvr::PixelSet::fromSpans(drawn).size() : st.pixels;
+  const std::int64_t counters[12] = {pixels, st.rays, st.samples, st.segments, st.steps, st.lost_rays,
+                                     st.terminated_rays, missing, sent, st.recast_rays, helped, redrawn};
+  std::int64_t sums[12] = {};
+  MPI_Reduce(counters, sums, 12, MPI_INT64_T, MPI_SUM, 0, _comm);
+  // The partition's true load: every pixel's samples charged to its owner, whoever drew it.
+  std::vector<std::int64_t> owner_samples(_size, 0);
+  if (source) {
+    MPI_Reduce(samples_for.data(), owner_samples.data(), _size, MPI_INT64_T, MPI_SUM, 0, _comm);
+  }
   // Per rank, for the dissection: samples, segments, cells held, render time.
   const double per_rank[4] = {static_cast<double>(st.samples), static_cast<double>(st.segments),
                               static_cast<double>(_volume->mesh.numCells()), t_lr};
@@ -398,7 +536,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   std::vector<double> loads(_size, 0.0);
   if (_rank == 0) {
     for (int r = 0; r < _size; ++r) {
-      loads[r] = ranks_table[4 * r];
+      loads[r] = source ? static_cast<double>(owner_samples[r]) : ranks_table[4 * r];
       out.rank_samples.push_back(static_cast<std::int64_t>(ranks_table[4 * r]));
       out.rank_segments.push_back(static_cast<std::int64_t>(ranks_table[4 * r + 1]));
       out.rank_cells.push_back(static_cast<std::int64_t>(ranks_table[4 * r + 2]));
@@ -406,7 +544,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     }
   }
   const auto gather_start = Clock::now();
-  out.image = gatherImage(_comm, std::move(local.image), mine);
+  out.image = gatherImage(_comm, std::move(local.image), source ? pvr::PixelSet::fromSpans(std::move(drawn)) : mine);
   const double t_gather = secondsSince(gather_start);
   const double t_frame = secondsSince(frame_start);
   const double times[9] = {t_wlc, t_hf, out.remapped ? _last.t_hp : 0.0, t_cm, t_lr, t_gather, t_frame,
@@ -422,6 +560,17 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   out.totals.pixels = sums[0], out.totals.rays = sums[1], out.totals.samples = sums[2], out.totals.segments = sums[3];
   out.totals.steps = sums[4], out.totals.lost_rays = sums[5], out.totals.terminated_rays = sums[6];
   out.totals.recast_rays = sums[9];
+  out.helped_pixels = sums[10];
+  out.redrawn_pixels = sums[11];
+  if (source && _rank == 0) {
+    // Every pixel of the partition drawn exactly once, or the claims went wrong.
+    const std::int64_t expected =
+        std::count_if(_last.pixel_rank.begin(), _last.pixel_rank.end(), [](remap::Rank r) { return r != remap::kNoRank; });
+    if (sums[0] != expected)
+      throw std::runtime_error("pixel sharing: the ranks drew " + std::to_string(sums[0]) + " pixels, the partition has " +
+                               std::to_string(expected));
+  }
+  out.shared_pixels = share_now ? _share->sharedPixels() : 0;
   out.missing_cells = sums[7];
   out.migrated_bytes = sums[8];
   if (!out.remapped) out.tvoc_bytes = 0;  // nothing moved: the replicas of the last remap stay

@@ -30,6 +30,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -37,6 +38,7 @@
 #include "parallel/cluster_packet.h"
 #include "parallel/local_volume.h"
 #include "parallel/mpi_session.h"
+#include "parallel/pixel_sharing.h"
 #include "remap/distribution.h"
 #include "remap/metrics.h"
 #include "remap/remap_hypergraph.h"
@@ -66,6 +68,11 @@ struct PipelineOptions {
   // rank lacks (remap::nextHolders); the models see every holder. Off: the thesis's model, every
   // frame sends each needed cluster from its static owner again.
   bool keep_replicas = true;
+  // Ranks that finish their pixels early draw other ranks' pixels whose clusters they hold too
+  // (pixel_sharing.h); the image, partition and migration do not change. kHelpersOnly leaves
+  // every shared pixel to a helper (tests). Not with more than kMaxSharingRanks ranks.
+  enum class Sharing { kOff, kOn, kHelpersOnly } sharing = Sharing::kOn;
+  int share_margin = 1;  // pixels (planSharing); 0 lets tests make helpers draw pixels they cannot
   // Leave out the cells this transfer function makes fully transparent (renderer/visibility.h),
   // before clustering: they are neither rendered nor migrated. The frames must use the same
   // transfer function (the caller keeps it alive); the image does not change. Null: keep all.
@@ -90,7 +97,11 @@ struct PipelineFrame {
   std::vector<std::int64_t> rank_samples, rank_segments, rank_cells;  // per rank: the load it rendered, cells held
   std::vector<double> rank_t_lr;
   std::vector<double> speeds;       // the relative speeds the frame's split used (adapt_speed), else empty
-  std::vector<remap::Rank> pixel_rank;  // who rendered each pixel (kNoRank: nobody)
+  std::vector<remap::Rank> pixel_rank;  // the partition's owner of each pixel (kNoRank: nobody)
+  std::int64_t shared_pixels = 0;   // pixels a rank other than their owner could draw
+  std::int64_t helped_pixels = 0;   // of those, drawn by another rank this frame
+  std::int64_t redrawn_pixels = 0;  // drawn by a helper that lacked a cell after all, then by their owner
+  double t_share = 0.0;             // planning which pixels can be shared (part of the remap)
   pvr::Image image;                 // the full frame
 };
 
@@ -137,6 +148,12 @@ class RemapPipeline {
   void setUpRead(LocalChunk chunk, double lo[4], double hi[4]);
   remap::Workload gatherWorkload(const pvr::Camera& camera);
   Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh);
+  // After a shared render: pixels a helper drew from a volume that lacked a cell go back to their
+  // owners, who draw them again. `drawn` becomes the spans this rank's image holds; returns the
+  // rank's missing cells (in pixels it owns).
+  std::int64_t settleShared(const pvr::Camera& camera, const pvr::TransferFunction& tf, pvr::RenderOptions options,
+                            pvr::RenderResult& local, std::vector<pvr::PixelSpan>& drawn,
+                            std::vector<std::int64_t>& samples_for, std::int64_t* redrawn);
   // Sends the plan; with keep_replicas drops the replicas `coverage` no longer gives this rank.
   void migrate(const remap::ClusterRanks& plan, const remap::ClusterRanks& coverage, std::int64_t* sent_bytes);
 
@@ -161,6 +178,15 @@ class RemapPipeline {
   Assignment _last;
   std::int64_t _last_screen_cells = 0, _last_nets = 0;
   double _last_li_est = 0.0;
+  bool sharing() const {
+    return _options.sharing != PipelineOptions::Sharing::kOff && _size > 1 && _size <= kMaxSharingRanks;
+  }
+  SharePlanner _share_planner;
+  std::optional<SharePlan> _share;             // this assignment's shared pixels
+  std::int64_t _share_volume_size = 0;         // clusters the plan assumes this rank holds
+  std::optional<remap::ClusterRanks> _last_coverage;  // the last remap's, with sharing
+  std::vector<PackedCluster> _stale;  // with sharing: replicas the last remap needed and this one does not
+  std::unique_ptr<ShareCounters> _share_counters;
   std::vector<double> _speeds;  // samples per second per rank, smoothed over frames (adapt_speed)
   std::vector<double> _used_speeds;
 };

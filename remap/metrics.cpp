@@ -6,6 +6,7 @@
 #include "remap/metrics.h"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -73,6 +74,20 @@ ClusterRanks nextHolders(std::span<const Rank> owner, const ClusterRanks& covera
       out.ranks.push_back(owner[c]);
       std::inplace_merge(out.ranks.begin() + static_cast<std::ptrdiff_t>(first), out.ranks.end() - 1, out.ranks.end());
     }
+    out.offsets.push_back(static_cast<std::int64_t>(out.ranks.size()));
+  }
+  return out;
+}
+
+ClusterRanks mergeRanks(const ClusterRanks& a, const ClusterRanks& b) {
+  if (a.offsets.size() != b.offsets.size())
+    throw std::invalid_argument("mergeRanks: " + std::to_string(a.offsets.size() - 1) + " against " +
+                                std::to_string(b.offsets.size() - 1) + " clusters");
+  ClusterRanks out;
+  out.ranks.reserve(a.ranks.size() + b.ranks.size());
+  for (size_t c = 0; c + 1 < a.offsets.size(); ++c) {
+    const auto x = a.of(static_cast<ClusterId>(c)), y = b.of(static_cast<ClusterId>(c));
+    std::set_union(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(out.ranks));
     out.offsets.push_back(static_cast<std::int64_t>(out.ranks.size()));
   }
   return out;

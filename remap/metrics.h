@@ -36,6 +36,8 @@ ClusterRanks holdersFromOwners(std::span<const Rank> owner);
 // Who holds each cluster after a frame that needed `coverage`, when every rank keeps the replicas
 // it received for that frame and drops the older ones: owner ∪ coverage.
 ClusterRanks nextHolders(std::span<const Rank> owner, const ClusterRanks& coverage);
+// Per cluster the union of a's and b's ranks (both over the same clusters).
+ClusterRanks mergeRanks(const ClusterRanks& a, const ClusterRanks& b);
 // covers minus the holders.
 ClusterRanks migrationPlan(const ClusterRanks& coverage, const ClusterRanks& holders);
 std::int64_t totalVolumeOfCommunication(const ClusterRanks& plan, const Clustering& clustering);

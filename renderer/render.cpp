@@ -42,18 +42,20 @@ class SharedRecast {
 };
 
 // Blocks of rows handed out to the rendering threads in turn.
-class RowQueue {
+class RowQueue final : public PixelSource {
  public:
-  explicit RowQueue(int height) : _height(height) {}
-  bool next(int& y0, int& y1) {
-    y0 = _next.fetch_add(kBlock, std::memory_order_relaxed);
-    y1 = std::min(_height, y0 + kBlock);
+  RowQueue(int width, int height) : _width(width), _height(height) {}
+  bool next(std::int64_t, std::vector<PixelSpan>& batch) override {
+    const int y0 = _next.fetch_add(kBlock, std::memory_order_relaxed);
+    const int y1 = std::min(_height, y0 + kBlock);
+    batch.clear();
+    for (int y = y0; y < y1; ++y) batch.push_back({y, 0, _width});
     return y0 < _height;
   }
 
  private:
   static constexpr int kBlock = 4;
-  const int _height;
+  const int _width, _height;
   std::atomic<int> _next{0};
 };
 
@@ -77,6 +79,7 @@ struct FrameContext {
 struct ThreadTally {
   RenderStats stats;
   std::vector<CellFace> cut_crossings;
+  std::vector<std::int64_t> cut_pixels;
 };
 
 void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& colour, std::int64_t crossed,
@@ -100,14 +103,19 @@ void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& 
 // their dependent loads was tried and was slower: the meshes fit in cache and the walker's
 // state then lives in memory instead of registers.)
 template <IntegratorSpec::Kind kKind, bool kPerspective>
-void walkOneByOne(const FrameContext& frame, RowQueue& rows, RenderResult& result, ThreadTally& tally) {
+void walkOneByOne(const FrameContext& frame, PixelSource& source, RenderResult& result, ThreadTally& tally) {
   RenderStats& stats = tally.stats;
   const int width = frame.camera.width();
   const std::vector<std::uint8_t>& fold_pixels = frame.fold_pixels;
   std::vector<Segment> recast_segments;
-  for (int y0 = 0, y1 = 0; rows.next(y0, y1);) {  // a block of rows at a time
-    for (int y = y0; y < y1; ++y) {
-      for (int x = 0; x < width; ++x) {
+  std::vector<PixelSpan> batch;
+  while (source.next(stats.samples, batch)) {
+    for (const PixelSpan& span : batch) {
+      const int y = span.y;
+      if (y < 0 || y >= frame.camera.height() || span.x0 < 0 || span.x1 > width)
+        throw std::invalid_argument("render: the pixel source handed out a span outside the image (row " +
+                                    std::to_string(y) + ")");
+      for (int x = span.x0; x < span.x1; ++x) {
         const std::int64_t pixel = static_cast<std::int64_t>(y) * width + x;
         if (!frame.mask[pixel]) continue;
         const auto hits = frame.entries.at(pixel);
@@ -117,6 +125,7 @@ void walkOneByOne(const FrameContext& frame, RowQueue& rows, RenderResult& resul
         const double length_scale = kPerspective ? frame.camera.rayLengthScale(q) * frame.camera.eyeDistance() : 1.0;
         RayColor colour;
         std::int64_t crossed = 0, walks = 0;
+        const size_t cuts_before = tally.cut_crossings.size();
         // recast: the ray crosses a fold of the mesh, a walk got lost or went back, or it began
         // before the last one ended (parts of the mesh pressed through each other: the two walks'
         // cells interleave in depth, and compositing them one walk after the other gets the order
@@ -170,6 +179,7 @@ void walkOneByOne(const FrameContext& frame, RowQueue& rows, RenderResult& resul
             }
           }
         }
+        if (tally.cut_crossings.size() != cuts_before) tally.cut_pixels.push_back(pixel);
         finishPixel(frame, pixel, colour, crossed, walks, result, stats);
       }
     }
@@ -256,24 +266,25 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
                            fold_pixels,
                            recast};
   const bool perspective = camera.perspective();
-  RowQueue rows(height);
+  RowQueue rows(width, height);
+  PixelSource& source = options.source ? *options.source : rows;
   auto walk = [&](ThreadTally& tally) {
     switch (integrator.kind()) {
       case IntegratorSpec::Kind::kMidpoint:
-        if (perspective) walkOneByOne<IntegratorSpec::Kind::kMidpoint, true>(frame, rows, result, tally);
-        else walkOneByOne<IntegratorSpec::Kind::kMidpoint, false>(frame, rows, result, tally);
+        if (perspective) walkOneByOne<IntegratorSpec::Kind::kMidpoint, true>(frame, source, result, tally);
+        else walkOneByOne<IntegratorSpec::Kind::kMidpoint, false>(frame, source, result, tally);
         break;
       case IntegratorSpec::Kind::kSamples:
-        if (perspective) walkOneByOne<IntegratorSpec::Kind::kSamples, true>(frame, rows, result, tally);
-        else walkOneByOne<IntegratorSpec::Kind::kSamples, false>(frame, rows, result, tally);
+        if (perspective) walkOneByOne<IntegratorSpec::Kind::kSamples, true>(frame, source, result, tally);
+        else walkOneByOne<IntegratorSpec::Kind::kSamples, false>(frame, source, result, tally);
         break;
       case IntegratorSpec::Kind::kExact:
-        if (perspective) walkOneByOne<IntegratorSpec::Kind::kExact, true>(frame, rows, result, tally);
-        else walkOneByOne<IntegratorSpec::Kind::kExact, false>(frame, rows, result, tally);
+        if (perspective) walkOneByOne<IntegratorSpec::Kind::kExact, true>(frame, source, result, tally);
+        else walkOneByOne<IntegratorSpec::Kind::kExact, false>(frame, source, result, tally);
         break;
     }
   };
-  const int threads = std::clamp(options.threads, 1, std::max(1, height));
+  const int threads = options.source ? 1 : std::clamp(options.threads, 1, std::max(1, height));
   std::vector<ThreadTally> tallies(static_cast<size_t>(threads));
   if (threads == 1) {
     walk(tallies[0]);
@@ -307,6 +318,7 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
     stats.recast_rays += t.stats.recast_rays;
     stats.terminated_rays += t.stats.terminated_rays;
     result.cut_crossings.insert(result.cut_crossings.end(), t.cut_crossings.begin(), t.cut_crossings.end());
+    result.cut_pixels.insert(result.cut_pixels.end(), t.cut_pixels.begin(), t.cut_pixels.end());
   }
   stats.walk_s = secondsSince(walk_start);
   auto& cuts = result.cut_crossings;
@@ -314,6 +326,7 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
     return a.cell != b.cell ? a.cell < b.cell : a.face < b.face;
   });
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::sort(result.cut_pixels.begin(), result.cut_pixels.end());
   return result;
 }
 

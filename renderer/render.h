@@ -45,6 +45,19 @@ class PixelSet {
   std::vector<PixelSpan> _spans;
 };
 
+// Hands a render its pixels batch by batch, for a caller that decides the order while the frame
+// renders: under MPI, ranks that finish early take over pixels other ranks would draw
+// (parallel/pixel_sharing.h). Pixels outside the render's PixelSet are skipped; pixels of the set
+// a source never hands out stay zero.
+class PixelSource {
+ public:
+  virtual ~PixelSource() = default;
+  // The next batch of spans (replacing `batch`'s contents); false when there is none. `samples`
+  // is the number of ray-cell intersections rendered so far, so that a source can charge each
+  // batch its load.
+  virtual bool next(std::int64_t samples, std::vector<PixelSpan>& batch) = 0;
+};
+
 struct RenderOptions {
   IntegratorSpec integrator;
   double ert = 1.0;                  // early ray termination threshold; 1 = off
@@ -61,6 +74,9 @@ struct RenderOptions {
   // Threads that share the frame's pixel rows; the image and every counter are the same for any
   // number (each pixel is a function of its own ray).
   int threads = 1;
+  // Null: every pixel of the set, in blocks of rows shared by the threads. A source is called from
+  // one thread only: with one the render uses one thread.
+  PixelSource* source = nullptr;
 };
 
 struct RenderStats {
@@ -83,6 +99,7 @@ struct RenderResult {
   std::vector<std::uint32_t> intersections;   // ray-cell intersections per pixel, when asked for
   std::vector<std::uint32_t> segment_counts;  // ray segments (walks) per pixel, when asked for
   std::vector<CellFace> cut_crossings;        // distinct cut faces rays entered or left through, sorted
+  std::vector<std::int64_t> cut_pixels;       // the pixels (y · width + x) whose rays did, sorted
 };
 
 // The mesh needs face adjacency. Throws std::invalid_argument on bad pixels or options.

@@ -72,7 +72,8 @@ endif()
 
 # MPI layer, run under mpiexec with several rank counts (oversubscribing the two cores is fine).
 if(TARGET parallel)
-add_executable(mpi_tests mpi_main.cpp mpi_render_test.cpp mpi_pipeline_test.cpp mpi_chunk_read_test.cpp)
+add_executable(mpi_tests mpi_main.cpp mpi_render_test.cpp mpi_pipeline_test.cpp mpi_chunk_read_test.cpp
+  mpi_sharing_test.cpp)
 target_link_libraries(mpi_tests PRIVATE parallel renderer doctest::doctest pvr_compile_flags)
 target_compile_definitions(mpi_tests PRIVATE PVR_SHARED_DIR="${PVR_SHARED_DIR}"
   PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

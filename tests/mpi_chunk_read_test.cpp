@@ -124,27 +124,46 @@ TEST_CASE("The pipeline over PLOT3D chunks read by every rank renders the sequen
   const pvr::Plot3dPair pair(files.xyz, files.q);
   const pvr::TetMesh whole = pvr::readPlot3d(files.xyz, files.q);
   const pvr::TransferFunction tf = pvr::TransferFunction::load("default");
-  par::PipelineOptions options;
-  options.clusters.clusters_per_chunk = 8;
-  options.target_cells = 40;
-  par::RemapPipeline pipeline(MPI_COMM_WORLD, pair, options);
-  CHECK(pipeline.bounds().lo.z == whole.bounds().lo.z);
-  CHECK(pipeline.bounds().hi.x == whole.bounds().hi.x);
-  CHECK(pipeline.valueRange().min == whole.valueRange().min);
-  CHECK(pipeline.valueRange().max == whole.valueRange().max);
-  pvr::RenderOptions render_options;
-  const std::vector<std::uint8_t> inverted = pvr::invertedCells(whole);
-  for (const pvr::ViewAngles view : {pvr::ViewAngles{25, 15, 1.0}, pvr::ViewAngles{110, -30, 1.0}}) {
-    CAPTURE(view.azimuth);
-    const par::PipelineFrame frame = pipeline.frame(view, 64, 48, tf, render_options);
-    if (worldRank() != 0) continue;
-    const pvr::Camera camera = pvr::Camera::fitted(whole.bounds(), 64, 48, view);
-    pvr::RenderOptions sequential;
-    sequential.inverted = inverted;
-    const pvr::RenderResult expected = pvr::render(whole, camera, tf, sequential, pvr::PixelSet::fullFrame(64, 48));
-    pvr::test::checkMatchesSequential(frame, expected.image);
-    CHECK(expected.stats.lost_rays == 0);
+  // Sharing as by default, and with every shared pixel left to a helper, with the footprints
+  // grown by a pixel (default) and not at all: this grid's flat layer and coarse cells make rays
+  // graze clusters their footprints miss, so helpers must hand such pixels back (redrawn_pixels).
+  struct Case {
+    par::PipelineOptions::Sharing sharing;
+    int margin;
+  };
+  std::int64_t redrawn_without_margin = 0;
+  for (const Case c : {Case{par::PipelineOptions::Sharing::kOn, 1}, Case{par::PipelineOptions::Sharing::kHelpersOnly, 1},
+                       Case{par::PipelineOptions::Sharing::kHelpersOnly, 0}}) {
+    CAPTURE(static_cast<int>(c.sharing));
+    CAPTURE(c.margin);
+    par::PipelineOptions options;
+    options.clusters.clusters_per_chunk = 8;
+    options.target_cells = 40;
+    options.sharing = c.sharing;
+    options.share_margin = c.margin;
+    par::RemapPipeline pipeline(MPI_COMM_WORLD, pair, options);
+    CHECK(pipeline.bounds().lo.z == whole.bounds().lo.z);
+    CHECK(pipeline.bounds().hi.x == whole.bounds().hi.x);
+    CHECK(pipeline.valueRange().min == whole.valueRange().min);
+    CHECK(pipeline.valueRange().max == whole.valueRange().max);
+    pvr::RenderOptions render_options;
+    const std::vector<std::uint8_t> inverted = pvr::invertedCells(whole);
+    for (const pvr::ViewAngles view : {pvr::ViewAngles{25, 15, 1.0}, pvr::ViewAngles{110, -30, 1.0}}) {
+      CAPTURE(view.azimuth);
+      const par::PipelineFrame frame = pipeline.frame(view, 64, 48, tf, render_options);
+      if (worldRank() != 0) continue;
+      const pvr::Camera camera = pvr::Camera::fitted(whole.bounds(), 64, 48, view);
+      pvr::RenderOptions sequential;
+      sequential.inverted = inverted;
+      const pvr::RenderResult expected = pvr::render(whole, camera, tf, sequential, pvr::PixelSet::fullFrame(64, 48));
+      pvr::test::checkMatchesSequential(frame, expected.image);
+      CHECK(expected.stats.lost_rays == 0);
+      if (c.margin == 0) redrawn_without_margin += frame.redrawn_pixels;
+    }
   }
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (worldRank() == 0 && ranks == 2) CHECK(redrawn_without_margin > 0);  // the hand-back path ran
 }
 
 TEST_CASE("On the real PLOT3D data every rank's own chunk is the chunk rank 0 would have sent") {
