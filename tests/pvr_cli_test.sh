@@ -42,7 +42,8 @@ for r in records:
     assert r["migrated_bytes"] == r["tvoc_bytes"], r
     assert r["missing_cells"] == 0 and r["lost_rays"] == 0, r
     assert r["remapped"] and r["li_true"] < 0.5, r
-    for key in ("t_wlc", "t_hf", "t_hp", "t_cm", "t_lr", "t_frame", "li_est", "K", "model"):
+    assert r["helped_px"] <= r["shared_px"] and r["redrawn_px"] <= r["helped_px"], r
+    for key in ("t_wlc", "t_hf", "t_hp", "t_cm", "t_share", "t_lr", "t_frame", "li_est", "K", "model"):
         assert key in r, key
 PY
 }
@@ -63,6 +64,18 @@ for model in hp1 jagged; do
     cat "$work/rp.err"
   fi
 done
+if timeout 120 "$mpiexec" -n 2 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --no-sharing \
+     --out "$work/rn_%02d.pfm" --json >"$work/rn.json" 2>"$work/rn.err" &&
+   check_frames "$work/rn.json" 3 && same_images "$work/rs_%02d.pfm" "$work/rn_%02d.pfm" 3 &&
+   python3 -c "import json,sys; assert all(json.loads(l)['shared_px'] == 0 for l in open(sys.argv[1]))" "$work/rn.json"; then
+  ok "mpiexec -n 2 --no-sharing: 3 frames bit for bit, no pixel shared"
+else
+  bad "mpiexec -n 2 --no-sharing: 3 frames bit for bit, no pixel shared"
+  cat "$work/rn.err"
+fi
+"$pvr" --no-sharing >/dev/null 2>&1
+rc=$?
+if [ "$rc" -eq 2 ]; then ok "--no-sharing without mpirun exits 2"; else bad "--no-sharing without mpirun exits $rc"; fi
 "$pvr" --size 160x120 --view 30,20 --fov 35 --frames 2 --rotate 70 --out "$work/ps_%d.pfm" >/dev/null 2>&1 || bad "sequential perspective"
 if timeout 120 "$mpiexec" -n 3 "$pvr" --size 160x120 --view 30,20 --fov 35 --frames 2 --rotate 70 --model hp2 \
      --distribution nca --out "$work/pp_%d.pfm" --json >"$work/pp.json" 2>"$work/pp.err" &&
