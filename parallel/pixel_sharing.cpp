@@ -3,6 +3,7 @@
 #include "parallel/pixel_sharing.h"
 
 #include <algorithm>
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -183,6 +184,9 @@ ShareCounters::ShareCounters(MPI_Comm comm) : _comm(comm) {
 }
 
 ShareCounters::~ShareCounters() {
+  // MPI_Win_free is collective: a rank unwinding from a failure of its own would wait in it for
+  // ranks that never come, instead of reaching the MPI_Abort that ends them all.
+  if (std::uncaught_exceptions() > 0) return;
   MPI_Win_unlock_all(_window);
   MPI_Win_free(&_window);
 }

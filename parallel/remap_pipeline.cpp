@@ -299,6 +299,9 @@ std::int64_t RemapPipeline::settleShared(const pvr::Camera& camera, const pvr::T
   std::vector<int> send_counts(_size), recv_counts(_size);
   for (int r = 0; r < _size; ++r) send_counts[r] = checkedCount(static_cast<std::int64_t>(back[r].size()), "pixel sharing");
   MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, _comm);
+  // (The crossings are not kept per pixel: when this rank also has cut pixels of its own, the
+  // count includes the faces its handed-back pixels crossed. Those pixels' partial walks also stay
+  // in the counters. Both happen only in frames that already report missing cells or redraws.)
   const std::int64_t missing = own_cut ? missingCells(*_volume, local.cut_crossings) : 0;
   const bool any_back = std::any_of(send_counts.begin(), send_counts.end(), [](int n) { return n > 0; });
   const bool any_in = std::any_of(recv_counts.begin(), recv_counts.end(), [](int n) { return n > 0; });

@@ -23,8 +23,10 @@
 //     LocalVolume. With keep_replicas (default) a rank keeps the copies the last frame sent it, so
 //     the plan (and the models, which see every holder) leaves out what a rank already has, and
 //     drops the copies its new region no longer covers: a rank holds its own clusters plus at
-//     most the replicas of one frame;
-//  5. local rendering (t_lr) of the rank's pixels from that volume, gathered at rank 0.
+//     most the replicas of one frame (with sharing, those of the frame before too, for helping);
+//  5. local rendering (t_lr) of the rank's pixels from that volume, gathered at rank 0; with
+//     sharing (default) a rank that finishes early draws the pixels of other ranks it holds every
+//     cluster for (pixel_sharing.h), which leaves the image and the partition as they were.
 // Steps 1-4 are skipped when K = 1 (one rank renders everything from its clusters) and when the
 // view equals the previous frame's (the assignment and the replicas stay).
 #pragma once
