@@ -161,6 +161,7 @@ def main():
     probe_cores(a)
 
     results = {}  # (name, size, ranks) -> list of frame records (first frame of each run dropped)
+    run_medians = {}  # (name, size, ranks) -> median t_frame of each run, in run order
     for name, data in DATA.items():
         for size in sizes:
             for _ in range(a.runs):
@@ -170,21 +171,29 @@ def main():
                         extra = rotation
                     records = run_pvr(a, r, data, size, extra)
                     results.setdefault((name, size, r), []).extend(records[1:])
+                    run_medians.setdefault((name, size, r), []).append(
+                        statistics.median(rec["t_frame"] for rec in records[1:]))
 
     print("## 0b. The cores again, after the frame-time runs (the machine's speed drifts)")
     probe_cores(a)
 
     print(f"## 1. Frame time, {a.integrator}, rotation of {a.frames} views from 0,0 by 30 deg, {a.runs} runs per "
           f"rank count (interleaved), median over frames 1..{a.frames - 1} [s]; -n 1 is the sequential renderer, "
-          f"-n K > 1 the remap pipeline with --model {a.model}")
+          f"-n K > 1 the remap pipeline with --model {a.model}; paired = median over runs of a run's median "
+          f"against the -n 1 run just before it (less exposed to the machine's drift between runs)")
     print(f"{'data set':<20} {'image':>9} " + " ".join(f"{'-n ' + str(r):>8}" for r in ranks) + " " +
-          " ".join(f"{'ratio ' + str(r):>9}" for r in ranks[1:]) + f" {'ParaView 2p':>12}")
+          " ".join(f"{'ratio ' + str(r):>9}" for r in ranks[1:]) + " " +
+          " ".join(f"{'paired ' + str(r):>10}" for r in ranks[1:]) + f" {'ParaView 2p':>12}")
     for name in DATA:
         for size in sizes:
             med = {r: statistics.median(rec["t_frame"] for rec in results[(name, size, r)]) for r in ranks}
             ratios = " ".join(f"{med[r] / med[ranks[0]]:>9.2f}" for r in ranks[1:])
+            base = run_medians[(name, size, ranks[0])]
+            paired = " ".join(f"{statistics.median(x / b for x, b in zip(run_medians[(name, size, r)], base)):>10.2f}"
+                              for r in ranks[1:])
             pv = f"{reference[name]:.2f}" if size == 800 and name in reference else "-"
-            print(f"{name:<20} {size:>4}x{size:<4} " + " ".join(f"{med[r]:>8.3f}" for r in ranks) + f" {ratios} {pv:>12}")
+            print(f"{name:<20} {size:>4}x{size:<4} " + " ".join(f"{med[r]:>8.3f}" for r in ranks) +
+                  f" {ratios} {paired} {pv:>12}")
 
     # ParaView's figure is of one view along +z (REFERENCE.md). Here every +z frame follows a 90-degree
     # turn, so each one pays a full remap and migration; medians over the +z frames after the first.

@@ -245,27 +245,26 @@ bool SharingSource::next(std::int64_t samples, std::vector<pvr::PixelSpan>& batc
     _phase = _owner_claims ? Phase::kOwnUnits : Phase::kHelp;
     _step = 1;
   }
-  if (_phase == Phase::kOwnUnits) {
+  // The owner's own lists from the front, then the lists it may help with from the back; the
+  // list being worked is that of rank me + _step.
+  auto claimNext = [&](bool own) {
     for (; _step < k; ++_step) {
-      const remap::Rank helper = (me + _step) % k;
-      const std::int64_t u = _counters.claim(me, helper, _plan.numUnits(me, helper), true);
+      const remap::Rank other = (me + _step) % k, owner = own ? me : other, helper = own ? other : me;
+      const std::int64_t u = _counters.claim(owner, helper, _plan.numUnits(owner, helper), own);
       if (u >= 0) {
-        hand(_plan.unit(_plan.firstUnit(me, helper) + u), me, batch);
+        hand(_plan.unit(_plan.firstUnit(owner, helper) + u), owner, batch);
         return true;
       }
     }
-    _phase = Phase::kHelp;
     _step = 1;
+    return false;
+  };
+  if (_phase == Phase::kOwnUnits) {
+    if (claimNext(true)) return true;
+    _phase = Phase::kHelp;
   }
   if (_phase == Phase::kHelp) {
-    for (; _step < k; ++_step) {
-      const remap::Rank owner = (me + _step) % k;
-      const std::int64_t u = _counters.claim(owner, me, _plan.numUnits(owner, me), false);
-      if (u >= 0) {
-        hand(_plan.unit(_plan.firstUnit(owner, me) + u), owner, batch);
-        return true;
-      }
-    }
+    if (claimNext(false)) return true;
     _phase = Phase::kDone;
   }
   batch.clear();

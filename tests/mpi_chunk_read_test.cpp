@@ -26,11 +26,7 @@
 
 namespace {
 
-int worldRank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
+using pvr::test::worldRank;
 
 // A PLOT3D pair written by rank 0 into a folder every rank reads; removed after the last rank is done.
 class SharedPair {
@@ -161,9 +157,7 @@ TEST_CASE("The pipeline over PLOT3D chunks read by every rank renders the sequen
       if (c.margin == 0) redrawn_without_margin += frame.redrawn_pixels;
     }
   }
-  int ranks = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  if (worldRank() == 0 && ranks == 2) CHECK(redrawn_without_margin > 0);  // the hand-back path ran
+  if (worldRank() == 0 && pvr::test::worldSize() == 2) CHECK(redrawn_without_margin > 0);  // the hand-back path ran
 }
 
 TEST_CASE("On the real PLOT3D data every rank's own chunk is the chunk rank 0 would have sent") {

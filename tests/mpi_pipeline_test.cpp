@@ -27,11 +27,7 @@
 
 namespace {
 
-int worldRank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
+using pvr::test::worldRank;
 
 pvr::Image sequentialImage(const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,
                            const pvr::TransferFunction& tf) {

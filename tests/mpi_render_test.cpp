@@ -12,20 +12,12 @@
 #include "parallel/image_exchange.h"
 #include "renderer/generators.h"
 #include "renderer/render.h"
+#include "mpi_test_util.h"
 
 namespace {
 
-int worldRank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
-
-int worldSize() {
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  return size;
-}
+using pvr::test::worldRank;
+using pvr::test::worldSize;
 
 }  // namespace
 

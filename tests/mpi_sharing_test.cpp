@@ -22,17 +22,8 @@
 
 namespace {
 
-int worldRank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
-
-int worldSize() {
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  return size;
-}
+using pvr::test::worldRank;
+using pvr::test::worldSize;
 
 // Units in list (owner, helper): different for every pair, some empty.
 std::int64_t unitsOf(int owner, int helper) { return owner == helper ? 0 : (owner * 7 + helper * 3) % 11; }

@@ -5,11 +5,24 @@
 #pragma once
 
 #include <doctest/doctest.h>
+#include <mpi.h>
 
 #include "parallel/remap_pipeline.h"
 #include "renderer_test_util.h"
 
 namespace pvr::test {
+
+inline int worldRank() {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  return rank;
+}
+
+inline int worldSize() {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return size;
+}
 
 // A pipeline frame (at rank 0) against the sequential renderer's image of the same view: bit for
 // bit, no cell a rank needed and lacked, exactly the predicted migration, no lost ray.
