@@ -28,7 +28,7 @@ void printHeader(const Frames& s, const par::RemapPipeline& pipeline, const std:
             << remap::modelName(o.model) << ", scheme " << remap::workloadSchemeName(o.scheme) << ", " << s.width << "x"
             << s.height << ", " << s.integrator.name() << "\n";
   std::cout << "frame  azimuth  li_est  li_true  tvoc_MB  migr_MB  missing   t_wlc    t_hf    t_hp    t_cm    t_lr  "
-               "t_frame\n";
+               "t_frame   helped\n";
 }
 
 }  // namespace
@@ -125,7 +125,8 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
       j += ", \"rank_cells\": " + list(f.rank_cells) + ", \"rank_t_lr\": " + list(f.rank_t_lr);
       j += ", \"speeds\": " + list(f.speeds);
       j += ", \"lost_rays\": " + std::to_string(st.lost_rays) + ", \"recast_rays\": " + std::to_string(st.recast_rays);
-      j += ", \"shared_px\": " + std::to_string(f.shared_pixels) + ", \"helped_px\": " + std::to_string(f.helped_pixels) + ", \"redrawn_px\": " + std::to_string(f.redrawn_pixels);
+      j += ", \"shared_px\": " + std::to_string(f.shared_pixels) + ", \"helped_px\": " + std::to_string(f.helped_pixels) +
+           ", \"redrawn_px\": " + std::to_string(f.redrawn_pixels);
       j += ", \"t_share\": " + cli::jsonNumber(f.t_share);
       j += ", \"t_wlc\": " + cli::jsonNumber(f.t_wlc) + ", \"t_hf\": " + cli::jsonNumber(f.t_hf) +
            ", \"t_hp\": " + cli::jsonNumber(f.t_hp) + ", \"t_cm\": " + cli::jsonNumber(f.t_cm) +
@@ -137,9 +138,11 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
       std::cout << j << std::endl;
     } else {
       char line[256];
-      std::snprintf(line, sizeof line, "%5zu  %7.1f  %6.3f  %7.3f  %7.2f  %7.2f  %7lld  %6.3f  %6.3f  %6.3f  %6.3f  %6.3f  %7.3f\n",
+      std::snprintf(line, sizeof line,
+                    "%5zu  %7.1f  %6.3f  %7.3f  %7.2f  %7.2f  %7lld  %6.3f  %6.3f  %6.3f  %6.3f  %6.3f  %7.3f  %7lld\n",
                     frame, s.views[frame].azimuth, f.li_est, f.li_true, f.tvoc_bytes / 1e6, f.migrated_bytes / 1e6,
-                    static_cast<long long>(f.missing_cells), f.t_wlc, f.t_hf, f.t_hp, f.t_cm, f.t_lr, f.t_frame);
+                    static_cast<long long>(f.missing_cells), f.t_wlc, f.t_hf, f.t_hp, f.t_cm, f.t_lr, f.t_frame,
+                    static_cast<long long>(f.helped_pixels));
       std::cout << line << std::flush;
     }
   }
