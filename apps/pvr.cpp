@@ -80,6 +80,9 @@ cli::Parser makeParser() {
   parser.addSwitch("", "adapt-speed",
                    "under mpirun, hp1/hp2: split the load by each rank's measured rendering speed (the partition "
                    "then depends on timing; the image does not)");
+  parser.addValue("", "share-history", "N",
+                  "under mpirun: a rank keeps replicas N remaps after its region stopped needing them, to draw "
+                  "other ranks' pixels (more memory, more pixels to share)", "1");
   parser.addSwitch("", "no-sharing",
                    "under mpirun: each rank draws its own region only (by default a rank that finishes early "
                    "draws pixels of other ranks whose clusters it holds too; the image does not change)");
@@ -288,8 +291,9 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     throw cli::UsageError("--error-report, --simulate and --counts run in one process: start pvr without mpirun");
 
   // Input: the transfer function first (cheap), then the mesh.
-  if (!parallel && (args.has("portfolio") || args.has("adapt-speed") || args.has("no-sharing")))
-    throw cli::UsageError("--portfolio, --adapt-speed and --no-sharing need mpirun with more than one rank");
+  if (!parallel && (args.has("portfolio") || args.has("adapt-speed") || args.has("no-sharing") ||
+                    args.has("share-history")))
+    throw cli::UsageError("--portfolio, --adapt-speed, --no-sharing and --share-history need mpirun with more than one rank");
   if (!parallel && args.has("regions") && !simulate_command::requested(args))
     throw cli::UsageError("--regions needs mpirun with more than one rank, or --simulate K");
   const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);

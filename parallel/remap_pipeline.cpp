@@ -273,10 +273,21 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
     held[p.id] = 1;
     _replicas.push_back(std::move(p));
   }
-  _stale.clear();
-  if (sharing())
-    for (PackedCluster& p : retired)
-      if (!held[p.id]) _stale.push_back(std::move(p));
+  // Stale copies: what the last share_history remaps needed and this one does not (the newest
+  // retired replicas and the older stale copies still in that window).
+  std::vector<PackedCluster> stale;
+  if (sharing()) {
+    auto in_history = [&](remap::ClusterId c) {
+      return std::any_of(_coverage_history.begin(), _coverage_history.end(), [&](const remap::ClusterRanks& cov) {
+        const auto covers = cov.of(c);
+        return std::binary_search(covers.begin(), covers.end(), _rank);
+      });
+    };
+    for (std::vector<PackedCluster>* from : {&retired, &_stale})
+      for (PackedCluster& p : *from)
+        if (!held[p.id] && in_history(p.id)) stale.push_back(std::move(p));
+  }
+  _stale = std::move(stale);
   if (static_cast<remap::ClusterId>(_replicas.size() - kept) != incoming)
     throw std::runtime_error("cluster migration: received " + std::to_string(_replicas.size() - kept) +
                              " clusters, expected " + std::to_string(incoming));
@@ -411,10 +422,11 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     out.tvoc_bytes = remap::totalVolumeOfCommunication(plan, _clustering);
     if (sharing()) {
       // Who can draw what: a rank's volume holds its own clusters, the replicas this frame's
-      // region needs and, stale, those the last remap's region needed (migrate).
+      // region needs and, stale, those the regions of the last share_history remaps needed
+      // (migrate).
       start = Clock::now();
       remap::ClusterRanks volumes = remap::nextHolders(_owner, coverage);
-      if (_last_coverage) volumes = remap::mergeRanks(volumes, *_last_coverage);
+      for (const remap::ClusterRanks& earlier : _coverage_history) volumes = remap::mergeRanks(volumes, earlier);
       _share = _share_planner.plan(workload, _last.pixel_rank, volumes, _size, _rank, _options.share_margin);
       _share_volume_size = 0;
       for (remap::ClusterId c = 0; c < numClusters(); ++c) {
@@ -440,7 +452,10 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     if (sharing() && static_cast<std::int64_t>(held.size()) != _share_volume_size)
       throw std::runtime_error("pixel sharing: this rank holds " + std::to_string(held.size()) +
                                " clusters, the plan assumed " + std::to_string(_share_volume_size));
-    _last_coverage = coverage;
+    if (sharing()) {
+      _coverage_history.push_front(coverage);
+      while (static_cast<int>(_coverage_history.size()) > std::max(0, _options.share_history)) _coverage_history.pop_back();
+    }
     rebuild = true;
     t_cm = secondsSince(start);
   }

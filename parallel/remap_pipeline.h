@@ -32,6 +32,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -75,6 +76,9 @@ struct PipelineOptions {
   // every shared pixel to a helper (tests). Not with more than kMaxSharingRanks ranks.
   enum class Sharing { kOff, kOn, kHelpersOnly } sharing = Sharing::kOn;
   int share_margin = 1;  // pixels (planSharing); 0 lets tests make helpers draw pixels they cannot
+  // Replicas stay this many remaps after their region stopped needing them, for helping only (the
+  // models do not count them as held).
+  int share_history = 1;
   // Leave out the cells this transfer function makes fully transparent (renderer/visibility.h),
   // before clustering: they are neither rendered nor migrated. The frames must use the same
   // transfer function (the caller keeps it alive); the image does not change. Null: keep all.
@@ -186,8 +190,8 @@ class RemapPipeline {
   SharePlanner _share_planner;
   std::optional<SharePlan> _share;             // this assignment's shared pixels
   std::int64_t _share_volume_size = 0;         // clusters the plan assumes this rank holds
-  std::optional<remap::ClusterRanks> _last_coverage;  // the last remap's, with sharing
-  std::vector<PackedCluster> _stale;  // with sharing: replicas the last remap needed and this one does not
+  std::deque<remap::ClusterRanks> _coverage_history;  // with sharing: the last remaps' coverages, newest first
+  std::vector<PackedCluster> _stale;  // with sharing: replicas those remaps needed and this one does not
   std::unique_ptr<ShareCounters> _share_counters;
   std::vector<double> _speeds;  // samples per second per rank, smoothed over frames (adapt_speed)
   std::vector<double> _used_speeds;

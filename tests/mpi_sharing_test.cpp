@@ -4,7 +4,7 @@
 // Pixel sharing (parallel/pixel_sharing.h) under mpiexec with 1 to 4 ranks: the claim counters
 // hand out every unit exactly once however the ranks race, and frames whose shared pixels are all
 // drawn by helpers, even from volumes the footprints misjudge (margin 0, so pixels go back to
-// their owners), are the sequential image bit for bit.
+// their owners), and with stale replicas kept 0, 1 or 3 remaps, are the sequential image bit for bit.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -85,17 +85,24 @@ TEST_CASE("Frames whose shared pixels are all drawn by helpers are the sequentia
   const pvr::TetMesh mesh = pvr::makeDefaultScene();
   const pvr::TransferFunction tf = pvr::TransferFunction::load("default");
   const int width = 120, height = 100;
-  for (const int margin : {1, 0}) {
+  struct Case {
+    int margin, history;
+  };
+  for (const Case c : {Case{1, 1}, Case{0, 1}, Case{1, 3}, Case{1, 0}}) {
+    const int margin = c.margin;
     CAPTURE(margin);
+    CAPTURE(c.history);
     par::PipelineOptions options;
     options.clusters.clusters_per_chunk = 20;
     options.target_cells = 80;
     options.sharing = par::PipelineOptions::Sharing::kHelpersOnly;
     options.share_margin = margin;
+    options.share_history = c.history;
     par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
     std::int64_t helped = 0, redrawn = 0;
     for (const pvr::ViewAngles view : {pvr::ViewAngles{20, 10, 1.0}, pvr::ViewAngles{60, 10, 1.0},
-                                       pvr::ViewAngles{60, 10, 1.0}, pvr::ViewAngles{135, -40, 1.3}}) {
+                                       pvr::ViewAngles{60, 10, 1.0}, pvr::ViewAngles{135, -40, 1.3},
+                                       pvr::ViewAngles{200, 20, 1.0}}) {
       CAPTURE(view.azimuth);
       const par::PipelineFrame frame = pipeline.frame(view, width, height, tf, pvr::RenderOptions{});
       if (worldRank() != 0) continue;
@@ -110,7 +117,8 @@ TEST_CASE("Frames whose shared pixels are all drawn by helpers are the sequentia
     if (worldRank() == 0 && worldSize() > 1) {
       CHECK(helped > 0);
       if (margin == 1) CHECK(redrawn == 0);
-      MESSAGE("margin " << margin << ": " << helped << " pixels drawn by helpers, " << redrawn << " redrawn by owners");
+      MESSAGE("margin " << margin << ", history " << c.history << ": " << helped << " pixels drawn by helpers, "
+                        << redrawn << " redrawn by owners");
     }
   }
 }

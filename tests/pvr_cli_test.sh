@@ -76,6 +76,17 @@ fi
 "$pvr" --no-sharing >/dev/null 2>&1
 rc=$?
 if [ "$rc" -eq 2 ]; then ok "--no-sharing without mpirun exits 2"; else bad "--no-sharing without mpirun exits $rc"; fi
+if timeout 120 "$mpiexec" -n 2 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --share-history 3 \
+     --out "$work/rh_%02d.pfm" --json >"$work/rh.json" 2>"$work/rh.err" &&
+   check_frames "$work/rh.json" 3 && same_images "$work/rs_%02d.pfm" "$work/rh_%02d.pfm" 3; then
+  ok "mpiexec -n 2 --share-history 3: 3 frames bit for bit"
+else
+  bad "mpiexec -n 2 --share-history 3: 3 frames bit for bit"
+  cat "$work/rh.err"
+fi
+timeout 60 "$mpiexec" -n 2 "$pvr" --size 64x48 --share-history -1 >/dev/null 2>&1
+rc=$?
+if [ "$rc" -eq 2 ]; then ok "--share-history -1 exits 2"; else bad "--share-history -1 exits $rc"; fi
 "$pvr" --size 160x120 --view 30,20 --fov 35 --frames 2 --rotate 70 --out "$work/ps_%d.pfm" >/dev/null 2>&1 || bad "sequential perspective"
 if timeout 120 "$mpiexec" -n 3 "$pvr" --size 160x120 --view 30,20 --fov 35 --frames 2 --rotate 70 --model hp2 \
      --distribution nca --out "$work/pp_%d.pfm" --json >"$work/pp.json" 2>"$work/pp.err" &&
