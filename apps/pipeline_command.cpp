@@ -54,6 +54,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");
   o.keep_replicas = flags.keep_replicas;
+  o.replica_frames = flags.replica_frames;
   o.align_grid = flags.align_grid;
   if (args.has("no-sharing")) o.sharing = par::PipelineOptions::Sharing::kOff;
   const std::int64_t history = args.integer("share-history", 1);

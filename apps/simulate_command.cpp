@@ -57,6 +57,9 @@ void addFlags(cli::Parser& parser) {
                    "ranks drop the clusters a frame sent them, so the next frame sends again what it needs (the "
                    "thesis's model; default: a rank keeps the last frame's replicas and receives only what it lacks) "
                    "(--simulate, mpirun)");
+  parser.addValue("", "replica-frames", "N",
+                  "a rank keeps what the last N frames sent it and the models count it as held: less migration, "
+                  "more memory (--simulate, mpirun)", "1");
   parser.addSwitch("", "uniform-grid",
                    "screen cells of g x g pixels only (the thesis's grid; default: jagged's cut lines are added, so "
                    "that hp1 can start from jagged itself) (--simulate, mpirun)");
@@ -86,6 +89,11 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, 
   f.clusters.clusters_per_chunk = static_cast<int>(clusters);
   f.distribution = parseFlag("distribution", args.string("distribution", "sca"), remap::parseDistribution);
   f.keep_replicas = !args.has("drop-replicas");
+  const std::int64_t replica_frames = args.integer("replica-frames", 1);
+  if (replica_frames < 1 || replica_frames > 64)
+    throw cli::UsageError("--replica-frames: N must be in 1..64, got " + std::to_string(replica_frames));
+  if (replica_frames > 1 && !f.keep_replicas) throw cli::UsageError("--replica-frames: not with --drop-replicas");
+  f.replica_frames = static_cast<int>(replica_frames);
   f.align_grid = !args.has("uniform-grid");
   f.model.epsilon = args.real("eps", 0.05);
   if (!(f.model.epsilon >= 0.0 && f.model.epsilon < 10.0)) throw cli::UsageError("--eps: E must be in [0, 10)");
@@ -119,6 +127,7 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
 
   o.keep_regions = !regions.empty();
   o.keep_replicas = flags.keep_replicas;
+  o.replica_frames = flags.replica_frames;
   o.align_grid = flags.align_grid;
   // As under mpirun, the cells the transfer function makes fully transparent are not simulated
   // (no rank would render or migrate them); the camera keeps the whole mesh's box.

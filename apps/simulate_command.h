@@ -31,6 +31,7 @@ struct RemapFlags {
   remap::Distribution distribution = remap::Distribution::kSca;
   remap::ModelOptions model;
   bool keep_replicas = true;  // --drop-replicas turns it off
+  int replica_frames = 1;     // --replica-frames
   bool align_grid = true;     // --uniform-grid turns it off
 };
 // default_threads: of the partitioner (--threads), when the flag is absent.

@@ -247,50 +247,50 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
   received.resize(static_cast<size_t>(recv_displs.back() + recv_counts.back()));
   MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_BYTE, received.data(), recv_counts.data(),
                 recv_displs.data(), MPI_BYTE, _comm);
-  // Replicas this frame's region still needs stay (the plan did not send them again). With
-  // sharing the others stay one frame longer, as stale copies this rank can draw other ranks'
-  // pixels from (pixel_sharing.h); the stale copies of the frame before go.
-  std::vector<std::uint8_t> held(n, 0);
-  std::vector<PackedCluster> retired;
-  if (_options.keep_replicas) {
-    std::vector<PackedCluster> still;
-    for (PackedCluster& p : _replicas) {
-      const auto covers = coverage.of(p.id);
-      (std::binary_search(covers.begin(), covers.end(), _rank) ? still : retired).push_back(std::move(p));
+  // What this rank keeps (H_i: the coverage of the remap i frames back, V = replica_frames, S =
+  // share_history with sharing, else 0): replicas this frame's region needs; copies the models
+  // count as held (me in H_1 .. H_{V-1}); for helping only, copies me in H_V .. H_{V+S-1}. The plan
+  // did not send again what the models knew this rank held (me in H_1 .. H_V).
+  const int visible = _options.keep_replicas ? std::max(1, _options.replica_frames) : 1;
+  const int helping = sharing() ? std::max(0, _options.share_history) : 0;
+  auto in_window = [&](remap::ClusterId c, int from, int to) {  // me in H_from .. H_to
+    for (int i = from; i <= to && i <= static_cast<int>(_coverage_history.size()); ++i) {
+      const auto covers = _coverage_history[i - 1].of(c);
+      if (std::binary_search(covers.begin(), covers.end(), _rank)) return true;
     }
-    _replicas = std::move(still);
-    for (const PackedCluster& p : _replicas) held[p.id] = 1;
-  } else {
-    retired = std::move(_replicas);
-    _replicas.clear();
-  }
-  const size_t kept = _replicas.size();
-  _replicas.reserve(kept + static_cast<size_t>(incoming));
+    return false;
+  };
+  std::vector<PackedCluster> pool = std::move(_replicas);
+  for (PackedCluster& p : _stale) pool.push_back(std::move(p));
+  _replicas.clear();
+  _stale.clear();
+  std::vector<std::uint8_t> held(n, 0);  // the plan counted this rank as holding it
+  if (_options.keep_replicas)
+    for (const PackedCluster& p : pool) held[p.id] = in_window(p.id, 1, visible);
+  std::vector<PackedCluster> arrived;
+  arrived.reserve(static_cast<size_t>(incoming));
   for (size_t offset = 0; offset < received.size();) {
     PackedCluster p = readPacket(received, offset);
     if (p.id >= n || _owner[p.id] == _rank || held[p.id])
       throw std::runtime_error("cluster migration: received an unexpected cluster");
-    held[p.id] = 1;
-    _replicas.push_back(std::move(p));
+    held[p.id] = 2;  // a fresh copy replaces one the models did not know of
+    arrived.push_back(std::move(p));
   }
-  // Stale copies: what the last share_history remaps needed and this one does not (the newest
-  // retired replicas and the older stale copies still in that window).
-  std::vector<PackedCluster> stale;
-  if (sharing()) {
-    auto in_history = [&](remap::ClusterId c) {
-      return std::any_of(_coverage_history.begin(), _coverage_history.end(), [&](const remap::ClusterRanks& cov) {
-        const auto covers = cov.of(c);
-        return std::binary_search(covers.begin(), covers.end(), _rank);
-      });
-    };
-    for (std::vector<PackedCluster>* from : {&retired, &_stale})
-      for (PackedCluster& p : *from)
-        if (!held[p.id] && in_history(p.id)) stale.push_back(std::move(p));
-  }
-  _stale = std::move(stale);
-  if (static_cast<remap::ClusterId>(_replicas.size() - kept) != incoming)
-    throw std::runtime_error("cluster migration: received " + std::to_string(_replicas.size() - kept) +
-                             " clusters, expected " + std::to_string(incoming));
+  if (static_cast<remap::ClusterId>(arrived.size()) != incoming)
+    throw std::runtime_error("cluster migration: received " + std::to_string(arrived.size()) + " clusters, expected " +
+                             std::to_string(incoming));
+  auto keep = [&](PackedCluster&& p) {
+    const auto covers = coverage.of(p.id);
+    if (std::binary_search(covers.begin(), covers.end(), _rank)) {
+      _replicas.push_back(std::move(p));
+    } else if ((_options.keep_replicas && in_window(p.id, 1, visible - 1)) ||
+               (helping > 0 && in_window(p.id, visible, visible + helping - 1))) {
+      _stale.push_back(std::move(p));
+    }
+  };
+  for (PackedCluster& p : pool)
+    if (held[p.id] != 2) keep(std::move(p));
+  for (PackedCluster& p : arrived) keep(std::move(p));
 }
 
 std::int64_t RemapPipeline::settleShared(const pvr::Camera& camera, const pvr::TransferFunction& tf,
@@ -426,7 +426,10 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
       // (migrate).
       start = Clock::now();
       remap::ClusterRanks volumes = remap::nextHolders(_owner, coverage);
-      for (const remap::ClusterRanks& earlier : _coverage_history) volumes = remap::mergeRanks(volumes, earlier);
+      const int kept_frames = (_options.keep_replicas ? std::max(1, _options.replica_frames) : 1) - 1 +
+                              std::max(0, _options.share_history);
+      for (int i = 0; i < kept_frames && i < static_cast<int>(_coverage_history.size()); ++i)
+        volumes = remap::mergeRanks(volumes, _coverage_history[i]);
       _share = _share_planner.plan(workload, _last.pixel_rank, volumes, _size, _rank, _options.share_margin);
       _share_volume_size = 0;
       for (remap::ClusterId c = 0; c < numClusters(); ++c) {
@@ -438,7 +441,11 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
 
     start = Clock::now();
     migrate(plan, coverage, &sent);
-    if (_options.keep_replicas) _holders = remap::nextHolders(_owner, coverage);
+    if (_options.keep_replicas) {
+      _holders = remap::nextHolders(_owner, coverage);
+      for (int i = 0; i + 1 < _options.replica_frames && i < static_cast<int>(_coverage_history.size()); ++i)
+        _holders = remap::mergeRanks(_holders, _coverage_history[i]);
+    }
     // The volume: own clusters this rank's region needs (with sharing: all of them), the replicas
     // and the stale copies.
     for (const PackedCluster& p : _own) {
@@ -446,16 +453,17 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
       if (sharing() || std::binary_search(covers.begin(), covers.end(), _rank)) held.push_back(&p);
     }
     for (const PackedCluster& p : _replicas) held.push_back(&p);
-    for (const PackedCluster& p : _stale) held.push_back(&p);
+    if (sharing())
+      for (const PackedCluster& p : _stale) held.push_back(&p);
     // The plan must know this rank's volume exactly, or a helper could draw from a volume that
     // lacks a cell.
     if (sharing() && static_cast<std::int64_t>(held.size()) != _share_volume_size)
       throw std::runtime_error("pixel sharing: this rank holds " + std::to_string(held.size()) +
                                " clusters, the plan assumed " + std::to_string(_share_volume_size));
-    if (sharing()) {
-      _coverage_history.push_front(coverage);
-      while (static_cast<int>(_coverage_history.size()) > std::max(0, _options.share_history)) _coverage_history.pop_back();
-    }
+    _coverage_history.push_front(coverage);
+    const int visible = _options.keep_replicas ? std::max(1, _options.replica_frames) : 1;
+    const int remembered = visible + (sharing() ? std::max(0, _options.share_history) : 0);
+    while (static_cast<int>(_coverage_history.size()) > remembered) _coverage_history.pop_back();
     rebuild = true;
     t_cm = secondsSince(start);
   }

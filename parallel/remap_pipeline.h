@@ -71,6 +71,9 @@ struct PipelineOptions {
   // rank lacks (remap::nextHolders); the models see every holder. Off: the thesis's model, every
   // frame sends each needed cluster from its static owner again.
   bool keep_replicas = true;
+  // With keep_replicas: a rank keeps what the last replica_frames remaps sent it, and the models
+  // count it as held (1: the last frame's replicas only). More frames, less migration, more memory.
+  int replica_frames = 1;
   // Ranks that finish their pixels early draw other ranks' pixels whose clusters they hold too
   // (pixel_sharing.h); the image, partition and migration do not change. kHelpersOnly leaves
   // every shared pixel to a helper (tests). Not with more than kMaxSharingRanks ranks.
@@ -190,8 +193,10 @@ class RemapPipeline {
   SharePlanner _share_planner;
   std::optional<SharePlan> _share;             // this assignment's shared pixels
   std::int64_t _share_volume_size = 0;         // clusters the plan assumes this rank holds
-  std::deque<remap::ClusterRanks> _coverage_history;  // with sharing: the last remaps' coverages, newest first
-  std::vector<PackedCluster> _stale;  // with sharing: replicas those remaps needed and this one does not
+  std::deque<remap::ClusterRanks> _coverage_history;  // the last remaps' coverages, newest first
+  // Copies of other ranks' clusters this frame's region does not need: kept for replica_frames
+  // (the models know of them) and, with sharing, share_history more remaps (for helping only).
+  std::vector<PackedCluster> _stale;
   std::unique_ptr<ShareCounters> _share_counters;
   std::vector<double> _speeds;  // samples per second per rank, smoothed over frames (adapt_speed)
   std::vector<double> _used_speeds;

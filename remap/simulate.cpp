@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <iomanip>
 #include <map>
 #include <stdexcept>
@@ -65,6 +66,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
   // model also what that model's last frame sent where.
   const ClusterRanks owners = holdersFromOwners(setup.owner);
   std::map<Model, ClusterRanks> holders_now, next_holders;
+  std::map<Model, std::deque<ClusterRanks>> earlier;  // each model's last coverages, newest first
   auto holdersOf = [&](Model m) -> const ClusterRanks& {
     const auto it = holders_now.find(m);
     return it == holders_now.end() ? owners : it->second;
@@ -159,7 +161,14 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         }
         // With several schemes each is measured from the same holders; the last one's regions are
         // what the next frame holds.
-        if (options.keep_replicas && scheme == options.schemes.back()) next_holders[model] = nextHolders(setup.owner, coverage);
+        if (options.keep_replicas && scheme == options.schemes.back()) {
+          ClusterRanks next = nextHolders(setup.owner, coverage);
+          std::deque<ClusterRanks>& past = earlier[model];
+          for (const ClusterRanks& cov : past) next = mergeRanks(next, cov);
+          past.push_front(coverage);
+          while (static_cast<int>(past.size()) >= std::max(1, options.replica_frames)) past.pop_back();
+          next_holders[model] = std::move(next);
+        }
         r.km1 = a.km1;
         r.t_wlc = t_wlc;
         r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid ? 0.0 : t_hf;

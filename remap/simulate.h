@@ -48,6 +48,9 @@ struct SimulationOptions {
   // rank does not hold (metrics.h nextHolders). (A start of hp1 from the last frame's regions
   // never won and was dropped.)
   bool keep_replicas = true;
+  // With keep_replicas: a rank keeps what the last replica_frames frames sent it (1: the last
+  // frame's only).
+  int replica_frames = 1;
 };
 
 struct SimulationRecord {

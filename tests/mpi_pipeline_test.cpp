@@ -219,15 +219,22 @@ TEST_CASE("Chunks completed across ranks know the whole mesh's neighbours") {
   if (size > 1) CHECK(cut_faces > 0);
 }
 
-TEST_CASE("The pipeline's clusters and migration volume are those of the one-process simulation") {
+TEST_CASE("The pipeline's clusters and migration volume are those of the one-process simulation, replicas kept 1 or 3 frames or dropped") {
   const pvr::TetMesh mesh = pvr::makeDefaultScene();
   const pvr::TransferFunction tf = pvr::TransferFunction::load("scene");
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (size == 1) return;  // no remap with one rank
-  for (bool keep : {true, false}) {
+  struct Case {
+    bool keep;
+    int replica_frames;
+  };
+  for (const Case c : {Case{true, 1}, Case{false, 1}, Case{true, 3}}) {
+    const bool keep = c.keep;
     CAPTURE(keep);
-    const remap::SimulationOptions sim = smallSimulation(size, keep, {remap::Model::kHp1, remap::Model::kJagged});
+    CAPTURE(c.replica_frames);
+    remap::SimulationOptions sim = smallSimulation(size, keep, {remap::Model::kHp1, remap::Model::kJagged});
+    sim.replica_frames = c.replica_frames;
     const remap::SimulationSetup setup = remap::prepareSimulation(mesh, sim);
     const auto records = remap::simulate(mesh, sim, setup);
     for (remap::Model model : sim.models) {
@@ -236,6 +243,7 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
       options.clusters = sim.clusters;
       options.target_cells = sim.target_cells;
       options.keep_replicas = keep;
+      options.replica_frames = c.replica_frames;
       par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
       // Clustered chunk by chunk on the ranks, the clusters are those of the whole-mesh clustering,
       // id for id, and so is the static distribution.
@@ -253,6 +261,7 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
         view.azimuth += f * sim.rotate_deg;
         const par::PipelineFrame frame = pipeline.frame(view, sim.width, sim.height, tf, pvr::RenderOptions{});
         if (worldRank() != 0) continue;
+        pvr::test::checkMatchesSequential(frame, sequentialImage(mesh, view, sim.width, sim.height, tf));
         for (const auto& r : records) {
           if (r.frame != f || r.model != model) continue;
           CAPTURE(remap::modelName(model));

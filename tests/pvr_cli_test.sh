@@ -84,6 +84,17 @@ else
   bad "mpiexec -n 2 --share-history 3: 3 frames bit for bit"
   cat "$work/rh.err"
 fi
+if timeout 120 "$mpiexec" -n 2 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --replica-frames 3 \
+     --out "$work/rr_%02d.pfm" --json >"$work/rr.json" 2>"$work/rr.err" &&
+   check_frames "$work/rr.json" 3 && same_images "$work/rs_%02d.pfm" "$work/rr_%02d.pfm" 3; then
+  ok "mpiexec -n 2 --replica-frames 3: 3 frames bit for bit, migrated = TVoC"
+else
+  bad "mpiexec -n 2 --replica-frames 3: 3 frames bit for bit, migrated = TVoC"
+  cat "$work/rr.err"
+fi
+"$pvr" --simulate 2 --replica-frames 2 --drop-replicas >/dev/null 2>&1
+rc=$?
+if [ "$rc" -eq 2 ]; then ok "--replica-frames with --drop-replicas exits 2"; else bad "--replica-frames with --drop-replicas exits $rc"; fi
 timeout 60 "$mpiexec" -n 2 "$pvr" --size 64x48 --share-history -1 >/dev/null 2>&1
 rc=$?
 if [ "$rc" -eq 2 ]; then ok "--share-history -1 exits 2"; else bad "--share-history -1 exits $rc"; fi

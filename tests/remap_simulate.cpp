@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
                                          {"az", "0"}, {"el", "0"}, {"size", "800"}, {"models", "hp1,hp2,jagged"},
                                          {"scheme", "inside-outside"}, {"cells", "450"}, {"clusters", "100"},
                                          {"dist", "sca"}, {"eps", "0.05"}, {"truth", "1"}, {"refine", "1"},
-                                         {"vw", "1"}, {"ew", "FA"}, {"preset", "fast"}, {"seed", "1"}, {"fm", "0"}, {"lp", "4"}, {"tries", "4"}, {"kp", "2"}, {"bfm", "1"}, {"warm", "1"}, {"own", "0"}, {"jstart", "1"}, {"keep", "0"}, {"align", "0"}, {"hp2start", "1"}, {"stries", "2"}, {"threads", "1"}, {"hstart", "0"}};
+                                         {"vw", "1"}, {"ew", "FA"}, {"preset", "fast"}, {"seed", "1"}, {"fm", "0"}, {"lp", "4"}, {"tries", "4"}, {"kp", "2"}, {"bfm", "1"}, {"warm", "1"}, {"own", "0"}, {"jstart", "1"}, {"keep", "0"}, {"align", "0"}, {"hp2start", "1"}, {"stries", "2"}, {"threads", "1"}, {"hstart", "0"}, {"rframes", "1"}};
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       const auto eq = arg.find('=');
@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
     o.align_grid = a["align"] != "0";
     o.model.two_phase_start = a["hp2start"] != "0";
     o.model.holder_start = a["hstart"] != "0";
+    o.replica_frames = std::stoi(a["rframes"]);
     o.refine_grid = a["refine"] != "0";
     const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
