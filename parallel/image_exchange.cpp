@@ -29,7 +29,9 @@ void check(int code, const char* what) {
 
 }  // namespace
 
-pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& mine) {
+pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& mine, GatherBuffers* buffers) {
+  GatherBuffers scratch;
+  GatherBuffers& b = buffers ? *buffers : scratch;
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
@@ -37,9 +39,20 @@ pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& min
   // Pack: 3 ints per span, 4 floats per pixel. Rank 0's own pixels are already in place in its
   // image, which becomes the result: it sends nothing (at 1200x1200 that saved packing and copying
   // back half the frame, and a fresh 23 MB image).
-  std::vector<int> spans;
-  std::vector<float> pixels;
+  std::vector<int>& spans = b.spans;
+  std::vector<float>& pixels = b.pixels;
+  spans.clear();
+  pixels.clear();
+  // A frame that needs more room than any before would grow the heap, and fresh pages fault
+  // (15-40 us each on the machines we measure on): grow the kept buffers with headroom, touched.
+  auto make_room = [&](std::vector<float>& v, size_t need) {
+    if (!buffers || v.capacity() >= need) return;
+    const size_t whole = 4 * static_cast<size_t>(local.width()) * local.height();
+    v.resize(std::min(whole, need + need / 2));  // touches the new pages once
+  };
   if (!root) {
+    make_room(pixels, 4 * static_cast<size_t>(mine.size()));
+    pixels.clear();
     for (const pvr::PixelSpan& s : mine.spans()) {
       if (s.x1 <= s.x0) continue;
       spans.insert(spans.end(), {s.y, s.x0, s.x1});
@@ -52,8 +65,8 @@ pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& min
   check(MPI_Gather(counts, 2, MPI_INT, all_counts.data(), 2, MPI_INT, 0, comm), "MPI_Gather");
 
   std::vector<int> span_counts, span_offsets, pixel_counts, pixel_offsets;
-  std::vector<int> all_spans;
-  std::vector<float> all_pixels;
+  std::vector<int>& all_spans = b.all_spans;
+  std::vector<float>& all_pixels = b.all_pixels;
   if (root) {
     int span_total = 0, pixel_total = 0;
     for (int r = 0; r < ranks; ++r) {
@@ -65,6 +78,7 @@ pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& min
       pixel_total += all_counts[2 * r + 1];
     }
     all_spans.resize(span_total);
+    make_room(all_pixels, static_cast<size_t>(pixel_total));
     all_pixels.resize(pixel_total);
   }
   check(MPI_Gatherv(spans.data(), counts[0], MPI_INT, all_spans.data(), span_counts.data(), span_offsets.data(),

@@ -570,7 +570,8 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     }
   }
   const auto gather_start = Clock::now();
-  out.image = gatherImage(_comm, std::move(local.image), source ? pvr::PixelSet::fromSpans(std::move(drawn)) : mine);
+  out.image = gatherImage(_comm, std::move(local.image), source ? pvr::PixelSet::fromSpans(std::move(drawn)) : mine,
+                          &_gather_buffers);
   const double t_gather = secondsSince(gather_start);
   const double t_frame = secondsSince(frame_start);
   const double times[9] = {t_wlc, t_hf, out.remapped ? _last.t_hp : 0.0, t_cm, t_lr, t_gather, t_frame,

@@ -39,6 +39,7 @@
 
 #include "parallel/chunk_exchange.h"
 #include "parallel/cluster_packet.h"
+#include "parallel/image_exchange.h"
 #include "parallel/local_volume.h"
 #include "parallel/mpi_session.h"
 #include "parallel/pixel_sharing.h"
@@ -175,6 +176,7 @@ class RemapPipeline {
   std::vector<PackedCluster> _own;       // the clusters this rank owns (static)
   std::vector<PackedCluster> _replicas;  // copies of other ranks' clusters this frame needs
   std::vector<std::byte> _send_buffer, _recv_buffer;
+  GatherBuffers _gather_buffers;
   std::optional<LocalVolume> _volume;
   pvr::Bounds _bounds;
   pvr::ValueRange _value_range;
