@@ -251,8 +251,7 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
   // share_history with sharing, else 0): replicas this frame's region needs; copies the models
   // count as held (me in H_1 .. H_{V-1}); for helping only, copies me in H_V .. H_{V+S-1}. The plan
   // did not send again what the models knew this rank held (me in H_1 .. H_V).
-  const int visible = _options.keep_replicas ? std::max(1, _options.replica_frames) : 1;
-  const int helping = sharing() ? std::max(0, _options.share_history) : 0;
+  const int visible = visibleFrames(), helping = helpingFrames();
   auto in_window = [&](remap::ClusterId c, int from, int to) {  // me in H_from .. H_to
     for (int i = from; i <= to && i <= static_cast<int>(_coverage_history.size()); ++i) {
       const auto covers = _coverage_history[i - 1].of(c);
@@ -291,6 +290,13 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
   for (PackedCluster& p : pool)
     if (held[p.id] != 2) keep(std::move(p));
   for (PackedCluster& p : arrived) keep(std::move(p));
+}
+
+remap::ClusterRanks RemapPipeline::holdersAfter(const remap::ClusterRanks& coverage, int frames_back) const {
+  remap::ClusterRanks out = remap::nextHolders(_owner, coverage);
+  for (int i = 0; i < frames_back && i < static_cast<int>(_coverage_history.size()); ++i)
+    out = remap::mergeRanks(out, _coverage_history[i]);
+  return out;
 }
 
 std::int64_t RemapPipeline::settleShared(const pvr::Camera& camera, const pvr::TransferFunction& tf,
@@ -358,15 +364,9 @@ std::int64_t RemapPipeline::settleShared(const pvr::Camera& camera, const pvr::T
     for (const pvr::PixelSpan& span : spans)
       std::copy_n(again.image.pixel(span.x0, span.y), 4 * static_cast<size_t>(span.x1 - span.x0),
                   local.image.pixel(span.x0, span.y));
-    drawn.insert(drawn.end(), spans.begin(), spans.end());
-    std::sort(drawn.begin(), drawn.end(), [](const pvr::PixelSpan& a, const pvr::PixelSpan& b) {
-      return a.y != b.y ? a.y < b.y : a.x0 < b.x0;
-    });
-    pvr::RenderStats& st = local.stats;
-    const pvr::RenderStats& more = again.stats;
-    st.rays += more.rays, st.samples += more.samples, st.segments += more.segments, st.steps += more.steps;
-    st.lost_rays += more.lost_rays, st.recast_rays += more.recast_rays, st.terminated_rays += more.terminated_rays;
-    samples_for[_rank] += more.samples;
+    drawn.insert(drawn.end(), spans.begin(), spans.end());  // the gather takes spans in any order
+    local.stats.addRays(again.stats);
+    samples_for[_rank] += again.stats.samples;
     if (!again.cut_crossings.empty()) extra_missing = missingCells(*_volume, again.cut_crossings);
     *redrawn = static_cast<std::int64_t>(received.size());
   }
@@ -425,11 +425,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
       // region needs and, stale, those the regions of the last share_history remaps needed
       // (migrate).
       start = Clock::now();
-      remap::ClusterRanks volumes = remap::nextHolders(_owner, coverage);
-      const int kept_frames = (_options.keep_replicas ? std::max(1, _options.replica_frames) : 1) - 1 +
-                              std::max(0, _options.share_history);
-      for (int i = 0; i < kept_frames && i < static_cast<int>(_coverage_history.size()); ++i)
-        volumes = remap::mergeRanks(volumes, _coverage_history[i]);
+      const remap::ClusterRanks volumes = holdersAfter(coverage, visibleFrames() - 1 + helpingFrames());
       _share = _share_planner.plan(workload, _last.pixel_rank, volumes, _size, _rank, _options.share_margin);
       _share_volume_size = 0;
       for (remap::ClusterId c = 0; c < numClusters(); ++c) {
@@ -441,11 +437,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
 
     start = Clock::now();
     migrate(plan, coverage, &sent);
-    if (_options.keep_replicas) {
-      _holders = remap::nextHolders(_owner, coverage);
-      for (int i = 0; i + 1 < _options.replica_frames && i < static_cast<int>(_coverage_history.size()); ++i)
-        _holders = remap::mergeRanks(_holders, _coverage_history[i]);
-    }
+    if (_options.keep_replicas) _holders = holdersAfter(coverage, visibleFrames() - 1);
     // The volume: own clusters this rank's region needs (with sharing: all of them), the replicas
     // and the stale copies.
     for (const PackedCluster& p : _own) {
@@ -461,9 +453,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
       throw std::runtime_error("pixel sharing: this rank holds " + std::to_string(held.size()) +
                                " clusters, the plan assumed " + std::to_string(_share_volume_size));
     _coverage_history.push_front(coverage);
-    const int visible = _options.keep_replicas ? std::max(1, _options.replica_frames) : 1;
-    const int remembered = visible + (sharing() ? std::max(0, _options.share_history) : 0);
-    while (static_cast<int>(_coverage_history.size()) > remembered) _coverage_history.pop_back();
+    while (static_cast<int>(_coverage_history.size()) > visibleFrames() + helpingFrames()) _coverage_history.pop_back();
     rebuild = true;
     t_cm = secondsSince(start);
   }

@@ -31,6 +31,7 @@
 // view equals the previous frame's (the assignment and the replicas stay).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -154,8 +155,8 @@ class RemapPipeline {
   // The rest of the view-independent phase, once every rank has its chunk and its cut faces.
   void setUp(LocalChunk chunk, std::vector<CutFace> cuts);
   // The rest of the two constructors that read chunks: faces across chunks, inverted flags, the
-  // allreduced bounds and range (lo: x, y, z, min; hi: x, y, z, max), setUp.
-  void setUpRead(LocalChunk chunk, double lo[4], double hi[4]);
+  // bounds and value range over every rank's (empty ones: +inf lows, -inf highs), setUp.
+  void setUpRead(LocalChunk chunk, const pvr::Bounds& bounds, const pvr::ValueRange& range);
   remap::Workload gatherWorkload(const pvr::Camera& camera);
   Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh);
   // After a shared render: pixels a helper drew from a volume that lacked a cell go back to their
@@ -192,6 +193,12 @@ class RemapPipeline {
   bool sharing() const {
     return _options.sharing != PipelineOptions::Sharing::kOff && _size > 1 && _size <= kMaxSharingRanks;
   }
+  // Remaps whose copies a rank keeps and the models count as held (at least the current one's),
+  // and the further ones kept for helping only.
+  int visibleFrames() const { return _options.keep_replicas ? std::max(1, _options.replica_frames) : 1; }
+  int helpingFrames() const { return sharing() ? std::max(0, _options.share_history) : 0; }
+  // Owner ∪ coverage ∪ the coverages of the last frames_back remaps (_coverage_history).
+  remap::ClusterRanks holdersAfter(const remap::ClusterRanks& coverage, int frames_back) const;
   SharePlanner _share_planner;
   std::optional<SharePlan> _share;             // this assignment's shared pixels
   std::int64_t _share_volume_size = 0;         // clusters the plan assumes this rank holds

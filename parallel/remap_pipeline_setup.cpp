@@ -92,10 +92,9 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::Plot3dPair& pair, const P
   joinRanks();
   LocalChunk chunk = readChunk(comm, pair);
   // ---- bounds and value range over the chunks: every node of a PLOT3D grid is in some cell ----
-  const pvr::Bounds& b = chunk.mesh.bounds();
-  const pvr::ValueRange r = chunk.mesh.valueRange();
-  double lo[4] = {b.lo.x, b.lo.y, b.lo.z, r.min}, hi[4] = {b.hi.x, b.hi.y, b.hi.z, r.max};
-  setUpRead(std::move(chunk), lo, hi);
+  const pvr::Bounds bounds = chunk.mesh.bounds();
+  const pvr::ValueRange range = chunk.mesh.valueRange();
+  setUpRead(std::move(chunk), bounds, range);
   _t_setup = secondsSince(start);
 }
 
@@ -108,16 +107,15 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::VtkLegacyParts& parts, co
   // the whole-file reader's mesh counts them), a slice per rank ----
   const std::int64_t points = parts.numPoints();
   const pvr::VtkLegacyParts::Points slice = parts.readPoints(points * _rank / _size, points * (_rank + 1) / _size);
-  const bool empty = slice.bounds.empty();
-  double lo[4] = {slice.bounds.lo.x, slice.bounds.lo.y, slice.bounds.lo.z, empty ? INFINITY : slice.range.min};
-  double hi[4] = {slice.bounds.hi.x, slice.bounds.hi.y, slice.bounds.hi.z, empty ? -INFINITY : slice.range.max};
-  setUpRead(std::move(chunk), lo, hi);
+  setUpRead(std::move(chunk), slice.bounds, slice.range);
   _t_setup = secondsSince(start);
 }
 
-void RemapPipeline::setUpRead(LocalChunk chunk, double lo[4], double hi[4]) {
+void RemapPipeline::setUpRead(LocalChunk chunk, const pvr::Bounds& bounds, const pvr::ValueRange& range) {
   std::vector<CutFace> cuts = matchChunkFaces(_comm, chunk);
   chunk.inverted = chunkInvertedCells(_comm, chunk, cuts);
+  double lo[4] = {bounds.lo.x, bounds.lo.y, bounds.lo.z, range.min};
+  double hi[4] = {bounds.hi.x, bounds.hi.y, bounds.hi.z, range.max};
   MPI_Allreduce(MPI_IN_PLACE, lo, 4, MPI_DOUBLE, MPI_MIN, _comm);
   MPI_Allreduce(MPI_IN_PLACE, hi, 4, MPI_DOUBLE, MPI_MAX, _comm);
   _bounds.lo = {lo[0], lo[1], lo[2]};

@@ -44,10 +44,12 @@ class MoveFinder {
       // from its pins when the net is small against k. (Walking the pins of every net, as this did
       // for nets of at most k pins, was most of the K-way refinement's time at K = 24: a dependent
       // load and an unpredictable branch per pin.)
-      if (4 * static_cast<std::int64_t>(hg.netSize(n)) >= k && phg.hasPartMasks()) {
+      if (4 * static_cast<std::int64_t>(hg.netSize(n)) < k) {
+        for (VertexId u : hg.pins(n)) add(phg.partOf(u), from, n, c);
+      } else if (phg.hasPartMasks()) {
         // The same parts in the same (ascending) order as the pin-count scan below, kept as bits.
         for (std::uint64_t mask = phg.partMask(n); mask != 0; mask &= mask - 1) add(std::countr_zero(mask), from, n, c);
-      } else if (4 * static_cast<std::int64_t>(hg.netSize(n)) >= k) {
+      } else {
         const std::int32_t* count = phg.pinCounts(n);
         for (PartId first = 0; first < k; first += 32) {
           const PartId last = std::min<PartId>(k, first + 32);
@@ -55,8 +57,6 @@ class MoveFinder {
           for (PartId b = first; b < last; ++b) mask |= static_cast<std::uint32_t>(count[b] > 0) << (b - first);
           for (; mask != 0; mask &= mask - 1) add(first + std::countr_zero(mask), from, n, c);
         }
-      } else {
-        for (VertexId u : hg.pins(n)) add(phg.partOf(u), from, n, c);
       }
     }
     Move best;

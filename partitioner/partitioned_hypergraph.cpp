@@ -19,16 +19,15 @@ PartitionedHypergraph::PartitionedHypergraph(const Hypergraph& hg, PartId k, std
   }
   _pin_count.assign(static_cast<size_t>(hg.numNets()) * k, 0);
   _connectivity.assign(hg.numNets(), 0);
+  const bool masks = k <= 64;
+  if (masks) _part_mask.assign(hg.numNets(), 0);
   for (NetId n = 0; n < hg.numNets(); ++n) {
-    for (VertexId v : hg.pins(n))
-      if (_pin_count[static_cast<size_t>(n) * k + _parts[v]]++ == 0) ++_connectivity[n];
+    for (VertexId v : hg.pins(n)) {
+      if (_pin_count[static_cast<size_t>(n) * k + _parts[v]]++ > 0) continue;
+      ++_connectivity[n];  // the part's first pin in the net
+      if (masks) _part_mask[n] |= std::uint64_t{1} << _parts[v];
+    }
     _km1 += hg.netCost(n) * (_connectivity[n] - 1);
-  }
-  if (k <= 64) {
-    _part_mask.assign(hg.numNets(), 0);
-    for (NetId n = 0; n < hg.numNets(); ++n)
-      for (PartId p = 0; p < k; ++p)
-        if (_pin_count[static_cast<size_t>(n) * k + p] > 0) _part_mask[n] |= std::uint64_t{1} << p;
   }
 }
 

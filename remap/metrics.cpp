@@ -64,19 +64,7 @@ ClusterRanks nextHolders(std::span<const Rank> owner, const ClusterRanks& covera
   if (coverage.offsets.size() != owner.size() + 1)
     throw std::invalid_argument("nextHolders: coverage of " + std::to_string(coverage.offsets.size() - 1) +
                                 " clusters for " + std::to_string(owner.size()) + " owners");
-  ClusterRanks out;
-  out.ranks.reserve(coverage.ranks.size() + owner.size());
-  for (size_t c = 0; c < owner.size(); ++c) {
-    const auto covered = coverage.of(static_cast<ClusterId>(c));
-    const auto first = out.ranks.size();
-    out.ranks.insert(out.ranks.end(), covered.begin(), covered.end());
-    if (!std::binary_search(covered.begin(), covered.end(), owner[c])) {
-      out.ranks.push_back(owner[c]);
-      std::inplace_merge(out.ranks.begin() + static_cast<std::ptrdiff_t>(first), out.ranks.end() - 1, out.ranks.end());
-    }
-    out.offsets.push_back(static_cast<std::int64_t>(out.ranks.size()));
-  }
-  return out;
+  return mergeRanks(coverage, holdersFromOwners(owner));
 }
 
 ClusterRanks mergeRanks(const ClusterRanks& a, const ClusterRanks& b) {

@@ -160,15 +160,7 @@ std::vector<double> extractScalar(std::span<const double> data, int components, 
   std::vector<double> out(tuples);
   for (size_t t = 0; t < tuples; ++t) {
     const double* v = data.data() + t * static_cast<size_t>(components);
-    if (component >= 0) {
-      out[t] = v[component];
-    } else if (components == 1) {
-      out[t] = v[0];
-    } else {
-      double s = 0.0;
-      for (int c = 0; c < components; ++c) s += v[c] * v[c];
-      out[t] = std::sqrt(s);
-    }
+    out[t] = tupleScalar([v](int c) { return v[c]; }, components, component);
   }
   return out;
 }

@@ -80,6 +80,16 @@ ScalarPick pickScalar(const std::filesystem::path& file, std::span<const ArrayIn
 
 // tuples values from interleaved data per pick (component or magnitude).
 std::vector<double> extractScalar(std::span<const double> data, int components, int component, size_t tuples);
+// One tuple's scalar, as extractScalar takes it: `component` (>= 0), the only one, or the
+// magnitude; value(c) reads component c.
+template <class Value>
+double tupleScalar(Value value, int components, int component) {
+  if (component >= 0) return value(component);
+  if (components == 1) return value(0);
+  double s = 0.0;
+  for (int c = 0; c < components; ++c) s += value(c) * value(c);
+  return std::sqrt(s);
+}
 
 // Cells as VTK stores them: cell c uses connectivity[offsets[c] .. offsets[c+1]).
 struct RawCells {

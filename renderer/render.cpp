@@ -310,13 +310,7 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
       if (f) std::rethrow_exception(f);
   }
   for (const ThreadTally& t : tallies) {
-    stats.rays += t.stats.rays;
-    stats.samples += t.stats.samples;
-    stats.segments += t.stats.segments;
-    stats.steps += t.stats.steps;
-    stats.lost_rays += t.stats.lost_rays;
-    stats.recast_rays += t.stats.recast_rays;
-    stats.terminated_rays += t.stats.terminated_rays;
+    stats.addRays(t.stats);
     result.cut_crossings.insert(result.cut_crossings.end(), t.cut_crossings.begin(), t.cut_crossings.end());
     result.cut_pixels.insert(result.cut_pixels.end(), t.cut_pixels.begin(), t.cut_pixels.end());
   }

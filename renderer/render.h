@@ -91,6 +91,13 @@ struct RenderStats {
   bool convex = false;
   double setup_s = 0.0;  // projection + entry faces
   double walk_s = 0.0;   // traversal + compositing
+
+  // Adds the ray counters of more rays (another thread's, or pixels drawn again); pixels asked
+  // for, convex and the times stay.
+  void addRays(const RenderStats& more) {
+    rays += more.rays, samples += more.samples, segments += more.segments, steps += more.steps;
+    lost_rays += more.lost_rays, recast_rays += more.recast_rays, terminated_rays += more.terminated_rays;
+  }
 };
 
 struct RenderResult {

@@ -663,11 +663,12 @@ VtkLegacyParts::Cells VtkLegacyParts::readCells(std::int64_t begin, std::int64_t
 VtkLegacyParts::Points VtkLegacyParts::readPoints(std::int64_t begin, std::int64_t end) const {
   if (begin < 0 || end < begin || end > numPoints()) throw std::invalid_argument("VtkLegacyParts::readPoints: bad point range");
   Points out;
+  out.range = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (std::int64_t p = begin; p < end; ++p) {
     out.bounds.extend(pointAt(p));
     const double v = valueAt(p);
-    out.range.min = p == begin ? v : std::min(out.range.min, v);
-    out.range.max = p == begin ? v : std::max(out.range.max, v);
+    out.range.min = std::min(out.range.min, v);
+    out.range.max = std::max(out.range.max, v);
   }
   return out;
 }
@@ -686,9 +687,8 @@ Vec3 VtkLegacyParts::pointAt(std::int64_t p) const {
 double VtkLegacyParts::valueAt(std::int64_t p) const {
   if (_layout.scalar.type < 0) return 0.0;  // no point data: zero, as the whole-file reader has it
   const int components = _layout.scalar_components;
-  std::vector<double> tuple(static_cast<size_t>(components));
-  for (int k = 0; k < components; ++k) tuple[k] = realAt(_data, _layout.scalar, p * components + k);
-  const double v = io::extractScalar(tuple, components, _layout.scalar_component, 1)[0];
+  const double v = io::tupleScalar([&](int c) { return realAt(_data, _layout.scalar, p * components + c); }, components,
+                                   _layout.scalar_component);
   if (!std::isfinite(v))
     throw MeshError(_file, 0, "point data", "scalar '" + _layout.scalar_name + "' is not finite at point " + std::to_string(p));
   return v;

@@ -77,7 +77,7 @@ class VtkLegacyParts {
 
   struct Points {
     Bounds bounds;
-    ValueRange range;  // of the scalar (zero when the file has no point data)
+    ValueRange range;  // of the scalar (zero when the file has no point data; [+inf, -inf] for no points)
   };
   // Bounds and scalar range of the points [begin, end); MeshError for a non-finite one.
   Points readPoints(std::int64_t begin, std::int64_t end) const;

@@ -64,34 +64,32 @@ for model in hp1 jagged; do
     cat "$work/rp.err"
   fi
 done
-if timeout 120 "$mpiexec" -n 2 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --no-sharing \
-     --out "$work/rn_%02d.pfm" --json >"$work/rn.json" 2>"$work/rn.err" &&
-   check_frames "$work/rn.json" 3 && same_images "$work/rs_%02d.pfm" "$work/rn_%02d.pfm" 3 &&
+# The same rotation under mpiexec -n 2 with extra flags: frames bit for bit, migrated = TVoC.
+# Usage: same_rotation TAG FLAGS...; leaves the records in $work/TAG.json.
+same_rotation() {
+  local tag=$1
+  shift
+  if timeout 120 "$mpiexec" -n 2 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 "$@" \
+       --out "$work/${tag}_%02d.pfm" --json >"$work/$tag.json" 2>"$work/$tag.err" &&
+     check_frames "$work/$tag.json" 3 && same_images "$work/rs_%02d.pfm" "$work/${tag}_%02d.pfm" 3; then
+    ok "mpiexec -n 2 $*: 3 frames bit for bit, migrated = TVoC"
+  else
+    bad "mpiexec -n 2 $*: 3 frames bit for bit, migrated = TVoC"
+    cat "$work/$tag.err"
+    return 1
+  fi
+}
+if same_rotation rn --no-sharing &&
    python3 -c "import json,sys; assert all(json.loads(l)['shared_px'] == 0 for l in open(sys.argv[1]))" "$work/rn.json"; then
-  ok "mpiexec -n 2 --no-sharing: 3 frames bit for bit, no pixel shared"
+  ok "mpiexec -n 2 --no-sharing: no pixel shared"
 else
-  bad "mpiexec -n 2 --no-sharing: 3 frames bit for bit, no pixel shared"
-  cat "$work/rn.err"
+  bad "mpiexec -n 2 --no-sharing: no pixel shared"
 fi
 "$pvr" --no-sharing >/dev/null 2>&1
 rc=$?
 if [ "$rc" -eq 2 ]; then ok "--no-sharing without mpirun exits 2"; else bad "--no-sharing without mpirun exits $rc"; fi
-if timeout 120 "$mpiexec" -n 2 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --share-history 3 \
-     --out "$work/rh_%02d.pfm" --json >"$work/rh.json" 2>"$work/rh.err" &&
-   check_frames "$work/rh.json" 3 && same_images "$work/rs_%02d.pfm" "$work/rh_%02d.pfm" 3; then
-  ok "mpiexec -n 2 --share-history 3: 3 frames bit for bit"
-else
-  bad "mpiexec -n 2 --share-history 3: 3 frames bit for bit"
-  cat "$work/rh.err"
-fi
-if timeout 120 "$mpiexec" -n 2 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --replica-frames 3 \
-     --out "$work/rr_%02d.pfm" --json >"$work/rr.json" 2>"$work/rr.err" &&
-   check_frames "$work/rr.json" 3 && same_images "$work/rs_%02d.pfm" "$work/rr_%02d.pfm" 3; then
-  ok "mpiexec -n 2 --replica-frames 3: 3 frames bit for bit, migrated = TVoC"
-else
-  bad "mpiexec -n 2 --replica-frames 3: 3 frames bit for bit, migrated = TVoC"
-  cat "$work/rr.err"
-fi
+same_rotation rh --share-history 3
+same_rotation rr --replica-frames 3
 "$pvr" --simulate 2 --replica-frames 2 --drop-replicas >/dev/null 2>&1
 rc=$?
 if [ "$rc" -eq 2 ]; then ok "--replica-frames with --drop-replicas exits 2"; else bad "--replica-frames with --drop-replicas exits $rc"; fi
