@@ -23,7 +23,9 @@
 # 1.5x), and after it the frame time at ParaView's own view (+z), each frame after a full remap.
 # Standard library only.
 #
-#   bench/mpi_bench.py [--ranks 1,2,2s,2a] [--sizes 800,1200] [--runs 3] [--frames 6] [--simulate 8,16,24]
+#   bench/mpi_bench.py [--ranks 1,1@0,1@1,2,2s,2a] [--sizes 800,1200] [--runs 3] [--frames 6] [--simulate 8,16,24]
+# "1@C" is -n 1 pinned to core C (taskset); with 1@0 and 1@1 the ratios are also given against both
+# cores' mean throughput, where perfect parallelism gives 0.50 however far apart the cores run.
 # A rank count with an "a" (2a) runs the pipeline with --adapt-speed (load split by measured speed),
 # one with an "s" (2s) with --no-sharing (each rank draws its own region only, the thesis's system).
 import argparse
@@ -60,7 +62,13 @@ def mesh_args(shared, data):
 
 
 def rank_count(spec):
-    return int(str(spec).rstrip("as"))
+    return int(str(spec).split("@")[0].rstrip("as"))
+
+
+def pinned_core(spec):
+    """The core of a pinned one-rank spec ("1@0": -n 1 on core 0), or None."""
+    parts = str(spec).split("@")
+    return int(parts[1]) if len(parts) == 2 else None
 
 
 def run_pvr(a, ranks, data, size, extra, view="0,0"):
@@ -71,7 +79,9 @@ def run_pvr(a, ranks, data, size, extra, view="0,0"):
     # Ranks of a pipeline are bound one per core, so that the speed --adapt-speed learns of a rank
     # stays the speed of its core; -n 1 is left to the scheduler, as a user would run it.
     bind = ["-bind-to", a.bind] if rank_count(ranks) > 1 and a.bind != "none" else []
-    cmd = [a.mpiexec] + bind + ["-n", str(rank_count(ranks)), a.pvr] + mesh_args(a.shared, data) + [
+    # "1@C": one rank pinned to core C (the scheduler keeps it there; mpiexec passes the mask on).
+    pin = ["taskset", "-c", str(pinned_core(ranks))] if pinned_core(ranks) is not None else []
+    cmd = pin + [a.mpiexec] + bind + ["-n", str(rank_count(ranks)), a.pvr] + mesh_args(a.shared, data) + [
         "--size", f"{size}x{size}", "--view", view, "--integrator", a.integrator, "--json", "--threads", "1"] + extra
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     return [json.loads(line) for line in out.splitlines() if line.startswith("{")]
@@ -139,7 +149,7 @@ def main():
     p.add_argument("--pvr", default=os.path.join(REPO, "build", "apps", "pvr"))
     p.add_argument("--mpiexec", default="mpiexec")
     p.add_argument("--shared", default=os.path.normpath(os.path.join(REPO, "..", "shared")))
-    p.add_argument("--ranks", default="1,2,2s,2a")
+    p.add_argument("--ranks", default="1,1@0,1@1,2,2s,2a")
     p.add_argument("--sizes", default="800,1200")
     p.add_argument("--runs", type=int, default=3)
     p.add_argument("--frames", type=int, default=6)
@@ -177,23 +187,49 @@ def main():
     print("## 0b. The cores again, after the frame-time runs (the machine's speed drifts)")
     probe_cores(a)
 
+    single = [r for r in ranks if rank_count(r) == 1]
+    multi = [r for r in ranks if rank_count(r) > 1]
+    base_spec = single[0]
+    both_cores = "1@0" in ranks and "1@1" in ranks
     print(f"## 1. Frame time, {a.integrator}, rotation of {a.frames} views from 0,0 by 30 deg, {a.runs} runs per "
-          f"rank count (interleaved), median over frames 1..{a.frames - 1} [s]; -n 1 is the sequential renderer, "
-          f"-n K > 1 the remap pipeline with --model {a.model}; paired = median over runs of a run's median "
-          f"against the -n 1 run just before it (less exposed to the machine's drift between runs)")
-    print(f"{'data set':<20} {'image':>9} " + " ".join(f"{'-n ' + str(r):>8}" for r in ranks) + " " +
-          " ".join(f"{'ratio ' + str(r):>9}" for r in ranks[1:]) + " " +
-          " ".join(f"{'paired ' + str(r):>10}" for r in ranks[1:]) + f" {'ParaView 2p':>12}")
+          f"rank count (interleaved), median over frames 1..{a.frames - 1} [s]; -n 1 is the sequential renderer "
+          f"(1@C: pinned to core C), -n K > 1 the remap pipeline with --model {a.model}")
+    print(f"{'data set':<20} {'image':>9} " + " ".join(f"{'-n ' + str(r):>8}" for r in ranks) + f" {'ParaView 2p':>12}")
     for name in DATA:
         for size in sizes:
             med = {r: statistics.median(rec["t_frame"] for rec in results[(name, size, r)]) for r in ranks}
-            ratios = " ".join(f"{med[r] / med[ranks[0]]:>9.2f}" for r in ranks[1:])
-            base = run_medians[(name, size, ranks[0])]
-            paired = " ".join(f"{statistics.median(x / b for x, b in zip(run_medians[(name, size, r)], base)):>10.2f}"
-                              for r in ranks[1:])
             pv = f"{reference[name]:.2f}" if size == 800 and name in reference else "-"
-            print(f"{name:<20} {size:>4}x{size:<4} " + " ".join(f"{med[r]:>8.3f}" for r in ranks) +
-                  f" {ratios} {paired} {pv:>12}")
+            print(f"{name:<20} {size:>4}x{size:<4} " + " ".join(f"{med[r]:>8.3f}" for r in ranks) + f" {pv:>12}")
+
+    # One rank's time depends on the core it lands on, and this VM's two vCPUs differ by up to 1.5x
+    # from minute to minute. Against the harmonic mean of one rank's times on core 0 and on core 1
+    # (the mean of the two cores' throughputs), two ranks that split the work perfectly score 0.50
+    # whatever the two speeds; against the faster core alone no program can reach 0.50 then.
+    def harmonic(x, y):
+        return 2.0 / (1.0 / x + 1.0 / y)
+
+    print(f"\n## 1a. Ratios -n K / -n 1 (median frame times): against -n {base_spec} as placed"
+          + (", against -n 1 on each core, and against both cores (harmonic mean of 1@0 and 1@1, where perfect"
+             " two-rank parallelism gives 0.50 whatever the cores' speeds)" if both_cores else "")
+          + "; paired = median over runs of the ratio of a run to the -n 1 run(s) of the same round")
+    header = f"{'data set':<20} {'image':>9} {'-n K':>5} {'vs ' + base_spec:>8} {'paired':>7}"
+    if both_cores:
+        header += f" {'vs 1@0':>7} {'vs 1@1':>7} {'vs cores':>9} {'paired':>7}"
+    print(header)
+    for name in DATA:
+        for size in sizes:
+            med = {r: statistics.median(rec["t_frame"] for rec in results[(name, size, r)]) for r in ranks}
+            runs_of = {r: run_medians[(name, size, r)] for r in ranks}
+            for r in multi:
+                line = (f"{name:<20} {size:>4}x{size:<4} {r:>5} {med[r] / med[base_spec]:>8.2f} "
+                        f"{statistics.median(x / b for x, b in zip(runs_of[r], runs_of[base_spec])):>7.2f}")
+                if both_cores:
+                    cores = harmonic(med["1@0"], med["1@1"])
+                    paired = statistics.median(x / harmonic(c0, c1)
+                                               for x, c0, c1 in zip(runs_of[r], runs_of["1@0"], runs_of["1@1"]))
+                    line += (f" {med[r] / med['1@0']:>7.2f} {med[r] / med['1@1']:>7.2f} {med[r] / cores:>9.2f}"
+                             f" {paired:>7.2f}")
+                print(line)
 
     # ParaView's figure is of one view along +z (REFERENCE.md). Here every +z frame follows a 90-degree
     # turn, so each one pays a full remap and migration; medians over the +z frames after the first.
@@ -201,7 +237,7 @@ def main():
     pv_view = {}
     for name, data in DATA.items():
         for _ in range(a.runs):
-            for r in ranks:
+            for r in [base_spec] + multi:
                 if rank_count(r) == 1:
                     records = run_pvr(a, r, data, 800, [], view=";".join(["0,0"] * 4))
                 else:
@@ -209,11 +245,11 @@ def main():
                 pv_view.setdefault((name, r), []).extend(rec for rec in records[1:] if rec["view"][0] == 0)
     print(f"\n## 1b. ParaView's view (along +z, 800x800), each -n K frame after a 90-degree turn (full remap), "
           f"{a.runs} runs, median t_frame [s]")
-    print(f"{'data set':<20} " + " ".join(f"{'-n ' + str(r):>8}" for r in ranks) + f" {'ParaView 2p':>12}")
+    print(f"{'data set':<20} " + " ".join(f"{'-n ' + str(r):>8}" for r in [base_spec] + multi) + f" {'ParaView 2p':>12}")
     for name in DATA:
         pv = f"{reference[name]:.2f}" if name in reference else "-"
         print(f"{name:<20} " + " ".join(f"{statistics.median(x['t_frame'] for x in pv_view[(name, r)]):>8.3f}"
-                                        for r in ranks) + f" {pv:>12}")
+                                        for r in [base_spec] + multi) + f" {pv:>12}")
 
     print("\n## 2. Dissection (thesis table 7.7): mean over frames [s]; prep = (t_wlc + t_hf + t_hp + t_cm + t_share) / "
           "t_frame; shared = pixels another rank could draw, helped = of those drawn by another rank, a frame")
@@ -237,15 +273,21 @@ def main():
                 print(f"{name:<20} {size:>4}x{size:<4} {r:>3} " + " ".join(f"{mean[ph]:>8.4f}" for ph in PHASES) +
                       f" {100 * prep:>5.1f}% {li:>8.3f} {tvoc:>8.2f} {migr:>8.2f} {missing:>8} {shared:>8.0f} {helped:>8.0f}")
 
-    print("\n## 3. Speedup (thesis table 7.8): S = median t_frame(-n 1) / median t_frame(-n K), E = S / K")
-    print(f"{'data set':<20} {'image':>9} " + " ".join(f"{'S ' + str(r):>7} {'E ' + str(r):>6}" for r in ranks[1:]))
+    print(f"\n## 3. Speedup (thesis table 7.8): S = median t_frame(-n {base_spec}) / median t_frame(-n K), E = S / K"
+          + ("; S cores against the harmonic mean of 1@0 and 1@1" if both_cores else ""))
+    print(f"{'data set':<20} {'image':>9} " + " ".join(f"{'S ' + str(r):>7} {'E ' + str(r):>6}" for r in multi)
+          + ("".join(f" {'S cores ' + str(r):>10}" for r in multi) if both_cores else ""))
     for name in DATA:
         for size in sizes:
-            base = statistics.median(rec["t_frame"] for rec in results[(name, size, ranks[0])])
+            def med(r):
+                return statistics.median(rec["t_frame"] for rec in results[(name, size, r)])
+            base = med(base_spec)
             cells = []
-            for r in ranks[1:]:
+            for r in multi:
                 s = base / statistics.median(rec["t_frame"] for rec in results[(name, size, r)])
                 cells.append(f"{s:>7.2f} {s / rank_count(r):>6.2f}")
+            if both_cores:
+                cells += [f"{harmonic(med('1@0'), med('1@1')) / med(r):>10.2f}" for r in multi]
             print(f"{name:<20} {size:>4}x{size:<4} " + " ".join(cells))
 
     print("\n## 4. Accuracy at 800x800, view 0,0 (RMSE over the PFM channels, values in [0, 1])")
@@ -256,7 +298,7 @@ def main():
             run_pvr(a, 1, data, 800, ["--out", seq])
             subprocess.run([a.pvr] + mesh_args(a.shared, data) + ["--size", "800x800", "--view", "0,0",
                            "--integrator", "exact", "--ert", "1", "--out", ref], check=True, capture_output=True)
-            for r in ranks[1:]:
+            for r in multi:
                 par = os.path.join(tmp, f"{data}_np{r}.pfm")
                 run_pvr(a, r, data, 800, ["--out", par, "--model", a.model])
                 print(f"{name:<20} -n {r} vs -n 1: {'bitwise identical' if same_bytes(par, seq) else 'RMSE %.3g' % rmse(par, seq)}"
