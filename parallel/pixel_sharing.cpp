@@ -18,11 +18,12 @@ struct OpenUnit {
   double load = 0.0;
 };
 
-void appendPixel(std::vector<pvr::PixelSpan>& spans, int x, int y) {
-  if (!spans.empty() && spans.back().y == y && spans.back().x1 == x) {
-    ++spans.back().x1;
+// Appends pixels [x0, x1) of row y, merging with the last span when they touch.
+void appendRun(std::vector<pvr::PixelSpan>& spans, int y, int x0, int x1) {
+  if (!spans.empty() && spans.back().y == y && spans.back().x1 == x0) {
+    spans.back().x1 = x1;
   } else {
-    spans.push_back({y, x, x + 1});
+    spans.push_back({y, x0, x1});
   }
 }
 
@@ -74,28 +75,32 @@ void ableMasks(const remap::Workload& workload, const remap::ClusterRanks& volum
   // `margin`: the masks eroded, rows then columns). What still slips through goes back to the
   // owner (RemapPipeline::settleShared).
   if (margin > 0) {
+    // A box of radius `margin` is `margin` boxes of radius 1, each clamped at the image's edges
+    // like the wide one; radius 1 passes are plain three-way ANDs the compiler vectorises.
     scratch.resize(n);
-    for (int y = 0; y < height; ++y) {
-      const Mask* in = able.data() + static_cast<size_t>(y) * width;
-      Mask* out = scratch.data() + static_cast<size_t>(y) * width;
-      for (int x = 0; x < width; ++x) {
-        Mask m = in[x];
-        for (int d = std::max(0, x - margin); d <= std::min(width - 1, x + margin); ++d) m &= in[d];
-        out[x] = m;
+    for (int pass = 0; pass < margin; ++pass) {
+      for (int y = 0; y < height; ++y) {
+        const Mask* in = able.data() + static_cast<size_t>(y) * width;
+        Mask* out = scratch.data() + static_cast<size_t>(y) * width;
+        if (width == 1) {
+          out[0] = in[0];
+          continue;
+        }
+        out[0] = static_cast<Mask>(in[0] & in[1]);
+        for (int x = 1; x + 1 < width; ++x) out[x] = static_cast<Mask>(in[x - 1] & in[x] & in[x + 1]);
+        out[width - 1] = static_cast<Mask>(in[width - 2] & in[width - 1]);
       }
-    }
-    for (int y = 0; y < height; ++y) {
-      Mask* out = able.data() + static_cast<size_t>(y) * width;
-      std::copy_n(scratch.data() + static_cast<size_t>(y) * width, width, out);
-      for (int d = std::max(0, y - margin); d <= std::min(height - 1, y + margin); ++d) {
-        const Mask* in = scratch.data() + static_cast<size_t>(d) * width;
-        for (int x = 0; x < width; ++x) out[x] &= in[x];
+      for (int y = 0; y < height; ++y) {
+        Mask* out = able.data() + static_cast<size_t>(y) * width;
+        const Mask* mid = scratch.data() + static_cast<size_t>(y) * width;
+        const Mask* up = y > 0 ? mid - width : mid;
+        const Mask* down = y + 1 < height ? mid + width : mid;
+        for (int x = 0; x < width; ++x) out[x] = static_cast<Mask>(up[x] & mid[x] & down[x]);
       }
     }
   }
   // Footprint pixels carry load (workload.h): elsewhere nothing is shared.
-  for (size_t p = 0; p < n; ++p)
-    if (!(workload.pixel_load[p] > 0.0)) able[p] = 0;
+  for (size_t p = 0; p < n; ++p) able[p] = workload.pixel_load[p] > 0.0 ? able[p] : Mask{0};
 }
 
 template <class Mask>
@@ -113,14 +118,24 @@ SharePlan planWith(const remap::Workload& workload, std::span<const remap::Rank>
   for (double v : workload.pixel_load) total += v;
   const double unit_load = total / (static_cast<double>(k) * std::max(1, units_per_rank));
   std::vector<std::vector<OpenUnit>> lists(static_cast<size_t>(k) * k);
+  // Run by run: a run of pixels with one owner and one mask has one helper.
   for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const size_t p = static_cast<size_t>(y) * width + x;
-      const remap::Rank owner = pixel_rank[p];
-      if (owner == remap::kNoRank) continue;
+    const size_t row = static_cast<size_t>(y) * width;
+    const remap::Rank* rank_row = pixel_rank.data() + row;
+    const double* load_row = workload.pixel_load.data() + row;
+    const Mask* able_row = share ? able.data() + row : nullptr;
+    for (int x = 0; x < width;) {
+      const remap::Rank owner = rank_row[x];
+      if (owner == remap::kNoRank) {
+        ++x;
+        continue;
+      }
+      int end = x + 1;
       remap::Rank helper = -1;
       if (share) {
-        const Mask others = static_cast<Mask>(able[p] & ~(Mask{1} << owner));
+        const Mask mask = able_row[x];
+        while (end < width && rank_row[end] == owner && able_row[end] == mask) ++end;
+        const Mask others = static_cast<Mask>(mask & ~(Mask{1} << owner));
         for (remap::Rank step = 1; others != 0 && step < k; ++step) {
           const remap::Rank h = (owner + step) % k;  // the next rank after the owner: spreads the helpers
           if (others >> h & 1) {
@@ -128,15 +143,27 @@ SharePlan planWith(const remap::Workload& workload, std::span<const remap::Rank>
             break;
           }
         }
+      } else {
+        while (end < width && rank_row[end] == owner) ++end;
       }
       if (helper < 0) {
-        if (owner == me) appendPixel(plan.exclusive, x, y);
+        if (owner == me) appendRun(plan.exclusive, y, x, end);
+        x = end;
         continue;
       }
+      // A unit takes pixels while its load is below unit_load, so it ends at the pixel that
+      // reaches it; the next pixel opens a new unit.
       std::vector<OpenUnit>& list = lists[static_cast<size_t>(owner) * k + helper];
-      if (list.empty() || list.back().load >= unit_load) list.emplace_back();
-      appendPixel(list.back().spans, x, y);
-      list.back().load += workload.pixel_load[p];
+      while (x < end) {
+        if (list.empty() || list.back().load >= unit_load) list.emplace_back();
+        OpenUnit& unit = list.back();
+        const int first = x;
+        do {
+          unit.load += load_row[x];
+          ++x;
+        } while (x < end && unit.load < unit_load);
+        appendRun(unit.spans, y, first, x);
+      }
     }
   }
   for (size_t l = 0; l < lists.size(); ++l) {
@@ -223,27 +250,34 @@ void SharingSource::hand(std::span<const pvr::PixelSpan> spans, remap::Rank owne
   _last_owner = owner;
 }
 
+bool SharingSource::handRow(std::vector<pvr::PixelSpan>& batch) {
+  if (_pending.empty()) return false;
+  size_t end = 1;
+  while (end < _pending.size() && _pending[end].y == _pending[0].y) ++end;
+  // Between rows MPI may serve the other ranks' claims on this rank's counters.
+  if (_plan.ranks > 1) {
+    int flag = 0;
+    MPI_Iprobe(MPI_ANY_SOURCE, kProgressTag, _comm, &flag, MPI_STATUS_IGNORE);
+  }
+  hand(_pending.first(end), _pending_owner, batch);
+  _pending = _pending.subspan(end);
+  return true;
+}
+
 bool SharingSource::next(std::int64_t samples, std::vector<pvr::PixelSpan>& batch) {
   if (_last_owner >= 0) _samples_for[_last_owner] += samples - _last_samples;
   _last_samples = samples;
   _last_owner = -1;
   const remap::Rank k = _plan.ranks, me = _plan.me;
+  // Everything goes out a row at a time (a claimed unit too), so that a rank claiming from this
+  // one's lists waits at most about a row, not a unit.
+  if (handRow(batch)) return true;
   if (_phase == Phase::kExclusive) {
-    // One row at a time, letting MPI serve the helpers' claims in between.
-    const auto& ex = _plan.exclusive;
-    if (_next_exclusive < ex.size()) {
-      size_t end = _next_exclusive + 1;
-      while (end < ex.size() && ex[end].y == ex[_next_exclusive].y) ++end;
-      if (k > 1) {
-        int flag = 0;
-        MPI_Iprobe(MPI_ANY_SOURCE, kProgressTag, _comm, &flag, MPI_STATUS_IGNORE);
-      }
-      hand({ex.data() + _next_exclusive, end - _next_exclusive}, me, batch);
-      _next_exclusive = end;
-      return true;
-    }
     _phase = _owner_claims ? Phase::kOwnUnits : Phase::kHelp;
     _step = 1;
+    _pending = _plan.exclusive;
+    _pending_owner = me;
+    if (handRow(batch)) return true;
   }
   // The owner's own lists from the front, then the lists it may help with from the back; the
   // list being worked is that of rank me + _step.
@@ -252,8 +286,9 @@ bool SharingSource::next(std::int64_t samples, std::vector<pvr::PixelSpan>& batc
       const remap::Rank other = (me + _step) % k, owner = own ? me : other, helper = own ? other : me;
       const std::int64_t u = _counters.claim(owner, helper, _plan.numUnits(owner, helper), own);
       if (u >= 0) {
-        hand(_plan.unit(_plan.firstUnit(owner, helper) + u), owner, batch);
-        return true;
+        _pending = _plan.unit(_plan.firstUnit(owner, helper) + u);
+        _pending_owner = owner;
+        if (handRow(batch)) return true;
       }
     }
     _step = 1;

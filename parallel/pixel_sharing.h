@@ -14,8 +14,8 @@
 // so every unit is drawn exactly once. The partition, the migration and the image do not change;
 // only who draws a shared pixel depends on timing.
 //
-// MPI's passive-target atomics need the target to enter the library now and then; the owner does
-// (MPI_Iprobe) after every row of its own pixels, so a helper waits at most about one row.
+// MPI's passive-target atomics need the target to enter the library now and then; every rank does
+// (MPI_Iprobe) after every row it draws, so a claim waits at most about one row.
 #pragma once
 
 #include <mpi.h>
@@ -103,13 +103,16 @@ class SharingSource final : public pvr::PixelSource {
 
  private:
   void hand(std::span<const pvr::PixelSpan> spans, remap::Rank owner, std::vector<pvr::PixelSpan>& batch);
+  // Hands out the first row of _pending; false when nothing is pending.
+  bool handRow(std::vector<pvr::PixelSpan>& batch);
 
   const SharePlan& _plan;
   ShareCounters& _counters;
   MPI_Comm _comm;
   bool _owner_claims;
   enum class Phase { kExclusive, kOwnUnits, kHelp, kDone } _phase = Phase::kExclusive;
-  size_t _next_exclusive = 0;
+  std::span<const pvr::PixelSpan> _pending;  // what is left of the exclusive pixels or of a claimed unit
+  remap::Rank _pending_owner = -1;
   remap::Rank _step = 1;  // the list being worked: helper or owner me + _step (mod ranks)
   remap::Rank _last_owner = -1;
   std::int64_t _last_samples = 0;
