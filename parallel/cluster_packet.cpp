@@ -30,6 +30,12 @@ std::vector<PackedCluster> packAll(const pvr::TetMesh& mesh, const remap::Cluste
   for (const remap::Cluster& cluster : clustering.clusters) {
     for (std::size_t i = 0; i < cluster.cells.size(); ++i) index_in_cluster[cluster.cells[i]] = static_cast<std::int32_t>(i);
   }
+  // Both sides of every fold face: a fold is a property of the face, whichever cluster holds it.
+  std::vector<std::uint8_t> fold(mesh.foldFaces().empty() ? 0 : static_cast<std::size_t>(mesh.numCells()) * 4, 0);
+  for (const pvr::CellFace& face : mesh.foldFaces()) {
+    fold[static_cast<std::size_t>(face.cell) * 4 + face.face] = 1;
+    fold[static_cast<std::size_t>(mesh.neighbor(face.cell, face.face)) * 4 + mesh.neighborFace(face.cell, face.face)] = 1;
+  }
   std::vector<pvr::NodeId> local_node(static_cast<std::size_t>(mesh.numNodes()), pvr::kNoNode);
   std::vector<pvr::NodeId> nodes;
   std::vector<PackedCluster> packets(clustering.clusters.size());
@@ -62,7 +68,8 @@ std::vector<PackedCluster> packAll(const pvr::TetMesh& mesh, const remap::Cluste
         if (nb != pvr::kNoCell) {
           p.neighbor_index[i][f] = index_in_cluster[nb];
           p.neighbor_cluster[i][f] = global_id[clustering.cluster_of_cell[nb]];
-          p.neighbor_face[i][f] = static_cast<std::uint8_t>(mesh.neighborFace(cell, f));
+          const bool folds = !fold.empty() && fold[static_cast<std::size_t>(cell) * 4 + f] != 0;
+          p.neighbor_face[i][f] = static_cast<std::uint8_t>(mesh.neighborFace(cell, f) | kFoldKnown | (folds ? kFoldFlag : 0));
         } else {
           const NeighborRef across = outside(cell, f);
           p.neighbor_index[i][f] = across.cluster == remap::kNoCluster ? -1 : across.index;
@@ -78,6 +85,17 @@ std::vector<PackedCluster> packAll(const pvr::TetMesh& mesh, const remap::Cluste
 }
 
 }  // namespace
+
+std::vector<std::uint8_t> PackedCluster::foldFaces() const {
+  std::vector<std::uint8_t> out;
+  for (std::size_t c = 0; c < neighbor_face.size(); ++c)
+    for (int f = 0; f < 4; ++f)
+      if ((neighbor_face[c][f] & kFoldFlag) && neighbor_cluster[c][f] == id) {
+        if (out.empty()) out.assign(neighbor_face.size() * 4, 0);
+        out[c * 4 + static_cast<std::size_t>(f)] = 1;
+      }
+  return out;
+}
 
 std::vector<PackedCluster> packClusters(const pvr::TetMesh& mesh, const remap::Clustering& clustering) {
   std::vector<remap::ClusterId> ids(clustering.clusters.size());

@@ -8,9 +8,12 @@
 // (clusters.h), which is why migrated_bytes can be checked against the model's TVoC:
 //   per node  32 = position (3 doubles) + scalar (double)
 //   per cell  52 = 4 local node ids + 4 neighbour indices + 4 neighbour clusters (int32 each)
-//                  + 4 neighbour face bytes: bits 0-1 the face index in the neighbour; bit 7 of
-//                  face 0's byte marks a cell whose faces read clockwise (pvr::invertedCells of
-//                  the whole mesh, which a cut-out cannot decide alone)
+//                  + 4 neighbour face bytes: bits 0-1 the face index in the neighbour; bit 6 a
+//                  fold face of the whole mesh (pvr::TetMesh::foldFaces), bit 5 that bit 6 is
+//                  known (the packer's mesh held both cells: always so inside a cluster, not for a
+//                  face to another chunk); bit 7 of face 0's byte marks a cell whose faces read
+//                  clockwise (pvr::invertedCells of the whole mesh, which a cut-out cannot decide
+//                  alone)
 // plus a 12-byte header per cluster (id, node count, cell count), which is protocol, not data.
 #pragma once
 
@@ -27,6 +30,8 @@ namespace par {
 
 inline constexpr std::int64_t kPacketHeaderBytes = 12;
 inline constexpr std::uint8_t kFaceIndexMask = 0x03;
+inline constexpr std::uint8_t kFoldKnown = 0x20;
+inline constexpr std::uint8_t kFoldFlag = 0x40;
 inline constexpr std::uint8_t kInvertedFlag = 0x80;
 
 struct PackedCluster {
@@ -43,6 +48,9 @@ struct PackedCluster {
   // The data bytes of one copy on the wire: remap::migrationBytes(nodes, cells).
   std::int64_t payloadBytes() const { return remap::migrationBytes(numNodes(), numCells()); }
   bool inverted(std::size_t cell) const { return (neighbor_face[cell][0] & kInvertedFlag) != 0; }
+  // 4 per cell, non-zero at the fold faces inside the cluster; empty when it has none
+  // (remap::clusterWorkload's fold_faces).
+  std::vector<std::uint8_t> foldFaces() const;
 };
 
 // Every cluster of `clustering` cut out of `mesh` (which needs face adjacency), in cluster order.

@@ -35,6 +35,13 @@ LocalVolume assembleVolume(std::vector<const PackedCluster*> held, remap::Cluste
   std::vector<std::array<pvr::CellId, 4>> neighbors(cells_total);
   std::vector<std::array<pvr::FaceId, 4>> neighbor_faces(cells_total);
   std::vector<pvr::CellFace> boundary;
+  // Interior faces by their lower cell, in order: fold faces the packets knew, and faces to
+  // another chunk, which the packer could not decide (tested once the nodes are all in place).
+  struct FoldCandidate {
+    pvr::CellFace face;
+    bool known;
+  };
+  std::vector<FoldCandidate> fold_candidates;
   volume.cut_faces.assign(cells_total * 4, 0);
   if (any_inverted) volume.inverted.assign(cells_total, 0);
 
@@ -63,11 +70,25 @@ LocalVolume assembleVolume(std::vector<const PackedCluster*> held, remap::Cluste
                                       std::to_string(index) + " of cluster " + std::to_string(nc));
         neighbors[local][f] = volume.first_cell[there] + index;
         neighbor_faces[local][f] = static_cast<pvr::FaceId>(p.neighbor_face[c][f] & kFaceIndexMask);
+        const std::uint8_t bits = p.neighbor_face[c][f];
+        if (neighbors[local][f] > static_cast<pvr::CellId>(local) && (!(bits & kFoldKnown) || (bits & kFoldFlag)))
+          fold_candidates.push_back({{static_cast<pvr::CellId>(local), static_cast<pvr::FaceId>(f)}, (bits & kFoldKnown) != 0});
       }
     }
   }
+  std::vector<pvr::CellFace> folds;
+  for (const FoldCandidate& fc : fold_candidates) {
+    const pvr::CellFace& face = fc.face;
+    const auto& cell = cells[face.cell];
+    const auto& other = cells[neighbors[face.cell][face.face]];
+    const auto& fn = pvr::kFaceNodes[face.face];
+    if (fc.known || pvr::foldsAt(positions[cell[fn[0]]], positions[cell[fn[1]]], positions[cell[fn[2]]],
+                                 positions[cell[face.face]], positions[other[neighbor_faces[face.cell][face.face]]]))
+      folds.push_back(face);
+  }
   volume.mesh = pvr::TetMesh(std::move(positions), std::move(cells), std::move(values), scalar_name);
-  if (cells_total > 0) volume.mesh.setAdjacency(std::move(neighbors), std::move(neighbor_faces), std::move(boundary));
+  if (cells_total > 0)
+    volume.mesh.setAdjacency(std::move(neighbors), std::move(neighbor_faces), std::move(boundary), std::move(folds));
   volume.held = std::move(held);
   return volume;
 }

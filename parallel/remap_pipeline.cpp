@@ -96,7 +96,7 @@ remap::Workload RemapPipeline::gatherWorkload(const pvr::Camera& camera) {
   std::vector<pvr::PixelSpan> spans;
   for (const PackedCluster& p : _own) {
     const remap::ClusterWorkload share =
-        remap::clusterWorkload(p.id, p.positions, p.cells, p.neighbor_cluster, camera, _options.scheme);
+        remap::clusterWorkload(p.id, p.positions, p.cells, p.neighbor_cluster, p.foldFaces(), camera, _options.scheme);
     ids.push_back(p.id);
     span_counts.push_back(static_cast<std::int32_t>(share.footprint.size()));
     loads.push_back(share.load);

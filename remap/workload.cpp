@@ -99,17 +99,23 @@ std::vector<PixelPoint> pixelPoints(std::span<const pvr::Vec3> positions, const 
 
 ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> positions,
                                 std::span<const std::array<pvr::NodeId, 4>> cells,
-                                std::span<const std::array<ClusterId, 4>> neighbor_cluster, const pvr::Camera& camera,
+                                std::span<const std::array<ClusterId, 4>> neighbor_cluster,
+                                std::span<const std::uint8_t> fold_faces, const pvr::Camera& camera,
                                 WorkloadScheme scheme) {
   if (scheme == WorkloadScheme::kExact)
     throw std::invalid_argument("clusterWorkload: the exact scheme needs the renderer's intersection counts");
   if (neighbor_cluster.size() != cells.size())
     throw std::invalid_argument("clusterWorkload: " + std::to_string(neighbor_cluster.size()) +
                                 " neighbour rows for " + std::to_string(cells.size()) + " cells");
+  if (!fold_faces.empty() && fold_faces.size() != 4 * cells.size())
+    throw std::invalid_argument("clusterWorkload: " + std::to_string(fold_faces.size()) + " fold flags for " +
+                                std::to_string(cells.size()) + " cells");
   const std::vector<PixelPoint> px = pixelPoints(positions, camera);
   ClusterWorkload out;
-  out.load = measureCluster(
-      cells, positions, px, [&](size_t i, int f) { return neighbor_cluster[i][f] != self; }, camera, scheme, camera.width(), camera.height(), out.footprint);
+  auto surface = [&](size_t i, int f) {
+    return neighbor_cluster[i][f] != self || (!fold_faces.empty() && fold_faces[4 * i + static_cast<size_t>(f)] != 0);
+  };
+  out.load = measureCluster(cells, positions, px, surface, camera, scheme, camera.width(), camera.height(), out.footprint);
   return out;
 }
 
@@ -200,13 +206,23 @@ Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering,
   const std::vector<PixelPoint> px = pixelPoints(mesh.positions(), camera);
   std::vector<std::array<pvr::NodeId, 4>> cells;
   std::vector<pvr::PixelSpan> local;
+  // Fold faces count as cluster surface (see clusterWorkload).
+  std::vector<std::uint8_t> fold;
+  if (!mesh.foldFaces().empty()) {
+    fold.assign(static_cast<size_t>(mesh.numCells()) * 4, 0);
+    for (const pvr::CellFace& face : mesh.foldFaces()) {
+      fold[static_cast<size_t>(face.cell) * 4 + face.face] = 1;
+      fold[static_cast<size_t>(mesh.neighbor(face.cell, face.face)) * 4 + mesh.neighborFace(face.cell, face.face)] = 1;
+    }
+  }
   for (ClusterId c = 0; c < n; ++c) {
     const auto& ids = clustering.clusters[c].cells;
     cells.resize(ids.size());
     for (size_t i = 0; i < ids.size(); ++i) cells[i] = mesh.cellNodes(ids[i]);
     auto external = [&](size_t i, int f) {
       const pvr::CellId nb = mesh.neighbor(ids[i], f);
-      return nb == pvr::kNoCell || clustering.cluster_of_cell[nb] != c;
+      return nb == pvr::kNoCell || clustering.cluster_of_cell[nb] != c ||
+             (!fold.empty() && fold[static_cast<size_t>(ids[i]) * 4 + static_cast<size_t>(f)] != 0);
     };
     cluster_load[c] = measureCluster(cells, mesh.positions(), px, external, camera, scheme, width, height, local);
     spans.insert(spans.end(), local.begin(), local.end());

@@ -53,14 +53,23 @@ struct Workload {
 // One cluster's share of the work load, from the cluster's own data alone: what the processor
 // holding it computes in parallel with the others. `cells` index `positions`; neighbor_cluster
 // gives per cell face the cluster across it (kNoCluster on the mesh boundary), so a face is on the
-// cluster's surface when it names another cluster. The estimating schemes only (not kExact).
+// cluster's surface when it names another cluster. `fold_faces` (4 per cell, or empty when the
+// cluster has none) marks its faces that are fold faces of the mesh (pvr::TetMesh::foldFaces).
+// The estimating schemes only (not kExact).
+//
+// Why folds count as surface: a ray through a cell of the cluster, followed backwards, stays in
+// the cluster from cell to cell until it leaves through a surface face, which faces the camera
+// and so covers the pixel; but where the mesh folds over itself the cell behind a face lies on
+// the same side of it, and the chain ends at that fold face instead. So the footprint takes the
+// front-facing fold faces too, or a rank would not receive a cluster its recast rays cross.
 struct ClusterWorkload {
   double load = 0.0;                     // Load(C), pixels
   std::vector<pvr::PixelSpan> footprint;  // sorted, disjoint
 };
 ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> positions,
                                 std::span<const std::array<pvr::NodeId, 4>> cells,
-                                std::span<const std::array<ClusterId, 4>> neighbor_cluster, const pvr::Camera& camera,
+                                std::span<const std::array<ClusterId, 4>> neighbor_cluster,
+                                std::span<const std::uint8_t> fold_faces, const pvr::Camera& camera,
                                 WorkloadScheme scheme);
 
 // The frame's Workload from every cluster's load and footprint (cluster c's spans are

@@ -86,8 +86,32 @@ int planeSide(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
 
 }  // namespace
 
+bool foldsAt(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& apex, const Vec3& other_apex) {
+  const int own = planeSide(a, b, c, apex);
+  return own != 0 && own == planeSide(a, b, c, other_apex);
+}
+
 void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                            std::vector<CellFace> boundary_faces) {
+  if (neighbors.size() != _cells.size() || neighbor_faces.size() != _cells.size()) {
+    throw std::invalid_argument("TetMesh::setAdjacency: tables do not match the cell count");
+  }
+  std::vector<CellFace> folds;
+  for (size_t c = 0; c < _cells.size(); ++c) {
+    for (int f = 0; f < 4; ++f) {
+      const CellId d = neighbors[c][f];
+      if (d == kNoCell || d <= static_cast<CellId>(c)) continue;
+      const auto face = faceNodes(static_cast<CellId>(c), f);
+      if (foldsAt(_positions[face[0]], _positions[face[1]], _positions[face[2]], _positions[_cells[c][f]],
+                  _positions[_cells[d][neighbor_faces[c][f]]]))
+        folds.push_back({static_cast<CellId>(c), static_cast<FaceId>(f)});
+    }
+  }
+  setAdjacency(std::move(neighbors), std::move(neighbor_faces), std::move(boundary_faces), std::move(folds));
+}
+
+void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
+                           std::vector<CellFace> boundary_faces, std::vector<CellFace> fold_faces) {
   if (neighbors.size() != _cells.size() || neighbor_faces.size() != _cells.size()) {
     throw std::invalid_argument("TetMesh::setAdjacency: tables do not match the cell count");
   }
@@ -97,7 +121,7 @@ void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::ve
   if (_cells.size() > static_cast<size_t>(std::numeric_limits<std::int32_t>::max() >> 2)) {
     throw std::invalid_argument("TetMesh::setAdjacency: too many cells to pack neighbour links in 32 bits");
   }
-  _fold_faces.clear();
+  _fold_faces = std::move(fold_faces);
   _walk_cells.resize(_cells.size());
   for (size_t c = 0; c < _cells.size(); ++c) {
     WalkCell& w = _walk_cells[c];
@@ -105,14 +129,12 @@ void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::ve
     for (int f = 0; f < 4; ++f) {
       const CellId d = _neighbors[c][f];
       w.links[f] = d == kNoCell ? WalkCell::kNoLink : d * 4 + _neighbor_faces[c][f];
-      if (d != kNoCell && static_cast<CellId>(c) < d) {
-        const auto face = faceNodes(static_cast<CellId>(c), f);
-        const Vec3 &a = _positions[face[0]], &b = _positions[face[1]], &e = _positions[face[2]];
-        const int own = planeSide(a, b, e, _positions[_cells[c][f]]);
-        if (own != 0 && own == planeSide(a, b, e, _positions[_cells[d][_neighbor_faces[c][f]]]))
-          _fold_faces.push_back({static_cast<CellId>(c), static_cast<FaceId>(f)});
-      }
     }
+  }
+  for (const CellFace& face : _fold_faces) {
+    if (face.cell < 0 || face.cell >= numCells() || face.face < 0 || face.face > 3 ||
+        _neighbors[face.cell][face.face] == kNoCell)
+      throw std::invalid_argument("TetMesh::setAdjacency: a fold face that is not an interior face");
   }
   // The walk stops at a fold face, from either side.
   for (const CellFace& face : _fold_faces) {

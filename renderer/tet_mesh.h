@@ -126,6 +126,10 @@ class TetMesh {
   std::span<const CellFace> foldFaces() const { return _fold_faces; }
   void setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                     std::vector<CellFace> boundary_faces);
+  // The same with the fold faces given: exactly those the form above would find, in its order
+  // (by cell, then face). For a caller that glues the mesh from parts that knew them already.
+  void setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
+                    std::vector<CellFace> boundary_faces, std::vector<CellFace> fold_faces);
 
  private:
   std::vector<Vec3> _positions;
@@ -146,6 +150,10 @@ class TetMesh {
 // A set of cells cut out of a bigger mesh, renumbered locally (nodes in increasing global order,
 // cells in the order given). Faces whose neighbour lies outside the set are boundary faces of
 // `mesh`; cut_neighbors tells them apart from the outer boundary of the whole mesh.
+// Whether the face (a, b, c) shared by two cells is a fold face: both cells' opposite nodes lie
+// strictly on the same side of it (TetMesh::foldFaces).
+bool foldsAt(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& apex, const Vec3& other_apex);
+
 struct SubMesh {
   TetMesh mesh;
   std::vector<CellId> global_cells;  // local cell -> global cell

@@ -9,6 +9,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <optional>
 #include <vector>
@@ -185,6 +186,49 @@ TEST_CASE("Every model and distribution renders each frame bit for bit, migratin
         if (c.model == remap::Model::kHp1) CHECK(frame.km1 == frame.tvoc_bytes);  // one-phase: km1 is the volume
       }
     }
+  }
+}
+
+TEST_CASE("A mesh that folds over itself renders bit for bit when glued from clusters and chunks") {
+  // A box whose middle node is pushed up through the layer above it: the cells there overlap and
+  // faces between them are fold faces, some inside a cluster, some between clusters, and (with
+  // two or more ranks) some between chunks, which the packer cannot decide alone.
+  const pvr::TetMesh raw = pvr::makeBoxMesh(pvr::BoxMeshOptions{});
+  std::vector<pvr::Vec3> positions(raw.positions().begin(), raw.positions().end());
+  std::vector<double> values(positions.size());
+  for (size_t i = 0; i < positions.size(); ++i) {
+    pvr::Vec3& q = positions[i];
+    if (std::fabs(q.x - 0.5) < 1e-9 && std::fabs(q.y - 0.5) < 1e-9 && std::fabs(q.z - 0.5) < 1e-9) q.z = 0.9;
+    values[i] = q.x + 2.0 * q.y + 3.0 * q.z;
+  }
+  pvr::TetMesh mesh(positions, {raw.cells().begin(), raw.cells().end()}, values, "s");
+  pvr::buildFaceAdjacency(mesh);
+  REQUIRE(!mesh.foldFaces().empty());
+  const pvr::TransferFunction tf({{0.0, 0, 0, 1, 2.0}, {0.5, 0, 1, 0, 4.0}, {1.0, 1, 0, 0, 6.0}});
+
+  // Glued in one process from every cluster: the same fold faces as the mesh.
+  remap::ClusterOptions cluster_options;
+  cluster_options.clusters_per_chunk = 9;
+  const remap::Clustering clustering = remap::buildClusters(mesh, remap::Chunks(mesh.numCells(), 2), cluster_options);
+  const std::vector<par::PackedCluster> packed = par::packClusters(mesh, clustering);
+  std::vector<const par::PackedCluster*> all;
+  for (const auto& p : packed) all.push_back(&p);
+  const par::LocalVolume volume = par::assembleVolume(all, clustering.numClusters(), mesh.scalarName());
+  CHECK(volume.mesh.foldFaces().size() == mesh.foldFaces().size());
+
+  // Under the pipeline, every rank's volume glued from its own and received clusters.
+  const std::vector<pvr::ViewAngles> views = {{10, 5, 1.0}, {30, 20, 1.0}, {70, 35, 1.0}};
+  const int width = 48, height = 48;
+  par::PipelineOptions options;
+  options.clusters.clusters_per_chunk = 8;
+  options.target_cells = 40;
+  par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
+  for (const auto& view : views) {
+    CAPTURE(view.azimuth);
+    const par::PipelineFrame frame = pipeline.frame(view, width, height, tf, pvr::RenderOptions{});
+    if (worldRank() != 0) continue;
+    pvr::test::checkMatchesSequential(frame, sequentialImage(mesh, view, width, height, tf));
+    CHECK(frame.totals.recast_rays > 0);
   }
 }
 
