@@ -295,21 +295,45 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
   const auto start = std::chrono::steady_clock::now();
   const Rank p = jaggedStripes(k), q = k / p;
   const JaggedCuts cuts = jaggedCuts(workload, k, granularity);
-  std::vector<Rank> pixel_part(static_cast<size_t>(width) * height, kNoRank);
-  for (Rank s = 0; s < p; ++s) {
-    const std::vector<int>& col_cuts = cuts.cols[s];
-    for (Rank j = 0; j < q; ++j)
-      for (int y = cuts.rows[s]; y < cuts.rows[s + 1]; ++y)
-        for (int x = col_cuts[j]; x < col_cuts[j + 1]; ++x) pixel_part[static_cast<size_t>(y) * width + x] = s * q + j;
-  }
   // ---- matching on the parts each cluster covers ----
-  const ClusterRanks parts_of = clusterCoverage(workload, pixel_part, k);
+  // The parts tile the image in rectangles, so a footprint span meets the parts of its row's
+  // stripe whose columns it overlaps: found from the cuts, span by span, not pixel by pixel.
+  std::vector<Rank> stripe_of_row(static_cast<size_t>(height));
+  for (Rank s = 0; s < p; ++s)
+    std::fill(stripe_of_row.begin() + cuts.rows[s], stripe_of_row.begin() + cuts.rows[s + 1], s);
+  ClusterRanks parts_of;
+  std::vector<ClusterId> stamp(k, kNoCluster);
+  for (ClusterId c = 0; c < workload.numClusters(); ++c) {
+    const size_t first = parts_of.ranks.size();
+    for (const pvr::PixelSpan& span : workload.footprint(c)) {
+      const Rank s = stripe_of_row[span.y];
+      const std::vector<int>& col_cuts = cuts.cols[s];
+      // The last part starting at or before x0, then every part starting before x1.
+      Rank j = static_cast<Rank>(std::upper_bound(col_cuts.begin() + 1, col_cuts.end() - 1, span.x0) - col_cuts.begin()) - 1;
+      for (; j < q && col_cuts[j] < span.x1; ++j) {
+        if (std::max(col_cuts[j], span.x0) >= std::min(col_cuts[j + 1], span.x1)) continue;  // no pixel in common
+        const Rank part = s * q + j;
+        if (stamp[part] != c) {
+          stamp[part] = c;
+          parts_of.ranks.push_back(part);
+        }
+      }
+    }
+    std::sort(parts_of.ranks.begin() + static_cast<std::ptrdiff_t>(first), parts_of.ranks.end());
+    parts_of.offsets.push_back(static_cast<std::int64_t>(parts_of.ranks.size()));
+  }
   std::vector<ClusterId> all(clustering.numClusters());
   std::vector<std::int64_t> bytes(clustering.numClusters());
   for (ClusterId c = 0; c < clustering.numClusters(); ++c) all[c] = c, bytes[c] = clustering.clusters[c].bytes;
   const std::vector<Rank> processor_of_part = maxWeightMatching(matchingWeights(parts_of, all, bytes, holders, k));
-  a.pixel_rank.resize(pixel_part.size());
-  for (size_t i = 0; i < pixel_part.size(); ++i) a.pixel_rank[i] = processor_of_part[pixel_part[i]];
+  a.pixel_rank.resize(static_cast<size_t>(width) * height);
+  for (Rank s = 0; s < p; ++s) {
+    const std::vector<int>& col_cuts = cuts.cols[s];
+    for (int y = cuts.rows[s]; y < cuts.rows[s + 1]; ++y) {
+      Rank* row = a.pixel_rank.data() + static_cast<size_t>(y) * width;
+      for (Rank j = 0; j < q; ++j) std::fill(row + col_cuts[j], row + col_cuts[j + 1], processor_of_part[s * q + j]);
+    }
+  }
   a.t_hp = secondsSince(start);
   return a;
 }
