@@ -5,11 +5,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <optional>
 
 #include "apps/frame_names.h"
 #include "apps/json.h"
+#include "apps/serial_scene.h"
 #include "apps/simulate_command.h"
 #include "parallel/remap_pipeline.h"
 #include "remap/region_map.h"
@@ -31,10 +35,39 @@ void printHeader(const Frames& s, const par::RemapPipeline& pipeline, const std:
                "t_frame   helped\n";
 }
 
+// --serial-baseline: each rank in turn renders the frame alone, as pvr without mpirun does on
+// one thread, while the others wait; returns the times at rank 0 (and the image rendered there).
+std::vector<double> serialBaseline(const pvr_app::SerialScene& scene, const Frames& s, const pvr::ViewAngles& view,
+                                   const par::MpiSession& session, pvr::Image* root_image) {
+  const pvr::Camera camera = scene.camera(view, s.width, s.height);
+  pvr::RenderOptions options = scene.options();
+  options.integrator = s.integrator;
+  options.ert = s.ert;
+  options.threads = 1;
+  double mine = 0.0;
+  for (int r = 0; r < session.size(); ++r) {
+    MPI_Barrier(session.comm());
+    if (r != session.rank()) continue;
+    const auto start = std::chrono::steady_clock::now();
+    pvr::RenderResult result = scene.render(camera, options);
+    mine = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (session.isRoot()) *root_image = std::move(result.image);
+  }
+  std::vector<double> times(static_cast<size_t>(session.size()), 0.0);
+  MPI_Gather(&mine, 1, MPI_DOUBLE, times.data(), 1, MPI_DOUBLE, 0, session.comm());
+  return times;
+}
+
+bool sameBits(const pvr::Image& a, const pvr::Image& b) {
+  return a.data().size() == b.data().size() &&
+         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
+}
+
 }  // namespace
 
 int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
-        OwnChunks chunks, const std::string& mesh_name, const pvr::TransferFunction& tf) {
+        OwnChunks chunks, const std::string& mesh_name, const pvr::TransferFunction& tf,
+        const std::function<pvr::TetMesh()>& whole_mesh) {
   // Each rank usually has one core of its own: one partitioner thread unless --threads says more.
   const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "hp1", 1);
   if (flags.models.size() != 1 || flags.schemes.size() != 1)
@@ -75,6 +108,14 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
                                               : par::RemapPipeline(session.comm(), session.isRoot() ? mesh : nullptr, o);
   if (session.isRoot() && mesh) *mesh = pvr::TetMesh();  // every rank now holds its own clusters only
   const bool root = session.isRoot();
+  // --serial-baseline: the sequential renderer's scene on every rank, read after the pipeline's
+  // set-up so that the pipeline is built as without it.
+  std::optional<pvr::TetMesh> whole;
+  std::optional<pvr_app::SerialScene> serial;
+  if (args.has("serial-baseline")) {
+    whole.emplace(whole_mesh());
+    serial.emplace(*whole, tf);
+  }
   const bool progress = root && s.views.size() > 1 && isatty(fileno(stderr)) && !isatty(fileno(stdout));
   if (root && !s.json) printHeader(s, pipeline, mesh_name, session.size(), o);
   std::vector<double> frame_times;
@@ -84,6 +125,9 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     pvr::RenderOptions options;
     options.integrator = s.integrator;
     options.ert = s.ert;
+    std::vector<double> serial_times;
+    pvr::Image serial_image;
+    if (serial) serial_times = serialBaseline(*serial, s, s.views[frame], session, &serial_image);
     par::PipelineFrame f = pipeline.frame(s.views[frame], s.width, s.height, tf, options);
     if (!root) continue;
     std::string image_name, region_name;
@@ -137,6 +181,10 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
            ", \"t_lr\": " + cli::jsonNumber(f.t_lr) + ", \"t_idle\": " + cli::jsonNumber(f.t_idle) +
            ", \"t_gather\": " + cli::jsonNumber(f.t_gather) +
            ", \"t_frame\": " + cli::jsonNumber(f.t_frame);
+      if (serial) {
+        j += ", \"t_serial\": " + list(serial_times);
+        j += std::string(", \"serial_same\": ") + (sameBits(serial_image, f.image) ? "true" : "false");
+      }
       j += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));
       j += ", \"region_map\": " + (region_name.empty() ? std::string("null") : cli::jsonString(region_name)) + "}";
       std::cout << j << std::endl;

@@ -4,9 +4,12 @@
 // `mpirun -np K pvr`: the remap pipeline (parallel/remap_pipeline.h) over a frame sequence, with
 // the remap flags --simulate also reads (--model, --scheme, --cells, --clusters, --distribution,
 // --eps) plus --portfolio and --adapt-speed. Rank 0 writes the images and region maps and prints
-// the per-frame table or JSON.
+// the per-frame table or JSON. --serial-baseline times the sequential render of every frame on
+// each rank in turn, just before the pipeline's frame, so that benchmarks compare the two under
+// the same machine load, core by core.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,7 +44,9 @@ struct OwnChunks {
 
 // Collective. Either `chunks` on every rank (each rank reads its own chunk) or `mesh`, the mesh as
 // read on rank 0 (emptied once every rank holds its clusters).
+// `whole_mesh` reads the whole mesh again, on every rank; called only with --serial-baseline.
 int run(const Frames& frames, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
-        OwnChunks chunks, const std::string& mesh_name, const pvr::TransferFunction& tf);
+        OwnChunks chunks, const std::string& mesh_name, const pvr::TransferFunction& tf,
+        const std::function<pvr::TetMesh()>& whole_mesh);
 
 }  // namespace pipeline_command

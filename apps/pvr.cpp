@@ -33,6 +33,7 @@
 #include "apps/json.h"
 #include "apps/frame_names.h"
 #include "apps/pipeline_command.h"
+#include "apps/serial_scene.h"
 #include "apps/simulate_command.h"
 #include "parallel/mpi_session.h"
 #include "renderer/camera.h"
@@ -86,6 +87,11 @@ cli::Parser makeParser() {
   parser.addSwitch("", "no-sharing",
                    "under mpirun: each rank draws its own region only (by default a rank that finishes early "
                    "draws pixels of other ranks whose clusters it holds too; the image does not change)");
+  parser.addSwitch("", "serial-baseline",
+                   "under mpirun, for benchmarks: before each frame every rank in turn renders it alone from the "
+                   "whole mesh as pvr without mpirun does (one thread), and the JSON gets t_serial (seconds, per "
+                   "rank) and serial_same (the images bit for bit): one rank's time measured seconds from the "
+                   "pipeline's, on each core");
   parser.addValue("", "counts", "IMG.pfm", "write the ray-cell intersections per pixel as a grey PFM (cells the transfer function can see)");
   parser.addSwitch("", "json", "print one JSON object per frame on stdout");
   parser.addSwitch("", "error-report",
@@ -292,11 +298,15 @@ int run(int argc, char** argv, const par::MpiSession& session) {
 
   // Input: the transfer function first (cheap), then the mesh.
   if (!parallel && (args.has("portfolio") || args.has("adapt-speed") || args.has("no-sharing") ||
-                    args.has("share-history")))
-    throw cli::UsageError("--portfolio, --adapt-speed, --no-sharing and --share-history need mpirun with more than one rank");
+                    args.has("share-history") || args.has("serial-baseline")))
+    throw cli::UsageError(
+        "--portfolio, --adapt-speed, --no-sharing, --share-history and --serial-baseline need mpirun with more than one "
+        "rank");
   if (!parallel && args.has("regions") && !simulate_command::requested(args))
     throw cli::UsageError("--regions needs mpirun with more than one rank, or --simulate K");
   const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);
+  // --serial-baseline: every rank reads the whole mesh too (what pvr without mpirun renders).
+  const auto whole_mesh = [&s] { return s.mesh ? pvr::readMesh(*s.mesh) : pvr::makeDefaultScene(); };
   pvr::TetMesh mesh;
   std::string mesh_name = s.mesh ? s.mesh->path.filename().string() : "default-scene";
   // Under mpirun a PLOT3D pair is read by every rank, each its own chunk (rank 0 checks the headers
@@ -309,7 +319,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     }
     MPI_Barrier(session.comm());
     if (!session.isRoot()) pair.emplace(s.mesh->path, s.mesh->q_path, s.mesh->scalar);
-    return pipeline_command::run(pipelineRun(s), args, session, nullptr, {.plot3d = &*pair}, mesh_name, tf);
+    return pipeline_command::run(pipelineRun(s), args, session, nullptr, {.plot3d = &*pair}, mesh_name, tf, whole_mesh);
   }
   // A binary legacy VTK file too (rank 0 finds its sections first, so that a bad file gives one
   // message); ASCII files and other formats rank 0 reads whole.
@@ -324,11 +334,11 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     if (in_parts) {
       if (!session.isRoot()) parts = pvr::VtkLegacyParts::open(s.mesh->path, s.mesh->scalar);
       if (!parts) throw std::runtime_error(s.mesh->path.string() + ": changed while the ranks opened it");
-      return pipeline_command::run(pipelineRun(s), args, session, nullptr, {.vtk = &*parts}, mesh_name, tf);
+      return pipeline_command::run(pipelineRun(s), args, session, nullptr, {.vtk = &*parts}, mesh_name, tf, whole_mesh);
     }
   }
   if (parallel && !session.isRoot())
-    return pipeline_command::run(pipelineRun(s), args, session, &mesh, {}, mesh_name, tf);
+    return pipeline_command::run(pipelineRun(s), args, session, &mesh, {}, mesh_name, tf, whole_mesh);
   if (s.mesh) {
     pvr::MeshReport report;
     mesh = pvr::readMesh(*s.mesh, &report);
@@ -343,34 +353,25 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   if (simulate_command::requested(args))
     return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""), &tf);
 
-  if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, {}, mesh_name, tf);
+  if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, {}, mesh_name, tf, whole_mesh);
 
   // Cells the transfer function makes fully transparent are left out (renderer/visibility.h); the
   // camera keeps the whole mesh's bounds and the transfer function its value range.
-  const pvr::Bounds bounds = mesh.bounds();
-  const pvr::ValueRange range = mesh.valueRange();
-  const std::optional<pvr::SubMesh> visible_part = pvr::visiblePart(mesh, tf, range);
-  const pvr::TetMesh* volume = visible_part ? &visible_part->mesh : &mesh;
-  // Properties of the volume, not of the view: decided once, outside the timed render calls.
-  const bool convex = pvr::boundaryIsConvex(*volume);
-  if (s.error_report) return errorReport(s, mesh, *volume, mesh_name, tf, convex);
-  const std::vector<std::uint8_t> inverted = pvr::invertedCells(*volume);
+  const pvr_app::SerialScene scene(mesh, tf);
+  const pvr::TetMesh* volume = &scene.volume();
+  if (s.error_report) return errorReport(s, mesh, *volume, mesh_name, tf, scene.convex());
   // Rendering threads: the machine's cores unless --threads says otherwise (the image is the same).
   const std::int64_t threads = args.integer("threads", std::max(1u, std::thread::hardware_concurrency()));
   if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
-    const pvr::Camera camera = pvr::Camera::fitted(bounds, s.width, s.height, s.views[frame]);
-    pvr::RenderOptions options;
+    const pvr::Camera camera = scene.camera(s.views[frame], s.width, s.height);
+    pvr::RenderOptions options = scene.options();
     options.integrator = s.integrator;
     options.ert = s.ert;
-    options.range = range;
-    options.convex = convex;
-    options.inverted = std::span<const std::uint8_t>(inverted);
     options.count_intersections = s.counts.has_value();
     options.threads = static_cast<int>(threads);
     const auto start = std::chrono::steady_clock::now();
-    const pvr::RenderResult result =
-        pvr::render(*volume, camera, tf, options, pvr::PixelSet::fullFrame(s.width, s.height));
+    const pvr::RenderResult result = scene.render(camera, options);
     const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const pvr::RenderStats& st = result.stats;
     std::string image_name;

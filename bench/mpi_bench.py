@@ -9,6 +9,9 @@
 #      alternate between the rank counts; medians over all frames of all runs (the first frame of a
 #      run, which pays the page faults of a fresh process, is left out); ParaView's 2-process
 #      figure from ../shared/datasets/REFERENCE.md (parsed at run time) beside the 800x800 rows;
+#  1c. the same ratio inside one mpiexec (--serial-baseline): before each pipeline frame each rank
+#      renders the frame alone as the sequential renderer does, so the baseline is seconds, not
+#      minutes, from the frame it is compared with, on both cores;
 #   2. the thesis-style dissection (table 7.7): mean time per phase of the -n K runs (maximum over
 #      ranks; t_idle is the wait for the slowest renderer before the gather), and the
 #      share of the view-dependent preprocessing plus migration (t_wlc + t_hf + t_hp + t_cm) in
@@ -230,6 +233,27 @@ def main():
                     line += (f" {med[r] / med['1@0']:>7.2f} {med[r] / med['1@1']:>7.2f} {med[r] / cores:>9.2f}"
                              f" {paired:>7.2f}")
                 print(line)
+
+    # The same comparison inside one mpiexec (--serial-baseline): before each pipeline frame every
+    # rank renders the frame alone as pvr without mpirun does, so the two are seconds apart on the
+    # same cores, whatever the machine does between runs.
+    print(f"\n## 1c. In one process (--serial-baseline, -n 2, {a.runs} runs of {a.frames} frames): per frame, t_frame "
+          f"of the pipeline against the harmonic mean of the two ranks' sequential times of the same frame just "
+          f"before it; medians over frames 1..{a.frames - 1} [s]; images = frames where the sequential image equals "
+          f"the pipeline's bit for bit")
+    print(f"{'data set':<20} {'image':>9} {'serial r0':>10} {'serial r1':>10} {'-n 2':>8} {'ratio':>6} {'min':>6} "
+          f"{'max':>6} {'images':>7}")
+    for name, data in DATA.items():
+        for size in sizes:
+            recs = []
+            for _ in range(a.runs):
+                recs.extend(run_pvr(a, 2, data, size, rotation + ["--serial-baseline"])[1:])
+            ratios = [r["t_frame"] / harmonic(*r["t_serial"][:2]) for r in recs]
+            same = sum(1 for r in recs if r["serial_same"])
+            print(f"{name:<20} {size:>4}x{size:<4} {statistics.median(r['t_serial'][0] for r in recs):>10.3f} "
+                  f"{statistics.median(r['t_serial'][1] for r in recs):>10.3f} "
+                  f"{statistics.median(r['t_frame'] for r in recs):>8.3f} {statistics.median(ratios):>6.2f} "
+                  f"{min(ratios):>6.2f} {max(ratios):>6.2f} {same:>3}/{len(recs):<3}")
 
     # ParaView's figure is of one view along +z (REFERENCE.md). Here every +z frame follows a 90-degree
     # turn, so each one pays a full remap and migration; medians over the +z frames after the first.

@@ -89,6 +89,21 @@ fi
 rc=$?
 if [ "$rc" -eq 2 ]; then ok "--no-sharing without mpirun exits 2"; else bad "--no-sharing without mpirun exits $rc"; fi
 same_rotation rh --share-history 3
+# --serial-baseline: every rank times the sequential render of each frame; its image is the
+# pipeline's bit for bit, and a time per rank comes with each record.
+if same_rotation rb --serial-baseline &&
+   python3 -c "
+import json, sys
+records = [json.loads(l) for l in open(sys.argv[1]) if l.startswith('{')]
+assert records and all(r['serial_same'] is True and len(r['t_serial']) == 2 and min(r['t_serial']) > 0 for r in records)
+" "$work/rb.json"; then
+  ok "mpiexec -n 2 --serial-baseline: a sequential time per rank, the same image"
+else
+  bad "mpiexec -n 2 --serial-baseline: a sequential time per rank, the same image"
+fi
+"$pvr" --serial-baseline >/dev/null 2>&1
+rc=$?
+if [ "$rc" -eq 2 ]; then ok "--serial-baseline without mpirun exits 2"; else bad "--serial-baseline without mpirun exits $rc"; fi
 same_rotation rr --replica-frames 3
 "$pvr" --simulate 2 --replica-frames 2 --drop-replicas >/dev/null 2>&1
 rc=$?
