@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <iostream>
 #include <optional>
 
@@ -58,11 +57,6 @@ std::vector<double> serialBaseline(const pvr_app::SerialScene& scene, const Fram
   std::vector<double> times(static_cast<size_t>(session.size()), 0.0);
   MPI_Gather(&mine, 1, MPI_DOUBLE, times.data(), 1, MPI_DOUBLE, 0, session.comm());
   return times;
-}
-
-bool sameBits(const pvr::Image& a, const pvr::Image& b) {
-  return a.data().size() == b.data().size() &&
-         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
 }
 
 }  // namespace
@@ -185,7 +179,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
            ", \"t_frame\": " + cli::jsonNumber(f.t_frame);
       if (serial) {
         j += ", \"t_serial\": " + list(serial_times);
-        j += std::string(", \"serial_same\": ") + (sameBits(serial_image, f.image) ? "true" : "false");
+        j += std::string(", \"serial_same\": ") + (pvr::sameBits(serial_image, f.image) ? "true" : "false");
       }
       j += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));
       j += ", \"region_map\": " + (region_name.empty() ? std::string("null") : cli::jsonString(region_name)) + "}";

@@ -31,11 +31,7 @@ std::vector<PackedCluster> packAll(const pvr::TetMesh& mesh, const remap::Cluste
     for (std::size_t i = 0; i < cluster.cells.size(); ++i) index_in_cluster[cluster.cells[i]] = static_cast<std::int32_t>(i);
   }
   // Both sides of every fold face: a fold is a property of the face, whichever cluster holds it.
-  std::vector<std::uint8_t> fold(mesh.foldFaces().empty() ? 0 : static_cast<std::size_t>(mesh.numCells()) * 4, 0);
-  for (const pvr::CellFace& face : mesh.foldFaces()) {
-    fold[static_cast<std::size_t>(face.cell) * 4 + face.face] = 1;
-    fold[static_cast<std::size_t>(mesh.neighbor(face.cell, face.face)) * 4 + mesh.neighborFace(face.cell, face.face)] = 1;
-  }
+  const std::vector<std::uint8_t> fold = mesh.foldFaceFlags();
   std::vector<pvr::NodeId> local_node(static_cast<std::size_t>(mesh.numNodes()), pvr::kNoNode);
   std::vector<pvr::NodeId> nodes;
   std::vector<PackedCluster> packets(clustering.clusters.size());

@@ -94,9 +94,10 @@ remap::Workload RemapPipeline::gatherWorkload(const pvr::Camera& camera) {
   std::vector<std::int32_t> ids, span_counts;
   std::vector<double> loads;
   std::vector<pvr::PixelSpan> spans;
-  for (const PackedCluster& p : _own) {
+  for (size_t i = 0; i < _own.size(); ++i) {
+    const PackedCluster& p = _own[i];
     const remap::ClusterWorkload share =
-        remap::clusterWorkload(p.id, p.positions, p.cells, p.neighbor_cluster, p.foldFaces(), camera, _options.scheme);
+        remap::clusterWorkload(p.id, p.positions, p.cells, p.neighbor_cluster, _own_folds[i], camera, _options.scheme);
     ids.push_back(p.id);
     span_counts.push_back(static_cast<std::int32_t>(share.footprint.size()));
     loads.push_back(share.load);

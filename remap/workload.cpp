@@ -207,14 +207,7 @@ Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering,
   std::vector<std::array<pvr::NodeId, 4>> cells;
   std::vector<pvr::PixelSpan> local;
   // Fold faces count as cluster surface (see clusterWorkload).
-  std::vector<std::uint8_t> fold;
-  if (!mesh.foldFaces().empty()) {
-    fold.assign(static_cast<size_t>(mesh.numCells()) * 4, 0);
-    for (const pvr::CellFace& face : mesh.foldFaces()) {
-      fold[static_cast<size_t>(face.cell) * 4 + face.face] = 1;
-      fold[static_cast<size_t>(mesh.neighbor(face.cell, face.face)) * 4 + mesh.neighborFace(face.cell, face.face)] = 1;
-    }
-  }
+  const std::vector<std::uint8_t> fold = mesh.foldFaceFlags();
   for (ClusterId c = 0; c < n; ++c) {
     const auto& ids = clustering.clusters[c].cells;
     cells.resize(ids.size());

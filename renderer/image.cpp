@@ -90,6 +90,11 @@ void Image::writePfm(const std::filesystem::path& path) const {
   commit(tmp, path);
 }
 
+bool sameBits(const Image& a, const Image& b) {
+  return a.width() == b.width() && a.height() == b.height() && a.data().size() == b.data().size() &&
+         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
+}
+
 void Image::write(const std::filesystem::path& path) const {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });

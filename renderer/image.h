@@ -51,4 +51,7 @@ class Image {
 // Largest |a - b| over all channels of all pixels (infinity when the sizes differ).
 double maxDifference(const Image& a, const Image& b);
 
+// Two images equal bit for bit (sizes too).
+bool sameBits(const Image& a, const Image& b);
+
 }  // namespace pvr

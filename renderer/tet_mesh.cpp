@@ -86,6 +86,15 @@ int planeSide(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
 
 }  // namespace
 
+std::vector<std::uint8_t> TetMesh::foldFaceFlags() const {
+  std::vector<std::uint8_t> flags(_fold_faces.empty() ? 0 : _cells.size() * 4, 0);
+  for (const CellFace& face : _fold_faces) {
+    flags[static_cast<size_t>(face.cell) * 4 + face.face] = 1;
+    flags[static_cast<size_t>(_neighbors[face.cell][face.face]) * 4 + _neighbor_faces[face.cell][face.face]] = 1;
+  }
+  return flags;
+}
+
 bool foldsAt(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& apex, const Vec3& other_apex) {
   const int own = planeSide(a, b, c, apex);
   return own != 0 && own == planeSide(a, b, c, other_apex);

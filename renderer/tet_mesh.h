@@ -124,6 +124,9 @@ class TetMesh {
   // (warped or crushed hexahedra). Empty for a mesh that does not fold. The walk stops at them,
   // and the renderer recasts every ray that crosses one (recast.h).
   std::span<const CellFace> foldFaces() const { return _fold_faces; }
+  // The fold faces as flags seen from both cells: 4 per cell, non-zero on a fold face; empty
+  // when the mesh does not fold.
+  std::vector<std::uint8_t> foldFaceFlags() const;
   void setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                     std::vector<CellFace> boundary_faces);
   // The same with the fold faces given: exactly those the form above would find, in its order

@@ -12,6 +12,14 @@ passed=0
 failed=0
 ok() { echo "ok    $1"; passed=$((passed + 1)); }
 bad() { echo "FAIL  $1"; failed=$((failed + 1)); }
+# Usage: usage_error LABEL ARGS...: pvr ARGS... must exit 2 (a usage error).
+usage_error() {
+  local label=$1
+  shift
+  "$pvr" "$@" >/dev/null 2>&1
+  local rc=$?
+  if [ "$rc" -eq 2 ]; then ok "$label exits 2"; else bad "$label exits $rc"; fi
+}
 
 "$pvr" --size 160x120 --view 30,20 --out "$work/seq.pfm" >/dev/null 2>&1 || bad "sequential render"
 for np in 2 3 4; do
@@ -85,9 +93,7 @@ if same_rotation rn --no-sharing &&
 else
   bad "mpiexec -n 2 --no-sharing: no pixel shared"
 fi
-"$pvr" --no-sharing >/dev/null 2>&1
-rc=$?
-if [ "$rc" -eq 2 ]; then ok "--no-sharing without mpirun exits 2"; else bad "--no-sharing without mpirun exits $rc"; fi
+usage_error "--no-sharing without mpirun" --no-sharing
 same_rotation rh --share-history 3
 # --serial-baseline: every rank times the sequential render of each frame; its image is the
 # pipeline's bit for bit, and a time per rank comes with each record.
@@ -101,13 +107,9 @@ assert records and all(r['serial_same'] is True and len(r['t_serial']) == 2 and 
 else
   bad "mpiexec -n 2 --serial-baseline: a sequential time per rank, the same image"
 fi
-"$pvr" --serial-baseline >/dev/null 2>&1
-rc=$?
-if [ "$rc" -eq 2 ]; then ok "--serial-baseline without mpirun exits 2"; else bad "--serial-baseline without mpirun exits $rc"; fi
+usage_error "--serial-baseline without mpirun" --serial-baseline
 same_rotation rr --replica-frames 3
-"$pvr" --simulate 2 --replica-frames 2 --drop-replicas >/dev/null 2>&1
-rc=$?
-if [ "$rc" -eq 2 ]; then ok "--replica-frames with --drop-replicas exits 2"; else bad "--replica-frames with --drop-replicas exits $rc"; fi
+usage_error "--replica-frames with --drop-replicas" --simulate 2 --replica-frames 2 --drop-replicas
 timeout 60 "$mpiexec" -n 2 "$pvr" --size 64x48 --share-history -1 >/dev/null 2>&1
 rc=$?
 if [ "$rc" -eq 2 ]; then ok "--share-history -1 exits 2"; else bad "--share-history -1 exits $rc"; fi
@@ -120,9 +122,7 @@ else
   bad "perspective (--fov 35) under mpiexec -n 3: frames bit for bit, migrated = TVoC"
   cat "$work/pp.err"
 fi
-"$pvr" --fov 180 >/dev/null 2>&1
-rc=$?
-if [ "$rc" -eq 2 ]; then ok "--fov 180 exits 2"; else bad "--fov 180 exits $rc"; fi
+usage_error "--fov 180" --fov 180
 shared=${PVR_SHARED_DIR:-}
 if [ -n "$shared" ] && [ -f "$shared/datasets/plot3d/combxyz.bin" ]; then
   for set in "combxyz.bin combq.bin 2 hp1 sca" "bluntfinxyz.bin bluntfinq.bin 3 hp2 nca"; do
@@ -233,9 +233,7 @@ fi
 timeout 60 "$mpiexec" -n 2 "$pvr" --model hp1,hp2 >"$work/out" 2>"$work/err"
 rc=$?
 if [ "$rc" -eq 2 ] && grep -q "one of each" "$work/err"; then ok "two models under mpirun exit 2"; else bad "two models under mpirun exit $rc"; fi
-"$pvr" --out "$work/x_%d_%d.png" --frames 2 >/dev/null 2>&1
-rc=$?
-if [ "$rc" -eq 2 ]; then ok "an --out pattern with two fields exits 2"; else bad "an --out pattern with two fields exits $rc"; fi
+usage_error "an --out pattern with two fields" --out "$work/x_%d_%d.png" --frames 2
 
 "$pvr" --simulate 3 --frames 2 --size 200x200 --json >"$work/sim" 2>"$work/sim.err"
 lines=$(grep -c '"model"' "$work/sim")
@@ -278,16 +276,10 @@ if [ -s "$work/sim_0_hp1_inside-outside.png" ] && [ -s "$work/sim_1_jagged_insid
 else
   bad "--simulate --regions writes a region map per frame and model"
 fi
-"$pvr" --regions "$work/x.png" >/dev/null 2>&1
-rc=$?
-if [ "$rc" -eq 2 ]; then ok "--regions without mpirun or --simulate exits 2"; else bad "--regions alone exits $rc"; fi
+usage_error "--regions without mpirun or --simulate" --regions "$work/x.png"
 
-"$pvr" --bogus >/dev/null 2>&1
-rc=$?
-if [ "$rc" -eq 2 ]; then ok "an unknown flag exits 2"; else bad "an unknown flag exits $rc"; fi
-"$pvr" --simulate 0 >/dev/null 2>&1
-rc=$?
-if [ "$rc" -eq 2 ]; then ok "--simulate 0 exits 2"; else bad "--simulate 0 exits $rc"; fi
+usage_error "an unknown flag" --bogus
+usage_error "--simulate 0" --simulate 0
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

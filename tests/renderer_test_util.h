@@ -25,11 +25,7 @@
 
 namespace pvr::test {
 
-// Two images equal bit for bit (sizes too).
-inline bool sameBits(const Image& a, const Image& b) {
-  return a.data().size() == b.data().size() &&
-         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
-}
+using pvr::sameBits;  // renderer/image.h
 
 inline std::filesystem::path testDataDir() { return std::filesystem::path(PVR_TEST_DATA_DIR) / "mesh"; }
 
