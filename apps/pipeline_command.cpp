@@ -35,16 +35,14 @@ void printHeader(const Frames& s, const par::RemapPipeline& pipeline, const std:
 }
 
 // --serial-baseline: each rank in turn renders the frame alone, as pvr without mpirun does on
-// one thread, while the others wait; returns the times at rank 0. `image` is last frame's image
-// (its memory is drawn into) and gets this frame's.
+// one thread, while the others wait; returns the times at rank 0 (and the image rendered there).
 std::vector<double> serialBaseline(const pvr_app::SerialScene& scene, const Frames& s, const pvr::ViewAngles& view,
-                                   const par::MpiSession& session, pvr::Image* image) {
+                                   const par::MpiSession& session, pvr::Image* root_image) {
   const pvr::Camera camera = scene.camera(view, s.width, s.height);
   pvr::RenderOptions options = scene.options();
   options.integrator = s.integrator;
   options.ert = s.ert;
   options.threads = 1;
-  options.recycle = image;
   double mine = 0.0;
   for (int r = 0; r < session.size(); ++r) {
     MPI_Barrier(session.comm());
@@ -52,7 +50,7 @@ std::vector<double> serialBaseline(const pvr_app::SerialScene& scene, const Fram
     const auto start = std::chrono::steady_clock::now();
     pvr::RenderResult result = scene.render(camera, options);
     mine = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    *image = std::move(result.image);
+    if (session.isRoot()) *root_image = std::move(result.image);
   }
   std::vector<double> times(static_cast<size_t>(session.size()), 0.0);
   MPI_Gather(&mine, 1, MPI_DOUBLE, times.data(), 1, MPI_DOUBLE, 0, session.comm());
@@ -117,12 +115,12 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   std::vector<double> frame_times;
   double li_sum = 0.0;
   std::int64_t predicted = 0, migrated = 0, missing = 0;
-  pvr::Image serial_image;  // --serial-baseline's last image (its memory serves the next one)
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
     pvr::RenderOptions options;
     options.integrator = s.integrator;
     options.ert = s.ert;
     std::vector<double> serial_times;
+    pvr::Image serial_image;
     if (serial) serial_times = serialBaseline(*serial, s, s.views[frame], session, &serial_image);
     par::PipelineFrame f = pipeline.frame(s.views[frame], s.width, s.height, tf, options);
     if (!root) continue;
@@ -193,7 +191,6 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
                     static_cast<long long>(f.helped_pixels));
       std::cout << line << std::flush;
     }
-    pipeline.recycle(std::move(f.image));  // its memory draws the next frame
   }
   if (progress) std::cerr << "\n";
   if (root && !s.json && !frame_times.empty()) {

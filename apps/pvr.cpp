@@ -363,17 +363,15 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   // Rendering threads: the machine's cores unless --threads says otherwise (the image is the same).
   const std::int64_t threads = args.integer("threads", std::max(1u, std::thread::hardware_concurrency()));
   if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
-  pvr::Image recycled;  // each frame draws into the memory of the one before (fresh pages fault)
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
     const pvr::Camera camera = scene.camera(s.views[frame], s.width, s.height);
     pvr::RenderOptions options = scene.options();
-    options.recycle = &recycled;
     options.integrator = s.integrator;
     options.ert = s.ert;
     options.count_intersections = s.counts.has_value();
     options.threads = static_cast<int>(threads);
     const auto start = std::chrono::steady_clock::now();
-    pvr::RenderResult result = scene.render(camera, options);
+    const pvr::RenderResult result = scene.render(camera, options);
     const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const pvr::RenderStats& st = result.stats;
     std::string image_name;
@@ -426,7 +424,6 @@ int run(int argc, char** argv, const par::MpiSession& session) {
                                    : ", " + std::to_string(st.lost_rays) + " lost rays")
                 << (image_name.empty() ? "" : ", wrote " + image_name) << "\n";
     }
-    recycled = std::move(result.image);
   }
   return cli::kExitOk;
 }

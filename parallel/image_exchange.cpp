@@ -29,8 +29,7 @@ void check(int code, const char* what) {
 
 }  // namespace
 
-pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& mine, GatherBuffers* buffers,
-                       pvr::Image* spent) {
+pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& mine, GatherBuffers* buffers) {
   GatherBuffers scratch;
   GatherBuffers& b = buffers ? *buffers : scratch;
   int rank = 0, ranks = 1;
@@ -88,10 +87,7 @@ pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& min
   check(MPI_Gatherv(pixels.data(), counts[1], MPI_FLOAT, all_pixels.data(), pixel_counts.data(), pixel_offsets.data(),
                     MPI_FLOAT, 0, comm),
         "MPI_Gatherv (pixels)");
-  if (!root) {
-    if (spent) *spent = std::move(local);
-    return {};
-  }
+  if (!root) return {};
 
   std::size_t p = 0;
   for (std::size_t i = 0; i + 2 < all_spans.size(); i += 3) {

@@ -31,9 +31,6 @@ struct GatherBuffers {
   std::vector<int> spans, all_spans;
   std::vector<float> pixels, all_pixels;
 };
-// `spent` (optional), on ranks other than 0, gets `local` back once its pixels are sent, so that
-// its memory can serve the next frame (pvr::RenderOptions::recycle).
-pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& mine, GatherBuffers* buffers = nullptr,
-                       pvr::Image* spent = nullptr);
+pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& mine, GatherBuffers* buffers = nullptr);
 
 }  // namespace par

@@ -361,7 +361,6 @@ std::int64_t RemapPipeline::settleShared(const pvr::Camera& camera, const pvr::T
       else spans.push_back({y, x, x + 1});
     }
     options.source = nullptr;
-    options.recycle = nullptr;  // the frame's own image holds the recycled memory
     const pvr::RenderResult again = pvr::render(_volume->mesh, camera, tf, options, pvr::PixelSet::fromSpans(spans));
     for (const pvr::PixelSpan& span : spans)
       std::copy_n(again.image.pixel(span.x0, span.y), 4 * static_cast<size_t>(span.x1 - span.x0),
@@ -485,7 +484,6 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     render_options.source = &*source;
   }
   render_options.range = _value_range;
-  render_options.recycle = &_image_pool;  // the last frame's image, handed back (recycle)
   render_options.convex = false;  // a cut-out is not convex in general; the entry table copes either way
   render_options.inverted = std::span<const std::uint8_t>(_volume->inverted);
   render_options.cut_faces = _volume->cut_faces;
@@ -564,7 +562,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   }
   const auto gather_start = Clock::now();
   out.image = gatherImage(_comm, std::move(local.image), source ? pvr::PixelSet::fromSpans(std::move(drawn)) : mine,
-                          &_gather_buffers, &_image_pool);
+                          &_gather_buffers);
   const double t_gather = secondsSince(gather_start);
   const double t_frame = secondsSince(frame_start);
   const double times[9] = {t_wlc, t_hf, out.remapped ? _last.t_hp : 0.0, t_cm, t_lr, t_gather, t_frame,

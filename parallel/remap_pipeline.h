@@ -130,9 +130,6 @@ class RemapPipeline {
 
   PipelineFrame frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
                       pvr::RenderOptions render_options);
-  // Hands a finished frame's image back (rank 0's PipelineFrame::image, once used): the next frame
-  // draws into its memory instead of touching fresh pages. Other ranks keep theirs themselves.
-  void recycle(pvr::Image image) { _image_pool = std::move(image); }
 
   remap::ClusterId numClusters() const { return _clustering.numClusters(); }
   // Every cluster's sizes (cells lists empty) and static owner, the same on every rank.
@@ -182,7 +179,6 @@ class RemapPipeline {
   std::vector<PackedCluster> _replicas;  // copies of other ranks' clusters this frame needs
   std::vector<std::byte> _send_buffer, _recv_buffer;
   GatherBuffers _gather_buffers;
-  pvr::Image _image_pool;  // memory for the next frame's rendered image (pvr::RenderOptions::recycle)
   std::optional<LocalVolume> _volume;
   pvr::Bounds _bounds;
   pvr::ValueRange _value_range;

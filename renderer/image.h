@@ -24,13 +24,6 @@ class Image {
   Image() = default;
   Image(int width, int height) : _width(width), _height(height), _rgba(static_cast<size_t>(width) * height * 4, 0.0f) {}
 
-  // Makes this a cleared width x height image, keeping the memory it has when that is enough.
-  void reset(int width, int height) {
-    _width = width;
-    _height = height;
-    _rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
-  }
-
   int width() const { return _width; }
   int height() const { return _height; }
   float* pixel(int x, int y) { return &_rgba[(static_cast<size_t>(y) * _width + x) * 4]; }

@@ -208,8 +208,7 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
     throw std::invalid_argument("render: the mesh has no face adjacency (run buildFaceAdjacency)");
   const int width = camera.width(), height = camera.height();
   RenderResult result;
-  if (options.recycle) result.image = std::move(*options.recycle);
-  result.image.reset(width, height);
+  result.image = Image(width, height);
   RenderStats& stats = result.stats;
   const auto start = std::chrono::steady_clock::now();
 

@@ -77,10 +77,6 @@ struct RenderOptions {
   // Null: every pixel of the set, in blocks of rows shared by the threads. A source is called from
   // one thread only: with one the render uses one thread.
   PixelSource* source = nullptr;
-  // An image whose memory the frame is drawn into (resized and cleared; the result's image takes
-  // the memory over). A caller rendering frame after frame hands each finished image back here,
-  // so that no frame touches fresh pages: at 1200x1200 a fresh image is 5,600 page faults.
-  Image* recycle = nullptr;
 };
 
 struct RenderStats {
