@@ -7,5 +7,5 @@ target_link_libraries(hgpart PRIVATE partitioner cli pvr_compile_flags)
 install(TARGETS hgpart RUNTIME DESTINATION bin)
 
 # The renderer CLI: sequential, --simulate K, and under mpirun.
-add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp frame_names.cpp serial_scene.cpp)
+add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp frame_names.cpp serial_scene.cpp heap_pages.cpp)
 target_link_libraries(pvr PRIVATE renderer remap parallel cli pvr_compile_flags)

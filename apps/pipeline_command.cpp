@@ -12,6 +12,7 @@
 
 #include "apps/frame_names.h"
 #include "apps/json.h"
+#include "apps/heap_pages.h"
 #include "apps/serial_scene.h"
 #include "apps/simulate_command.h"
 #include "parallel/remap_pipeline.h"
@@ -35,25 +36,30 @@ void printHeader(const Frames& s, const par::RemapPipeline& pipeline, const std:
 }
 
 // --serial-baseline: each rank in turn renders the frame alone, as pvr without mpirun does on
-// one thread, while the others wait; returns the times at rank 0 (and the image rendered there).
+// one thread, while the others wait; returns the times at rank 0 (and the image rendered there),
+// with the render's set-up times of each rank in *setup.
 std::vector<double> serialBaseline(const pvr_app::SerialScene& scene, const Frames& s, const pvr::ViewAngles& view,
-                                   const par::MpiSession& session, pvr::Image* root_image) {
+                                   const par::MpiSession& session, pvr::Image* root_image, std::vector<double>* setup) {
   const pvr::Camera camera = scene.camera(view, s.width, s.height);
   pvr::RenderOptions options = scene.options();
   options.integrator = s.integrator;
   options.ert = s.ert;
   options.threads = 1;
-  double mine = 0.0;
+  double mine[2] = {0.0, 0.0};
   for (int r = 0; r < session.size(); ++r) {
     MPI_Barrier(session.comm());
     if (r != session.rank()) continue;
     const auto start = std::chrono::steady_clock::now();
     pvr::RenderResult result = scene.render(camera, options);
-    mine = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    mine[0] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    mine[1] = result.stats.setup_s;
     if (session.isRoot()) *root_image = std::move(result.image);
   }
-  std::vector<double> times(static_cast<size_t>(session.size()), 0.0);
-  MPI_Gather(&mine, 1, MPI_DOUBLE, times.data(), 1, MPI_DOUBLE, 0, session.comm());
+  std::vector<double> both(2 * static_cast<size_t>(session.size()), 0.0);
+  MPI_Gather(mine, 2, MPI_DOUBLE, both.data(), 2, MPI_DOUBLE, 0, session.comm());
+  std::vector<double> times;
+  setup->clear();
+  for (size_t r = 0; r < both.size(); r += 2) times.push_back(both[r]), setup->push_back(both[r + 1]);
   return times;
 }
 
@@ -116,12 +122,13 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   double li_sum = 0.0;
   std::int64_t predicted = 0, migrated = 0, missing = 0;
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
+    pvr_app::adviseHeapGrowth();
     pvr::RenderOptions options;
     options.integrator = s.integrator;
     options.ert = s.ert;
-    std::vector<double> serial_times;
+    std::vector<double> serial_times, serial_setup;
     pvr::Image serial_image;
-    if (serial) serial_times = serialBaseline(*serial, s, s.views[frame], session, &serial_image);
+    if (serial) serial_times = serialBaseline(*serial, s, s.views[frame], session, &serial_image, &serial_setup);
     par::PipelineFrame f = pipeline.frame(s.views[frame], s.width, s.height, tf, options);
     if (!root) continue;
     std::string image_name, region_name;
@@ -165,6 +172,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
       };
       j += ", \"rank_samples\": " + list(f.rank_samples) + ", \"rank_segments\": " + list(f.rank_segments);
       j += ", \"rank_cells\": " + list(f.rank_cells) + ", \"rank_t_lr\": " + list(f.rank_t_lr);
+      j += ", \"rank_t_setup\": " + list(f.rank_t_setup);
       j += ", \"speeds\": " + list(f.speeds);
       j += ", \"lost_rays\": " + std::to_string(st.lost_rays) + ", \"recast_rays\": " + std::to_string(st.recast_rays);
       j += ", \"shared_px\": " + std::to_string(f.shared_pixels) + ", \"helped_px\": " + std::to_string(f.helped_pixels) +
@@ -176,7 +184,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
            ", \"t_gather\": " + cli::jsonNumber(f.t_gather) +
            ", \"t_frame\": " + cli::jsonNumber(f.t_frame);
       if (serial) {
-        j += ", \"t_serial\": " + list(serial_times);
+        j += ", \"t_serial\": " + list(serial_times) + ", \"t_serial_setup\": " + list(serial_setup);
         j += std::string(", \"serial_same\": ") + (pvr::sameBits(serial_image, f.image) ? "true" : "false");
       }
       j += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));

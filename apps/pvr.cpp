@@ -11,8 +11,6 @@
 // Exit codes: 0 ok; 2 bad flag or flag value (reason and usage on stderr); 1 bad input (the mesh,
 // transfer-function or image file; one line naming the file and the field) or an internal error.
 // Exceptions are caught only in main.
-#include <malloc.h>
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,6 +30,7 @@
 #include "apps/cli.h"
 #include "apps/json.h"
 #include "apps/frame_names.h"
+#include "apps/heap_pages.h"
 #include "apps/pipeline_command.h"
 #include "apps/serial_scene.h"
 #include "apps/simulate_command.h"
@@ -364,6 +363,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   const std::int64_t threads = args.integer("threads", std::max(1u, std::thread::hardware_concurrency()));
   if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
   for (size_t frame = 0; frame < s.views.size(); ++frame) {
+    pvr_app::adviseHeapGrowth();
     const pvr::Camera camera = scene.camera(s.views[frame], s.width, s.height);
     pvr::RenderOptions options = scene.options();
     options.integrator = s.integrator;
@@ -431,12 +431,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Keep freed memory in the heap instead of returning it to the kernel: the frame's buffers
-  // (image, entry table, projected nodes) then reuse what reading the mesh freed. On the shared
-  // virtual machines we measure on a first-touch page fault costs 15-40 us, and a 800x800 frame
-  // touches some 15 MB, which was a tenth of a midpoint frame.
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  pvr_app::configureHeap();  // before anything allocates much (apps/heap_pages.h)
   par::MpiSession session(&argc, &argv);
   // Under mpirun a failure on any rank ends every rank (no rank is left in a collective).
   auto fail = [&](const std::string& message, int code) {

@@ -527,16 +527,17 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     MPI_Reduce(samples_for.data(), owner_samples.data(), _size, MPI_INT64_T, MPI_SUM, 0, _comm);
   }
   // Per rank, for the dissection: samples, segments, cells held, render time.
-  const double per_rank[4] = {static_cast<double>(st.samples), static_cast<double>(st.segments),
-                              static_cast<double>(_volume->mesh.numCells()), t_lr};
-  std::vector<double> ranks_table(static_cast<size_t>(_size) * 4, 0.0);
-  MPI_Allgather(per_rank, 4, MPI_DOUBLE, ranks_table.data(), 4, MPI_DOUBLE, _comm);
+  constexpr int kPerRank = 5;
+  const double per_rank[kPerRank] = {static_cast<double>(st.samples), static_cast<double>(st.segments),
+                                     static_cast<double>(_volume->mesh.numCells()), t_lr, st.setup_s};
+  std::vector<double> ranks_table(static_cast<size_t>(_size) * kPerRank, 0.0);
+  MPI_Allgather(per_rank, kPerRank, MPI_DOUBLE, ranks_table.data(), kPerRank, MPI_DOUBLE, _comm);
   if (_options.adapt_speed && _size > 1) {
     // Samples per second of each rank, averaged with the earlier frames (half weight each
     // frame); a rank with too little work to time keeps its old figure.
     if (_speeds.size() != static_cast<size_t>(_size)) _speeds.assign(_size, 0.0);
     for (int r = 0; r < _size; ++r) {
-      const double samples = ranks_table[4 * r], seconds = ranks_table[4 * r + 3];
+      const double samples = ranks_table[kPerRank * r], seconds = ranks_table[kPerRank * r + 3];
       if (samples < 1e4 || !(seconds > 0.0)) continue;
       const double speed = samples / seconds;
       _speeds[r] = _speeds[r] > 0.0 ? 0.5 * (_speeds[r] + speed) : speed;
@@ -553,11 +554,13 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   std::vector<double> loads(_size, 0.0);
   if (_rank == 0) {
     for (int r = 0; r < _size; ++r) {
-      loads[r] = source ? static_cast<double>(owner_samples[r]) : ranks_table[4 * r];
-      out.rank_samples.push_back(static_cast<std::int64_t>(ranks_table[4 * r]));
-      out.rank_segments.push_back(static_cast<std::int64_t>(ranks_table[4 * r + 1]));
-      out.rank_cells.push_back(static_cast<std::int64_t>(ranks_table[4 * r + 2]));
-      out.rank_t_lr.push_back(ranks_table[4 * r + 3]);
+      const double* row = ranks_table.data() + kPerRank * r;
+      loads[r] = source ? static_cast<double>(owner_samples[r]) : row[0];
+      out.rank_samples.push_back(static_cast<std::int64_t>(row[0]));
+      out.rank_segments.push_back(static_cast<std::int64_t>(row[1]));
+      out.rank_cells.push_back(static_cast<std::int64_t>(row[2]));
+      out.rank_t_lr.push_back(row[3]);
+      out.rank_t_setup.push_back(row[4]);
     }
   }
   const auto gather_start = Clock::now();

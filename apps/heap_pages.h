@@ -1,0 +1,28 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// The process heap, set up for frames. A frame allocates tens of megabytes (the image, the pixel
+// mask and entry table, the load image and pixel maps of the remap, the replicas a rank receives),
+// and every 4 KiB page touched for the first time costs a page fault: some 14 us each on the
+// virtual machines we measure on, 80 ms for one 1200x1200 image. So:
+//  - freed memory stays in the heap (no trimming, no mmap for big blocks), and a later frame's
+//    buffers reuse the pages an earlier one touched;
+//  - the heap asks the kernel for transparent huge pages (madvise MADV_HUGEPAGE, which is what
+//    /sys/kernel/mm/transparent_hugepage/enabled = madvise, the common default, waits for), so the
+//    pages it does touch fault in 2 MiB at a time, 512 times fewer faults. Where the kernel has huge
+//    pages off (or always on) the advice changes nothing.
+// With glibc's allocator only (elsewhere configureHeap does nothing). PVR_PLAIN_HEAP=1 in the
+// environment keeps freed memory but gives no huge-page advice, to measure what the advice buys.
+#pragma once
+
+namespace pvr_app {
+
+// Call once, first thing in main: keeps freed memory, reserves heap address space ahead of use
+// and advises huge pages on it.
+void configureHeap();
+
+// The heap may have grown past what configureHeap advised (a bigger mesh or image than its
+// reserve): advise the new part too. Cheap (one sbrk(0)); call between frames.
+void adviseHeapGrowth();
+
+}  // namespace pvr_app
