@@ -43,6 +43,8 @@ void atEntry(const ProjectedMesh& pm, ScreenPoint q, const EntryHit& entry, doub
 
 int clampPixel(double x, int n) { return x < 0.0 ? 0 : (x > n - 1 ? n - 1 : static_cast<int>(x)); }
 
+constexpr double kCentreSlack = 1e-6;  // pixels
+
 // Calls emit(pixel, hit) for every (pixel in mask, front-facing boundary face) pair whose ray
 // passes inside the face, until emit returns false.
 template <class Emit>
@@ -61,9 +63,14 @@ void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
     if (orient2dSign(a.u, a.v, b.u, b.v, c.u, c.v, &area) <= 0) continue;  // back-facing or edge-on
     const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
     const double vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
-    // One pixel of slack each way: the predicates, not this box, decide.
-    const double fx0 = std::floor(cam.pixelX(umin) - 0.5) - 1.0, fx1 = std::ceil(cam.pixelX(umax) - 0.5) + 1.0;
-    const double fy0 = std::floor(cam.pixelY(vmax) - 0.5) - 1.0, fy1 = std::ceil(cam.pixelY(vmin) - 0.5) + 1.0;
+    // The pixels whose centres (x + 0.5, y + 0.5) can lie in the face's box. The predicates, not
+    // this box, decide; kCentreSlack (pixels) only covers the rounding of pixelX against
+    // pixelCenter, some 1e-13 pixels, so the box holds every centre inside the face. (A slack of
+    // one pixel each way, as this once had, tested 2 rows and columns more than needed around
+    // every face: most boundary faces cover a few pixels.)
+    const double fx0 = std::ceil(cam.pixelX(umin) - 0.5 - kCentreSlack), fx1 = std::floor(cam.pixelX(umax) - 0.5 + kCentreSlack);
+    const double fy0 = std::ceil(cam.pixelY(vmax) - 0.5 - kCentreSlack), fy1 = std::floor(cam.pixelY(vmin) - 0.5 + kCentreSlack);
+    if (fx0 > fx1 || fy0 > fy1) continue;  // no pixel centre in the box
     if (fx1 < 0.0 || fy1 < 0.0 || fx0 > width - 1 || fy0 > height - 1) continue;
     const int x0 = clampPixel(fx0, width), x1 = clampPixel(fx1, width);
     const int y0 = clampPixel(fy0, height), y1 = clampPixel(fy1, height);
