@@ -6,9 +6,12 @@
 #include "remap/metrics.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <iterator>
 #include <stdexcept>
 #include <string>
+
+#include "remap/load_sums.h"
 
 namespace remap {
 
@@ -104,6 +107,8 @@ std::int64_t totalVolumeOfCommunication(const ClusterRanks& plan, const Clusteri
 }
 
 namespace {
+// Pixel maps come in long runs of one rank (regions are unions of rectangles and screen cells), so
+// each run is summed on its own and added to its rank once.
 template <typename T>
 std::vector<double> sumByRank(std::span<const T> load, std::span<const Rank> pixel_rank, Rank k, double* unassigned) {
   if (load.size() != pixel_rank.size())
@@ -111,9 +116,14 @@ std::vector<double> sumByRank(std::span<const T> load, std::span<const Rank> pix
                                 std::to_string(pixel_rank.size()) + " pixels");
   std::vector<double> sums(k, 0.0);
   double lost = 0.0;
-  for (size_t i = 0; i < load.size(); ++i) {
-    if (pixel_rank[i] == kNoRank) lost += static_cast<double>(load[i]);
-    else sums[pixel_rank[i]] += static_cast<double>(load[i]);
+  for (size_t i = 0; i < load.size();) {
+    const Rank r = pixel_rank[i];
+    size_t end = i + 1;
+    while (end < load.size() && pixel_rank[end] == r) ++end;
+    const double run = runSum(load.data() + i, end - i);
+    if (r == kNoRank) lost += run;
+    else sums[r] += run;
+    i = end;
   }
   if (unassigned) *unassigned = lost;
   return sums;

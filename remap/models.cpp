@@ -15,6 +15,7 @@
 #include "partitioner/metrics.h"
 #include "partitioner/partitioned_hypergraph.h"
 #include "partitioner/random.h"
+#include "remap/load_sums.h"
 #include "remap/matching.h"
 #include "remap/metrics.h"
 
@@ -145,8 +146,8 @@ std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel
     for (int x = x0; x < x1;) {
       const Rank r = pixel_rank[row + x];
       int end = x + 1;
-      double sum = pixel_load[row + x];
-      while (end < x1 && pixel_rank[row + end] == r) sum += pixel_load[row + end++];
+      while (end < x1 && pixel_rank[row + end] == r) ++end;
+      const double sum = runSum(pixel_load.data() + row + x, static_cast<size_t>(end - x));
       if (r != kNoRank) {
         const size_t slot = static_cast<size_t>(cell) * k + r;
         load[slot] += sum;
@@ -254,7 +255,7 @@ JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity) {
   };
   std::vector<double> row_load(bands_y, 0.0);
   for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) row_load[y / granularity] += workload.pixel_load[static_cast<size_t>(y) * width + x];
+    row_load[y / granularity] += runSum(workload.pixel_load.data() + static_cast<size_t>(y) * width, width);
   JaggedCuts cuts;
   cuts.rows = toPixels(cutByLoad(row_load, p), height);
   std::vector<double> col_load(bands_x);

@@ -42,13 +42,13 @@ double Workload::totalPixelLoad() const {
 namespace {
 
 // One cluster's load and footprint. `cells` lists the cluster's cells as node quadruples indexing
-// `positions` and `px` (their pixel coordinates); external(i, f) says whether face f of the i-th
+// `px` (the nodes' pixel coordinates); external(i, f) says whether face f of the i-th
 // cell lies on the cluster's surface. Shared by the whole-mesh pass and the per-cluster entry
 // point so that both give the same doubles in the same order.
 template <typename External>
-double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::span<const pvr::Vec3> positions,
-                      std::span<const PixelPoint> px, External&& external, const pvr::Camera& camera, WorkloadScheme scheme,
-                      int width, int height, std::vector<pvr::PixelSpan>& local) {
+double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::span<const PixelPoint> px,
+                      External&& external, WorkloadScheme scheme, int width, int height,
+                      std::vector<pvr::PixelSpan>& local) {
   local.clear();
   double load = 0.0;
   double bx_lo = INFINITY, by_lo = INFINITY, bx_hi = -INFINITY, by_hi = -INFINITY;
@@ -62,11 +62,15 @@ double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::sp
     }
     for (int f = 0; f < 4; ++f) {
       const pvr::NodeId n0 = cn[pvr::kFaceNodes[f][0]], n1 = cn[pvr::kFaceNodes[f][1]], n2 = cn[pvr::kFaceNodes[f][2]];
-      const pvr::Vec3& p0 = positions[n0];
-      const pvr::Vec3 normal = pvr::cross(positions[n1] - p0, positions[n2] - p0);
-      if (!(pvr::dot(normal, camera.viewDirectionAt(p0)) < 0.0)) continue;  // back-facing or edge-on
+      // Front-facing from the face's orientation on the screen, which is the sign of its normal
+      // against the view direction for both cameras (pixel rows grow downwards, so a face that
+      // looks at the camera, counter-clockwise seen from outside, is clockwise here). The 3D test
+      // this once made cost a third of the work-load time, and this one is the renderer's: it
+      // decides which faces rays enter by the same orientation.
       const PixelPoint &a = px[n0], &b = px[n1], &d = px[n2];
-      load += 0.5 * std::abs((b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x));
+      const double twice_area = (b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x);
+      if (!(twice_area < 0.0)) continue;  // back-facing or edge-on
+      load += 0.5 * std::abs(twice_area);
       if (!external(i, f)) continue;
       if (scheme == WorkloadScheme::kCellBox) {
         rasterBox(std::min({a.x, b.x, d.x}), std::min({a.y, b.y, d.y}), std::max({a.x, b.x, d.x}),
@@ -115,7 +119,7 @@ ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> posit
   auto surface = [&](size_t i, int f) {
     return neighbor_cluster[i][f] != self || (!fold_faces.empty() && fold_faces[4 * i + static_cast<size_t>(f)] != 0);
   };
-  out.load = measureCluster(cells, positions, px, surface, camera, scheme, camera.width(), camera.height(), out.footprint);
+  out.load = measureCluster(cells, px, surface, scheme, camera.width(), camera.height(), out.footprint);
   return out;
 }
 
@@ -217,7 +221,7 @@ Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering,
       return nb == pvr::kNoCell || clustering.cluster_of_cell[nb] != c ||
              (!fold.empty() && fold[static_cast<size_t>(ids[i]) * 4 + static_cast<size_t>(f)] != 0);
     };
-    cluster_load[c] = measureCluster(cells, mesh.positions(), px, external, camera, scheme, width, height, local);
+    cluster_load[c] = measureCluster(cells, px, external, scheme, width, height, local);
     spans.insert(spans.end(), local.begin(), local.end());
     span_offsets[c + 1] = static_cast<std::int64_t>(spans.size());
   }
