@@ -23,6 +23,7 @@
 #include "remap/cluster_data.h"
 #include "remap/clusters.h"
 #include "remap/distribution.h"
+#include "remap/load_sums.h"
 #include "remap/matching.h"
 #include "remap/metrics.h"
 #include "remap/models.h"
@@ -538,4 +539,57 @@ TEST_CASE("Fitting an assignment to unequal speeds gives each rank its share and
   const auto plan = migrationPlan(clusterCoverage(f.workload, fit.pixel_rank, k), holdersFromOwners(f.owner));
   CHECK(fit.km1 == totalVolumeOfCommunication(plan, f.clustering));
   CHECK_THROWS_AS(fitToSpeeds(f.rh, holdersFromOwners(f.owner), k, a, std::vector<double>{1.0, 0.0, 1.0}, options), std::invalid_argument);
+}
+
+TEST_CASE("Run sums and per-rank loads agree with plain sums, integer counts exactly") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> value(0.0, 3.0);
+  // Every length around the four lanes' tail, and a long run.
+  for (size_t n : {size_t{0}, size_t{1}, size_t{2}, size_t{3}, size_t{4}, size_t{5}, size_t{7}, size_t{8}, size_t{9}, size_t{1001}}) {
+    std::vector<double> loads(n);
+    for (double& l : loads) l = value(rng);
+    long double plain = 0.0L;
+    for (double l : loads) plain += l;
+    CHECK(runSum(loads.data(), n) == doctest::Approx(static_cast<double>(plain)).epsilon(1e-14));
+  }
+  // Counts near 2^32 per pixel: their exact sum needs more than 32 bits and is exact in a double.
+  const std::vector<std::uint32_t> counts(1000, 4'000'000'000u);
+  CHECK(runSum(counts.data(), counts.size()) == 4'000'000'000'000.0);
+
+  // A pixel map of runs (and unassigned pixels): each rank's load is the plain sum of its pixels.
+  const Rank k = 3;
+  std::vector<Rank> pixel_rank;
+  std::vector<double> pixel_load;
+  std::vector<std::uint32_t> pixel_count;
+  std::uniform_int_distribution<int> run_length(1, 40), rank_of(-1, k - 1);
+  while (pixel_rank.size() < 5000) {
+    const int drawn = rank_of(rng);
+    const Rank r = drawn < 0 ? kNoRank : static_cast<Rank>(drawn);
+    for (int i = run_length(rng); i > 0; --i) {
+      pixel_rank.push_back(r);
+      pixel_load.push_back(value(rng));
+      pixel_count.push_back(static_cast<std::uint32_t>(rng() % 1000));
+    }
+  }
+  std::vector<long double> expected(k, 0.0L);
+  long double expected_lost = 0.0L;
+  std::vector<std::uint64_t> expected_counts(k, 0);
+  for (size_t i = 0; i < pixel_rank.size(); ++i) {
+    if (pixel_rank[i] == kNoRank) {
+      expected_lost += pixel_load[i];
+    } else {
+      expected[pixel_rank[i]] += pixel_load[i];
+      expected_counts[pixel_rank[i]] += pixel_count[i];
+    }
+  }
+  double lost = -1.0;
+  const std::vector<double> loads = rankLoads(pixel_load, pixel_rank, k, &lost);
+  const std::vector<double> count_loads = rankLoads(pixel_count, pixel_rank, k);
+  REQUIRE(loads.size() == static_cast<size_t>(k));
+  for (Rank r = 0; r < k; ++r) {
+    CHECK(loads[r] == doctest::Approx(static_cast<double>(expected[r])).epsilon(1e-13));
+    CHECK(count_loads[r] == static_cast<double>(expected_counts[r]));
+  }
+  CHECK(lost == doctest::Approx(static_cast<double>(expected_lost)).epsilon(1e-13));
+  CHECK_THROWS_AS(rankLoads(std::span<const double>(pixel_load).first(10), pixel_rank, k), std::invalid_argument);
 }
