@@ -45,6 +45,39 @@ int clampPixel(double x, int n) { return x < 0.0 ? 0 : (x > n - 1 ? n - 1 : stat
 
 constexpr double kCentreSlack = 1e-6;  // pixels
 
+// Row-by-row candidates for faces whose box is at least this many pixels wide.
+constexpr int kRowScanWidth = 4;
+
+struct PixelCorner {
+  double x, y;
+};
+
+// Narrows [*x0, *x1] to the pixels of row centre line py that can lie in triangle (a, b, c): the
+// span between its edges' crossings of the line, padded by kSpanSlack. An edge less than
+// kFlatEdge pixels high counts with its whole width (its crossing would be ill-conditioned);
+// elsewhere a crossing's rounding is below |dx| * 1e-12 pixels, far inside the padding. If no
+// edge reaches the line (rounding at the box's edge rows) the range stays the box's.
+void rowCandidates(const PixelCorner& a, const PixelCorner& b, const PixelCorner& c, double py, int* x0, int* x1) {
+  constexpr double kFlatEdge = 1e-2, kRowSlack = 1e-6, kSpanSlack = 1e-4;
+  double left = INFINITY, right = -INFINITY;
+  auto cross = [&](const PixelCorner& p, const PixelCorner& q) {
+    const double lo = std::min(p.y, q.y), hi = std::max(p.y, q.y);
+    if (py < lo - kRowSlack || py > hi + kRowSlack) return;
+    const double xmin = std::min(p.x, q.x), xmax = std::max(p.x, q.x);
+    double from = xmin, to = xmax;
+    if (hi - lo >= kFlatEdge) from = to = std::clamp(p.x + (py - p.y) / (q.y - p.y) * (q.x - p.x), xmin, xmax);
+    left = std::min(left, from);
+    right = std::max(right, to);
+  };
+  cross(a, b);
+  cross(b, c);
+  cross(c, a);
+  if (!(left <= right)) return;
+  const double first = std::ceil(left - 0.5 - kSpanSlack), last = std::floor(right - 0.5 + kSpanSlack);
+  if (first > *x0) *x0 = first > *x1 ? *x1 + 1 : static_cast<int>(first);
+  if (last < *x1) *x1 = last < *x0 ? *x0 - 1 : static_cast<int>(last);
+}
+
 // Calls emit(pixel, hit) for every (pixel in mask, front-facing boundary face) pair whose ray
 // passes inside the face, until emit returns false.
 template <class Emit>
@@ -74,8 +107,16 @@ void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
     if (fx1 < 0.0 || fy1 < 0.0 || fx0 > width - 1 || fy0 > height - 1) continue;
     const int x0 = clampPixel(fx0, width), x1 = clampPixel(fx1, width);
     const int y0 = clampPixel(fy0, height), y1 = clampPixel(fy1, height);
+    // A wide face is scanned row by row between its edges' crossings of the row's centre line,
+    // which skips the box's corners outside it (half the box, for a triangle). The crossings are
+    // only candidates, padded for rounding; the predicates still decide every pixel.
+    const bool by_rows = x1 - x0 >= kRowScanWidth;
+    const PixelCorner pa{cam.pixelX(a.u), cam.pixelY(a.v)}, pb{cam.pixelX(b.u), cam.pixelY(b.v)},
+        pc{cam.pixelX(c.u), cam.pixelY(c.v)};
     for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
+      int row_x0 = x0, row_x1 = x1;
+      if (by_rows) rowCandidates(pa, pb, pc, y + 0.5, &row_x0, &row_x1);
+      for (int x = row_x0; x <= row_x1; ++x) {
         const std::int64_t pixel = static_cast<std::int64_t>(y) * width + x;
         if (!mask[pixel]) continue;
         const ScreenPoint q = cam.pixelCenter(x, y);
