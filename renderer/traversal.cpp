@@ -53,19 +53,28 @@ struct PixelCorner {
 };
 
 // Narrows [*x0, *x1] to the pixels of row centre line py that can lie in triangle (a, b, c): the
-// span between its edges' crossings of the line, padded by kSpanSlack. An edge less than
-// kFlatEdge pixels high counts with its whole width (its crossing would be ill-conditioned);
-// elsewhere a crossing's rounding is below |dx| * 1e-12 pixels, far inside the padding. If no
-// edge reaches the line (rounding at the box's edge rows) the range stays the box's.
+// span between its edges' crossings of the line, each widened by a bound on its rounding. An edge
+// less than kFlatEdge pixels high counts with its whole width (its crossing is ill-conditioned).
+// Elsewhere the crossing p.x + (py - p.y) / (q.y - p.y) * (q.x - p.x) is off by at most some
+// 2.2e-16 * m * (1 + |dx / dy|) pixels, m the largest magnitude involved (a vertex far off the
+// screen makes it large); the widening is eight times that plus 1e-4 pixel. If no edge reaches the
+// line (rounding at the box's edge rows) the range stays the box's.
 void rowCandidates(const PixelCorner& a, const PixelCorner& b, const PixelCorner& c, double py, int* x0, int* x1) {
-  constexpr double kFlatEdge = 1e-2, kRowSlack = 1e-6, kSpanSlack = 1e-4;
+  constexpr double kFlatEdge = 1e-2, kRowSlack = 1e-6, kSpanSlack = 1e-4, kRoundingBound = 8 * 2.2e-16;
   double left = INFINITY, right = -INFINITY;
   auto cross = [&](const PixelCorner& p, const PixelCorner& q) {
     const double lo = std::min(p.y, q.y), hi = std::max(p.y, q.y);
     if (py < lo - kRowSlack || py > hi + kRowSlack) return;
     const double xmin = std::min(p.x, q.x), xmax = std::max(p.x, q.x);
     double from = xmin, to = xmax;
-    if (hi - lo >= kFlatEdge) from = to = std::clamp(p.x + (py - p.y) / (q.y - p.y) * (q.x - p.x), xmin, xmax);
+    if (hi - lo >= kFlatEdge) {
+      const double dx = q.x - p.x, dy = q.y - p.y;
+      const double x = p.x + (py - p.y) / dy * dx;
+      const double m = std::max({std::abs(p.x), std::abs(q.x), std::abs(p.y), std::abs(q.y), std::abs(py)});
+      const double pad = kSpanSlack + kRoundingBound * m * (1.0 + std::abs(dx / dy));
+      from = std::clamp(x - pad, xmin, xmax);
+      to = std::clamp(x + pad, xmin, xmax);
+    }
     left = std::min(left, from);
     right = std::max(right, to);
   };
@@ -73,7 +82,7 @@ void rowCandidates(const PixelCorner& a, const PixelCorner& b, const PixelCorner
   cross(b, c);
   cross(c, a);
   if (!(left <= right)) return;
-  const double first = std::ceil(left - 0.5 - kSpanSlack), last = std::floor(right - 0.5 + kSpanSlack);
+  const double first = std::ceil(left - 0.5), last = std::floor(right - 0.5);
   if (first > *x0) *x0 = first > *x1 ? *x1 + 1 : static_cast<int>(first);
   if (last < *x1) *x1 = last < *x0 ? *x0 - 1 : static_cast<int>(last);
 }
