@@ -6,9 +6,11 @@
 // integrators against closed forms, scale invariance and the image writers.
 #include "renderer/render.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "renderer/camera.h"
 #include "renderer/face_adjacency.h"
@@ -385,6 +387,54 @@ TEST_CASE("The cell walk agrees with the brute-force locator on the default scen
     }
   }
   CHECK(compared > 100);
+}
+
+TEST_CASE("The entry table holds exactly the front-facing boundary faces each pixel centre lies in") {
+  // Against every (pixel, boundary face) pair tested with the same predicates, no box and no rows:
+  // zoomed out, fitted, and zoomed in until faces reach far off the image (where the row scan's
+  // crossings are computed from coordinates thousands of pixels away), orthographic and perspective.
+  const TetMesh mesh = makeDefaultScene({1.0, 4});
+  const int n = 40;
+  const ViewAngles views[] = {{20, 70, 0.5, 0}, {35, 25, 1, 0},  {80, 40, 1, 30},  {0, 90, 9, 0},
+                              {90, 0, 9, 0},    {45, 45, 9, 0},  {60, 10, 20, 0}, {30, 20, 6, 60}};
+  for (const ViewAngles& view : views) {
+    CAPTURE(view.zoom);
+    CAPTURE(view.fov);
+    const Camera camera = Camera::fitted(mesh.bounds(), n, n, view);
+    const ProjectedMesh projected(mesh, camera);
+    std::vector<std::uint8_t> mask(n * n, 1);
+    EntryTable entries;
+    entries.build(projected, mask);
+    std::int64_t hits = 0;
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        const ScreenPoint q = camera.pixelCenter(x, y);
+        std::vector<std::pair<CellId, int>> expected;
+        for (const CellFace& bf : mesh.boundaryFaces()) {
+          const auto fn = mesh.faceNodes(bf.cell, bf.face);
+          const bool flip = projected.inverted() && projected.inverted()[bf.cell] != 0;
+          const ProjectedNode& a = projected.node(fn[0]);
+          const ProjectedNode& b = projected.node(fn[flip ? 2 : 1]);
+          const ProjectedNode& c = projected.node(fn[flip ? 1 : 2]);
+          double w;
+          if (orient2dSign(a.u, a.v, b.u, b.v, c.u, c.v, &w) <= 0) continue;
+          if (orient2dSign(b.u, b.v, c.u, c.v, q.u, q.v, &w) <= 0) continue;
+          if (orient2dSign(c.u, c.v, a.u, a.v, q.u, q.v, &w) <= 0) continue;
+          if (orient2dSign(a.u, a.v, b.u, b.v, q.u, q.v, &w) <= 0) continue;
+          expected.emplace_back(bf.cell, bf.face);
+        }
+        std::vector<std::pair<CellId, int>> got;
+        for (const EntryHit& h : entries.at(static_cast<std::int64_t>(y) * n + x)) got.emplace_back(h.cell, h.face);
+        std::sort(expected.begin(), expected.end());
+        std::sort(got.begin(), got.end());
+        CAPTURE(x);
+        CAPTURE(y);
+        CHECK(got == expected);
+        hits += static_cast<std::int64_t>(expected.size());
+      }
+    }
+    CHECK(hits > 0);
+  }
 }
 
 TEST_CASE("Scaling the scene by 1e-6 or 1e6 with extinction scaled back leaves the image unchanged") {
