@@ -163,7 +163,7 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
         const remap::ScreenAssignment none;
         const remap::ScreenAssignment two = options.two_phase_start ? remap::runTwoPhaseStart(rh, _holders, _size, options) : none;
         const remap::ScreenAssignment jag =
-            options.jagged_start ? remap::runJagged(workload, _clustering, _holders, _size) : none;
+            options.jagged_start ? remap::runJagged(workload, _clustering, _holders, _size, 1, &rh.grid) : none;
         a = remap::runHp1Warm(rh, workload, _holders, _size, options, two, jag);
       } else {
         a = remap::runHp1(rh, _holders, _size, options);

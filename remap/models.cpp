@@ -133,6 +133,57 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, 
   return a;
 }
 
+namespace {
+
+// Per screen cell, the rank with the most load in it (ties: the most pixels), from per (cell,
+// rank) load and pixel counts; kNoRank where no rank has a pixel.
+std::vector<Rank> heaviestRanks(std::span<const double> load, std::span<const std::int32_t> pixels, ScreenCellId cells,
+                                Rank k) {
+  std::vector<Rank> cell_rank(cells, kNoRank);
+  for (ScreenCellId s = 0; s < cells; ++s) {
+    for (Rank r = 0; r < k; ++r) {
+      const size_t slot = static_cast<size_t>(s) * k + r;
+      if (pixels[slot] == 0) continue;
+      const Rank b = cell_rank[s];
+      const size_t bs = static_cast<size_t>(s) * k + b;
+      if (b == kNoRank || load[slot] > load[bs] || (load[slot] == load[bs] && pixels[slot] > pixels[bs]))
+        cell_rank[s] = r;
+    }
+  }
+  return cell_rank;
+}
+
+// snapToGrid of jagged's pixel map, from its cuts: a cell's row run meets the parts of its
+// stripe whose columns it overlaps, and since the matching gives every part its own rank, the
+// runs of one rank snapToGrid sums are exactly those pieces. Same sums in the same order, so the
+// same cells.
+std::vector<Rank> snapJaggedToGrid(const ScreenGrid& grid, const JaggedCuts& cuts, std::span<const Rank> processor_of_part,
+                                   std::span<const double> pixel_load, Rank k) {
+  const Rank p = static_cast<Rank>(cuts.rows.size()) - 1, q = static_cast<Rank>(cuts.cols.front().size()) - 1;
+  std::vector<Rank> stripe_of_row(static_cast<size_t>(grid.height));
+  for (Rank s = 0; s < p; ++s)
+    std::fill(stripe_of_row.begin() + cuts.rows[s], stripe_of_row.begin() + cuts.rows[s + 1], s);
+  std::vector<double> load(static_cast<size_t>(grid.numCells()) * k, 0.0);
+  std::vector<std::int32_t> pixels(load.size(), 0);
+  forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
+    const size_t row = static_cast<size_t>(y) * grid.width;
+    const Rank s = stripe_of_row[y];
+    const std::vector<int>& col_cuts = cuts.cols[s];
+    Rank j = static_cast<Rank>(std::upper_bound(col_cuts.begin() + 1, col_cuts.end() - 1, x0) - col_cuts.begin()) - 1;
+    for (int x = x0; x < x1; ++j) {
+      const int end = std::min(x1, col_cuts[j + 1]);
+      if (end <= x) continue;  // an empty part
+      const size_t slot = static_cast<size_t>(cell) * k + processor_of_part[s * q + j];
+      load[slot] += runSum(pixel_load.data() + row + x, static_cast<size_t>(end - x));
+      pixels[slot] += end - x;
+      x = end;
+    }
+  });
+  return heaviestRanks(load, pixels, grid.numCells(), k);
+}
+
+}  // namespace
+
 std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel_rank,
                              std::span<const double> pixel_load, Rank k) {
   // Per cell and rank: (load, pixels); k is small next to the pixel count of a cell.
@@ -156,18 +207,7 @@ std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel
       x = end;
     }
   });
-  std::vector<Rank> cell_rank(grid.numCells(), kNoRank);
-  for (ScreenCellId s = 0; s < grid.numCells(); ++s) {
-    for (Rank r = 0; r < k; ++r) {
-      const size_t slot = static_cast<size_t>(s) * k + r;
-      if (pixels[slot] == 0) continue;
-      const Rank b = cell_rank[s];
-      const size_t bs = static_cast<size_t>(s) * k + b;
-      if (b == kNoRank || load[slot] > load[bs] || (load[slot] == load[bs] && pixels[slot] > pixels[bs]))
-        cell_rank[s] = r;
-    }
-  }
-  return cell_rank;
+  return heaviestRanks(load, pixels, grid.numCells(), k);
 }
 
 namespace {
@@ -287,7 +327,7 @@ ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool re
 }
 
 ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
-                           Rank k, int granularity) {
+                           Rank k, int granularity, const ScreenGrid* cells_of) {
   if (granularity < 1) throw std::invalid_argument("runJagged: granularity must be >= 1");
   ScreenAssignment a;
   a.model = granularity == 1 ? Model::kJagged : Model::kJaggedGrid;
@@ -327,6 +367,11 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
   std::vector<std::int64_t> bytes(clustering.numClusters());
   for (ClusterId c = 0; c < clustering.numClusters(); ++c) all[c] = c, bytes[c] = clustering.clusters[c].bytes;
   const std::vector<Rank> processor_of_part = maxWeightMatching(matchingWeights(parts_of, all, bytes, holders, k));
+  if (cells_of) {
+    a.cell_rank = snapJaggedToGrid(*cells_of, cuts, processor_of_part, workload.pixel_load, k);
+    a.t_hp = secondsSince(start);
+    return a;
+  }
   a.pixel_rank.resize(static_cast<size_t>(width) * height);
   for (Rank s = 0; s < p; ++s) {
     const std::vector<int>& col_cuts = cuts.cols[s];
@@ -357,7 +402,9 @@ ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload,
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::vector<Rank>> starts;
   if (options.two_phase_start) starts.push_back(two_phase.cell_rank);
-  if (options.jagged_start) starts.push_back(snapToGrid(rh.grid, jagged.pixel_rank, workload.pixel_load, k));
+  if (options.jagged_start)
+    starts.push_back(!jagged.cell_rank.empty() ? jagged.cell_rank
+                                                : snapToGrid(rh.grid, jagged.pixel_rank, workload.pixel_load, k));
   if (options.holder_start) {
     // Per screen vertex, the bytes each rank already holds of the clusters covering it.
     std::vector<double> score(static_cast<size_t>(rh.numScreenVertices()) * k, 0.0);

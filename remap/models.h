@@ -98,12 +98,15 @@ ScreenAssignment runHp2(const RemapHypergraph& rh, const ClusterRanks& holders, 
 ScreenAssignment runTwoPhaseStart(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k,
                                   const ModelOptions& options);
 // granularity: cuts on multiples of this many pixels (1 = jagged, grid.g = jagged-grid).
+// With `cells_of`, the assignment comes as that grid's screen cells (cell_rank, exactly what
+// snapToGrid makes of the pixel map) and no pixel map is built: hp1's jagged start.
 ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
-                           Rank k, int granularity = 1);
+                           Rank k, int granularity = 1, const ScreenGrid* cells_of = nullptr);
 
 // hp1 as --simulate and the MPI pipeline run it: warm-started from the two-phase solution and the
-// jagged one snapped to the grid (computed by the caller with the same options and holders; either
-// may be left empty when its start is off in `options`), charged their time and the snapping's.
+// jagged one snapped to the grid (computed by the caller with the same options and holders, as a
+// pixel map or already as cells; either may be left empty when its start is off in `options`),
+// charged their time and the snapping's.
 // (The last frame's regions as a further start, where kept replicas are, never won over 48
 // frames at K = 24 and were dropped.)
 ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, const ClusterRanks& holders, Rank k,

@@ -484,6 +484,24 @@ TEST_CASE("Warm-started one-phase TVoC is at most the two-phase TVoC at equal ep
   }
 }
 
+TEST_CASE("Jagged as screen cells equals its pixel map snapped to the grid") {
+  // On the uniform grid jagged's rectangles cut through cells; on the aligned one they do not.
+  for (Rank k : {2, 3, 6, 8}) {
+    for (int clusters : {20, 60}) {
+      CAPTURE(k);
+      CAPTURE(clusters);
+      const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, clusters);
+      const ClusterRanks holders = holdersFromOwners(f.owner);
+      const ScreenAssignment pixels = runJagged(f.workload, f.clustering, holders, k);
+      for (const ScreenGrid& grid : {f.grid, remapGrid(f.workload, k, 450, true, true)}) {
+        const ScreenAssignment as_cells = runJagged(f.workload, f.clustering, holders, k, 1, &grid);
+        CHECK(as_cells.pixel_rank.empty());
+        CHECK(as_cells.cell_rank == snapToGrid(grid, pixels.pixel_rank, f.workload.pixel_load, k));
+      }
+    }
+  }
+}
+
 TEST_CASE("Jagged-grid cuts only on screen-grid lines") {
   const Rank k = 6;
   const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 200, 10);
