@@ -106,8 +106,8 @@ struct PipelineFrame {
   double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0, t_cm = 0.0, t_lr = 0.0, t_idle = 0.0, t_gather = 0.0, t_frame = 0.0;
   pvr::RenderStats totals;          // summed over ranks
   std::vector<std::int64_t> rank_samples, rank_segments, rank_cells;  // per rank: the load it rendered, cells held
-  std::vector<double> rank_t_lr;     // per rank: the local render, and of it the render's set-up (RenderStats::setup_s)
-  std::vector<double> rank_t_setup;
+  std::vector<double> rank_t_lr;     // per rank: the local render
+  std::vector<double> rank_t_setup;  // per rank: of t_lr, the render's set-up (RenderStats::setup_s)
   std::vector<double> speeds;       // the relative speeds the frame's split used (adapt_speed), else empty
   std::vector<remap::Rank> pixel_rank;  // the partition's owner of each pixel (kNoRank: nobody)
   std::int64_t shared_pixels = 0;   // pixels a rank other than their owner could draw

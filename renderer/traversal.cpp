@@ -103,15 +103,19 @@ void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
     const ProjectedNode& c = pm.node(fn[flip ? 1 : 2]);
     double area;
     if (orient2dSign(a.u, a.v, b.u, b.v, c.u, c.v, &area) <= 0) continue;  // back-facing or edge-on
-    const double umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
-    const double vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
+    // The corners in pixel coordinates (pixelX and pixelY are monotone, so their extremes are
+    // those of u and v converted).
+    const PixelCorner pa{cam.pixelX(a.u), cam.pixelY(a.v)}, pb{cam.pixelX(b.u), cam.pixelY(b.v)},
+        pc{cam.pixelX(c.u), cam.pixelY(c.v)};
     // The pixels whose centres (x + 0.5, y + 0.5) can lie in the face's box. The predicates, not
     // this box, decide; kCentreSlack (pixels) only covers the rounding of pixelX against
     // pixelCenter, some 1e-13 pixels, so the box holds every centre inside the face. (A slack of
     // one pixel each way, as this once had, tested 2 rows and columns more than needed around
     // every face: most boundary faces cover a few pixels.)
-    const double fx0 = std::ceil(cam.pixelX(umin) - 0.5 - kCentreSlack), fx1 = std::floor(cam.pixelX(umax) - 0.5 + kCentreSlack);
-    const double fy0 = std::ceil(cam.pixelY(vmax) - 0.5 - kCentreSlack), fy1 = std::floor(cam.pixelY(vmin) - 0.5 + kCentreSlack);
+    const double fx0 = std::ceil(std::min({pa.x, pb.x, pc.x}) - 0.5 - kCentreSlack);
+    const double fx1 = std::floor(std::max({pa.x, pb.x, pc.x}) - 0.5 + kCentreSlack);
+    const double fy0 = std::ceil(std::min({pa.y, pb.y, pc.y}) - 0.5 - kCentreSlack);
+    const double fy1 = std::floor(std::max({pa.y, pb.y, pc.y}) - 0.5 + kCentreSlack);
     if (fx0 > fx1 || fy0 > fy1) continue;  // no pixel centre in the box
     if (fx1 < 0.0 || fy1 < 0.0 || fx0 > width - 1 || fy0 > height - 1) continue;
     const int x0 = clampPixel(fx0, width), x1 = clampPixel(fx1, width);
@@ -120,8 +124,6 @@ void scanBoundaryFaces(const ProjectedMesh& pm, std::span<const std::uint8_t> ma
     // which skips the box's corners outside it (half the box, for a triangle). The crossings are
     // only candidates, padded for rounding; the predicates still decide every pixel.
     const bool by_rows = x1 - x0 >= kRowScanWidth;
-    const PixelCorner pa{cam.pixelX(a.u), cam.pixelY(a.v)}, pb{cam.pixelX(b.u), cam.pixelY(b.v)},
-        pc{cam.pixelX(c.u), cam.pixelY(c.v)};
     for (int y = y0; y <= y1; ++y) {
       int row_x0 = x0, row_x1 = x1;
       if (by_rows) rowCandidates(pa, pb, pc, y + 0.5, &row_x0, &row_x1);
