@@ -219,19 +219,23 @@ def main():
     if both_cores:
         header += f" {'vs 1@0':>7} {'vs 1@1':>7} {'vs cores':>9} {'paired':>7}"
     print(header)
+    verdicts = {}  # (data set, size, ranks) -> {measure: ratio}, for the target line after 1c
     for name in DATA:
         for size in sizes:
             med = {r: statistics.median(rec["t_frame"] for rec in results[(name, size, r)]) for r in ranks}
             runs_of = {r: run_medians[(name, size, r)] for r in ranks}
             for r in multi:
-                line = (f"{name:<20} {size:>4}x{size:<4} {r:>5} {med[r] / med[base_spec]:>8.2f} "
-                        f"{statistics.median(x / b for x, b in zip(runs_of[r], runs_of[base_spec])):>7.2f}")
+                # Three decimals: the target (at most 0.55) must not be decided by rounding.
+                line = (f"{name:<20} {size:>4}x{size:<4} {r:>5} {med[r] / med[base_spec]:>8.3f} "
+                        f"{statistics.median(x / b for x, b in zip(runs_of[r], runs_of[base_spec])):>7.3f}")
+                verdicts[(name, size, r)] = {f"vs {base_spec}": med[r] / med[base_spec]}
                 if both_cores:
                     cores = harmonic(med["1@0"], med["1@1"])
                     paired = statistics.median(x / harmonic(c0, c1)
                                                for x, c0, c1 in zip(runs_of[r], runs_of["1@0"], runs_of["1@1"]))
-                    line += (f" {med[r] / med['1@0']:>7.2f} {med[r] / med['1@1']:>7.2f} {med[r] / cores:>9.2f}"
-                             f" {paired:>7.2f}")
+                    line += (f" {med[r] / med['1@0']:>7.3f} {med[r] / med['1@1']:>7.3f} {med[r] / cores:>9.3f}"
+                             f" {paired:>7.3f}")
+                    verdicts[(name, size, r)]["vs cores"] = med[r] / cores
                 print(line)
 
     # The same comparison inside one mpiexec (--serial-baseline): before each pipeline frame every
@@ -252,8 +256,15 @@ def main():
             same = sum(1 for r in recs if r["serial_same"])
             print(f"{name:<20} {size:>4}x{size:<4} {statistics.median(r['t_serial'][0] for r in recs):>10.3f} "
                   f"{statistics.median(r['t_serial'][1] for r in recs):>10.3f} "
-                  f"{statistics.median(r['t_frame'] for r in recs):>8.3f} {statistics.median(ratios):>6.2f} "
-                  f"{min(ratios):>6.2f} {max(ratios):>6.2f} {same:>3}/{len(recs):<3}")
+                  f"{statistics.median(r['t_frame'] for r in recs):>8.3f} {statistics.median(ratios):>6.3f} "
+                  f"{min(ratios):>6.3f} {max(ratios):>6.3f} {same:>3}/{len(recs):<3}")
+            verdicts.setdefault((name, size, "2"), {})["in one process"] = statistics.median(ratios)
+    # Issue 5's target: -n 2 at most 0.55 x -n 1 on the Combustion chamber at 1200x1200 (midpoint).
+    for (name, size, r), measures in verdicts.items():
+        if name != "Combustion chamber" or size != 1200 or r != "2" or not measures:
+            continue
+        print(f"target -n 2 <= 0.55 x -n 1, {name} {size}x{size}: " + ", ".join(
+            f"{m} {v:.3f} ({'met' if v <= 0.55 else 'not met'})" for m, v in measures.items()))
 
     # ParaView's figure is of one view along +z (REFERENCE.md). Here every +z frame follows a 90-degree
     # turn, so each one pays a full remap and migration; medians over the +z frames after the first.
