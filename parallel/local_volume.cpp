@@ -65,7 +65,7 @@ LocalVolume assembleVolume(std::vector<const PackedCluster*> held, remap::Cluste
           continue;
         }
         const std::int32_t index = p.neighbor_index[c][f];
-        if (index < 0 || index >= held[there]->numCells())
+        if (index < 0 || index >= volume.first_cell[there + 1] - volume.first_cell[there])
           throw std::invalid_argument("assembleVolume: cluster " + std::to_string(p.id) + " links to cell " +
                                       std::to_string(index) + " of cluster " + std::to_string(nc));
         neighbors[local][f] = volume.first_cell[there] + index;

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "remap/load_sums.h"
+
 namespace par {
 namespace {
 
@@ -114,8 +116,8 @@ SharePlan planWith(const remap::Workload& workload, std::span<const remap::Rank>
   plan.list_first.assign(static_cast<size_t>(k) * k + 1, 0);
   const bool share = k > 1;
   if (share) ableMasks(workload, volume_holders, k, margin, able, scratch);
-  double total = 0.0;
-  for (double v : workload.pixel_load) total += v;
+  // Only the units' size depends on it (not the partition, the migration or the image).
+  const double total = remap::runSum(workload.pixel_load.data(), workload.pixel_load.size());
   const double unit_load = total / (static_cast<double>(k) * std::max(1, units_per_rank));
   std::vector<std::vector<OpenUnit>> lists(static_cast<size_t>(k) * k);
   // Run by run: a run of pixels with one owner and one mask has one helper.

@@ -7,6 +7,7 @@
 #include "remap/raster.h"
 
 #include <algorithm>
+#include <bit>
 #include <climits>
 #include <cstdint>
 #include <cmath>
@@ -77,10 +78,57 @@ void mergeBySorting(std::vector<pvr::PixelSpan>& spans) {
 
 }  // namespace
 
+namespace {
+
+// Sets bits [a, b) of a row of 64-bit words (0 <= a < b).
+void setBits(std::uint64_t* row, std::int64_t a, std::int64_t b) {
+  const std::int64_t wa = a >> 6, wb = (b - 1) >> 6;
+  const std::uint64_t first = ~std::uint64_t{0} << (a & 63), last = ~std::uint64_t{0} >> (63 - ((b - 1) & 63));
+  if (wa == wb) {
+    row[wa] |= first & last;
+    return;
+  }
+  row[wa] |= first;
+  for (std::int64_t w = wa + 1; w < wb; ++w) row[w] = ~std::uint64_t{0};
+  row[wb] |= last;
+}
+
+// Appends the runs of set bits of one row (words of bits, pixel x_lo + i for bit i) as spans of row y.
+void appendRuns(const std::uint64_t* row, std::int64_t words, int y, int x_lo, std::vector<pvr::PixelSpan>& out) {
+  bool in_run = false;
+  std::int64_t start = 0;
+  for (std::int64_t w = 0; w < words; ++w) {
+    std::uint64_t word = row[w];
+    const std::int64_t base = w << 6;
+    // Whole words inside or outside a run need no bit work.
+    if (in_run ? word == ~std::uint64_t{0} : word == 0) continue;
+    while (true) {
+      if (!in_run) {
+        if (word == 0) break;
+        const int b = std::countr_zero(word);
+        start = base + b;
+        in_run = true;
+        word = ~word & (~std::uint64_t{0} << b);  // the zeros from b on: the first ends the run
+      } else {
+        word = ~word;
+      }
+      if (word == 0) break;  // the run goes on into the next word
+      const int e = std::countr_zero(word);
+      out.push_back({y, static_cast<int>(x_lo + start), static_cast<int>(x_lo + base + e)});
+      in_run = false;
+      word = ~word & (~std::uint64_t{0} << e);  // back to the set bits, those before e dropped
+    }
+  }
+  if (in_run) out.push_back({y, static_cast<int>(x_lo + start), static_cast<int>(x_lo + (words << 6))});
+}
+
+}  // namespace
+
 void mergeSpans(std::vector<pvr::PixelSpan>& spans) {
   // A cluster's footprint is hundreds of overlapping triangles' spans inside a small box: painting
-  // them into a byte mask of the box and reading the runs back costs Σ span lengths + box area,
-  // where sorting cost a few times more (it was most of the work-load time). Same result.
+  // them into a bit mask of the box (64 pixels a word) and reading the runs back costs Σ span
+  // lengths / 64 + box area / 64, where sorting cost a few times more (it was most of the
+  // work-load time) and a byte mask eight times more per pixel. Same result.
   int y_lo = INT_MAX, y_hi = INT_MIN, x_lo = INT_MAX, x_hi = INT_MIN;
   std::int64_t painted = 0;
   for (const pvr::PixelSpan& s : spans) {
@@ -98,26 +146,16 @@ void mergeSpans(std::vector<pvr::PixelSpan>& spans) {
     mergeBySorting(spans);
     return;
   }
-  thread_local std::vector<std::uint8_t> mask;
-  mask.assign(static_cast<size_t>(rows * cols), 0);
+  const std::int64_t words = (cols + 63) >> 6;
+  thread_local std::vector<std::uint64_t> mask;
+  mask.assign(static_cast<size_t>(rows * words), 0);
   for (const pvr::PixelSpan& s : spans) {
     if (s.x1 <= s.x0) continue;
-    std::uint8_t* row = mask.data() + static_cast<size_t>(s.y - y_lo) * cols;
-    std::fill(row + (s.x0 - x_lo), row + (s.x1 - x_lo), std::uint8_t{1});
+    setBits(mask.data() + static_cast<size_t>(s.y - y_lo) * words, s.x0 - x_lo, s.x1 - x_lo);
   }
   spans.clear();
-  for (std::int64_t r = 0; r < rows; ++r) {
-    const std::uint8_t* row = mask.data() + static_cast<size_t>(r) * cols;
-    for (std::int64_t x = 0; x < cols;) {
-      if (!row[x]) {
-        ++x;
-        continue;
-      }
-      const std::int64_t x0 = x;
-      while (x < cols && row[x]) ++x;
-      spans.push_back({static_cast<int>(y_lo + r), static_cast<int>(x_lo + x0), static_cast<int>(x_lo + x)});
-    }
-  }
+  for (std::int64_t r = 0; r < rows; ++r)
+    appendRuns(mask.data() + static_cast<size_t>(r) * words, words, static_cast<int>(y_lo + r), x_lo, spans);
 }
 
 }  // namespace remap

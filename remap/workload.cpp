@@ -52,14 +52,14 @@ double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::sp
   local.clear();
   double load = 0.0;
   double bx_lo = INFINITY, by_lo = INFINITY, bx_hi = -INFINITY, by_hi = -INFINITY;
-  double cx = 0.0, cy = 0.0;
+  const bool cluster_box = scheme == WorkloadScheme::kClusterBox;
   for (size_t i = 0; i < cells.size(); ++i) {
     const auto& cn = cells[i];
-    for (pvr::NodeId v : cn) {
-      bx_lo = std::min(bx_lo, px[v].x), bx_hi = std::max(bx_hi, px[v].x);
-      by_lo = std::min(by_lo, px[v].y), by_hi = std::max(by_hi, px[v].y);
-      cx += px[v].x, cy += px[v].y;
-    }
+    if (cluster_box)
+      for (pvr::NodeId v : cn) {
+        bx_lo = std::min(bx_lo, px[v].x), bx_hi = std::max(bx_hi, px[v].x);
+        by_lo = std::min(by_lo, px[v].y), by_hi = std::max(by_hi, px[v].y);
+      }
     for (int f = 0; f < 4; ++f) {
       const pvr::NodeId n0 = cn[pvr::kFaceNodes[f][0]], n1 = cn[pvr::kFaceNodes[f][1]], n2 = cn[pvr::kFaceNodes[f][2]];
       // Front-facing from the face's orientation on the screen, which is the sign of its normal
@@ -80,9 +80,14 @@ double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::sp
       }
     }
   }
-  if (scheme == WorkloadScheme::kClusterBox) rasterBox(bx_lo, by_lo, bx_hi, by_hi, width, height, local);
+  if (cluster_box) rasterBox(bx_lo, by_lo, bx_hi, by_hi, width, height, local);
   mergeSpans(local);
   if (local.empty() && load > 0.0) {
+    // Loaded but covering no pixel centre (a sub-pixel cluster): its centroid's pixel. Rare, so
+    // the centroid is summed only here.
+    double cx = 0.0, cy = 0.0;
+    for (const auto& cn : cells)
+      for (pvr::NodeId v : cn) cx += px[v].x, cy += px[v].y;
     const double k = 4.0 * static_cast<double>(cells.size());
     const int x = static_cast<int>(std::floor(cx / k)), y = static_cast<int>(std::floor(cy / k));
     if (x >= 0 && x < width && y >= 0 && y < height) local.push_back({y, x, x + 1});

@@ -27,6 +27,7 @@
 #include "remap/matching.h"
 #include "remap/metrics.h"
 #include "remap/models.h"
+#include "remap/raster.h"
 #include "remap/remap_hypergraph.h"
 #include "remap/screen_grid.h"
 #include "remap/simulate.h"
@@ -610,4 +611,38 @@ TEST_CASE("Run sums and per-rank loads agree with plain sums, integer counts exa
   }
   CHECK(lost == doctest::Approx(static_cast<double>(expected_lost)).epsilon(1e-13));
   CHECK_THROWS_AS(rankLoads(std::span<const double>(pixel_load).first(10), pixel_rank, k), std::invalid_argument);
+}
+
+TEST_CASE("Merged spans are the union of the spans, row by row, in order, neither overlapping nor touching") {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 400; ++trial) {
+    // Short spans in a small box (the bit mask), long ones across many 64-pixel words, runs that
+    // end on word boundaries, empty and repeated spans, and boxes too sparse for a mask (sorting).
+    const int count = trial % 4 == 0 ? 1 + static_cast<int>(rng() % 15) : 16 + static_cast<int>(rng() % 400);
+    const int max_length = trial % 3 == 0 ? 300 : 12, x_origin = static_cast<int>(rng() % 50);
+    const int rows = 1 + static_cast<int>(rng() % (trial % 5 == 0 ? 400 : 30));
+    std::vector<pvr::PixelSpan> spans;
+    std::set<std::pair<int, int>> pixels;
+    for (int i = 0; i < count; ++i) {
+      const int y = static_cast<int>(rng() % rows);
+      int x0 = x_origin + static_cast<int>(rng() % 200);
+      if (rng() % 4 == 0) x0 = x0 / 64 * 64;  // on a word boundary of some box
+      const int x1 = x0 + static_cast<int>(rng() % (max_length + 1)) - (rng() % 10 == 0 ? 3 : 0);
+      spans.push_back({y, x0, x1});
+      if (rng() % 8 == 0) spans.push_back({y, x0, x1});
+      for (int x = x0; x < x1; ++x) pixels.insert({y, x});
+    }
+    mergeSpans(spans);
+    std::set<std::pair<int, int>> merged;
+    for (size_t i = 0; i < spans.size(); ++i) {
+      REQUIRE(spans[i].x0 < spans[i].x1);
+      if (i > 0) {
+        // Sorted by row then x, and apart: touching spans would have been joined.
+        const bool ordered = spans[i - 1].y < spans[i].y || (spans[i - 1].y == spans[i].y && spans[i - 1].x1 < spans[i].x0);
+        CHECK(ordered);
+      }
+      for (int x = spans[i].x0; x < spans[i].x1; ++x) merged.insert({spans[i].y, x});
+    }
+    CHECK(merged == pixels);
+  }
 }
