@@ -93,6 +93,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   const std::int64_t history = args.integer("share-history", 1);
   if (history < 0 || history > 64) throw cli::UsageError("--share-history: N must be in 0..64, got " + std::to_string(history));
   o.share_history = static_cast<int>(history);
+  o.pixel_owners = s.regions.has_value();
   // Rank 0 alone says so (it aborts the others, which wait), so the message comes once.
   const std::int64_t cells = chunks.plot3d ? chunks.plot3d->numCells()
                              : chunks.vtk  ? chunks.vtk->numFileCells()

@@ -600,7 +600,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   out.nets = _size == 1 ? 0 : _last_nets;
   out.li_est = _size == 1 ? 0.0 : _last_li_est;
   out.li_true = _rank == 0 ? remap::loadImbalance(loads) : 0.0;
-  if (_rank == 0) out.pixel_rank = _last.pixel_rank;
+  if (_rank == 0 && _options.pixel_owners) out.pixel_rank = _last.pixel_rank;
   if (out.remapped) out.speeds = _used_speeds;
   _last_view = view;
   _last_width = width;

@@ -88,6 +88,9 @@ struct PipelineOptions {
   // before clustering: they are neither rendered nor migrated. The frames must use the same
   // transfer function (the caller keeps it alive); the image does not change. Null: keep all.
   const pvr::TransferFunction* visible_under = nullptr;
+  // Rank 0 returns each frame's pixel owners (PipelineFrame::pixel_rank, for region maps): an
+  // image-sized copy, left out when nobody draws the map.
+  bool pixel_owners = true;
 };
 
 // Per frame, on rank 0 (other ranks get timings of their own only).
@@ -109,7 +112,7 @@ struct PipelineFrame {
   std::vector<double> rank_t_lr;     // per rank: the local render
   std::vector<double> rank_t_setup;  // per rank: of t_lr, the render's set-up (RenderStats::setup_s)
   std::vector<double> speeds;       // the relative speeds the frame's split used (adapt_speed), else empty
-  std::vector<remap::Rank> pixel_rank;  // the partition's owner of each pixel (kNoRank: nobody)
+  std::vector<remap::Rank> pixel_rank;  // the partition's owner of each pixel (kNoRank: nobody); with pixel_owners
   std::int64_t shared_pixels = 0;   // pixels a rank other than their owner could draw
   std::int64_t helped_pixels = 0;   // of those, drawn by another rank this frame
   std::int64_t redrawn_pixels = 0;  // drawn by a helper that lacked a cell after all, then by their owner
