@@ -150,7 +150,8 @@ remap::Workload RemapPipeline::gatherWorkload(const pvr::Camera& camera) {
                                  std::move(offsets), std::move(ordered));
 }
 
-RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload, const remap::RemapHypergraph& rh) {
+RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload, const remap::RemapHypergraph& rh,
+                                                const remap::JaggedCuts* cuts) {
   const auto start = Clock::now();
   remap::ModelOptions options = _options.partition;
   const bool hypergraph_model = _options.model == remap::Model::kHp1 || _options.model == remap::Model::kHp2;
@@ -163,14 +164,14 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
         const remap::ScreenAssignment none;
         const remap::ScreenAssignment two = options.two_phase_start ? remap::runTwoPhaseStart(rh, _holders, _size, options) : none;
         const remap::ScreenAssignment jag =
-            options.jagged_start ? remap::runJagged(workload, _clustering, _holders, _size, 1, &rh.grid) : none;
+            options.jagged_start ? remap::runJagged(workload, _clustering, _holders, _size, 1, &rh.grid, cuts) : none;
         a = remap::runHp1Warm(rh, workload, _holders, _size, options, two, jag);
       } else {
         a = remap::runHp1(rh, _holders, _size, options);
       }
       break;
     case remap::Model::kHp2: a = remap::runHp2(rh, _holders, _size, options); break;
-    case remap::Model::kJagged: a = remap::runJagged(workload, _clustering, _holders, _size); break;
+    case remap::Model::kJagged: a = remap::runJagged(workload, _clustering, _holders, _size, 1, nullptr, cuts); break;
     case remap::Model::kJaggedGrid: a = remap::runJagged(workload, _clustering, _holders, _size, rh.grid.g); break;
   }
   _used_speeds.clear();
@@ -410,11 +411,13 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     const remap::Workload workload = gatherWorkload(camera);
     t_wlc = secondsSince(start);
     start = Clock::now();
+    // The grid's jagged cuts serve hp1's jagged start and jagged itself: computed once.
+    remap::JaggedCuts cuts;
     const remap::ScreenGrid grid =
-        remap::remapGrid(workload, _size, _options.target_cells, _options.refine_grid, _options.align_grid);
+        remap::remapGrid(workload, _size, _options.target_cells, _options.refine_grid, _options.align_grid, &cuts);
     const remap::RemapHypergraph rh = remap::buildRemapHypergraph(workload, grid, _clustering);
     t_hf = secondsSince(start);
-    _last = assign(workload, rh);
+    _last = assign(workload, rh, cuts.rows.empty() ? nullptr : &cuts);
     _last_screen_cells = rh.numScreenVertices();
     _last_nets = rh.numNets();
     _last_li_est = remap::loadImbalance(remap::rankLoads(workload.pixel_load, _last.pixel_rank, _size));

@@ -162,7 +162,8 @@ class RemapPipeline {
   // bounds and value range over every rank's (empty ones: +inf lows, -inf highs), setUp.
   void setUpRead(LocalChunk chunk, const pvr::Bounds& bounds, const pvr::ValueRange& range);
   remap::Workload gatherWorkload(const pvr::Camera& camera);
-  Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh);
+  // `cuts`: jagged's cuts at pixel granularity if the caller has them (remapGrid's), else null.
+  Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh, const remap::JaggedCuts* cuts);
   // After a shared render: pixels a helper drew from a volume that lacked a cell go back to their
   // owners, who draw them again. `drawn` becomes the spans this rank's image holds; returns the
   // rank's missing cells (in pixels it owns).

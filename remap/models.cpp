@@ -318,16 +318,19 @@ JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity) {
   return cuts;
 }
 
-ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align) {
+ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align, JaggedCuts* cuts_out) {
+  if (cuts_out) *cuts_out = {};
   if (!align || k < 2) return adaptiveGrid(workload.width, workload.height, workload.pixel_load, target_cells, refine);
-  const JaggedCuts cuts = jaggedCuts(workload, k);
+  JaggedCuts cuts = jaggedCuts(workload, k);
   std::vector<int> xs;
   for (const std::vector<int>& stripe : cuts.cols) xs.insert(xs.end(), stripe.begin(), stripe.end());
-  return adaptiveGrid(workload.width, workload.height, workload.pixel_load, target_cells, refine, xs, cuts.rows);
+  ScreenGrid grid = adaptiveGrid(workload.width, workload.height, workload.pixel_load, target_cells, refine, xs, cuts.rows);
+  if (cuts_out) *cuts_out = std::move(cuts);
+  return grid;
 }
 
 ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
-                           Rank k, int granularity, const ScreenGrid* cells_of) {
+                           Rank k, int granularity, const ScreenGrid* cells_of, const JaggedCuts* given_cuts) {
   if (granularity < 1) throw std::invalid_argument("runJagged: granularity must be >= 1");
   ScreenAssignment a;
   a.model = granularity == 1 ? Model::kJagged : Model::kJaggedGrid;
@@ -335,7 +338,8 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
   const int width = workload.width, height = workload.height;
   const auto start = std::chrono::steady_clock::now();
   const Rank p = jaggedStripes(k), q = k / p;
-  const JaggedCuts cuts = jaggedCuts(workload, k, granularity);
+  const JaggedCuts computed = given_cuts ? JaggedCuts{} : jaggedCuts(workload, k, granularity);
+  const JaggedCuts& cuts = given_cuts ? *given_cuts : computed;
   // ---- matching on the parts each cluster covers ----
   // The parts tile the image in rectangles, so a footprint span meets the parts of its row's
   // stripe whose columns it overlaps: found from the cuts, span by span, not pixel by pixel.

@@ -97,11 +97,21 @@ ScreenAssignment runHp2(const RemapHypergraph& rh, const ClusterRanks& holders, 
 // hp2 as hp1's warm start: with options.start_initial_tries, and cell_rank only (no pixel_rank).
 ScreenAssignment runTwoPhaseStart(const RemapHypergraph& rh, const ClusterRanks& holders, Rank k,
                                   const ModelOptions& options);
+// The cut lines of jagged partitioning at `granularity`: p + 1 row offsets (rows), and per stripe
+// q + 1 column offsets, in pixels.
+struct JaggedCuts {
+  std::vector<int> rows;
+  std::vector<std::vector<int>> cols;
+};
+JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity = 1);
 // granularity: cuts on multiples of this many pixels (1 = jagged, grid.g = jagged-grid).
 // With `cells_of`, the assignment comes as that grid's screen cells (cell_rank, exactly what
-// snapToGrid makes of the pixel map) and no pixel map is built: hp1's jagged start.
+// snapToGrid makes of the pixel map) and no pixel map is built: hp1's jagged start. `cuts`, when
+// the caller has them, must be jaggedCuts(workload, k, granularity) (remapGrid's, for one): they
+// are not computed again, and t_hp does not count them.
 ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
-                           Rank k, int granularity = 1, const ScreenGrid* cells_of = nullptr);
+                           Rank k, int granularity = 1, const ScreenGrid* cells_of = nullptr,
+                           const JaggedCuts* cuts = nullptr);
 
 // hp1 as --simulate and the MPI pipeline run it: warm-started from the two-phase solution and the
 // jagged one snapped to the grid (computed by the caller with the same options and holders, as a
@@ -129,19 +139,14 @@ std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> 
 std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel_rank,
                              std::span<const double> pixel_load, Rank k);
 
-// The cut lines of jagged partitioning at `granularity`: p + 1 row offsets (rows), and per stripe
-// q + 1 column offsets, in pixels.
-struct JaggedCuts {
-  std::vector<int> rows;
-  std::vector<std::vector<int>> cols;
-};
-JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity = 1);
 // The adaptive grid (screen_grid.h) of about target_cells loaded cells: the one screen subdivision
 // --simulate and the MPI pipeline both use. With `align` (and k > 1) jagged's cut lines are part of
 // it (about K more columns and √K more rows, counted in the target): jagged's regions are then
 // unions of screen cells, so hp1's jagged warm start is jagged itself, not snapped to the grid,
 // and polishing it under the one-phase objective can only lower the migration volume.
-ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align);
+// `cuts`, if given, receives the jagged cuts the grid is aligned to (empty without alignment).
+ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align,
+                     JaggedCuts* cuts = nullptr);
 
 // p of the p × q jagged decomposition.
 Rank jaggedStripes(Rank k);
