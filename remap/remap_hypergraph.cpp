@@ -22,12 +22,18 @@ RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid&
   std::vector<char> loaded(grid.numCells(), 0);
   forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
     const double* row = workload.pixel_load.data() + static_cast<size_t>(y) * grid.width;
+    // The run's sum in a register (the same additions in the same order as into cell_load, which
+    // the compiler would otherwise store and reload at every pixel).
+    double sum = cell_load[cell];
+    bool any = false;
     for (int x = x0; x < x1; ++x) {
       if (row[x] > 0.0) {
-        cell_load[cell] += row[x];
-        loaded[cell] = 1;
+        sum += row[x];
+        any = true;
       }
     }
+    cell_load[cell] = sum;
+    if (any) loaded[cell] = 1;
   });
   rh.cell_vertex.assign(grid.numCells(), hgp::kInvalidVertex);
   for (ScreenCellId s = 0; s < grid.numCells(); ++s) {
