@@ -148,6 +148,7 @@ SharePlan planWith(const remap::Workload& workload, std::span<const remap::Rank>
       } else {
         while (end < width && rank_row[end] == owner) ++end;
       }
+      plan.assigned_pixels += end - x;
       if (helper < 0) {
         if (owner == me) appendRun(plan.exclusive, y, x, end);
         x = end;

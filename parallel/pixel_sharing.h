@@ -37,6 +37,7 @@ struct SharePlan {
   // unit u is the spans [unit_first[u], unit_first[u + 1]).
   std::vector<std::int64_t> list_first{0}, unit_first{0};
   std::vector<pvr::PixelSpan> spans;
+  std::int64_t assigned_pixels = 0;  // pixels of the partition with an owner (any rank's)
 
   std::int64_t firstUnit(remap::Rank owner, remap::Rank helper) const { return list_first[owner * ranks + helper]; }
   std::int64_t numUnits(remap::Rank owner, remap::Rank helper) const {

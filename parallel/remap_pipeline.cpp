@@ -147,7 +147,7 @@ remap::Workload RemapPipeline::gatherWorkload(const pvr::Camera& camera) {
               ordered.begin() + offsets[c]);
   }
   return remap::assembleWorkload(camera.width(), camera.height(), _options.scheme, std::move(cluster_load),
-                                 std::move(offsets), std::move(ordered));
+                                 std::move(offsets), std::move(ordered), {}, std::move(_spare_load));
 }
 
 RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload, const remap::RemapHypergraph& rh,
@@ -195,12 +195,22 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
     out.pixel_rank = remap::pixelsFromCells(rh.grid, cells);
   } else {
     out.pixel_rank = std::move(a.pixel_rank);
-    // Same inputs and seed on every rank must give the same assignment; prove it (cheaply).
-    const std::uint64_t h = hashOf(out.pixel_rank);
-    std::uint64_t lo = 0, hi = 0;
-    MPI_Allreduce(&h, &lo, 1, MPI_UINT64_T, MPI_MIN, _comm);
-    MPI_Allreduce(&h, &hi, 1, MPI_UINT64_T, MPI_MAX, _comm);
-    if (lo != hi) throw std::runtime_error("remap: the ranks computed different screen assignments");
+    // Same inputs and seed on every rank must give the same assignment; prove it (cheaply). A
+    // pixel map made from screen cells is a function of the cells and the grid's lines, which
+    // are 10^3 numbers where the map is 10^6.
+    std::uint64_t h = 0;
+    if (!a.cell_rank.empty()) {
+      constexpr std::uint64_t kPrime = 1099511628211ull;
+      h = hashOf(a.cell_rank);
+      h = (h ^ hashOf(rh.grid.col_start)) * kPrime;
+      h = (h ^ hashOf(rh.grid.row_start)) * kPrime;
+    } else {
+      h = hashOf(out.pixel_rank);
+    }
+    const std::uint64_t mine[2] = {h, ~h};
+    std::uint64_t least[2] = {0, 0};  // the smallest hash and the complement of the largest
+    MPI_Allreduce(mine, least, 2, MPI_UINT64_T, MPI_MIN, _comm);
+    if (least[0] != ~least[1]) throw std::runtime_error("remap: the ranks computed different screen assignments");
   }
   out.t_hp = secondsSince(start);
   return out;
@@ -408,7 +418,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   } else if (!same_view) {
     out.remapped = true;
     auto start = Clock::now();
-    const remap::Workload workload = gatherWorkload(camera);
+    remap::Workload workload = gatherWorkload(camera);
     t_wlc = secondsSince(start);
     start = Clock::now();
     // The grid's jagged cuts serve hp1's jagged start and jagged itself: computed once.
@@ -460,6 +470,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     while (static_cast<int>(_coverage_history.size()) > visibleFrames() + helpingFrames()) _coverage_history.pop_back();
     rebuild = true;
     t_cm = secondsSince(start);
+    _spare_load = std::move(workload.pixel_load);  // the next remap's load image, without zeroing it
   }
   if (rebuild) {
     const auto start = Clock::now();
@@ -588,8 +599,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   out.redrawn_pixels = sums[11];
   if (source && _rank == 0) {
     // Every pixel of the partition drawn exactly once, or the claims went wrong.
-    const std::int64_t expected =
-        std::count_if(_last.pixel_rank.begin(), _last.pixel_rank.end(), [](remap::Rank r) { return r != remap::kNoRank; });
+    const std::int64_t expected = _share->assigned_pixels;  // counted as the plan read the pixel map
     if (sums[0] != expected)
       throw std::runtime_error("pixel sharing: the ranks drew " + std::to_string(sums[0]) + " pixels, the partition has " +
                                std::to_string(expected));

@@ -215,6 +215,7 @@ class RemapPipeline {
   std::unique_ptr<ShareCounters> _share_counters;
   std::vector<double> _speeds;  // samples per second per rank, smoothed over frames (adapt_speed)
   std::vector<double> _used_speeds;
+  std::vector<double> _spare_load;  // the last remap's load image, overwritten by the next one
 };
 
 }  // namespace par

@@ -130,7 +130,7 @@ ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> posit
 
 Workload assembleWorkload(int width, int height, WorkloadScheme scheme, std::vector<double> cluster_load,
                           std::vector<std::int64_t> span_offsets, std::vector<pvr::PixelSpan> spans,
-                          std::span<const std::uint32_t> intersections) {
+                          std::span<const std::uint32_t> intersections, std::vector<double> recycled) {
   const size_t num_pixels = static_cast<size_t>(width) * height;
   if (span_offsets.size() != cluster_load.size() + 1 || span_offsets.back() != static_cast<std::int64_t>(spans.size()))
     throw std::invalid_argument("assembleWorkload: span offsets do not match the clusters and spans");
@@ -144,7 +144,8 @@ Workload assembleWorkload(int width, int height, WorkloadScheme scheme, std::vec
   w.cluster_load = std::move(cluster_load);
   w.span_offsets = std::move(span_offsets);
   w.spans = std::move(spans);
-  w.pixel_load.assign(num_pixels, 0.0);
+  w.pixel_load = std::move(recycled);
+  w.pixel_load.resize(num_pixels);  // old values stay where the buffer was large enough: all are overwritten
   if (scheme == WorkloadScheme::kExact) {
     for (size_t i = 0; i < num_pixels; ++i) w.pixel_load[i] = intersections[i];
     return w;
@@ -175,26 +176,39 @@ Workload assembleWorkload(int width, int height, WorkloadScheme scheme, std::vec
     const double density = w.cluster_load[c] / static_cast<double>(pixels);
     for (const pvr::PixelSpan& s : footprint) by_row[next[s.y]++] = {s.x0, s.x1, density};
   }
-  std::vector<double> diff(static_cast<size_t>(width) + 1);
-  std::vector<std::int32_t> cover(diff.size());
+  // Only [lo, hi) of a row, its spans' extent, can be loaded: left of it no footprint has begun,
+  // right of it every one has ended (cover is back to 0), so those pixels are 0 as a scan of the
+  // whole row would make them. The arrays are zeroed back where the row touched them.
+  std::vector<double> diff(static_cast<size_t>(width) + 1, 0.0);
+  std::vector<std::int32_t> cover(diff.size(), 0);
   for (int y = 0; y < height; ++y) {
-    std::fill(diff.begin(), diff.end(), 0.0);
-    std::fill(cover.begin(), cover.end(), 0);
+    double* out = w.pixel_load.data() + static_cast<size_t>(y) * width;
+    int lo = width, hi = 0;
     for (std::int64_t i = row_start[y]; i < next[y]; ++i) {
       const RowSpan& r = by_row[i];
       diff[r.x0] += r.density;
       diff[r.x1] -= r.density;
       ++cover[r.x0];
       --cover[r.x1];
+      lo = std::min(lo, r.x0), hi = std::max(hi, r.x1);
     }
+    if (lo >= hi) {
+      std::fill(out, out + width, 0.0);
+      continue;
+    }
+    std::fill(out, out + lo, 0.0);
     double run = 0.0;
     std::int32_t covered = 0;
-    double* out = w.pixel_load.data() + static_cast<size_t>(y) * width;
-    for (int x = 0; x < width; ++x) {
+    for (int x = lo; x < hi; ++x) {
       run += diff[x];
       covered += cover[x];
       out[x] = covered > 0 ? std::max(run, 0.0) : 0.0;
+      diff[x] = 0.0;
+      cover[x] = 0;
     }
+    diff[hi] = 0.0;
+    cover[hi] = 0;
+    std::fill(out + hi, out + width, 0.0);
   }
   return w;
 }

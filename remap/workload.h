@@ -75,10 +75,12 @@ ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> posit
 // The frame's Workload from every cluster's load and footprint (cluster c's spans are
 // spans[span_offsets[c] .. [c+1])): builds the load image. Given the shares clusterWorkload
 // computes, the result equals computeWorkload's bit for bit (same doubles, summed in cluster
-// order). `intersections` as for computeWorkload. Throws std::invalid_argument on inconsistent input.
+// order). `intersections` as for computeWorkload. `recycled` may hand in an earlier frame's load
+// image to be overwritten (every pixel is written: no pass to zero it first). Throws
+// std::invalid_argument on inconsistent input.
 Workload assembleWorkload(int width, int height, WorkloadScheme scheme, std::vector<double> cluster_load,
                           std::vector<std::int64_t> span_offsets, std::vector<pvr::PixelSpan> spans,
-                          std::span<const std::uint32_t> intersections = {});
+                          std::span<const std::uint32_t> intersections = {}, std::vector<double> recycled = {});
 
 // `intersections` (width × height, from pvr::render with count_intersections) is needed by kExact
 // only. Throws std::invalid_argument when kExact has no or wrongly sized intersections.

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <numeric>
@@ -644,5 +645,24 @@ TEST_CASE("Merged spans are the union of the spans, row by row, in order, neithe
       for (int x = spans[i].x0; x < spans[i].x1; ++x) merged.insert({spans[i].y, x});
     }
     CHECK(merged == pixels);
+  }
+}
+
+TEST_CASE("A recycled load image is overwritten everywhere: the same work load as a fresh one") {
+  const Frame f = makeFrame(scene(), 4, WorkloadScheme::kInsideOutside, 120, 30);
+  const Workload& w = f.workload;
+  REQUIRE(w.totalPixelLoad() > 0.0);
+  const size_t n = w.pixel_load.size();
+  // Stale values everywhere (also where this frame has no load), of the right size, larger, smaller.
+  for (size_t size : {n, n + 777, n / 3}) {
+    std::vector<double> stale(size, std::nan(""));
+    for (size_t i = 0; i < size; i += 7) stale[i] = 1e300;
+    const Workload again = assembleWorkload(w.width, w.height, w.scheme, w.cluster_load, w.span_offsets, w.spans, {},
+                                            std::move(stale));
+    REQUIRE(again.pixel_load.size() == n);
+    size_t differing = 0;
+    for (size_t i = 0; i < n; ++i)
+      differing += std::memcmp(&again.pixel_load[i], &w.pixel_load[i], sizeof(double)) != 0;
+    CHECK(differing == 0);
   }
 }
