@@ -86,7 +86,10 @@ LocalVolume assembleVolume(std::vector<const PackedCluster*> held, remap::Cluste
                                  positions[cell[face.face]], positions[other[neighbor_faces[face.cell][face.face]]]))
       folds.push_back(face);
   }
-  volume.mesh = pvr::TetMesh(std::move(positions), std::move(cells), std::move(values), scalar_name);
+  // The packets' cells come oriented from their chunk's mesh, and unpacking checked their node
+  // ids; the renumbering above keeps both.
+  volume.mesh = pvr::TetMesh(pvr::TetMesh::CheckedCells{}, std::move(positions), std::move(cells), std::move(values),
+                             scalar_name);
   if (cells_total > 0)
     volume.mesh.setAdjacency(std::move(neighbors), std::move(neighbor_faces), std::move(boundary), std::move(folds));
   volume.held = std::move(held);

@@ -52,6 +52,20 @@ TetMesh::TetMesh(std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>>
   setScalar(std::move(values), std::move(scalar_name));
 }
 
+TetMesh::TetMesh(CheckedCells, std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>> cells,
+                 std::vector<double> values, std::string scalar_name)
+    : _positions(std::move(positions)), _cells(std::move(cells)) {
+  if (_positions.size() > static_cast<size_t>(std::numeric_limits<NodeId>::max()) ||
+      _cells.size() > static_cast<size_t>(std::numeric_limits<CellId>::max())) {
+    throw std::invalid_argument("TetMesh: more nodes or cells than 32-bit ids can hold");
+  }
+  for (size_t n = 0; n < _positions.size(); ++n) {
+    if (!isFinite(_positions[n])) throw std::invalid_argument("TetMesh: position of node " + std::to_string(n) + " is not finite");
+    _bounds.extend(_positions[n]);
+  }
+  setScalar(std::move(values), std::move(scalar_name));
+}
+
 double TetMesh::signedVolume(CellId c) const {
   const auto& n = _cells[c];
   return orient3d(_positions[n[0]], _positions[n[1]], _positions[n[2]], _positions[n[3]]) / 6.0;

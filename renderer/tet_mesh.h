@@ -84,6 +84,13 @@ class TetMesh {
   // file; this catches programming errors).
   TetMesh(std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>> cells, std::vector<double> values,
           std::string scalar_name);
+  // For cells taken from meshes the constructor above built (oriented, ids checked), renumbered
+  // consistently: the cell pass (id checks and an orientation predicate per cell) is skipped;
+  // positions and values are still checked. The MPI pipeline glues each frame's volume from such
+  // parts, and that pass was a fifth of the gluing.
+  struct CheckedCells {};
+  TetMesh(CheckedCells, std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>> cells,
+          std::vector<double> values, std::string scalar_name);
 
   NodeId numNodes() const { return static_cast<NodeId>(_positions.size()); }
   CellId numCells() const { return static_cast<CellId>(_cells.size()); }

@@ -86,6 +86,10 @@ TEST_CASE("Clusters packed, sent as bytes and glued back render the sequential i
   const par::LocalVolume volume = par::assembleVolume(all, clustering.numClusters(), mesh.scalarName());
   CHECK(volume.mesh.numCells() == mesh.numCells());
   CHECK(std::count(volume.cut_faces.begin(), volume.cut_faces.end(), 0) == static_cast<std::ptrdiff_t>(volume.cut_faces.size()));
+  // The volume takes its cells as oriented (TetMesh::CheckedCells): they must come so.
+  pvr::CellId negative = 0;
+  for (pvr::CellId c = 0; c < volume.mesh.numCells(); ++c) negative += volume.mesh.signedVolume(c) < 0.0;
+  CHECK(negative == 0);
 
   const int width = 90, height = 70;
   const pvr::ViewAngles view{25, 15, 1.0};
