@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -76,23 +77,27 @@ namespace {
 class LoadedTable {
  public:
   LoadedTable(int width, int height, std::span<const double> pixel_load)
-      : _stride(static_cast<size_t>(width) + 1), _sum(_stride * (static_cast<size_t>(height) + 1), 0) {
+      : _stride(static_cast<size_t>(width) + 1),
+        _size(_stride * (static_cast<size_t>(height) + 1)),
+        _sum(new std::uint32_t[_size]) {  // not zeroed: row 0 and column 0 are, the rest is written
+    std::fill(_sum.get(), _sum.get() + _stride, std::uint32_t{0});
     for (int y = 0; y < height; ++y) {
       const double* row = pixel_load.data() + static_cast<size_t>(y) * width;
       std::uint32_t run = 0;
-      const std::uint32_t* above = _sum.data() + static_cast<size_t>(y) * _stride;
-      std::uint32_t* here = _sum.data() + static_cast<size_t>(y + 1) * _stride;
+      const std::uint32_t* above = _sum.get() + static_cast<size_t>(y) * _stride;
+      std::uint32_t* here = _sum.get() + static_cast<size_t>(y + 1) * _stride;
+      here[0] = 0;
       for (int x = 0; x < width; ++x) {
         run += row[x] > 0.0;
         here[x + 1] = above[x + 1] + run;
       }
     }
   }
-  std::uint32_t total() const { return _sum.back(); }
+  std::uint32_t total() const { return _sum[_size - 1]; }
   // Loaded pixels of [x0, x1) × [y0, y1).
   std::uint32_t count(int x0, int x1, int y0, int y1) const {
-    const std::uint32_t* a = _sum.data() + static_cast<size_t>(y0) * _stride;
-    const std::uint32_t* b = _sum.data() + static_cast<size_t>(y1) * _stride;
+    const std::uint32_t* a = _sum.get() + static_cast<size_t>(y0) * _stride;
+    const std::uint32_t* b = _sum.get() + static_cast<size_t>(y1) * _stride;
     return b[x1] - b[x0] - a[x1] + a[x0];
   }
   ScreenCellId loadedCells(const ScreenGrid& grid) const {
@@ -104,8 +109,8 @@ class LoadedTable {
   }
 
  private:
-  size_t _stride;
-  std::vector<std::uint32_t> _sum;
+  size_t _stride, _size;
+  std::unique_ptr<std::uint32_t[]> _sum;
 };
 
 }  // namespace
