@@ -45,33 +45,49 @@ LocalVolume assembleVolume(std::vector<const PackedCluster*> held, remap::Cluste
   volume.cut_faces.assign(cells_total * 4, 0);
   if (any_inverted) volume.inverted.assign(cells_total, 0);
 
+  // Raw pointers into the tables: the byte stores into cut_faces may alias anything, and would
+  // otherwise make the compiler reload every vector's data pointer after each of them.
+  const pvr::CellId* first = volume.first_cell.data();
+  const std::int32_t* slot_of = slot.data();
+  std::uint8_t* cut = volume.cut_faces.data();
   for (std::size_t i = 0; i < held.size(); ++i) {
     const PackedCluster& p = *held[i];
     positions.insert(positions.end(), p.positions.begin(), p.positions.end());
     values.insert(values.end(), p.values.begin(), p.values.end());
-    for (std::size_t c = 0; c < p.cells.size(); ++c) {
-      const std::size_t local = static_cast<std::size_t>(volume.first_cell[i]) + c;
-      for (int k = 0; k < 4; ++k) cells[local][k] = first_node[i] + p.cells[c][k];
+    const std::array<pvr::NodeId, 4>* p_cells = p.cells.data();
+    const std::array<remap::ClusterId, 4>* p_cluster = p.neighbor_cluster.data();
+    const std::array<std::int32_t, 4>* p_index = p.neighbor_index.data();
+    const std::array<std::uint8_t, 4>* p_face = p.neighbor_face.data();
+    const pvr::CellId base = first[i];
+    const pvr::NodeId node_base = first_node[i];
+    const std::size_t count = p.cells.size();
+    for (std::size_t c = 0; c < count; ++c) {
+      const std::size_t local = static_cast<std::size_t>(base) + c;
+      std::array<pvr::CellId, 4>& neighbor = neighbors[local];
+      std::array<pvr::FaceId, 4>& neighbor_face = neighbor_faces[local];
+      for (int k = 0; k < 4; ++k) cells[local][k] = node_base + p_cells[c][k];
       if (any_inverted) volume.inverted[local] = p.inverted(c);
       for (int f = 0; f < 4; ++f) {
-        const remap::ClusterId nc = p.neighbor_cluster[c][f];
-        const std::int32_t there = nc == remap::kNoCluster ? -1 : (nc >= 0 && nc < num_clusters ? slot[nc] : -2);
+        const remap::ClusterId nc = p_cluster[c][f];
+        const std::int32_t there = nc == p.id ? static_cast<std::int32_t>(i)
+                                   : nc == remap::kNoCluster ? -1
+                                   : (nc >= 0 && nc < num_clusters ? slot_of[nc] : -2);
         if (there == -2) throw std::invalid_argument("assembleVolume: a cell names cluster " + std::to_string(nc));
         if (there < 0) {
-          neighbors[local][f] = pvr::kNoCell;
-          neighbor_faces[local][f] = pvr::kNoFace;
+          neighbor[f] = pvr::kNoCell;
+          neighbor_face[f] = pvr::kNoFace;
           boundary.push_back({static_cast<pvr::CellId>(local), static_cast<pvr::FaceId>(f)});
-          volume.cut_faces[local * 4 + f] = nc != remap::kNoCluster;
+          cut[local * 4 + f] = nc != remap::kNoCluster;
           continue;
         }
-        const std::int32_t index = p.neighbor_index[c][f];
-        if (index < 0 || index >= volume.first_cell[there + 1] - volume.first_cell[there])
+        const std::int32_t index = p_index[c][f];
+        if (index < 0 || index >= first[there + 1] - first[there])
           throw std::invalid_argument("assembleVolume: cluster " + std::to_string(p.id) + " links to cell " +
                                       std::to_string(index) + " of cluster " + std::to_string(nc));
-        neighbors[local][f] = volume.first_cell[there] + index;
-        neighbor_faces[local][f] = static_cast<pvr::FaceId>(p.neighbor_face[c][f] & kFaceIndexMask);
-        const std::uint8_t bits = p.neighbor_face[c][f];
-        if (neighbors[local][f] > static_cast<pvr::CellId>(local) && (!(bits & kFoldKnown) || (bits & kFoldFlag)))
+        const std::uint8_t bits = p_face[c][f];
+        neighbor[f] = first[there] + index;
+        neighbor_face[f] = static_cast<pvr::FaceId>(bits & kFaceIndexMask);
+        if (neighbor[f] > static_cast<pvr::CellId>(local) && (!(bits & kFoldKnown) || (bits & kFoldFlag)))
           fold_candidates.push_back({{static_cast<pvr::CellId>(local), static_cast<pvr::FaceId>(f)}, (bits & kFoldKnown) != 0});
       }
     }
