@@ -392,10 +392,12 @@ std::vector<Rank> pixelsFromCells(const ScreenGrid& grid, std::span<const Rank> 
   if (cell_rank.size() != static_cast<size_t>(grid.numCells()))
     throw std::invalid_argument("pixelsFromCells: " + std::to_string(cell_rank.size()) + " ranks for " +
                                 std::to_string(grid.numCells()) + " screen cells");
-  std::vector<Rank> pixel_rank(static_cast<size_t>(grid.width) * grid.height, kNoRank);
-  forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
-    Rank* row = pixel_rank.data() + static_cast<size_t>(y) * grid.width;
-    std::fill(row + x0, row + x1, cell_rank[cell]);
+  // The cell runs cover every pixel once, in pixel order: appended, the map is written once
+  // instead of being filled with kNoRank first.
+  std::vector<Rank> pixel_rank;
+  pixel_rank.reserve(static_cast<size_t>(grid.width) * grid.height);
+  forEachCellRun(grid, [&](int, int x0, int x1, ScreenCellId cell) {
+    pixel_rank.insert(pixel_rank.end(), static_cast<size_t>(x1 - x0), cell_rank[cell]);
   });
   return pixel_rank;
 }
