@@ -18,8 +18,8 @@ void Bounds::extend(const Vec3& p) {
   hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
 }
 
-TetMesh::TetMesh(std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>> cells, std::vector<double> values,
-                 std::string scalar_name)
+TetMesh::TetMesh(CheckedCells, std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>> cells,
+                 std::vector<double> values, std::string scalar_name)
     : _positions(std::move(positions)), _cells(std::move(cells)) {
   if (_positions.size() > static_cast<size_t>(std::numeric_limits<NodeId>::max()) ||
       _cells.size() > static_cast<size_t>(std::numeric_limits<CellId>::max())) {
@@ -29,6 +29,13 @@ TetMesh::TetMesh(std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>>
     if (!isFinite(_positions[n])) throw std::invalid_argument("TetMesh: position of node " + std::to_string(n) + " is not finite");
     _bounds.extend(_positions[n]);
   }
+  setScalar(std::move(values), std::move(scalar_name));
+}
+
+TetMesh::TetMesh(std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>> cells, std::vector<double> values,
+                 std::string scalar_name)
+    : TetMesh(CheckedCells{}, std::move(positions), std::move(cells), std::move(values), std::move(scalar_name)) {
+  // The cell pass the checked constructor leaves out.
   const NodeId num_nodes = numNodes();
   for (size_t c = 0; c < _cells.size(); ++c) {
     auto& nodes = _cells[c];
@@ -49,21 +56,6 @@ TetMesh::TetMesh(std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>>
       ++_flipped_cells;
     }
   }
-  setScalar(std::move(values), std::move(scalar_name));
-}
-
-TetMesh::TetMesh(CheckedCells, std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>> cells,
-                 std::vector<double> values, std::string scalar_name)
-    : _positions(std::move(positions)), _cells(std::move(cells)) {
-  if (_positions.size() > static_cast<size_t>(std::numeric_limits<NodeId>::max()) ||
-      _cells.size() > static_cast<size_t>(std::numeric_limits<CellId>::max())) {
-    throw std::invalid_argument("TetMesh: more nodes or cells than 32-bit ids can hold");
-  }
-  for (size_t n = 0; n < _positions.size(); ++n) {
-    if (!isFinite(_positions[n])) throw std::invalid_argument("TetMesh: position of node " + std::to_string(n) + " is not finite");
-    _bounds.extend(_positions[n]);
-  }
-  setScalar(std::move(values), std::move(scalar_name));
 }
 
 double TetMesh::signedVolume(CellId c) const {
