@@ -45,8 +45,8 @@ LocalVolume assembleVolume(std::vector<const PackedCluster*> held, remap::Cluste
   volume.cut_faces.assign(cells_total * 4, 0);
   if (any_inverted) volume.inverted.assign(cells_total, 0);
 
-  // Raw pointers into the tables: the byte stores into cut_faces may alias anything, and would
-  // otherwise make the compiler reload every vector's data pointer after each of them.
+  // Raw pointers into the tables: the byte stores into cut_faces may alias anything, which can
+  // make the compiler reload every vector's data pointer after each of them.
   const pvr::CellId* first = volume.first_cell.data();
   const std::int32_t* slot_of = slot.data();
   std::uint8_t* cut = volume.cut_faces.data();

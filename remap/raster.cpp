@@ -76,10 +76,6 @@ void mergeBySorting(std::vector<pvr::PixelSpan>& spans) {
   spans.resize(out);
 }
 
-}  // namespace
-
-namespace {
-
 // Sets bits [a, b) of a row of 64-bit words (0 <= a < b).
 void setBits(std::uint64_t* row, std::int64_t a, std::int64_t b) {
   const std::int64_t wa = a >> 6, wb = (b - 1) >> 6;
@@ -126,9 +122,9 @@ void appendRuns(const std::uint64_t* row, std::int64_t words, int y, int x_lo, s
 
 void mergeSpans(std::vector<pvr::PixelSpan>& spans) {
   // A cluster's footprint is hundreds of overlapping triangles' spans inside a small box: painting
-  // them into a bit mask of the box (64 pixels a word) and reading the runs back costs Σ span
-  // lengths / 64 + box area / 64, where sorting cost a few times more (it was most of the
-  // work-load time) and a byte mask eight times more per pixel. Same result.
+  // them into a bit mask of the box and reading the runs back costs Σ span lengths + box area, in
+  // 64-pixel words, where sorting cost a few times more (it was most of the work-load time). A
+  // byte per pixel, as this once had, was slower (README, "Under MPI"). Same result.
   int y_lo = INT_MAX, y_hi = INT_MIN, x_lo = INT_MAX, x_hi = INT_MIN;
   std::int64_t painted = 0;
   for (const pvr::PixelSpan& s : spans) {

@@ -22,8 +22,8 @@ RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid&
   std::vector<char> loaded(grid.numCells(), 0);
   forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
     const double* row = workload.pixel_load.data() + static_cast<size_t>(y) * grid.width;
-    // The run's sum in a register (the same additions in the same order as into cell_load, which
-    // the compiler would otherwise store and reload at every pixel).
+    // The run's sum in a local (the same additions in the same order as into cell_load, which the
+    // compiler may otherwise store and reload at every pixel).
     double sum = cell_load[cell];
     bool any = false;
     for (int x = x0; x < x1; ++x) {

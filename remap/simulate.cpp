@@ -108,6 +108,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         ScreenAssignment a;
         switch (m) {
           case Model::kHp2: a = runHp2(rh, h, k, options.model); break;
+          // Jagged cuts again what remapGrid cut the grid by: its t_hp is then its own whole cost.
           case Model::kJagged: a = runJagged(workload, setup.clustering, h, k); break;
           case Model::kJaggedGrid: a = runJagged(workload, setup.clustering, h, k, grid.g); break;
           case Model::kHp1: break;
