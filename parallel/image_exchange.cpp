@@ -87,7 +87,10 @@ pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& min
   check(MPI_Gatherv(pixels.data(), counts[1], MPI_FLOAT, all_pixels.data(), pixel_counts.data(), pixel_offsets.data(),
                     MPI_FLOAT, 0, comm),
         "MPI_Gatherv (pixels)");
-  if (!root) return {};
+  if (!root) {
+    if (buffers) buffers->canvas = std::move(local);
+    return {};
+  }
 
   std::size_t p = 0;
   for (std::size_t i = 0; i + 2 < all_spans.size(); i += 3) {

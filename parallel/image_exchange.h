@@ -30,6 +30,9 @@ pvr::PixelSet interleavedRows(Rank rank, int ranks, int width, int height);
 struct GatherBuffers {
   std::vector<int> spans, all_spans;
   std::vector<float> pixels, all_pixels;
+  // A rank other than 0 leaves its image here after the gather, for its next render to draw in
+  // (pvr::render's canvas); rank 0's caller can put the full frame back here when done with it.
+  pvr::Image canvas;
 };
 pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& mine, GatherBuffers* buffers = nullptr);
 

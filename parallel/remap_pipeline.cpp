@@ -504,9 +504,10 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   const auto lr_start = Clock::now();
   pvr::RenderResult local;
   if (_volume->mesh.numCells() > 0) {
-    local = pvr::render(_volume->mesh, camera, tf, render_options, mine);
+    local = pvr::render(_volume->mesh, camera, tf, render_options, mine, std::move(_gather_buffers.canvas));
   } else {
-    local.image = pvr::Image(width, height);
+    local.image = std::move(_gather_buffers.canvas);
+    local.image.reset(width, height);
   }
   const double t_lr = secondsSince(lr_start);
 

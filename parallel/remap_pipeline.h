@@ -134,6 +134,9 @@ class RemapPipeline {
 
   PipelineFrame frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
                       pvr::RenderOptions render_options);
+  // Rank 0: hands a frame's image back when done with it, for the next frame to draw in (its
+  // pages stay faulted in; other ranks keep theirs themselves). Not needed for correctness.
+  void recycleImage(pvr::Image image) { _gather_buffers.canvas = std::move(image); }
 
   remap::ClusterId numClusters() const { return _clustering.numClusters(); }
   // Every cluster's sizes (cells lists empty) and static owner, the same on every rank.

@@ -24,6 +24,15 @@ class Image {
   Image() = default;
   Image(int width, int height) : _width(width), _height(height), _rgba(static_cast<size_t>(width) * height * 4, 0.0f) {}
 
+  // Makes this a zero width x height image in the storage it has where that is big enough: a
+  // frame drawn into the last frame's image spares the page faults of a fresh one (23 MB at
+  // 1200x1200, first touched at some 0.4-1 GB/s on the machines we measure on).
+  void reset(int width, int height) {
+    _width = width;
+    _height = height;
+    _rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
+  }
+
   int width() const { return _width; }
   int height() const { return _height; }
   float* pixel(int x, int y) { return &_rgba[(static_cast<size_t>(y) * _width + x) * 4]; }

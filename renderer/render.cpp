@@ -204,11 +204,17 @@ std::int64_t PixelSet::size() const {
 
 RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf, const RenderOptions& options,
                     const PixelSet& pixels) {
+  return render(mesh, camera, tf, options, pixels, Image());
+}
+
+RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf, const RenderOptions& options,
+                    const PixelSet& pixels, Image canvas) {
   if (!mesh.hasAdjacency())
     throw std::invalid_argument("render: the mesh has no face adjacency (run buildFaceAdjacency)");
   const int width = camera.width(), height = camera.height();
   RenderResult result;
-  result.image = Image(width, height);
+  canvas.reset(width, height);
+  result.image = std::move(canvas);
   RenderStats& stats = result.stats;
   const auto start = std::chrono::steady_clock::now();
 

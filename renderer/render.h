@@ -112,5 +112,9 @@ struct RenderResult {
 // The mesh needs face adjacency. Throws std::invalid_argument on bad pixels or options.
 RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf, const RenderOptions& options,
                     const PixelSet& pixels);
+// The same, drawn in `canvas`'s storage (reset to the camera's size): a caller that renders
+// frame after frame passes the last frame's image back and its pages are not faulted in again.
+RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFunction& tf, const RenderOptions& options,
+                    const PixelSet& pixels, Image canvas);
 
 }  // namespace pvr

@@ -470,6 +470,25 @@ TEST_CASE("Rendering a rectangle fills exactly its pixels and matches the full f
   CHECK_THROWS_AS(render(mesh, camera, tf, options, PixelSet::rectangle(0, 0, 33, 1)), std::invalid_argument);
 }
 
+
+TEST_CASE("A frame drawn in a recycled canvas equals one drawn in a fresh image") {
+  const TetMesh mesh = makeDefaultScene({1.0, 4});
+  const Camera camera = Camera::fitted(mesh.bounds(), 32, 32, {10, 30, 1});
+  const TransferFunction tf = TransferFunction::preset("default");
+  const RenderOptions options;
+  const PixelSet part = PixelSet::rectangle(8, 4, 20, 30);
+  const RenderResult fresh = render(mesh, camera, tf, options, part);
+  // The last frame's image, bigger and drawn all over: nothing of it may show through, and the
+  // result has the camera's size.
+  RenderResult last = render(mesh, Camera::fitted(mesh.bounds(), 40, 36, {80, 10, 1}), tf, options,
+                             PixelSet::fullFrame(40, 36));
+  const size_t last_capacity = last.image.data().capacity();
+  const RenderResult reused = render(mesh, camera, tf, options, part, std::move(last.image));
+  CHECK(reused.image.width() == 32);
+  CHECK(reused.image.height() == 32);
+  CHECK(sameBits(reused.image, fresh.image));
+  CHECK(reused.image.data().capacity() == last_capacity);  // the storage was reused, not reallocated
+}
 TEST_CASE("Early ray termination stops rays once opaque enough") {
   const TetMesh mesh = makeDefaultScene({1.0, 4});
   const Camera camera = Camera::fitted(mesh.bounds(), 32, 32, {0, 90, 1});
