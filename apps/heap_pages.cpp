@@ -38,15 +38,6 @@ void adviseHeapGrowth() {
 #endif
 }
 
-void reserveHeap(std::size_t bytes) {
-  if (bytes == 0) return;
-  auto* block = static_cast<volatile unsigned char*>(std::malloc(bytes));
-  if (!block) return;   // no room: the frames fault their pages in as they go
-  adviseHeapGrowth();  // before the touch, which would otherwise fault small pages in
-  for (std::size_t i = 0; i < bytes; i += 4096) block[i] = 0;  // one write a page faults it in
-  std::free(const_cast<unsigned char*>(block));
-}
-
 void configureHeap() {
 #if defined(__GLIBC__)
   // Freed blocks stay in the heap (a block of up to 256 MiB never gets its own mapping, which

@@ -11,14 +11,10 @@
 //  - the heap asks the kernel for transparent huge pages (madvise MADV_HUGEPAGE, which is what
 //    /sys/kernel/mm/transparent_hugepage/enabled = madvise, the common default, waits for), so the
 //    pages it does touch fault in 2 MiB at a time, 512 times fewer faults. Where the kernel has huge
-//    pages off (or always on) the advice changes nothing;
-//  - a pipeline run touches the heap a frame will need once, before the first frame (reserveHeap),
-//    as the first frames would otherwise grow into fresh pages one fault at a time.
+//    pages off (or always on) the advice changes nothing.
 // With glibc's allocator only (elsewhere configureHeap does nothing). PVR_PLAIN_HEAP=1 in the
 // environment keeps freed memory but gives no huge-page advice, to measure what the advice buys.
 #pragma once
-
-#include <cstddef>
 
 namespace pvr_app {
 
@@ -29,11 +25,5 @@ void configureHeap();
 // The heap may have grown past what configureHeap advised (a bigger mesh or image than its
 // reserve): advise the new part too. Cheap (one sbrk(0)); call between frames.
 void adviseHeapGrowth();
-
-// Touches `bytes` of heap once and frees them: the heap keeps the pages (no trimming), and the
-// frames that later grow into them reuse them instead of faulting fresh ones in. Without it the
-// first frames under mpirun grow the heap a few MB each until it holds a frame's peak, and a fresh
-// huge page took 5-10 ms to fault in on the VM we measure on (README, "Under MPI").
-void reserveHeap(std::size_t bytes);
 
 }  // namespace pvr_app

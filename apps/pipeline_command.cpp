@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <optional>
 
@@ -24,31 +23,16 @@ namespace {
 
 // The per-frame table under mpirun (without --json).
 void printHeader(const Frames& s, const par::RemapPipeline& pipeline, const std::string& mesh_name, int k,
-                 const par::PipelineOptions& o, std::size_t reserve, double t_reserve) {
+                 const par::PipelineOptions& o) {
   std::cout << "pvr: " << mesh_name << " on " << k << " ranks, ";
   if (pipeline.visibleCells() < pipeline.totalCells())
     std::cout << pipeline.visibleCells() << " of " << pipeline.totalCells() << " cells visible, ";
   std::cout << pipeline.numClusters() << " clusters ("
-            << remap::distributionName(o.distribution) << ", setup " << pipeline.setupSeconds() << " s, heap reserve "
-            << (reserve >> 20) << " MB in " << t_reserve << " s), model "
+            << remap::distributionName(o.distribution) << ", setup " << pipeline.setupSeconds() << " s), model "
             << remap::modelName(o.model) << ", scheme " << remap::workloadSchemeName(o.scheme) << ", " << s.width << "x"
             << s.height << ", " << s.integrator.name() << "\n";
   std::cout << "frame  azimuth  li_est  li_true  tvoc_MB  migr_MB  missing   t_wlc    t_hf    t_hp    t_cm    t_lr  "
                "t_frame   helped\n";
-}
-
-// The memory a frame works in, touched once before the first frame instead of page by page in the
-// first frames, which grow the heap until it holds the peak of a frame (apps/heap_pages.h): per
-// pixel the image, the gather's buffers, the pixel mask, the entry table and the load images
-// (some 64 bytes); per cell this rank owns, twice the volume it renders from, as a frame assembles
-// the next volume while the last one is alive, and the replicas it receives (some 256 bytes). The
-// Combustion chamber at 1200x1200 on two ranks came to 115 MB of heap a rank by the sixth frame;
-// this gives 119 MB. At most 1 GiB: a bigger frame faults the rest in as it goes.
-std::size_t frameHeapReserve(const Frames& s, const par::RemapPipeline& pipeline) {
-  if (s.views.size() < 2) return 0;  // one frame gains nothing from touching its memory early
-  const std::size_t pixels = static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height);
-  const std::size_t cells = static_cast<std::size_t>(std::max<std::int64_t>(0, pipeline.ownedCells()));
-  return std::min<std::size_t>(64 * pixels + 256 * cells, std::size_t{1} << 30);
 }
 
 // --serial-baseline: each rank in turn renders the frame alone, as pvr without mpirun does on
@@ -134,11 +118,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     serial.emplace(*whole, tf);
   }
   const bool progress = root && s.views.size() > 1 && isatty(fileno(stderr)) && !isatty(fileno(stdout));
-  const auto reserve_start = std::chrono::steady_clock::now();
-  const std::size_t reserve = frameHeapReserve(s, pipeline);
-  pvr_app::reserveHeap(reserve);
-  const double t_reserve = std::chrono::duration<double>(std::chrono::steady_clock::now() - reserve_start).count();
-  if (root && !s.json) printHeader(s, pipeline, mesh_name, session.size(), o, reserve, t_reserve);
+  if (root && !s.json) printHeader(s, pipeline, mesh_name, session.size(), o);
   std::vector<double> frame_times;
   double li_sum = 0.0;
   std::int64_t predicted = 0, migrated = 0, missing = 0;

@@ -427,6 +427,9 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
         remap::remapGrid(workload, _size, _options.target_cells, _options.refine_grid, _options.align_grid, &cuts);
     const remap::RemapHypergraph rh = remap::buildRemapHypergraph(workload, grid, _clustering);
     t_hf = secondsSince(start);
+    // The last partition's pixel map goes before the new one is made, whose storage can then take
+    // its pages: made while it lived, each frame's map grew the heap by its 4 bytes a pixel.
+    _last.pixel_rank = std::vector<remap::Rank>();  // (= {} would keep its capacity)
     _last = assign(workload, rh, cuts.rows.empty() ? nullptr : &cuts);
     _last_screen_cells = rh.numScreenVertices();
     _last_nets = rh.numNets();
@@ -483,6 +486,9 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     if (same_clusters) {
       _volume->held = std::move(held);
     } else {
+      // The new volume is glued from the packets alone: the old one goes first, and the new one's
+      // arrays take its pages instead of growing the heap into fresh ones (a fault each).
+      _volume.reset();
       _volume = assembleVolume(std::move(held), numClusters(), _scalar_name);
     }
     t_cm += secondsSince(start);
