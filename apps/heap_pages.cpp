@@ -38,6 +38,15 @@ void adviseHeapGrowth() {
 #endif
 }
 
+long long heapExtent() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || __GLIBC_MINOR__ >= 33)
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<long long>(info.arena - info.keepcost);
+#else
+  return -1;
+#endif
+}
+
 void configureHeap() {
 #if defined(__GLIBC__)
   // Freed blocks stay in the heap (a block of up to 256 MiB never gets its own mapping, which

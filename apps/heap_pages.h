@@ -26,4 +26,9 @@ void configureHeap();
 // reserve): advise the new part too. Cheap (one sbrk(0)); call between frames.
 void adviseHeapGrowth();
 
+// The heap's high-water mark in bytes: its size less the free block at its top, which no
+// allocation has reached yet (glibc's mallinfo2; -1 with another allocator). A frame that raises
+// it touched fresh pages.
+long long heapExtent();
+
 }  // namespace pvr_app

@@ -131,6 +131,10 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     pvr::Image serial_image;
     if (serial) serial_times = serialBaseline(*serial, s, s.views[frame], session, &serial_image, &serial_setup);
     par::PipelineFrame f = pipeline.frame(s.views[frame], s.width, s.height, tf, options);
+    // After the frame's clock: the largest heap any rank has grown to, for the JSON.
+    const long long heap = pvr_app::heapExtent();
+    long long heap_max = -1;
+    MPI_Reduce(&heap, &heap_max, 1, MPI_LONG_LONG, MPI_MAX, 0, session.comm());
     if (!root) continue;
     std::string image_name, region_name;
     if (s.out) {
@@ -165,6 +169,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
       j += ", \"tvoc_bytes\": " + std::to_string(f.tvoc_bytes) + ", \"migrated_bytes\": " + std::to_string(f.migrated_bytes);
       j += ", \"missing_cells\": " + std::to_string(f.missing_cells) +
            ", \"held_cells_max\": " + std::to_string(f.held_cells_max);
+      j += ", \"heap_mb_max\": " + (heap_max < 0 ? std::string("null") : cli::jsonNumber(heap_max / 1048576.0));
       j += ", \"samples\": " + std::to_string(st.samples) + ", \"segments\": " + std::to_string(st.segments);
       auto list = [](const auto& values) {
         std::string text = "[";

@@ -53,6 +53,10 @@ for r in records:
     assert r["helped_px"] <= r["shared_px"] and r["redrawn_px"] <= r["helped_px"], r
     for key in ("t_wlc", "t_hf", "t_hp", "t_cm", "t_share", "t_lr", "t_frame", "li_est", "K", "model"):
         assert key in r, key
+    # glibc's heap: at least the frame's own image, 16 bytes a pixel (null without glibc, 0
+    # under a sanitizer, whose allocator is not glibc's heap).
+    heap = r["heap_mb_max"]
+    assert heap is None or heap == 0 or heap * 2**20 >= 16 * r["width"] * r["height"], r
 PY
 }
 same_images() {  # PREFIX-A PREFIX-B FRAMES
