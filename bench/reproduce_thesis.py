@@ -334,14 +334,20 @@ def supplement(cfg):
             jp = mb(recs, "jagged")
             for model in ("hp1", "hp2", "jagged", "jagged-grid"):
                 tv, vis, loc = mb(recs, model), mb(recs, model, "visible_bytes"), mb(recs, model, "local_bytes")
+                # Share of the visible bytes in 1, 2, 3, 4, 5+ regions (older --replay files lack it).
+                by = "-"
+                if all("visible_bytes_by_regions" in r for r in recs):
+                    by = "/".join("%.0f" % (100 * avg(recs, model, fn=lambda r, i=i: r["visible_bytes_by_regions"][i])
+                                            / (vis * 1e6)) for i in range(5))
                 rows.append([dist, model, f(li_pct(recs, model)), f(100 * avg(recs, model, field="li_est")), f(tv),
-                             f(tv / jp, 3), f(vis), f(loc), f((tv + loc) / vis, 3)])
+                             f(tv / jp, 3), f(vis), f(loc), f((tv + loc) / vis, 3), by])
         table("Supplement - where TVoC comes from, %s, K=%d, %dx%d, %d frames (not in the thesis)" %
               (name, k, cfg["fig_size"], cfg["fig_size"], cfg["frames"]),
               ["dist", "model", "LI% true", "LI% est", "TVoC MB", "/jagged", "visible MB", "local MB",
-               "copies/visible"], rows,
+               "copies/visible", "in 1/2/3/4/5+ regions %"], rows,
               ["copies/visible = (TVoC + local) / visible: processors each visible byte is rendered on; "
-               "jagged-grid = jagged with cuts on the screen grid the hypergraph sees"])
+               "jagged-grid = jagged with cuts on the screen grid the hypergraph sees; in r regions = the "
+               "visible bytes of clusters whose footprint falls in r processors' regions (rendered r times)"])
 
 
 def main():

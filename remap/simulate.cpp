@@ -155,6 +155,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
           const auto covered = coverage.of(c);
           if (covered.empty()) continue;
           r.visible_bytes += setup.clustering.clusters[c].bytes;
+          r.visible_bytes_by_regions[std::min<size_t>(covered.size(), 5) - 1] += setup.clustering.clusters[c].bytes;
           const auto held = holders.of(c);
           if (std::any_of(held.begin(), held.end(),
                           [&](Rank h) { return std::find(covered.begin(), covered.end(), h) != covered.end(); }))
@@ -195,7 +196,9 @@ void printJson(std::ostream& out, const SimulationRecord& r) {
   if (r.li_true >= 0.0) out << r.li_true;
   else out << "null";
   out << ",\"lost_samples\":" << r.lost_samples << ",\"tvoc_bytes\":" << r.tvoc_bytes << ",\"visible_bytes\":" << r.visible_bytes
-      << ",\"local_bytes\":" << r.local_bytes << ",\"km1\":";
+      << ",\"local_bytes\":" << r.local_bytes << ",\"visible_bytes_by_regions\":[";
+  for (size_t i = 0; i < r.visible_bytes_by_regions.size(); ++i) out << (i ? "," : "") << r.visible_bytes_by_regions[i];
+  out << "],\"km1\":";
   if (r.km1 >= 0) out << r.km1;
   else out << "null";
   out << ",\"t_wlc\":" << r.t_wlc << ",\"t_hf\":" << r.t_hf << ",\"t_hp\":" << r.t_hp << "}\n";

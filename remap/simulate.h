@@ -10,6 +10,7 @@
 // formation), t_hp (partitioning / stripes + matching).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <ostream>
 #include <optional>
@@ -69,6 +70,10 @@ struct SimulationRecord {
   std::int64_t tvoc_bytes = 0;
   std::int64_t visible_bytes = 0;  // Σ bytes of the clusters some rank needs (the nets' costs)
   std::int64_t local_bytes = 0;    // Σ bytes of the clusters whose owner renders part of them
+  // The visible bytes by how many ranks' regions a cluster's footprint falls in: 1, 2, 3, 4, 5 or
+  // more. A cluster in r regions is rendered r times whatever the model, so this is what the
+  // partition can still change, cluster by cluster, where it moves its region boundaries.
+  std::array<std::int64_t, 5> visible_bytes_by_regions{};
   std::int64_t km1 = -1;           // < 0: the model has none (jagged)
   double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0;
   std::vector<Rank> pixel_rank;    // with keep_regions: who renders each pixel (kNoRank: nobody)

@@ -9,6 +9,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -299,7 +300,10 @@ TEST_CASE("A simulation that keeps replicas sends each frame only what a rank di
                                        WorkloadScheme::kInsideOutside);
     const ClusterRanks cover = clusterCoverage(w, r.pixel_rank, o.k);
     std::int64_t expected = 0;
+    std::array<std::int64_t, 5> by_regions{};
     for (ClusterId c = 0; c < setup.clustering.numClusters(); ++c) {
+      const size_t regions = cover.of(c).size();
+      if (regions > 0) by_regions[std::min<size_t>(regions, 5) - 1] += setup.clustering.clusters[c].bytes;
       for (Rank p : cover.of(c)) {
         bool held = p == setup.owner[c];
         if (last_cover.count(r.model)) {
@@ -311,6 +315,9 @@ TEST_CASE("A simulation that keeps replicas sends each frame only what a rank di
     }
     CHECK(r.tvoc_bytes == expected);
     if (r.model == Model::kHp1) CHECK(r.km1 == r.tvoc_bytes);
+    // The visible bytes by regions, recounted from the coverage; they add up to the visible bytes.
+    CHECK(r.visible_bytes_by_regions == by_regions);
+    CHECK(std::accumulate(by_regions.begin(), by_regions.end(), std::int64_t{0}) == r.visible_bytes);
     last_cover[r.model] = cover;
     if (r.frame > 0) {
       sum_kept += r.tvoc_bytes;
