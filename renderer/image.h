@@ -26,7 +26,7 @@ class Image {
 
   // Makes this a zero width x height image in the storage it has where that is big enough: a
   // frame drawn into the last frame's image spares the page faults of a fresh one (23 MB at
-  // 1200x1200, first touched at some 0.4-1 GB/s on the machines we measure on).
+  // 1200x1200; the VM we measured on filled fresh pages at some 0.4 GB/s).
   void reset(int width, int height) {
     _width = width;
     _height = height;
