@@ -74,18 +74,24 @@ namespace {
 // Loaded pixels of every rectangle [0, x) × [0, y), built once per frame, so that counting the
 // loaded cells of each grid the search tries costs a few lookups per cell instead of a pass over
 // the pixels. Counts, not loads: exactly "some pixel > 0", as loadedCells decides.
+// The table lives in a buffer each thread keeps from frame to frame (it only grows): a fresh one
+// was a 5.8 MB allocation a frame at 1200x1200, which the heap often had to serve from pages never
+// touched before (a fault per page; on huge pages some 5 ms each on the VM we measured on).
 class LoadedTable {
  public:
   LoadedTable(int width, int height, std::span<const double> pixel_load)
-      : _stride(static_cast<size_t>(width) + 1),
-        _size(_stride * (static_cast<size_t>(height) + 1)),
-        _sum(new std::uint32_t[_size]) {  // not zeroed: row 0 and column 0 are, the rest is written
-    std::fill(_sum.get(), _sum.get() + _stride, std::uint32_t{0});
+      : _stride(static_cast<size_t>(width) + 1), _size(_stride * (static_cast<size_t>(height) + 1)) {
+    if (live() > 0) throw std::logic_error("LoadedTable: one table at a time per thread");
+    thread_local std::vector<std::uint32_t> buffer;
+    if (buffer.size() < _size) buffer.resize(_size);
+    ++live();  // after the last throw: the destructor undoes it
+    _sum = buffer.data();  // not zeroed: row 0 and column 0 are, the rest is written
+    std::fill(_sum, _sum + _stride, std::uint32_t{0});
     for (int y = 0; y < height; ++y) {
       const double* row = pixel_load.data() + static_cast<size_t>(y) * width;
       std::uint32_t run = 0;
-      const std::uint32_t* above = _sum.get() + static_cast<size_t>(y) * _stride;
-      std::uint32_t* here = _sum.get() + static_cast<size_t>(y + 1) * _stride;
+      const std::uint32_t* above = _sum + static_cast<size_t>(y) * _stride;
+      std::uint32_t* here = _sum + static_cast<size_t>(y + 1) * _stride;
       here[0] = 0;
       for (int x = 0; x < width; ++x) {
         run += row[x] > 0.0;
@@ -93,11 +99,15 @@ class LoadedTable {
       }
     }
   }
+  ~LoadedTable() { --live(); }
+  LoadedTable(const LoadedTable&) = delete;
+  LoadedTable& operator=(const LoadedTable&) = delete;
+
   std::uint32_t total() const { return _sum[_size - 1]; }
   // Loaded pixels of [x0, x1) × [y0, y1).
   std::uint32_t count(int x0, int x1, int y0, int y1) const {
-    const std::uint32_t* a = _sum.get() + static_cast<size_t>(y0) * _stride;
-    const std::uint32_t* b = _sum.get() + static_cast<size_t>(y1) * _stride;
+    const std::uint32_t* a = _sum + static_cast<size_t>(y0) * _stride;
+    const std::uint32_t* b = _sum + static_cast<size_t>(y1) * _stride;
     return b[x1] - b[x0] - a[x1] + a[x0];
   }
   ScreenCellId loadedCells(const ScreenGrid& grid) const {
@@ -109,8 +119,12 @@ class LoadedTable {
   }
 
  private:
+  static int& live() {
+    thread_local int tables = 0;
+    return tables;
+  }
   size_t _stride, _size;
-  std::unique_ptr<std::uint32_t[]> _sum;
+  std::uint32_t* _sum;  // this thread's buffer: one table at a time per thread
 };
 
 }  // namespace
