@@ -26,9 +26,10 @@ void configureHeap();
 // reserve): advise the new part too. Cheap (one sbrk(0)); call between frames.
 void adviseHeapGrowth();
 
-// The heap's high-water mark in bytes: its size less the free block at its top, which no
-// allocation has reached yet (glibc's mallinfo2; -1 with another allocator). A frame that raises
-// it touched fresh pages.
+// The heap's extent in bytes: what glibc's arenas hold less the main arena's free block at its
+// top (mallinfo2's arena - keepcost; -1 with another allocator), i.e. memory below the top, in
+// use or free. It rises when a frame grows the heap into pages never touched before; it falls
+// when a block next to the top is freed (the pages stay: the heap is not trimmed).
 long long heapExtent();
 
 }  // namespace pvr_app

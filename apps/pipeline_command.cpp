@@ -131,7 +131,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     pvr::Image serial_image;
     if (serial) serial_times = serialBaseline(*serial, s, s.views[frame], session, &serial_image, &serial_setup);
     par::PipelineFrame f = pipeline.frame(s.views[frame], s.width, s.height, tf, options);
-    // After the frame's clock: the largest heap any rank has grown to, for the JSON.
+    // After the frame's clock: the largest heap extent over the ranks (heap_pages.h), for the JSON.
     const long long heap = pvr_app::heapExtent();
     long long heap_max = -1;
     MPI_Reduce(&heap, &heap_max, 1, MPI_LONG_LONG, MPI_MAX, 0, session.comm());

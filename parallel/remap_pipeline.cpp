@@ -417,6 +417,9 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     }
   } else if (!same_view) {
     out.remapped = true;
+    // Set again when the frame is done: a frame that throws half-way (after freeing the last pixel
+    // map or volume below) leaves the next call to remap from scratch.
+    _last_view.reset();
     auto start = Clock::now();
     remap::Workload workload = gatherWorkload(camera);
     t_wlc = secondsSince(start);
