@@ -131,10 +131,13 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     pvr::Image serial_image;
     if (serial) serial_times = serialBaseline(*serial, s, s.views[frame], session, &serial_image, &serial_setup);
     par::PipelineFrame f = pipeline.frame(s.views[frame], s.width, s.height, tf, options);
-    // After the frame's clock: the largest heap extent over the ranks (heap_pages.h), for the JSON.
-    const long long heap = pvr_app::heapExtent();
+    // After the frame's clock: the largest heap extent over the ranks (heap_pages.h), for the JSON
+    // only (every rank has the same flags, so all of them take part or none).
     long long heap_max = -1;
-    MPI_Reduce(&heap, &heap_max, 1, MPI_LONG_LONG, MPI_MAX, 0, session.comm());
+    if (s.json) {
+      const long long heap = pvr_app::heapExtent();
+      MPI_Reduce(&heap, &heap_max, 1, MPI_LONG_LONG, MPI_MAX, 0, session.comm());
+    }
     if (!root) continue;
     std::string image_name, region_name;
     if (s.out) {
