@@ -13,6 +13,7 @@ add_library(partitioner
   multilevel.cpp
   recursive_bisection.cpp
   kway_refiner.cpp
+  annealing.cpp
   kway_vcycle.cpp
   kway_flows.cpp
   community_detection.cpp

@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "partitioner/annealing.h"
 #include "partitioner/kway_refiner.h"
 #include "partitioner/metrics.h"
 #include "partitioner/partitioned_hypergraph.h"
@@ -121,6 +122,10 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, 
     if (leader) {
       if (options.lp_passes > first_passes) hgp::kwayRefine(*leader, max_weight, options.lp_passes - first_passes, rng);
       if (options.fm_passes > 0) hgp::kwayFm(*leader, max_weight, options.fm_passes, 250, rng);
+      if (options.anneal_moves > 0) {
+        hgp::anneal(*leader, max_weight, options.anneal_moves, rng);
+        if (options.lp_passes > 0) hgp::kwayRefine(*leader, max_weight, 1, rng);
+      }
       best = leader->parts();
       best_km1 = leader->km1();
     }

@@ -77,6 +77,10 @@ struct ModelOptions {
   // bytes of the clusters that cover it. Off: it never won (K = 24, Combustion chamber, 6 frames,
   // replicas kept, aligned grid: hp1 16.466 MB with it, 16.459 without; `remap_simulate hstart=1`).
   bool holder_start = false;
+  // Simulated-annealing proposals after hp1's polish (hgp::anneal; 0 = none): the experiment
+  // driver's probe of how far the polish's local optimum is from better partitions
+  // (`remap_simulate anneal=N`), seconds per frame at the millions it needs.
+  std::int64_t anneal_moves = 0;
   // Threads of the partitioner's recursive bisection (hgp::Options::threads; the same partition
   // for any number). pvr --simulate uses the machine's cores, each MPI rank one.
   int threads = 1;

@@ -1,0 +1,36 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// Simulated annealing of a K-way partition under km1: a slow, global search used to ask how far
+// the multilevel partitioner's local optima are from better partitions (an experiment's oracle,
+// not a step of the default pipeline). Fixed vertices never move.
+#pragma once
+
+#include <cstdint>
+
+#include "partitioner/kway_refiner.h"
+#include "partitioner/partitioned_hypergraph.h"
+#include "partitioner/random.h"
+
+namespace hgp {
+
+struct AnnealStats {
+  std::int64_t accepted = 0;
+  Weight start_km1 = 0;
+  Weight best_km1 = 0;  // of the best partition that fits max_part_weight (start_km1 if none did)
+};
+
+// `moves` proposals under the energy km1 + μ·Σ overflow, accepted by the Metropolis rule. A
+// proposal moves a free vertex, mostly to the part of a random pin of one of its nets, and half
+// the time swaps a vertex of similar weight back. μ starts at the hypergraph's net cost per unit
+// of vertex weight and rises a hundredfold over the run; the temperature cools geometrically from
+// one that takes a typical loss with probability `start_acceptance` to a thousandth of it (0.01:
+// after hp1's polish, 0.01 and 0.001 did best of 0.3 / 0.05 / 0.01 / 0.001 on remapping
+// hypergraphs at K = 24, 2 frames: TVoC 31.98 / 31.97 against 32.01 MB (Combustion chamber),
+// 24.94 / 24.94 against 25.04-25.10 MB (Blunt Fin), 2 million moves).
+// Leaves phg at the best partition that fitted max_part_weight, or where it started when none
+// did; so km1 never ends above a start that fitted. Deterministic for a given rng state.
+AnnealStats anneal(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, std::int64_t moves, Random& rng,
+                   double start_acceptance = 0.01);
+
+}  // namespace hgp

@@ -1,0 +1,92 @@
+// Copyright 2026 The pvr authors.
+// SPDX-License-Identifier: Apache-2.0
+//
+// hgp::anneal: it never ends above a start that fits, keeps fixed vertices and the part bound,
+// repeats itself for a seed, and really searches (from a random start it gets as low as the
+// multilevel partitioner's km1 on a small remap-like instance, far below label propagation).
+#include <doctest/doctest.h>
+
+#include "partitioner/annealing.h"
+#include "partitioner/generators.h"
+#include "partitioner/kway_refiner.h"
+#include "partitioner/metrics.h"
+#include "partitioner/partitioner.h"
+
+using namespace hgp;
+
+namespace {
+
+// Every free vertex in a part drawn at random, fixed vertices in theirs.
+std::vector<PartId> randomParts(const Hypergraph& hg, PartId k, Random& rng) {
+  std::vector<PartId> parts(hg.numVertices());
+  for (VertexId v = 0; v < hg.numVertices(); ++v)
+    parts[v] = hg.isFixed(v) ? hg.fixedPart(v) : static_cast<PartId>(rng.below(k));
+  return parts;
+}
+
+}  // namespace
+
+TEST_CASE("Annealing from a partition that fits never ends above it and keeps fixed vertices and the bound") {
+  const PartId k = 6;
+  const Hypergraph hg = remapDemoHypergraph(20, 20, k, 3);
+  Options o;
+  o.k = k;
+  const Result r = partition(hg, o);
+  REQUIRE(r.feasible);
+  const Weight bound = maxPartWeight(hg.totalVertexWeight(), k, o.epsilon);
+  for (double start_acceptance : {0.3, 0.05}) {
+    PartitionedHypergraph phg(hg, k, r.parts);
+    Random rng(11);
+    const AnnealStats stats = anneal(phg, bound, 200000, rng, start_acceptance);
+    CHECK(stats.start_km1 == r.km1);
+    CHECK(phg.km1() == stats.best_km1);
+    CHECK(phg.km1() <= r.km1);
+    CHECK(stats.accepted > 0);
+    CHECK(phg.check() == "");
+    for (PartId p = 0; p < k; ++p) CHECK(phg.partWeight(p) <= bound);
+    for (VertexId v = 0; v < hg.numVertices(); ++v)
+      if (hg.isFixed(v)) CHECK(phg.partOf(v) == hg.fixedPart(v));
+  }
+}
+
+TEST_CASE("Annealing is deterministic for a seed") {
+  const Hypergraph hg = randomHypergraph(300, 500, 6, 4, 3, 5);
+  const Weight bound = maxPartWeight(hg.totalVertexWeight(), 4, 0.05);
+  auto run = [&](std::uint64_t seed) {
+    Random start_rng(2);
+    PartitionedHypergraph phg(hg, 4, randomParts(hg, 4, start_rng));
+    rebalance(phg, bound);
+    Random rng(seed);
+    anneal(phg, bound, 100000, rng);
+    return phg.parts();
+  };
+  CHECK(run(7) == run(7));
+}
+
+TEST_CASE("Annealing from a random start reaches the multilevel partition's km1, label propagation does not") {
+  const PartId k = 4;
+  const Hypergraph hg = remapDemoHypergraph(16, 16, k, 5);
+  Options o;
+  o.k = k;
+  const Result r = partition(hg, o);
+  const Weight bound = maxPartWeight(hg.totalVertexWeight(), k, o.epsilon);
+  Random start_rng(9);
+  const std::vector<PartId> start = randomParts(hg, k, start_rng);
+
+  PartitionedHypergraph propagated(hg, k, start);
+  REQUIRE(rebalance(propagated, bound));
+  const Weight random_km1 = propagated.km1();
+  Random lp_rng(1);
+  kwayRefine(propagated, bound, 20, lp_rng);
+
+  PartitionedHypergraph annealed(hg, k, start);
+  REQUIRE(rebalance(annealed, bound));
+  Random rng(1);
+  anneal(annealed, bound, 2000000, rng, 0.3);
+  INFO("random " << random_km1 << ", label propagation " << propagated.km1() << ", annealed " << annealed.km1()
+                 << ", multilevel " << r.km1);
+  CHECK(annealed.km1() < propagated.km1());
+  CHECK(annealed.km1() <= r.km1);
+  CHECK(propagated.km1() > 2 * r.km1);
+  for (PartId p = 0; p < k; ++p) CHECK(annealed.partWeight(p) <= bound);
+}
