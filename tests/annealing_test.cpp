@@ -24,16 +24,29 @@ std::vector<PartId> randomParts(const Hypergraph& hg, PartId k, Random& rng) {
   return parts;
 }
 
+// A remap-like instance, its multilevel partition under the default options, and their part bound.
+struct DemoCase {
+  PartId k;
+  Hypergraph hg;
+  Result multilevel;
+  Weight bound;
+};
+
+DemoCase demoCase(int grid, PartId k, std::uint64_t seed) {
+  DemoCase c{k, remapDemoHypergraph(grid, grid, k, seed), {}, 0};
+  Options o;
+  o.k = k;
+  c.multilevel = partition(c.hg, o);
+  c.bound = maxPartWeight(c.hg.totalVertexWeight(), k, o.epsilon);
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("Annealing from a partition that fits never ends above it and keeps fixed vertices and the bound") {
-  const PartId k = 6;
-  const Hypergraph hg = remapDemoHypergraph(20, 20, k, 3);
-  Options o;
-  o.k = k;
-  const Result r = partition(hg, o);
+  const DemoCase c = demoCase(20, 6, 3);
+  const auto& [k, hg, r, bound] = c;
   REQUIRE(r.feasible);
-  const Weight bound = maxPartWeight(hg.totalVertexWeight(), k, o.epsilon);
   for (double start_acceptance : {0.3, 0.05}) {
     PartitionedHypergraph phg(hg, k, r.parts);
     Random rng(11);
@@ -64,12 +77,8 @@ TEST_CASE("Annealing is deterministic for a seed") {
 }
 
 TEST_CASE("Annealing from a random start reaches the multilevel partition's km1, label propagation does not") {
-  const PartId k = 4;
-  const Hypergraph hg = remapDemoHypergraph(16, 16, k, 5);
-  Options o;
-  o.k = k;
-  const Result r = partition(hg, o);
-  const Weight bound = maxPartWeight(hg.totalVertexWeight(), k, o.epsilon);
+  const DemoCase c = demoCase(16, 4, 5);
+  const auto& [k, hg, r, bound] = c;
   Random start_rng(9);
   const std::vector<PartId> start = randomParts(hg, k, start_rng);
 
