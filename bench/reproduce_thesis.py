@@ -14,13 +14,16 @@ chamber (mesh=comb) and prints text tables in the spirit of the thesis's
   table 7.6   LI and TVoC for K = 4, 12, 20 at 400x400 and 800x800
   fig. 7.1-3  one-phase HP (hp1) against jagged partitioning (JP) for K = 4 ... 24 (800x800):
               LI (true), preprocessing time t_wlc + t_hf + t_hp, TVoC
+  supplement  (not in the thesis) where TVoC comes from: visible, local and replicated bytes
+  oracle      (not in the thesis) the lowest TVoC found for any partition: simulated annealing
+              after hp1 and from its own multilevel partition, and hp1 without a balance bound
 
 with the thesis's numbers beside ours where they are comparable. Absolute bytes and seconds are not
 comparable (different byte model, a 1999 Parsytec CC-24 against one shared 2-core VM, a
 sequential simulation without the cluster-migration time T_cm), so the tables compare ratios
 (TVoC against a reference row, HP/JP) and LI values (both in percent).
 
-Usage:  python3 bench/reproduce_thesis.py [--quick] [--sim PATH] [--tables 7.3,7.4,7.5,7.6,fig]
+Usage:  python3 bench/reproduce_thesis.py [--quick] [--sim PATH] [--tables 7.3,7.4,7.5,7.6,fig,supp,oracle]
 Standard library only.
 """
 
@@ -350,14 +353,44 @@ def supplement(cfg):
                "visible bytes of clusters whose footprint falls in r processors' regions (rendered r times)"])
 
 
+def oracle(cfg):
+    """Not in the thesis: how low can any partition of the screen cells go? hp1, then simulated
+    annealing after hp1's polish and from hp1's own multilevel partition (hgp::anneal,
+    remap_simulate anneal=N), and hp1 with the balance bound all but dropped (eps=1), against
+    jagged; K = 24, aligned grid, replicas kept (pvr's default) and dropped (the thesis's model)."""
+    k, moves = cfg["fig_k"][-1], cfg["anneal_moves"]
+    for mesh, tag, name in MESHES:
+        rows = []
+        for keep in (1, 0):
+            base = {"keep": keep, "align": 1}
+            runs = [("jagged", "jagged", {}), ("hp1", "hp1", {}),
+                    ("hp1 + annealing", "hp1", {"anneal": moves}),
+                    ("annealing from own partition", "hp1", {"anneal": moves, "own": 1, "jstart": 0, "hp2start": 0}),
+                    ("hp1, eps = 1", "hp1", {"eps": 1.0})]
+            jp = None
+            for label, model, extra in runs:
+                recs, _ = run_simulation(cfg["sim"], mesh, k, cfg["frames"], cfg["rotate"], cfg["fig_size"],
+                                         models=model, extra=dict(base, **extra))
+                tv = mb(recs, model)
+                jp = tv if jp is None else jp
+                rows.append(["kept" if keep else "dropped", label, f(tv), f(tv / jp, 3), f(li_pct(recs, model)),
+                             f(100 * avg(recs, model, field="li_est"))])
+        table("Oracle - the lowest TVoC found for any partition, %s, K=%d, %dx%d, %d frames, aligned grid "
+              "(not in the thesis)" % (name, k, cfg["fig_size"], cfg["fig_size"], cfg["frames"]),
+              ["replicas", "partition", "TVoC MB", "/jagged", "LI% true", "LI% est"], rows,
+              ["annealing: %d simulated-annealing moves per frame (hgp::anneal); own partition: hp1's multilevel "
+               "partition of the one-phase hypergraph, without its warm starts; target of issue 4: hp1 <= 0.65 x "
+               "jagged at true LI <= 5%%" % moves])
+
+
 def main():
     global VERBOSE, REPLAY
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--sim", default=DEFAULT_SIM, help="simulator binary (default build/tests/remap_simulate)")
     ap.add_argument("--quick", action="store_true", help="fewer frames and K (a few minutes)")
     ap.add_argument("--frames", type=int, help="frames of the rotation for table 7.6 and the figures")
-    ap.add_argument("--tables", default="7.3,7.4,7.5,7.6,fig,supp",
-                    help="comma list of 7.3,7.4,7.5,7.6,fig,supp")
+    ap.add_argument("--tables", default="7.3,7.4,7.5,7.6,fig,supp,oracle",
+                    help="comma list of 7.3,7.4,7.5,7.6,fig,supp,oracle")
     ap.add_argument("--save", help="write every run's records to this JSON file (for --replay)")
     ap.add_argument("--replay", help="print the tables from a --save file instead of running the simulator")
     ap.add_argument("-v", "--verbose", action="store_true", help="print each simulator run on stderr")
@@ -370,10 +403,10 @@ def main():
         sys.exit("reproduce_thesis: simulator %s not found (build the remap_simulate target, or pass --sim)" % a.sim)
     if a.quick:
         cfg = dict(frames=2, rotate=30.0, fig_k=[4, 12, 24], fig_size=800, t73_k=[4, 12, 24], t73_frames=2,
-                   t74_frames=2, t75_frames=2)
+                   t74_frames=2, t75_frames=2, anneal_moves=1000000)
     else:
         cfg = dict(frames=12, rotate=30.0, fig_k=[4, 8, 12, 16, 20, 24], fig_size=800, t73_k=[4, 8, 12, 16, 20, 24],
-                   t73_frames=3, t74_frames=4, t75_frames=4)
+                   t73_frames=3, t74_frames=4, t75_frames=4, anneal_moves=5000000)
     if a.frames:
         cfg["frames"] = a.frames
     cfg["sim"] = a.sim
@@ -398,6 +431,8 @@ def main():
         table_7_5(cfg)
     if "supp" in tables:
         supplement(cfg)
+    if "oracle" in tables:
+        oracle(cfg)
     if a.save:
         with open(a.save, "w") as fh:
             json.dump({repr(k): v for k, v in _CACHE.items()}, fh)
