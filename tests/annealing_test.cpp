@@ -8,10 +8,10 @@
 
 #include "partitioner/annealing.h"
 #include "partitioner/generators.h"
-#include "partitioner/hypergraph_builder.h"
 #include "partitioner/kway_refiner.h"
 #include "partitioner/metrics.h"
 #include "partitioner/partitioner.h"
+#include "partitioner_test_util.h"
 
 using namespace hgp;
 
@@ -102,16 +102,7 @@ TEST_CASE("Annealing from a random start reaches the multilevel partition's km1,
 }
 
 TEST_CASE("Annealing handles zero-weight vertices, huge weights and costs, and all-zero weights") {
-  // A path of 1000 vertices, every third weightless, the others about 2^33, net costs 2^40.
-  HypergraphBuilder b(1000);
-  for (VertexId v = 0; v + 1 < 1000; ++v) {
-    const VertexId pins[] = {v, v + 1};
-    b.addNet(pins, Weight{1} << 40);
-  }
-  std::vector<Weight> weights(1000);
-  for (VertexId v = 0; v < 1000; ++v) weights[v] = v % 3 == 0 ? 0 : (Weight{1} << 33) + v;
-  b.setVertexWeights(weights);
-  const Hypergraph heavy = std::move(b).build();
+  const Hypergraph heavy = testing::heavyPath();
   const Hypergraph weightless(heavy.numVertices(), {heavy.netOffsets().begin(), heavy.netOffsets().end()},
                               {heavy.pinArray().begin(), heavy.pinArray().end()},
                               std::vector<Weight>(heavy.numVertices(), 0));

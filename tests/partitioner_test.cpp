@@ -27,6 +27,7 @@
 #include "partitioner/partitioned_hypergraph.h"
 #include "partitioner/partitioner.h"
 #include "partitioner/recursive_bisection.h"
+#include "partitioner_test_util.h"
 
 using namespace hgp;
 
@@ -164,15 +165,7 @@ TEST_CASE("A hypergraph whose vertices are all fixed keeps them all") {
 }
 
 TEST_CASE("Zero-weight vertices and huge weights summing over 2^31 are handled") {
-  HypergraphBuilder b(1000);
-  for (VertexId v = 0; v + 1 < 1000; ++v) {
-    const VertexId pins[] = {v, v + 1};
-    b.addNet(pins, Weight{1} << 40);
-  }
-  std::vector<Weight> weights(1000);
-  for (VertexId v = 0; v < 1000; ++v) weights[v] = v % 3 == 0 ? 0 : (Weight{1} << 33) + v;
-  b.setVertexWeights(weights);
-  const Hypergraph hg = std::move(b).build();
+  const Hypergraph hg = testing::heavyPath();
   CHECK(hg.totalVertexWeight() > (Weight{1} << 31));
   for (PartId k : {2, 7, 64}) {
     Options options;
