@@ -29,6 +29,25 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
+// Parsers for number(): std::stoi and kin as plain functions.
+int asInt(const std::string& v, size_t* end) { return std::stoi(v, end); }
+double asReal(const std::string& v, size_t* end) { return std::stod(v, end); }
+long long asLong(const std::string& v, size_t* end) { return std::stoll(v, end); }
+unsigned long long asUnsigned(const std::string& v, size_t* end) { return std::stoull(v, end); }
+
+// The value of `key` as a number through `parse` (std::stoi and kin), or a one-line error naming
+// the key when it is not one from its first character to its last.
+template <typename Parse>
+auto number(std::map<std::string, std::string>& a, const std::string& key, Parse parse) {
+  size_t end = 0;
+  try {
+    const auto value = parse(a[key], &end);
+    if (end == a[key].size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(key + "=" + a[key] + ": not a number in range");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,32 +74,32 @@ int main(int argc, char** argv) {
     else if (a["mesh"] == "bluntfin") mesh = pvr::readMesh({dir / "bluntfinxyz.bin", dir / "bluntfinq.bin", ""});
     else mesh = pvr::readMesh({a["mesh"], "", ""});
     remap::SimulationOptions o;
-    o.k = std::stoi(a["k"]);
-    o.frames = std::stoi(a["frames"]);
-    o.rotate_deg = std::stod(a["rotate"]);
-    o.view.azimuth = std::stod(a["az"]);
-    o.view.elevation = std::stod(a["el"]);
-    o.width = o.height = std::stoi(a["size"]);
+    o.k = number(a, "k", asInt);
+    o.frames = number(a, "frames", asInt);
+    o.rotate_deg = number(a, "rotate", asReal);
+    o.view.azimuth = number(a, "az", asReal);
+    o.view.elevation = number(a, "el", asReal);
+    o.width = o.height = number(a, "size", asInt);
     o.models.clear();
     for (const auto& m : split(a["models"])) o.models.push_back(remap::parseModel(m));
     o.schemes.clear();
     for (const auto& s : split(a["scheme"])) o.schemes.push_back(remap::parseWorkloadScheme(s));
-    o.target_cells = std::stoi(a["cells"]);
-    o.clusters.clusters_per_chunk = std::stoi(a["clusters"]);
+    o.target_cells = number(a, "cells", asInt);
+    o.clusters.clusters_per_chunk = number(a, "clusters", asInt);
     o.clusters.vertex = remap::parseVertexWeighting(a["vw"]);
     o.clusters.edge = remap::parseEdgeWeighting(a["ew"]);
     o.distribution = remap::parseDistribution(a["dist"]);
-    o.model.epsilon = std::stod(a["eps"]);
+    o.model.epsilon = number(a, "eps", asReal);
     o.true_load = a["truth"] != "0";
     o.model.preset = hgp::parsePreset(a["preset"]).value_or(hgp::Preset::Default);
-    o.model.seed = std::stoull(a["seed"]);
-    o.model.fm_passes = std::stoi(a["fm"]);
-    o.model.lp_passes = std::stoi(a["lp"]);
-    o.model.initial_tries = std::stoi(a["tries"]);
-    o.model.threads = std::stoi(a["threads"]);
-    o.model.start_initial_tries = std::stoi(a["stries"]);
-    o.model.kway_passes = std::stoi(a["kp"]);
-    o.model.bisection_fm_passes = std::stoi(a["bfm"]);
+    o.model.seed = number(a, "seed", asUnsigned);
+    o.model.fm_passes = number(a, "fm", asInt);
+    o.model.lp_passes = number(a, "lp", asInt);
+    o.model.initial_tries = number(a, "tries", asInt);
+    o.model.threads = number(a, "threads", asInt);
+    o.model.start_initial_tries = number(a, "stries", asInt);
+    o.model.kway_passes = number(a, "kp", asInt);
+    o.model.bisection_fm_passes = number(a, "bfm", asInt);
     o.warm_starts = a["warm"] != "0";
     o.model.own_partition = a["own"] != "0";
     o.model.jagged_start = a["jstart"] != "0";
@@ -88,8 +107,8 @@ int main(int argc, char** argv) {
     o.align_grid = a["align"] != "0";
     o.model.two_phase_start = a["hp2start"] != "0";
     o.model.holder_start = a["hstart"] != "0";
-    o.model.anneal_moves = std::stoll(a["anneal"]);
-    o.replica_frames = std::stoi(a["rframes"]);
+    o.model.anneal_moves = number(a, "anneal", asLong);
+    o.replica_frames = number(a, "rframes", asInt);
     o.refine_grid = a["refine"] != "0";
     const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
