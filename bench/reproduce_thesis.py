@@ -359,7 +359,7 @@ def oracle(cfg):
     remap_simulate anneal=N), and hp1 with the balance bound all but dropped (eps=1), against
     jagged; K = 24, aligned grid, replicas kept (pvr's default) and dropped (the thesis's model)."""
     k, moves = cfg["fig_k"][-1], cfg["anneal_moves"]
-    for mesh, tag, name in MESHES:
+    for mesh, _, name in MESHES:
         rows = []
         for keep in (1, 0):
             base = {"keep": keep, "align": 1}
@@ -373,7 +373,7 @@ def oracle(cfg):
                                          models=model, extra=dict(base, **extra))
                 tv = mb(recs, model)
                 jp = tv if jp is None else jp
-                rows.append(["kept" if keep else "dropped", label, f(tv), f(tv / jp, 3), f(li_pct(recs, model)),
+                rows.append(["kept" if keep else "dropped", label, f(tv), f(tv / jp, 3) if jp else "-", f(li_pct(recs, model)),
                              f(100 * avg(recs, model, field="li_est"))])
         table("Oracle - the lowest TVoC found for any partition, %s, K=%d, %dx%d, %d frames, aligned grid "
               "(not in the thesis)" % (name, k, cfg["fig_size"], cfg["fig_size"], cfg["frames"]),
@@ -432,7 +432,10 @@ def main():
     if "supp" in tables:
         supplement(cfg)
     if "oracle" in tables:
-        oracle(cfg)
+        if REPLAY is not None and not any("'anneal'" in key for key in REPLAY):
+            print("\nOracle - not in the --replay file (saved before the table existed)")
+        else:
+            oracle(cfg)
     if a.save:
         with open(a.save, "w") as fh:
             json.dump({repr(k): v for k, v in _CACHE.items()}, fh)

@@ -21,14 +21,17 @@ AnnealStats anneal(PartitionedHypergraph& phg, const PartCapacity& max_part_weig
   AnnealStats stats;
   stats.start_km1 = stats.best_km1 = phg.km1();
   std::vector<VertexId> free_vertices;
-  double cost_sum = 0.0, weight_sum = 0.0;
+  double cost_sum = 0.0, weight_sum = 0.0, free_weight = 0.0;
   for (VertexId v = 0; v < hg.numVertices(); ++v) {
     if (hg.isFixed(v)) continue;
     free_vertices.push_back(v);
+    free_weight += static_cast<double>(hg.vertexWeight(v));
     if (hg.degree(v) == 0) continue;
     for (NetId n : hg.nets(v)) cost_sum += static_cast<double>(hg.netCost(n));
     weight_sum += static_cast<double>(hg.vertexWeight(v));
   }
+  // When the vertices with nets weigh nothing, balance rests on the others: price it by theirs.
+  if (weight_sum == 0.0) weight_sum = free_weight;
   if (free_vertices.empty() || k < 2 || moves <= 0 || !(start_acceptance > 0.0 && start_acceptance < 1.0)) return stats;
 
   // Free vertices of every part, those without nets too, so that a swap can draw its partner.
@@ -106,8 +109,11 @@ AnnealStats anneal(PartitionedHypergraph& phg, const PartCapacity& max_part_weig
     if (phg.km1() > before) loss_sum += static_cast<double>(phg.km1() - before), ++losses;
     undo(m);
   }
-  if (losses == 0) return stats;
-  const double t_start = loss_sum / losses / std::log(1.0 / start_acceptance);
+  // No loss among the samples (few vertices with nets, say): the mean net cost stands in for one.
+  const double typical_loss = losses > 0 ? loss_sum / losses
+                                         : static_cast<double>(hg.totalNetCost()) / std::max<NetId>(1, hg.numNets());
+  if (typical_loss <= 0.0) return stats;
+  const double t_start = typical_loss / std::log(1.0 / start_acceptance);
   const double cooling = std::pow(1e-3, 1.0 / static_cast<double>(moves));
 
   Weight total_overflow = 0;

@@ -96,7 +96,7 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, 
   hgp::Weight best_km1 = own ? result.km1 : -1;
   bool best_feasible = own && result.feasible;
   // ---- polish the partitioner's result and every warm start under the one-phase objective ----
-  if (options.lp_passes > 0 || options.fm_passes > 0 || !own) {
+  if (options.lp_passes > 0 || options.fm_passes > 0 || options.anneal_moves > 0 || !own) {
     const hgp::Weight max_weight = hgp::maxPartWeight(hg.totalVertexWeight(), k, options.epsilon);
     std::vector<std::vector<hgp::PartId>> candidates;
     if (own) candidates.push_back(result.parts);

@@ -27,6 +27,7 @@
 //    i.e. jagged partitioning of the screen cells the hypergraph models see.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>

@@ -4,6 +4,7 @@
 // Hypergraphs that more than one partitioner test file needs.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "partitioner/hypergraph_builder.h"

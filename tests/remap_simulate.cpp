@@ -33,7 +33,10 @@ std::vector<std::string> split(const std::string& s) {
 int asInt(const std::string& v, size_t* end) { return std::stoi(v, end); }
 double asReal(const std::string& v, size_t* end) { return std::stod(v, end); }
 long long asLong(const std::string& v, size_t* end) { return std::stoll(v, end); }
-unsigned long long asUnsigned(const std::string& v, size_t* end) { return std::stoull(v, end); }
+unsigned long long asUnsigned(const std::string& v, size_t* end) {
+  if (v.find('-') != std::string::npos) throw std::out_of_range(v);  // std::stoull would wrap it
+  return std::stoull(v, end);
+}
 
 // The value of `key` as a number through `parse` (std::stoi and kin), or a one-line error naming
 // the key when it is not one from its first character to its last.
