@@ -470,7 +470,6 @@ TEST_CASE("Rendering a rectangle fills exactly its pixels and matches the full f
   CHECK_THROWS_AS(render(mesh, camera, tf, options, PixelSet::rectangle(0, 0, 33, 1)), std::invalid_argument);
 }
 
-
 TEST_CASE("A frame drawn in a recycled canvas equals one drawn in a fresh image") {
   const TetMesh mesh = makeDefaultScene({1.0, 4});
   const Camera camera = Camera::fitted(mesh.bounds(), 32, 32, {10, 30, 1});
@@ -489,6 +488,7 @@ TEST_CASE("A frame drawn in a recycled canvas equals one drawn in a fresh image"
   CHECK(sameBits(reused.image, fresh.image));
   CHECK(reused.image.data().capacity() == last_capacity);  // the storage was reused, not reallocated
 }
+
 TEST_CASE("Early ray termination stops rays once opaque enough") {
   const TetMesh mesh = makeDefaultScene({1.0, 4});
   const Camera camera = Camera::fitted(mesh.bounds(), 32, 32, {0, 90, 1});
