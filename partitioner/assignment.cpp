@@ -6,6 +6,8 @@
 // potentials u, v keep every reduced cost >= 0 and tight on the matching.
 #include "partitioner/assignment.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -20,23 +22,31 @@ std::vector<PartId> maxWeightAssignment(const std::vector<std::vector<Weight>>& 
                                   std::to_string(row.size()) + " entries for " + std::to_string(n) + " rows");
   if (n == 0) return {};
   constexpr Weight kInf = std::numeric_limits<Weight>::max() / 4;
-  auto cost = [&](int column, int row) { return -weights[row][column]; };
+  // The sweep reads, for one of its rows, the cost to every column: −W transposed into one
+  // contiguous block, so that its inner loop streams instead of jumping between n row vectors
+  // (at K = 2048 the strided reads were most of the time).
+  std::vector<Weight> cost(static_cast<size_t>(n) * n);
+  for (int row = 0; row < n; ++row)
+    for (int column = 0; column < n; ++column) cost[static_cast<size_t>(column) * n + row] = -weights[row][column];
   // 1-based with a virtual column 0, as in the classic formulation.
-  std::vector<Weight> u(n + 1, 0), v(n + 1, 0);
+  std::vector<Weight> u(n + 1, 0), v(n + 1, 0), min_to(n + 1);
   std::vector<int> row_of_col(n + 1, 0), way(n + 1, 0);
+  std::vector<char> used(n + 1);
   for (int row = 1; row <= n; ++row) {
     row_of_col[0] = row;
     int col0 = 0;
-    std::vector<Weight> min_to(n + 1, kInf);
-    std::vector<char> used(n + 1, 0);
+    std::fill(min_to.begin(), min_to.end(), kInf);
+    std::fill(used.begin(), used.end(), 0);
     do {
       used[col0] = 1;
       const int r = row_of_col[col0];
+      const Weight* cost_r = cost.data() + static_cast<size_t>(r - 1) * n - 1;  // cost_r[col], col in 1..n
+      const Weight u_r = u[r];
       Weight delta = kInf;
       int col1 = 0;
       for (int col = 1; col <= n; ++col) {
         if (used[col]) continue;
-        const Weight reduced = cost(r - 1, col - 1) - u[r] - v[col];
+        const Weight reduced = cost_r[col] - u_r - v[col];
         if (reduced < min_to[col]) {
           min_to[col] = reduced;
           way[col] = col0;

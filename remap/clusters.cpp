@@ -48,6 +48,10 @@ std::vector<idx_t> partitionChunk(const pvr::TetMesh& mesh, pvr::CellId begin, p
   idx_t nparts = std::min<idx_t>(options.clusters_per_chunk, n);
   std::vector<idx_t> part(n, 0);
   if (nparts <= 1) return part;
+  if (nparts == n) {  // a cluster per cell; METIS, asked for as many parts as vertices, fails noisily
+    for (idx_t l = 0; l < n; ++l) part[l] = l;
+    return part;
+  }
 
   // ---- dual graph of the chunk: faces shared by two cells of the chunk ----
   std::vector<idx_t> xadj(n + 1, 0), adjncy;

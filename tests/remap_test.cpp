@@ -113,6 +113,20 @@ TEST_CASE("Clusters cover every cell exactly once under all six weighting scheme
   }
 }
 
+TEST_CASE("A chunk with no more cells than the clusters asked for gets a cluster per cell") {
+  // K large against the mesh (4096 ranks on the Combustion chamber: 52 cells a chunk, 100
+  // clusters asked for): METIS is not asked for as many parts as vertices.
+  const pvr::TetMesh& mesh = scene();
+  const Rank k = static_cast<Rank>(mesh.numCells() / 5);
+  const Chunks chunks(mesh.numCells(), k);
+  ClusterOptions co;
+  co.clusters_per_chunk = 100;
+  const Clustering cl = buildClusters(mesh, chunks, co);
+  CHECK(checkClustering(mesh, chunks, cl) == "");
+  CHECK(cl.numClusters() == mesh.numCells());
+  for (ClusterId c = 0; c < cl.numClusters(); ++c) CHECK(cl.clusters[c].cells.size() == 1);
+}
+
 TEST_CASE("Disconnected clusters are split and their smaller components gathered into one cluster per chunk") {
   pvr::BoxMeshOptions bo;
   bo.nx = 8;
