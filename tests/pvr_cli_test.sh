@@ -285,5 +285,14 @@ usage_error "--regions without mpirun or --simulate" --regions "$work/x.png"
 usage_error "an unknown flag" --bogus
 usage_error "--simulate 0" --simulate 0
 
+# Memory exhausted (K far beyond the mesh, in 1.5 GB of address space): one line, exit 1, no crash.
+(ulimit -v 1500000; timeout 120 "$pvr" --simulate 20000 --frames 1 --no-true-load) >/dev/null 2>"$work/oom.err"
+rc=$?
+if [ "$rc" -eq 1 ] && [ "$(wc -l <"$work/oom.err")" -eq 1 ] && grep -q "^pvr: out of memory" "$work/oom.err"; then
+  ok "running out of memory ends with one line and exit 1"
+else
+  bad "running out of memory ends with one line and exit 1 (exit $rc: $(head -c 200 "$work/oom.err"))"
+fi
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
