@@ -164,15 +164,21 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
         const remap::ScreenAssignment none;
         const remap::ScreenAssignment two = options.two_phase_start ? remap::runTwoPhaseStart(rh, _holders, _size, options) : none;
         const remap::ScreenAssignment jag =
-            options.jagged_start ? remap::runJagged(workload, _clustering, _holders, _size, 1, &rh.grid, cuts) : none;
+            options.jagged_start ? remap::runJagged(workload, _clustering, _holders, _size, 1, &rh.grid, cuts,
+                                                      options.jagged_stripes)
+                                 : none;
         a = remap::runHp1Warm(rh, workload, _holders, _size, options, two, jag);
       } else {
         a = remap::runHp1(rh, _holders, _size, options);
       }
       break;
     case remap::Model::kHp2: a = remap::runHp2(rh, _holders, _size, options); break;
-    case remap::Model::kJagged: a = remap::runJagged(workload, _clustering, _holders, _size, 1, nullptr, cuts); break;
-    case remap::Model::kJaggedGrid: a = remap::runJagged(workload, _clustering, _holders, _size, rh.grid.g); break;
+    case remap::Model::kJagged:
+      a = remap::runJagged(workload, _clustering, _holders, _size, 1, nullptr, cuts, options.jagged_stripes);
+      break;
+    case remap::Model::kJaggedGrid:
+      a = remap::runJagged(workload, _clustering, _holders, _size, rh.grid.g, nullptr, nullptr, options.jagged_stripes);
+      break;
   }
   _used_speeds.clear();
   if (_options.adapt_speed && hypergraph_model && _speeds.size() == static_cast<size_t>(_size)) {
@@ -427,7 +433,8 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     // The grid's jagged cuts serve hp1's jagged start and jagged itself: computed once.
     remap::JaggedCuts cuts;
     const remap::ScreenGrid grid =
-        remap::remapGrid(workload, _size, _options.target_cells, _options.refine_grid, _options.align_grid, &cuts);
+        remap::remapGrid(workload, _size, _options.target_cells, _options.refine_grid, _options.align_grid, &cuts,
+                         _options.partition.jagged_stripes);
     const remap::RemapHypergraph rh = remap::buildRemapHypergraph(workload, grid, _clustering);
     t_hf = secondsSince(start);
     // The last partition's pixel map goes before the new one is made, whose storage can then take

@@ -287,10 +287,12 @@ std::vector<int> cutByLoad(std::span<const double> load, int parts) {
   return cuts;
 }
 
-JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity) {
+JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity, Rank stripes) {
   if (granularity < 1) throw std::invalid_argument("jaggedCuts: granularity must be >= 1");
+  if (stripes < 0 || (stripes > 0 && k % stripes != 0))
+    throw std::invalid_argument("jaggedCuts: " + std::to_string(stripes) + " stripes do not divide K = " + std::to_string(k));
   const int width = workload.width, height = workload.height;
-  const Rank p = jaggedStripes(k), q = k / p;
+  const Rank p = stripes > 0 ? stripes : jaggedStripes(k), q = k / p;
   // ---- p stripes of rows, then q pieces of columns per stripe ----
   // Loads of bands of `granularity` rows (columns); cuts are made in bands, then scaled to pixels.
   const int bands_y = (height + granularity - 1) / granularity, bands_x = (width + granularity - 1) / granularity;
@@ -323,10 +325,11 @@ JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity) {
   return cuts;
 }
 
-ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align, JaggedCuts* cuts_out) {
+ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align, JaggedCuts* cuts_out,
+                     Rank stripes) {
   if (cuts_out) *cuts_out = {};
   if (!align || k < 2) return adaptiveGrid(workload.width, workload.height, workload.pixel_load, target_cells, refine);
-  JaggedCuts cuts = jaggedCuts(workload, k);
+  JaggedCuts cuts = jaggedCuts(workload, k, 1, stripes);
   std::vector<int> xs;
   for (const std::vector<int>& stripe : cuts.cols) xs.insert(xs.end(), stripe.begin(), stripe.end());
   ScreenGrid grid = adaptiveGrid(workload.width, workload.height, workload.pixel_load, target_cells, refine, xs, cuts.rows);
@@ -335,16 +338,19 @@ ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool re
 }
 
 ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
-                           Rank k, int granularity, const ScreenGrid* cells_of, const JaggedCuts* given_cuts) {
+                           Rank k, int granularity, const ScreenGrid* cells_of, const JaggedCuts* given_cuts,
+                           Rank stripes) {
   if (granularity < 1) throw std::invalid_argument("runJagged: granularity must be >= 1");
   ScreenAssignment a;
   a.model = granularity == 1 ? Model::kJagged : Model::kJaggedGrid;
   a.k = k;
   const int width = workload.width, height = workload.height;
   const auto start = std::chrono::steady_clock::now();
-  const Rank p = jaggedStripes(k), q = k / p;
-  const JaggedCuts computed = given_cuts ? JaggedCuts{} : jaggedCuts(workload, k, granularity);
+  const JaggedCuts computed = given_cuts ? JaggedCuts{} : jaggedCuts(workload, k, granularity, stripes);
   const JaggedCuts& cuts = given_cuts ? *given_cuts : computed;
+  const Rank p = static_cast<Rank>(cuts.rows.size()) - 1, q = static_cast<Rank>(cuts.cols.front().size()) - 1;
+  if (p < 1 || q < 1 || p * q != k || static_cast<Rank>(cuts.cols.size()) != p)
+    throw std::invalid_argument("runJagged: the cuts do not make " + std::to_string(k) + " parts");
   // ---- matching on the parts each cluster covers ----
   // The parts tile the image in rectangles, so a footprint span meets the parts of its row's
   // stripe whose columns it overlaps: found from the cuts, span by span, not pixel by pixel.

@@ -85,6 +85,10 @@ struct ModelOptions {
   // Threads of the partitioner's recursive bisection (hgp::Options::threads; the same partition
   // for any number). pvr --simulate uses the machine's cores, each MPI rank one.
   int threads = 1;
+  // p of jagged's p × q decomposition, for jagged, hp1's jagged start and the aligned grid (0: the
+  // largest divisor of K not above √K, the thesis's). K makes K horizontal bands, which a view
+  // turning about its up axis moves only little (`remap_simulate jp=24`; see the README).
+  Rank jagged_stripes = 0;
 };
 
 struct ScreenAssignment {
@@ -108,7 +112,9 @@ struct JaggedCuts {
   std::vector<int> rows;
   std::vector<std::vector<int>> cols;
 };
-JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity = 1);
+// stripes: p, a divisor of k (0: jaggedStripes(k)); k stripes and no column cuts make the
+// screen k horizontal bands.
+JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity = 1, Rank stripes = 0);
 // granularity: cuts on multiples of this many pixels (1 = jagged, grid.g = jagged-grid).
 // With `cells_of`, the assignment comes as that grid's screen cells (cell_rank, exactly what
 // snapToGrid makes of the pixel map) and no pixel map is built: hp1's jagged start. `cuts`, when
@@ -116,7 +122,7 @@ JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity = 1);
 // are not computed again, and t_hp does not count them.
 ScreenAssignment runJagged(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders,
                            Rank k, int granularity = 1, const ScreenGrid* cells_of = nullptr,
-                           const JaggedCuts* cuts = nullptr);
+                           const JaggedCuts* cuts = nullptr, Rank stripes = 0);
 
 // hp1 as --simulate and the MPI pipeline run it: warm-started from the two-phase solution and the
 // jagged one snapped to the grid (computed by the caller with the same options and holders, as a
@@ -151,7 +157,7 @@ std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel
 // and polishing it under the one-phase objective can only lower the migration volume.
 // `cuts`, if given, receives the jagged cuts the grid is aligned to (empty without alignment).
 ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align,
-                     JaggedCuts* cuts = nullptr);
+                     JaggedCuts* cuts = nullptr, Rank stripes = 0);
 
 // p of the p × q jagged decomposition.
 Rank jaggedStripes(Rank k);

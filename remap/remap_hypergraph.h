@@ -40,7 +40,10 @@ struct RemapHypergraph {
   }
 };
 
-RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid& grid, const Clustering& clustering);
+// With `next` (the next frame's work load, same image size), a net's pins are the cells under the
+// cluster's footprint in this frame or the next: the look-ahead model (see models.h).
+RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid& grid, const Clustering& clustering,
+                                     std::span<const Workload> next = {});
 
 // Two-phase hypergraph: the screen vertices only.
 hgp::Hypergraph toHypergraph(const RemapHypergraph& rh);

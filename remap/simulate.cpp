@@ -10,6 +10,7 @@
 #include <deque>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "remap/chunks.h"
@@ -90,8 +91,26 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       const double t_wlc = secondsSince(start);
       // ---- screen grid and remapping hypergraph ----
       start = std::chrono::steady_clock::now();
-      const ScreenGrid grid = remapGrid(workload, k, options.target_cells, options.refine_grid, options.align_grid);
+      const ScreenGrid grid = remapGrid(workload, k, options.target_cells, options.refine_grid, options.align_grid,
+                                        nullptr, options.model.jagged_stripes);
       const RemapHypergraph rh = buildRemapHypergraph(workload, grid, setup.clustering);
+      // With look-ahead, hp1's nets also cover the cells under the clusters' footprints in the
+      // next views (their work loads are not charged to t_wlc).
+      std::optional<RemapHypergraph> rh_ahead;
+      if (options.look_ahead > 0) {
+        std::vector<Workload> later;
+        for (int g = f + 1; g < std::min(options.frames, f + 1 + options.look_ahead); ++g) {
+          pvr::ViewAngles later_view = options.view;
+          later_view.azimuth += g * options.rotate_deg;
+          const pvr::Camera later_camera = pvr::Camera::fitted(options.camera_bounds.value_or(mesh.bounds()),
+                                                               options.width, options.height, later_view);
+          // (The exact scheme's footprints are the inside-outside ones: no later truth render.)
+          later.push_back(computeWorkload(mesh, setup.clustering, later_camera,
+                                          scheme == WorkloadScheme::kExact ? WorkloadScheme::kInsideOutside : scheme));
+        }
+        rh_ahead.emplace(buildRemapHypergraph(workload, grid, setup.clustering, later));
+      }
+      const RemapHypergraph& rh1 = rh_ahead ? *rh_ahead : rh;
       const double t_hf = secondsSince(start);
 
       // ---- the models: hp2 and jagged first, since with warm starts they seed hp1 ----
@@ -109,8 +128,12 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         switch (m) {
           case Model::kHp2: a = runHp2(rh, h, k, options.model); break;
           // Jagged cuts again what remapGrid cut the grid by: its t_hp is then its own whole cost.
-          case Model::kJagged: a = runJagged(workload, setup.clustering, h, k); break;
-          case Model::kJaggedGrid: a = runJagged(workload, setup.clustering, h, k, grid.g); break;
+          case Model::kJagged:
+            a = runJagged(workload, setup.clustering, h, k, 1, nullptr, nullptr, options.model.jagged_stripes);
+            break;
+          case Model::kJaggedGrid:
+            a = runJagged(workload, setup.clustering, h, k, grid.g, nullptr, nullptr, options.model.jagged_stripes);
+            break;
           case Model::kHp1: break;
         }
         return done.emplace(std::make_pair(m, &h), std::move(a)).first->second;
@@ -119,13 +142,13 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         const ClusterRanks& h = holdersOf(Model::kHp1);
         const ScreenAssignment none;
         const ScreenAssignment two = options.warm_starts && options.model.two_phase_start
-                                         ? runTwoPhaseStart(rh, h, k, options.model)
+                                         ? runTwoPhaseStart(rh1, h, k, options.model)
                                          : none;
         done.emplace(std::make_pair(Model::kHp1, &h),
                      options.warm_starts
-                         ? runHp1Warm(rh, workload, h, k, options.model, two,
+                         ? runHp1Warm(rh1, workload, h, k, options.model, two,
                                       options.model.jagged_start ? get(Model::kJagged, h) : none)
-                         : runHp1(rh, h, k, options.model));
+                         : runHp1(rh1, h, k, options.model));
       }
       for (size_t m = 0; m < options.models.size(); ++m) {
         const Model model = options.models[m];

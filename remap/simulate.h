@@ -52,6 +52,11 @@ struct SimulationOptions {
   // With keep_replicas: a rank keeps what the last replica_frames frames sent it (1: the last
   // frame's only).
   int replica_frames = 1;
+  // hp1 looks ahead this many views of the sequence: a net's pins are the cells of this frame's
+  // grid under the cluster's footprint in this view or any of the next look_ahead ones, so that
+  // km1 counts the copies the regions would need if they stayed put (it is then not the TVoC).
+  // An experiment (`remap_simulate ahead=H`); 0: the thesis's model.
+  int look_ahead = 0;
 };
 
 struct SimulationRecord {

@@ -437,6 +437,92 @@ TEST_CASE("Jagged partitioning gives K regions with balanced load") {
   CHECK(cutByLoad(load, 2) == std::vector<int>{0, 4, 5});
 }
 
+TEST_CASE("Jagged with K stripes cuts the screen into K horizontal bands of balanced load") {
+  const Rank k = 6;
+  const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 240, 10);
+  const JaggedCuts bands = jaggedCuts(f.workload, k, 1, k);
+  REQUIRE(bands.rows.size() == static_cast<size_t>(k) + 1);
+  for (const std::vector<int>& cols : bands.cols) CHECK(cols == std::vector<int>{0, f.workload.width});
+  const ScreenAssignment a = runJagged(f.workload, f.clustering, holdersFromOwners(f.owner), k, 1, nullptr, nullptr, k);
+  // Every pixel row belongs to one rank, and the K bands are K different ranks.
+  std::set<Rank> ranks;
+  for (int y = 0; y < f.workload.height; ++y) {
+    const Rank* row = a.pixel_rank.data() + static_cast<size_t>(y) * f.workload.width;
+    CHECK(std::all_of(row, row + f.workload.width, [&](Rank r) { return r == row[0]; }));
+    ranks.insert(row[0]);
+  }
+  CHECK(ranks.size() == static_cast<size_t>(k));
+  CHECK(loadImbalance(rankLoads(f.workload.pixel_load, a.pixel_rank, k)) < 0.25);
+  // Given as cuts, the same bands; the aligned grid has their rows among its lines.
+  CHECK(runJagged(f.workload, f.clustering, holdersFromOwners(f.owner), k, 1, nullptr, &bands).pixel_rank == a.pixel_rank);
+  JaggedCuts grid_cuts;
+  const ScreenGrid grid = remapGrid(f.workload, k, 120, true, true, &grid_cuts, k);
+  CHECK(grid_cuts.rows == bands.rows);
+  for (int y : bands.rows)
+    if (y > 0 && y < grid.height) CHECK(grid.row_of_y[y] != grid.row_of_y[y - 1]);
+  CHECK_THROWS_AS(jaggedCuts(f.workload, k, 1, 4), std::invalid_argument);  // 4 does not divide 6
+  CHECK_THROWS_AS(jaggedCuts(f.workload, k, 1, -1), std::invalid_argument);
+}
+
+TEST_CASE("A look-ahead net covers the cells under its cluster in this view and the later ones") {
+  const Rank k = 4;
+  const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 160, 10);
+  const pvr::Camera later_camera = pvr::Camera::fitted(scene().bounds(), 160, 160, {60, 20, 1});
+  const Workload later = computeWorkload(scene(), f.clustering, later_camera, WorkloadScheme::kInsideOutside);
+  const std::vector<Workload> laters{later};
+  const RemapHypergraph ahead = buildRemapHypergraph(f.workload, f.grid, f.clustering, laters);
+  CHECK(ahead.vertex_weights == f.rh.vertex_weights);  // vertices and weights: this frame's alone
+  // Expected pins per cluster: loaded cells of this grid under either footprint.
+  auto cellsUnder = [&](std::span<const pvr::PixelSpan> footprint, std::set<hgp::VertexId>& out) {
+    for (const pvr::PixelSpan& s : footprint)
+      for (int x = s.x0; x < s.x1; ++x) {
+        const hgp::VertexId v = f.rh.cell_vertex[f.grid.row_of_y[s.y] * f.grid.cols + f.grid.col_of_x[x]];
+        if (v != hgp::kInvalidVertex) out.insert(v);
+      }
+  };
+  std::map<ClusterId, std::set<hgp::VertexId>> expected;
+  for (ClusterId c = 0; c < f.clustering.numClusters(); ++c) {
+    std::set<hgp::VertexId> pins;
+    cellsUnder(f.workload.footprint(c), pins);
+    cellsUnder(later.footprint(c), pins);
+    if (!pins.empty()) expected[c] = pins;
+  }
+  REQUIRE(static_cast<size_t>(ahead.numNets()) == expected.size());
+  bool grew = false;
+  for (hgp::NetId n = 0; n < ahead.numNets(); ++n) {
+    const auto pins = ahead.netPins(n);
+    CHECK(std::set<hgp::VertexId>(pins.begin(), pins.end()) == expected[ahead.net_cluster[n]]);
+    CHECK(std::is_sorted(pins.begin(), pins.end()));
+  }
+  for (hgp::NetId n = 0; n < f.rh.numNets(); ++n) grew |= expected[f.rh.net_cluster[n]].size() > f.rh.netPins(n).size();
+  CHECK(grew);  // the later view is 30 degrees away: some footprint must reach new cells
+  Workload other = later;
+  other.width = 80;
+  CHECK_THROWS_AS(buildRemapHypergraph(f.workload, f.grid, f.clustering, std::vector<Workload>{other}), std::invalid_argument);
+}
+
+TEST_CASE("With look-ahead hp1's km1 also counts the later views' copies: at least the TVoC, equal to it at the end") {
+  SimulationOptions o;
+  o.k = 4;
+  o.frames = 3;
+  o.width = o.height = 120;
+  o.target_cells = 150;
+  o.clusters.clusters_per_chunk = 20;
+  o.true_load = false;
+  o.look_ahead = 2;
+  o.models = {Model::kHp1};
+  const auto records = simulate(scene(), o);
+  REQUIRE(records.size() == 3);
+  bool above = false;
+  for (const auto& r : records) {
+    CAPTURE(r.frame);
+    CHECK(r.km1 >= r.tvoc_bytes);
+    above |= r.km1 > r.tvoc_bytes;
+  }
+  CHECK(above);
+  CHECK(records.back().km1 == records.back().tvoc_bytes);  // the last view has nothing after it
+}
+
 TEST_CASE("The simulation runs on the default scene with every model and the exact scheme") {
   SimulationOptions o;
   o.k = 4;
