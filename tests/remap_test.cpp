@@ -68,6 +68,20 @@ Frame makeFrame(const pvr::TetMesh& mesh, Rank k, WorkloadScheme scheme, int siz
   return f;
 }
 
+// K = 4 on the default scene at 120 × 120, 150 screen cells, 20 clusters a chunk, turning 30° a
+// frame, no truth render: a few frames in a fraction of a second.
+SimulationOptions smallSimulation(int frames) {
+  SimulationOptions o;
+  o.k = 4;
+  o.frames = frames;
+  o.rotate_deg = 30.0;
+  o.width = o.height = 120;
+  o.target_cells = 150;
+  o.clusters.clusters_per_chunk = 20;
+  o.true_load = false;
+  return o;
+}
+
 pvr::Vec3 centroid(const pvr::TetMesh& mesh, pvr::CellId c) {
   pvr::Vec3 s;
   for (pvr::NodeId v : mesh.cellNodes(c)) s = s + mesh.position(v);
@@ -286,14 +300,7 @@ TEST_CASE("With the last frame's replicas kept, the one-phase km1 less the holde
 }
 
 TEST_CASE("A simulation that keeps replicas sends each frame only what a rank did not need the frame before") {
-  SimulationOptions o;
-  o.k = 4;
-  o.frames = 4;
-  o.rotate_deg = 30.0;
-  o.width = o.height = 120;
-  o.target_cells = 150;
-  o.clusters.clusters_per_chunk = 20;
-  o.true_load = false;
+  SimulationOptions o = smallSimulation(4);
   o.keep_regions = true;
   o.models = {Model::kHp1, Model::kJagged};
   const pvr::TetMesh& mesh = scene();
@@ -502,13 +509,7 @@ TEST_CASE("A look-ahead net covers the cells under its cluster in this view and 
 }
 
 TEST_CASE("With look-ahead hp1's km1 also counts the later views' copies: at least the TVoC, equal to it at the end") {
-  SimulationOptions o;
-  o.k = 4;
-  o.frames = 3;
-  o.width = o.height = 120;
-  o.target_cells = 150;
-  o.clusters.clusters_per_chunk = 20;
-  o.true_load = false;
+  SimulationOptions o = smallSimulation(3);
   o.look_ahead = 2;
   o.models = {Model::kHp1};
   const auto records = simulate(scene(), o);
