@@ -69,7 +69,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
         OwnChunks chunks, const std::string& mesh_name, const pvr::TransferFunction& tf,
         const std::function<pvr::TetMesh()>& whole_mesh) {
   // Each rank usually has one core of its own: one partitioner thread unless --threads says more.
-  const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "hp1", 1);
+  const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "hp1", 1, session.size());
   if (flags.models.size() != 1 || flags.schemes.size() != 1)
     throw cli::UsageError("--model and --scheme: under mpirun give one of each");
   par::PipelineOptions o;

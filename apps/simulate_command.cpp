@@ -63,6 +63,13 @@ void addFlags(cli::Parser& parser) {
   parser.addSwitch("", "uniform-grid",
                    "screen cells of g x g pixels only (the thesis's grid; default: jagged's cut lines are added, so "
                    "that hp1 can start from jagged itself) (--simulate, mpirun)");
+  parser.addValue("", "jagged-stripes", "P",
+                  "p of jagged's p x q regions, for jagged, hp1's jagged start and the aligned grid; K makes K "
+                  "horizontal bands, which a turntable (--rotate) barely moves (default 0: the largest divisor of K "
+                  "not above sqrt K) (--simulate, mpirun)", "0");
+  parser.addSwitch("", "no-two-phase-start",
+                   "hp1 starts from jagged alone, not also from the two-phase solution (with --jagged-stripes K: "
+                   "keeps the bands) (--simulate, mpirun)");
   parser.addSwitch("", "no-true-load", "skip the per-frame render that measures li_true (--simulate)");
   parser.addValue("", "threads", "N",
                   "threads of the partitioner's recursive bisection and of --simulate's per-frame render (the "
@@ -73,7 +80,7 @@ void addFlags(cli::Parser& parser) {
 
 bool requested(const cli::Args& args) { return args.has("simulate"); }
 
-RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, int default_threads) {
+RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, int default_threads, remap::Rank k) {
   RemapFlags f;
   for (const auto& m : splitList(args.string("model", default_models)))
     f.models.push_back(parseFlag("model", m, remap::parseModel));
@@ -100,6 +107,12 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, 
   const std::int64_t threads = args.integer("threads", default_threads);
   if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
   f.model.threads = static_cast<int>(threads);
+  const std::int64_t stripes = args.integer("jagged-stripes", 0);
+  if (stripes < 0 || (stripes > 0 && k % stripes != 0))
+    throw cli::UsageError("--jagged-stripes: P must be 0 or divide K = " + std::to_string(k) + ", got " +
+                          std::to_string(stripes));
+  f.model.jagged_stripes = static_cast<remap::Rank>(stripes);
+  f.model.two_phase_start = !args.has("no-two-phase-start");
   return f;
 }
 
@@ -116,7 +129,7 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   o.width = width;
   o.height = height;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const RemapFlags flags = remapFlags(args, "hp1,hp2,jagged", cores);
+  const RemapFlags flags = remapFlags(args, "hp1,hp2,jagged", cores, o.k);
   o.models = flags.models;
   o.schemes = flags.schemes;
   o.target_cells = flags.target_cells;

@@ -22,7 +22,7 @@ namespace simulate_command {
 void addFlags(cli::Parser& parser);
 
 // The remap knobs --simulate and the MPI pipeline share: --model, --scheme, --cells, --clusters,
-// --distribution, --eps. Throws cli::UsageError naming the flag.
+// --distribution, --eps, --jagged-stripes, --no-two-phase-start. Throws cli::UsageError naming the flag.
 struct RemapFlags {
   std::vector<remap::Model> models;
   std::vector<remap::WorkloadScheme> schemes;
@@ -34,8 +34,9 @@ struct RemapFlags {
   int replica_frames = 1;     // --replica-frames
   bool align_grid = true;     // --uniform-grid turns it off
 };
-// default_threads: of the partitioner (--threads), when the flag is absent.
-RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, int default_threads);
+// default_threads: of the partitioner (--threads), when the flag is absent; k: the number of
+// processors, which --jagged-stripes must divide.
+RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, int default_threads, remap::Rank k);
 bool requested(const cli::Args& args);
 // `view` is frame 0 (azimuth, elevation, zoom); frame f looks from azimuth AZ + f·DEG.
 // regions: a PNG name pattern with one integer field for the frame (or empty); each frame and

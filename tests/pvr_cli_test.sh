@@ -274,6 +274,27 @@ PY
   then ok "--simulate: --drop-replicas and --uniform-grid change what they should"; else bad "--simulate: --drop-replicas / --uniform-grid"; fi
 fi
 
+# --jagged-stripes K makes jagged's regions K horizontal bands (remap_tests checks their shape);
+# here: the flags reach the models, and hp1's km1 stays its TVoC.
+"$pvr" --simulate 4 --frames 2 --size 120x120 --model hp1,jagged --no-true-load --json >"$work/sim_p0" 2>/dev/null
+"$pvr" --simulate 4 --frames 2 --size 120x120 --model hp1,jagged --no-true-load --json --jagged-stripes 4 \
+  --no-two-phase-start >"$work/sim_p4" 2>/dev/null
+if command -v python3 >/dev/null; then
+  if python3 - "$work/sim_p0" "$work/sim_p4" <<'PY'
+import json, sys
+p0, p4 = ([json.loads(line) for line in open(f)] for f in sys.argv[1:3])
+assert len(p0) == len(p4) == 4
+jag0 = [r["tvoc_bytes"] for r in p0 if r["model"] == "jagged"]
+jag4 = [r["tvoc_bytes"] for r in p4 if r["model"] == "jagged"]
+assert jag0 != jag4, "--jagged-stripes did not change jagged"
+hp = [r for r in p4 if r["model"] == "hp1"]
+assert all(r["km1"] == r["tvoc_bytes"] for r in hp)
+PY
+  then ok "--simulate: --jagged-stripes and --no-two-phase-start reach the models"; else bad "--simulate: --jagged-stripes / --no-two-phase-start"; fi
+fi
+usage_error "--jagged-stripes that does not divide K" --simulate 4 --jagged-stripes 3 --size 50x50
+usage_error "--jagged-stripes below 0" --simulate 4 --jagged-stripes -1 --size 50x50
+
 "$pvr" --simulate 5 --frames 2 --size 120x100 --model hp1,jagged --no-true-load --regions "$work/sim_%d.png" >/dev/null 2>&1
 if [ -s "$work/sim_0_hp1_inside-outside.png" ] && [ -s "$work/sim_1_jagged_inside-outside.png" ]; then
   ok "--simulate --regions writes a region map per frame and model"
