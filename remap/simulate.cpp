@@ -73,11 +73,26 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
     return it == holders_now.end() ? owners : it->second;
   };
 
+  // Frame g's camera: its own fit, or with fixed_zoom the sequence's widest window.
+  const pvr::Bounds fit_bounds = options.camera_bounds.value_or(mesh.bounds());
+  auto fittedAt = [&](int g) {
+    pvr::ViewAngles v = options.view;
+    v.azimuth += g * options.rotate_deg;
+    return pvr::Camera::fitted(fit_bounds, options.width, options.height, v);
+  };
+  double window_u = 0.0, window_v = 0.0;
+  if (options.fixed_zoom)
+    for (int g = 0; g < options.frames; ++g) {
+      const pvr::Camera c = fittedAt(g);
+      window_u = std::max(window_u, c.halfWidth());
+      window_v = std::max(window_v, c.halfHeight());
+    }
+  auto cameraAt = [&](int g) { return options.fixed_zoom ? fittedAt(g).withWindow(window_u, window_v) : fittedAt(g); };
+
   for (int f = 0; f < options.frames; ++f) {
     pvr::ViewAngles view = options.view;
     view.azimuth += f * options.rotate_deg;
-    const pvr::Camera camera =
-        pvr::Camera::fitted(options.camera_bounds.value_or(mesh.bounds()), options.width, options.height, view);
+    const pvr::Camera camera = cameraAt(f);
     std::vector<std::uint32_t> intersections;
     if (need_render) {
       intersections =
@@ -100,10 +115,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       if (options.look_ahead > 0) {
         std::vector<Workload> later;
         for (int g = f + 1; g < std::min(options.frames, f + 1 + options.look_ahead); ++g) {
-          pvr::ViewAngles later_view = options.view;
-          later_view.azimuth += g * options.rotate_deg;
-          const pvr::Camera later_camera = pvr::Camera::fitted(options.camera_bounds.value_or(mesh.bounds()),
-                                                               options.width, options.height, later_view);
+          const pvr::Camera later_camera = cameraAt(g);
           // (The exact scheme's footprints are the inside-outside ones: no later truth render.)
           later.push_back(computeWorkload(mesh, setup.clustering, later_camera,
                                           scheme == WorkloadScheme::kExact ? WorkloadScheme::kInsideOutside : scheme));

@@ -57,6 +57,10 @@ struct SimulationOptions {
   // km1 counts the copies the regions would need if they stayed put (it is then not the TVoC).
   // An experiment (`remap_simulate ahead=H`); 0: the thesis's model.
   int look_ahead = 0;
+  // Every frame's camera gets the widest window of the sequence's fitted ones (Camera::withWindow)
+  // instead of its own fit, which zooms as the bounding box turns. An experiment
+  // (`remap_simulate fixzoom=1`); images and work loads change with it.
+  bool fixed_zoom = false;
 };
 
 struct SimulationRecord {

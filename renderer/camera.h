@@ -61,6 +61,11 @@ class Camera {
          double half_height, int width, int height, double near, double eye_distance = 0.0);
 
   static Camera fitted(const Bounds& bounds, int width, int height, const ViewAngles& view = {});
+  // The same camera with another window (half extents in world units), e.g. the widest of a view
+  // sequence, so that the mesh keeps its size on screen from view to view.
+  Camera withWindow(double half_width, double half_height) const {
+    return Camera(_vrp, _dir, _up, half_width, half_height, _width, _height, _near, _eye_distance);
+  }
 
   int width() const { return _width; }
   int height() const { return _height; }

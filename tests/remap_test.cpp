@@ -524,6 +524,36 @@ TEST_CASE("With look-ahead hp1's km1 also counts the later views' copies: at lea
   CHECK(records.back().km1 == records.back().tvoc_bytes);  // the last view has nothing after it
 }
 
+TEST_CASE("A fixed zoom gives every frame the sequence's widest window") {
+  // All views alike: the widest window is each one's own, so nothing changes.
+  SimulationOptions same = smallSimulation(2);
+  same.rotate_deg = 0.0;
+  same.models = {Model::kHp1, Model::kJagged};
+  SimulationOptions same_fixed = same;
+  same_fixed.fixed_zoom = true;
+  const auto a = simulate(scene(), same), b = simulate(scene(), same_fixed);
+  REQUIRE(a.size() == b.size());
+  for (size_t i = 0; i < a.size(); ++i) CHECK(a[i].tvoc_bytes == b[i].tvoc_bytes);
+  // Turning views of a long box (3 x 1 x 0.5): the fit zooms out as its long side turns across.
+  pvr::BoxMeshOptions long_box;
+  long_box.nx = 6;
+  long_box.ny = 3;
+  long_box.nz = 2;
+  long_box.hi = {3.0, 1.0, 0.5};
+  long_box.scalar = [](const pvr::Vec3& p) { return p.x; };
+  const pvr::TetMesh box = pvr::makeBoxMesh(long_box);
+  SimulationOptions turn = smallSimulation(4);
+  turn.clusters.clusters_per_chunk = 5;
+  turn.models = {Model::kJagged};
+  SimulationOptions turn_fixed = turn;
+  turn_fixed.fixed_zoom = true;
+  const auto c = simulate(box, turn), d = simulate(box, turn_fixed);
+  REQUIRE(c.size() == d.size());
+  bool differs = false;
+  for (size_t i = 0; i < c.size(); ++i) differs |= c[i].tvoc_bytes != d[i].tvoc_bytes || c[i].li_est != d[i].li_est;
+  CHECK(differs);
+}
+
 TEST_CASE("The simulation runs on the default scene with every model and the exact scheme") {
   SimulationOptions o;
   o.k = 4;

@@ -118,6 +118,27 @@ TEST_CASE("A fitted camera looks down -z at 0,0 and down -x at azimuth 90") {
   CHECK(over.direction().y == doctest::Approx(-1.0));
 }
 
+TEST_CASE("A camera with another window keeps its rays' direction and start and scales the screen") {
+  Bounds box;
+  box.extend({-1, -2, -3});
+  box.extend({1, 2, 3});
+  for (const double fov : {0.0, 40.0}) {
+    CAPTURE(fov);
+    const Camera c = Camera::fitted(box, 80, 60, {30, 10, 1, fov});
+    const Camera wide = c.withWindow(2.0 * c.halfWidth(), 2.0 * c.halfHeight());
+    CHECK(wide.halfWidth() == doctest::Approx(2.0 * c.halfWidth()));
+    CHECK(wide.direction().x == doctest::Approx(c.direction().x));
+    CHECK(wide.up().y == doctest::Approx(c.up().y));
+    CHECK(wide.eyeDistance() == c.eyeDistance());
+    CHECK(wide.pixelCenter(7, 11).u == doctest::Approx(2.0 * c.pixelCenter(7, 11).u));
+    CHECK(wide.pixelCenter(7, 11).v == doctest::Approx(2.0 * c.pixelCenter(7, 11).v));
+    // A point's screen coordinates (world units) and depth stay; only the pixels they fall in change.
+    CHECK(wide.project({0.3, 0.2, 0.1}).u == doctest::Approx(c.project({0.3, 0.2, 0.1}).u));
+    CHECK(wide.depth({0.3, 0.2, 0.1}) == doctest::Approx(c.depth({0.3, 0.2, 0.1})));
+    CHECK_THROWS_AS(c.withWindow(0.0, 1.0), std::invalid_argument);
+  }
+}
+
 TEST_CASE("The default transfer function is the REFERENCE.md ramp") {
   const TransferFunction tf = TransferFunction::preset("default");
   auto at = [&](double t) { return tf.atNormalized(t); };
