@@ -65,8 +65,8 @@ void addFlags(cli::Parser& parser) {
                    "that hp1 can start from jagged itself) (--simulate, mpirun)");
   parser.addValue("", "jagged-stripes", "P",
                   "p of jagged's p x q regions, for jagged, hp1's jagged start and the aligned grid; K makes K "
-                  "horizontal bands, which a turntable (--rotate) barely moves (default 0: the largest divisor of K "
-                  "not above sqrt K) (--simulate, mpirun)", "0");
+                  "horizontal bands, which a turntable (--rotate) at elevation 0 barely moves (default 0: the largest "
+                  "divisor of K not above sqrt K) (--simulate, mpirun)", "0");
   parser.addSwitch("", "no-two-phase-start",
                    "hp1 starts from jagged alone, not also from the two-phase solution (with --jagged-stripes K: "
                    "keeps the bands) (--simulate, mpirun)");

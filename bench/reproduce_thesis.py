@@ -23,7 +23,7 @@ comparable (different byte model, a 1999 Parsytec CC-24 against one shared 2-cor
 sequential simulation without the cluster-migration time T_cm), so the tables compare ratios
 (TVoC against a reference row, HP/JP) and LI values (both in percent).
 
-Usage:  python3 bench/reproduce_thesis.py [--quick] [--sim PATH] [--tables 7.3,7.4,7.5,7.6,fig,supp,oracle]
+Usage:  python3 bench/reproduce_thesis.py [--quick] [--sim PATH] [--tables 7.3,7.4,7.5,7.6,fig,supp,oracle,bands]
 Standard library only.
 """
 
@@ -383,14 +383,50 @@ def oracle(cfg):
                "jagged at true LI <= 5%%" % moves])
 
 
+def bands(cfg):
+    """Not in the thesis: the target's turntable (azimuth steps at elevation 0) keeps a point on its
+    screen row, so K horizontal bands (jagged with p = K: remap_simulate jp=K) barely move from frame to
+    frame. hp1 started from them alone (hp2start=0), at eps = 0.01 on 2,000 screen cells, against the
+    thesis's jagged and pvr's default hp1; K = 24, aligned grid, replicas kept (pvr's default)."""
+    k = cfg["fig_k"][-1]
+    band_knobs = {"jp": k, "hp2start": 0, "eps": 0.01, "cells": 2000}
+    for mesh, _, name in MESHES:
+        base = {"keep": 1, "align": 1}
+        default, _ = run_simulation(cfg["sim"], mesh, k, cfg["frames"], cfg["rotate"], cfg["fig_size"],
+                                    models="hp1,jagged", extra=base)
+        banded, _ = run_simulation(cfg["sim"], mesh, k, cfg["frames"], cfg["rotate"], cfg["fig_size"],
+                                   models="hp1,jagged", extra=dict(base, **band_knobs))
+        jp, jp_li = mb(default, "jagged"), li_pct(default, "jagged")
+        rows = []
+        for label, recs, model in (("jagged %d x %d (the thesis's)" % (jaggedStripes(k), k // jaggedStripes(k)), default, "jagged"),
+                                   ("hp1, pvr's default", default, "hp1"),
+                                   ("jagged, %d bands" % k, banded, "jagged"),
+                                   ("hp1 from the bands", banded, "hp1")):
+            rows.append([label, f(mb(recs, model)), f(mb(recs, model) / jp, 3), f(li_pct(recs, model)),
+                         f(100 * avg(recs, model, field="li_est"))])
+        hp, hp_li = mb(banded, "hp1"), li_pct(banded, "hp1")
+        met = hp <= 0.65 * jp and hp_li <= 5.0 and jp_li >= hp_li - 1.0
+        table("Turntable bands - %s, K=%d, %dx%d, %d frames x %g deg, aligned grid, replicas kept (not in the thesis)" %
+              (name, k, cfg["fig_size"], cfg["fig_size"], cfg["frames"], cfg["rotate"]),
+              ["partition", "TVoC MB", "/jagged", "LI% true", "LI% est"], rows,
+              ["hp1 from the bands: %s; issue 4's TVoC target (hp1 <= 0.65 x jagged, true LI <= 5%%, jagged's LI "
+               "not lower by more than 1 point): %s" %
+               (" ".join("%s=%s" % kv for kv in band_knobs.items()), "met" if met else "not met")])
+
+
+def jaggedStripes(k):
+    """p of jagged's p x q at K = k: the largest divisor of k not above sqrt(k) (models.h)."""
+    return max(d for d in range(1, int(k ** 0.5) + 1) if k % d == 0)
+
+
 def main():
     global VERBOSE, REPLAY
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--sim", default=DEFAULT_SIM, help="simulator binary (default build/tests/remap_simulate)")
     ap.add_argument("--quick", action="store_true", help="fewer frames and K (a few minutes)")
     ap.add_argument("--frames", type=int, help="frames of the rotation for table 7.6 and the figures")
-    ap.add_argument("--tables", default="7.3,7.4,7.5,7.6,fig,supp,oracle",
-                    help="comma list of 7.3,7.4,7.5,7.6,fig,supp,oracle")
+    ap.add_argument("--tables", default="7.3,7.4,7.5,7.6,fig,supp,oracle,bands",
+                    help="comma list of 7.3,7.4,7.5,7.6,fig,supp,oracle,bands")
     ap.add_argument("--save", help="write every run's records to this JSON file (for --replay)")
     ap.add_argument("--replay", help="print the tables from a --save file instead of running the simulator")
     ap.add_argument("-v", "--verbose", action="store_true", help="print each simulator run on stderr")
@@ -436,6 +472,11 @@ def main():
             print("\nOracle - not in the --replay file (saved before the table existed)")
         else:
             oracle(cfg)
+    if "bands" in tables:
+        if REPLAY is not None and not any("'jp'" in key for key in REPLAY):
+            print("\nTurntable bands - not in the --replay file (saved before the table existed)")
+        else:
+            bands(cfg)
     if a.save:
         with open(a.save, "w") as fh:
             json.dump({repr(k): v for k, v in _CACHE.items()}, fh)

@@ -40,13 +40,13 @@ std::vector<PartId> maxWeightAssignment(const std::vector<std::vector<Weight>>& 
     do {
       used[col0] = 1;
       const int r = row_of_col[col0];
-      const Weight* cost_r = cost.data() + static_cast<size_t>(r - 1) * n - 1;  // cost_r[col], col in 1..n
+      const Weight* cost_r = cost.data() + static_cast<size_t>(r - 1) * n;  // cost_r[col - 1], col in 1..n
       const Weight u_r = u[r];
       Weight delta = kInf;
       int col1 = 0;
       for (int col = 1; col <= n; ++col) {
         if (used[col]) continue;
-        const Weight reduced = cost_r[col] - u_r - v[col];
+        const Weight reduced = cost_r[col - 1] - u_r - v[col];
         if (reduced < min_to[col]) {
           min_to[col] = reduced;
           way[col] = col0;

@@ -41,7 +41,7 @@ std::vector<idx_t> scaleWeights(const std::vector<double>& w) {
   return out;
 }
 
-// METIS labels of one chunk's cells, in [0, nparts).
+// Cluster labels of one chunk's cells, from 0 (METIS's, in [0, nparts), or grown ones: about nparts).
 std::vector<idx_t> partitionChunk(const pvr::TetMesh& mesh, pvr::CellId begin, pvr::CellId end,
                                   const ClusterOptions& options) {
   const idx_t n = end - begin;
@@ -97,6 +97,39 @@ std::vector<idx_t> partitionChunk(const pvr::TetMesh& mesh, pvr::CellId begin, p
   if (status != METIS_OK) {
     throw std::invalid_argument("buildClusters: METIS failed with status " + std::to_string(status) + " on a chunk of " +
                                 std::to_string(n) + " cells into " + std::to_string(nparts) + " parts");
+  }
+  // Asked for parts of a few cells, METIS leaves most of them empty (105 cells into 100 parts: 21
+  // clusters; 200 into 100: 40). Then the clusters are grown instead: from the first cell not yet
+  // taken, breadth-first over the cells not yet taken, until the cluster has its share of what is
+  // left, so that every cluster is connected and there are about nparts of them.
+  std::vector<char> used(nparts, 0);
+  idx_t nonempty = 0;
+  for (idx_t l : part) nonempty += used[l] ? 0 : (used[l] = 1);
+  if (10 * nonempty < 9 * nparts) {
+    std::vector<char> taken(n, 0);
+    std::vector<idx_t> queue;
+    idx_t label = 0, left = n;
+    for (idx_t root = 0; root < n; ++root) {
+      if (taken[root]) continue;
+      const idx_t share = std::max<idx_t>(1, (left + std::max<idx_t>(1, nparts - label) - 1) / std::max<idx_t>(1, nparts - label));
+      queue.assign(1, root);
+      taken[root] = 1;
+      idx_t size = 0;
+      for (size_t head = 0; head < queue.size() && size < share; ++head) {
+        const idx_t l = queue[head];
+        part[l] = label;
+        ++size;
+        for (idx_t e = xadj[l]; e < xadj[l + 1]; ++e) {
+          if (taken[adjncy[e]]) continue;
+          taken[adjncy[e]] = 1;
+          queue.push_back(adjncy[e]);
+        }
+      }
+      // Cells queued beyond the share go back to the pool.
+      for (size_t i = static_cast<size_t>(size); i < queue.size(); ++i) taken[queue[i]] = 0;
+      left -= size;
+      ++label;
+    }
   }
   return part;
 }

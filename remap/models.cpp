@@ -348,9 +348,11 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
   const auto start = std::chrono::steady_clock::now();
   const JaggedCuts computed = given_cuts ? JaggedCuts{} : jaggedCuts(workload, k, granularity, stripes);
   const JaggedCuts& cuts = given_cuts ? *given_cuts : computed;
-  const Rank p = static_cast<Rank>(cuts.rows.size()) - 1, q = static_cast<Rank>(cuts.cols.front().size()) - 1;
-  if (p < 1 || q < 1 || p * q != k || static_cast<Rank>(cuts.cols.size()) != p)
-    throw std::invalid_argument("runJagged: the cuts do not make " + std::to_string(k) + " parts");
+  const Rank p = static_cast<Rank>(cuts.rows.size()) - 1;
+  const Rank q = cuts.cols.empty() ? 0 : static_cast<Rank>(cuts.cols.front().size()) - 1;
+  bool well_formed = p >= 1 && q >= 1 && static_cast<std::int64_t>(p) * q == k && static_cast<Rank>(cuts.cols.size()) == p;
+  for (size_t s = 0; well_formed && s < cuts.cols.size(); ++s) well_formed = static_cast<Rank>(cuts.cols[s].size()) == q + 1;
+  if (!well_formed) throw std::invalid_argument("runJagged: the cuts do not make " + std::to_string(k) + " parts");
   // ---- matching on the parts each cluster covers ----
   // The parts tile the image in rectangles, so a footprint span meets the parts of its row's
   // stripe whose columns it overlaps: found from the cuts, span by span, not pixel by pixel.

@@ -41,6 +41,21 @@ SimulationSetup prepareSimulation(const pvr::TetMesh& mesh, const SimulationOpti
   return setup;
 }
 
+std::vector<pvr::Camera> sequenceCameras(const SimulationOptions& options, const pvr::Bounds& bounds) {
+  std::vector<pvr::Camera> cameras;
+  for (int g = 0; g < options.frames; ++g) {
+    pvr::ViewAngles v = options.view;
+    v.azimuth += g * options.rotate_deg;
+    cameras.push_back(pvr::Camera::fitted(bounds, options.width, options.height, v));
+  }
+  if (options.fixed_zoom && !cameras.empty()) {
+    double u = 0.0, v = 0.0;
+    for (const pvr::Camera& c : cameras) u = std::max(u, c.halfWidth()), v = std::max(v, c.halfHeight());
+    for (pvr::Camera& c : cameras) c = c.withWindow(u, v);
+  }
+  return cameras;
+}
+
 std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const SimulationOptions& options) {
   return simulate(mesh, options, prepareSimulation(mesh, options));
 }
@@ -48,6 +63,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
 std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const SimulationOptions& options,
                                        const SimulationSetup& setup) {
   if (options.frames < 1) throw std::invalid_argument("simulate: frames must be >= 1");
+  if (options.look_ahead < 0) throw std::invalid_argument("simulate: look_ahead must be >= 0");
   const Rank k = options.k;
   std::vector<SimulationRecord> records;
   bool need_render = options.true_load;
@@ -73,26 +89,12 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
     return it == holders_now.end() ? owners : it->second;
   };
 
-  // Frame g's camera: its own fit, or with fixed_zoom the sequence's widest window.
-  const pvr::Bounds fit_bounds = options.camera_bounds.value_or(mesh.bounds());
-  auto fittedAt = [&](int g) {
-    pvr::ViewAngles v = options.view;
-    v.azimuth += g * options.rotate_deg;
-    return pvr::Camera::fitted(fit_bounds, options.width, options.height, v);
-  };
-  double window_u = 0.0, window_v = 0.0;
-  if (options.fixed_zoom)
-    for (int g = 0; g < options.frames; ++g) {
-      const pvr::Camera c = fittedAt(g);
-      window_u = std::max(window_u, c.halfWidth());
-      window_v = std::max(window_v, c.halfHeight());
-    }
-  auto cameraAt = [&](int g) { return options.fixed_zoom ? fittedAt(g).withWindow(window_u, window_v) : fittedAt(g); };
+  const std::vector<pvr::Camera> cameras = sequenceCameras(options, options.camera_bounds.value_or(mesh.bounds()));
 
   for (int f = 0; f < options.frames; ++f) {
     pvr::ViewAngles view = options.view;
     view.azimuth += f * options.rotate_deg;
-    const pvr::Camera camera = cameraAt(f);
+    const pvr::Camera& camera = cameras[f];
     std::vector<std::uint32_t> intersections;
     if (need_render) {
       intersections =
@@ -109,21 +111,23 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       const ScreenGrid grid = remapGrid(workload, k, options.target_cells, options.refine_grid, options.align_grid,
                                         nullptr, options.model.jagged_stripes);
       const RemapHypergraph rh = buildRemapHypergraph(workload, grid, setup.clustering);
+      const double t_hf = secondsSince(start);
       // With look-ahead, hp1's nets also cover the cells under the clusters' footprints in the
-      // next views (their work loads are not charged to t_wlc).
+      // next views; those work loads and that hypergraph are hp1's alone, charged to its t_hf.
       std::optional<RemapHypergraph> rh_ahead;
+      double t_hf_ahead = 0.0;
       if (options.look_ahead > 0) {
+        start = std::chrono::steady_clock::now();
         std::vector<Workload> later;
         for (int g = f + 1; g < std::min(options.frames, f + 1 + options.look_ahead); ++g) {
-          const pvr::Camera later_camera = cameraAt(g);
           // (The exact scheme's footprints are the inside-outside ones: no later truth render.)
-          later.push_back(computeWorkload(mesh, setup.clustering, later_camera,
+          later.push_back(computeWorkload(mesh, setup.clustering, cameras[g],
                                           scheme == WorkloadScheme::kExact ? WorkloadScheme::kInsideOutside : scheme));
         }
         rh_ahead.emplace(buildRemapHypergraph(workload, grid, setup.clustering, later));
+        t_hf_ahead = secondsSince(start);
       }
       const RemapHypergraph& rh1 = rh_ahead ? *rh_ahead : rh;
-      const double t_hf = secondsSince(start);
 
       // ---- the models: hp2 and jagged first, since with warm starts they seed hp1 ----
       // hp1's warm starts are always hp2 (with fewer initial tries: runTwoPhaseStart) and jagged
@@ -176,9 +180,10 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         r.scheme = scheme;
         r.azimuth = view.azimuth;
         r.g = grid.g;
-        r.screen_cells = rh.numScreenVertices();
-        r.nets = rh.numNets();
-        r.pins = static_cast<std::int64_t>(rh.pins.size());
+        const RemapHypergraph& partitioned = model == Model::kHp1 ? rh1 : rh;  // the hypergraph the model saw
+        r.screen_cells = partitioned.numScreenVertices();
+        r.nets = partitioned.numNets();
+        r.pins = static_cast<std::int64_t>(partitioned.pins.size());
         r.li_est = loadImbalance(rankLoads(workload.pixel_load, a.pixel_rank, k));
         if (!intersections.empty()) {
           double lost = 0.0;
@@ -208,7 +213,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         }
         r.km1 = a.km1;
         r.t_wlc = t_wlc;
-        r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid ? 0.0 : t_hf;
+        r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid ? 0.0 : t_hf + (model == Model::kHp1 ? t_hf_ahead : 0.0);
         r.t_hp = a.t_hp;
         if (options.keep_regions) r.pixel_rank = a.pixel_rank;
         records.push_back(r);

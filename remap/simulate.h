@@ -96,6 +96,9 @@ struct SimulationSetup {
 
 // The view-independent part alone (for callers that run many simulations on one clustering).
 SimulationSetup prepareSimulation(const pvr::TetMesh& mesh, const SimulationOptions& options);
+// The cameras of the sequence's frames: frame g at azimuth AZ + g·DEG, each fitted to `bounds`, or
+// with fixed_zoom all given the widest window of those fits.
+std::vector<pvr::Camera> sequenceCameras(const SimulationOptions& options, const pvr::Bounds& bounds);
 std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const SimulationOptions& options,
                                        const SimulationSetup& setup);
 std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const SimulationOptions& options);

@@ -278,17 +278,20 @@ fi
 # here: the flags reach the models, and hp1's km1 stays its TVoC.
 "$pvr" --simulate 4 --frames 2 --size 120x120 --model hp1,jagged --no-true-load --json >"$work/sim_p0" 2>/dev/null
 "$pvr" --simulate 4 --frames 2 --size 120x120 --model hp1,jagged --no-true-load --json --jagged-stripes 4 \
-  --no-two-phase-start >"$work/sim_p4" 2>/dev/null
+  >"$work/sim_p4" 2>/dev/null
+"$pvr" --simulate 4 --frames 2 --size 120x120 --model hp1,jagged --no-true-load --json --jagged-stripes 4 \
+  --no-two-phase-start >"$work/sim_p4_jagged_only" 2>/dev/null
 if command -v python3 >/dev/null; then
-  if python3 - "$work/sim_p0" "$work/sim_p4" <<'PY'
+  if python3 - "$work/sim_p0" "$work/sim_p4" "$work/sim_p4_jagged_only" <<'PY'
 import json, sys
-p0, p4 = ([json.loads(line) for line in open(f)] for f in sys.argv[1:3])
-assert len(p0) == len(p4) == 4
-jag0 = [r["tvoc_bytes"] for r in p0 if r["model"] == "jagged"]
-jag4 = [r["tvoc_bytes"] for r in p4 if r["model"] == "jagged"]
-assert jag0 != jag4, "--jagged-stripes did not change jagged"
-hp = [r for r in p4 if r["model"] == "hp1"]
-assert all(r["km1"] == r["tvoc_bytes"] for r in hp)
+p0, p4, p4j = ([json.loads(line) for line in open(f)] for f in sys.argv[1:4])
+assert len(p0) == len(p4) == len(p4j) == 4
+def of(records, model, field="tvoc_bytes"):
+    return [r[field] for r in records if r["model"] == model]
+assert of(p0, "jagged") != of(p4, "jagged"), "--jagged-stripes did not change jagged"
+assert of(p4, "jagged") == of(p4j, "jagged"), "--no-two-phase-start changed jagged"
+assert of(p4, "hp1") != of(p4j, "hp1"), "--no-two-phase-start did not change hp1"
+assert of(p4j, "hp1") == of(p4j, "hp1", "km1"), "hp1's km1 is not its TVoC"
 PY
   then ok "--simulate: --jagged-stripes and --no-two-phase-start reach the models"; else bad "--simulate: --jagged-stripes / --no-two-phase-start"; fi
 fi

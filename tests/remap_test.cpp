@@ -141,6 +141,27 @@ TEST_CASE("A chunk with no more cells than the clusters asked for gets a cluster
   for (ClusterId c = 0; c < cl.numClusters(); ++c) CHECK(cl.clusters[c].cells.size() == 1);
 }
 
+TEST_CASE("A chunk of about two cells a cluster still gets about the clusters asked for") {
+  // METIS asked for 100 parts of 200 cells leaves most empty (40 clusters); grown clusters give
+  // each chunk about its 100 (a few more where growing hits a pocket), each one connected.
+  const pvr::TetMesh& mesh = scene();
+  const Rank k = static_cast<Rank>(mesh.numCells() / 200);
+  const Chunks chunks(mesh.numCells(), k);
+  ClusterOptions co;
+  co.clusters_per_chunk = 100;
+  const Clustering cl = buildClusters(mesh, chunks, co);
+  CHECK(checkClustering(mesh, chunks, cl) == "");
+  std::vector<int> per_chunk(k, 0);
+  for (const Cluster& c : cl.clusters) ++per_chunk[c.chunk];
+  for (Rank p = 0; p < k; ++p) {
+    CAPTURE(p);
+    CHECK(per_chunk[p] >= 90);
+    CHECK(per_chunk[p] <= 110);
+  }
+  CHECK(cl.disconnected_found == 0);
+  for (ClusterId c = 0; c < cl.numClusters(); c += 7) CHECK(componentCount(mesh, cl, c) == 1);
+}
+
 TEST_CASE("Disconnected clusters are split and their smaller components gathered into one cluster per chunk") {
   pvr::BoxMeshOptions bo;
   bo.nx = 8;
@@ -547,6 +568,17 @@ TEST_CASE("A fixed zoom gives every frame the sequence's widest window") {
   turn.models = {Model::kJagged};
   SimulationOptions turn_fixed = turn;
   turn_fixed.fixed_zoom = true;
+  const std::vector<pvr::Camera> own = sequenceCameras(turn, box.bounds()), fixed = sequenceCameras(turn_fixed, box.bounds());
+  REQUIRE(own.size() == 4);
+  REQUIRE(fixed.size() == 4);
+  double widest_u = 0.0, widest_v = 0.0;
+  for (const pvr::Camera& cam : own) widest_u = std::max(widest_u, cam.halfWidth()), widest_v = std::max(widest_v, cam.halfHeight());
+  CHECK(std::any_of(own.begin(), own.end(), [&](const pvr::Camera& cam) { return cam.halfWidth() < widest_u; }));
+  for (size_t g = 0; g < fixed.size(); ++g) {
+    CHECK(fixed[g].halfWidth() == widest_u);
+    CHECK(fixed[g].halfHeight() == widest_v);
+    CHECK(fixed[g].direction().x == own[g].direction().x);  // the same views, only the window differs
+  }
   const auto c = simulate(box, turn), d = simulate(box, turn_fixed);
   REQUIRE(c.size() == d.size());
   bool differs = false;
