@@ -46,7 +46,7 @@ void addFlags(cli::Parser& parser) {
   parser.addValue("", "simulate", "K", "run the remap for K virtual processors in one process (no MPI)");
   parser.addValue("", "frames", "F", "frames of the view sequence", "12");
   parser.addValue("", "rotate", "DEG", "azimuth step per frame about the view-up axis", "30");
-  parser.addValue("", "model", "LIST", "remap models: hp1, hp2, jagged, jagged-grid (--simulate: a list; mpirun: one, default hp1)", "hp1,hp2,jagged");
+  parser.addValue("", "model", "LIST", "remap models: hp1, hp2, jagged, jagged-grid, bands (--simulate: a list; mpirun: one, default hp1)", "hp1,hp2,jagged");
   parser.addValue("", "scheme", "LIST",
                   "work-load schemes: cluster-box, cell-box, inside-outside, exact (--simulate, mpirun)", "inside-outside");
   parser.addValue("", "cells", "N", "target number of loaded screen cells (--simulate, mpirun)", "450");

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "parallel/image_exchange.h"
+#include "remap/bands.h"
 #include "remap/metrics.h"
 #include "remap/remap_hypergraph.h"
 #include "remap/screen_grid.h"
@@ -176,6 +177,7 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
     case remap::Model::kJagged:
       a = remap::runJagged(workload, _clustering, _holders, _size, 1, nullptr, cuts, options.jagged_stripes);
       break;
+    case remap::Model::kBands: a = remap::runBands(workload, _clustering, _holders, _size, options.epsilon); break;
     case remap::Model::kJaggedGrid:
       a = remap::runJagged(workload, _clustering, _holders, _size, rh.grid.g, nullptr, nullptr, options.jagged_stripes);
       break;

@@ -15,6 +15,7 @@ add_library(remap
   remap_hypergraph.cpp
   matching.cpp
   models.cpp
+  bands.cpp
   metrics.cpp
   simulate.cpp
   region_map.cpp

@@ -68,7 +68,8 @@ Model parseModel(const std::string& name) {
   if (name == "hp2") return Model::kHp2;
   if (name == "jagged") return Model::kJagged;
   if (name == "jagged-grid") return Model::kJaggedGrid;
-  throw std::invalid_argument("unknown model '" + name + "' (expected hp1, hp2 or jagged)");
+  if (name == "bands") return Model::kBands;
+  throw std::invalid_argument("unknown model '" + name + "' (expected hp1, hp2, jagged, jagged-grid or bands)");
 }
 
 const char* modelName(Model m) {
@@ -77,6 +78,7 @@ const char* modelName(Model m) {
     case Model::kHp2: return "hp2";
     case Model::kJagged: return "jagged";
     case Model::kJaggedGrid: return "jagged-grid";
+    case Model::kBands: return "bands";
   }
   return "?";
 }
@@ -326,10 +328,10 @@ JaggedCuts jaggedCuts(const Workload& workload, Rank k, int granularity, Rank st
 }
 
 ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align, JaggedCuts* cuts_out,
-                     Rank stripes) {
+                     Rank stripes, const JaggedCuts* given) {
   if (cuts_out) *cuts_out = {};
   if (!align || k < 2) return adaptiveGrid(workload.width, workload.height, workload.pixel_load, target_cells, refine);
-  JaggedCuts cuts = jaggedCuts(workload, k, 1, stripes);
+  JaggedCuts cuts = given ? *given : jaggedCuts(workload, k, 1, stripes);
   std::vector<int> xs;
   for (const std::vector<int>& stripe : cuts.cols) xs.insert(xs.end(), stripe.begin(), stripe.end());
   ScreenGrid grid = adaptiveGrid(workload.width, workload.height, workload.pixel_load, target_cells, refine, xs, cuts.rows);

@@ -37,9 +37,9 @@
 
 namespace remap {
 
-enum class Model { kHp1, kHp2, kJagged, kJaggedGrid };
+enum class Model { kHp1, kHp2, kJagged, kJaggedGrid, kBands };
 
-// "hp1", "hp2", "jagged", "jagged-grid"; throws std::invalid_argument.
+// "hp1", "hp2", "jagged", "jagged-grid", "bands" (bands.h); throws std::invalid_argument.
 Model parseModel(const std::string& name);
 const char* modelName(Model m);
 
@@ -89,6 +89,9 @@ struct ModelOptions {
   // largest divisor of K not above √K, the thesis's). K makes K horizontal bands, which a view
   // turning about its up axis moves only little (`remap_simulate jp=24`; see the README).
   Rank jagged_stripes = 0;
+  // hp1's jagged start is runBands's bands (bands.h) and the aligned grid takes their cuts: for a
+  // turntable at elevation 0 (`remap_simulate bstart=1`; see the README).
+  bool band_start = false;
 };
 
 struct ScreenAssignment {
@@ -156,8 +159,9 @@ std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel
 // unions of screen cells, so hp1's jagged warm start is jagged itself, not snapped to the grid,
 // and polishing it under the one-phase objective can only lower the migration volume.
 // `cuts`, if given, receives the jagged cuts the grid is aligned to (empty without alignment).
+// `given`: align to these cuts instead (e.g. bands.h's), not jagged's.
 ScreenGrid remapGrid(const Workload& workload, Rank k, int target_cells, bool refine, bool align,
-                     JaggedCuts* cuts = nullptr, Rank stripes = 0);
+                     JaggedCuts* cuts = nullptr, Rank stripes = 0, const JaggedCuts* given = nullptr);
 
 // p of the p × q jagged decomposition.
 Rank jaggedStripes(Rank k);

@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "remap/bands.h"
 #include "remap/chunks.h"
 #include "remap/metrics.h"
 #include "remap/remap_hypergraph.h"
@@ -108,8 +109,16 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       const double t_wlc = secondsSince(start);
       // ---- screen grid and remapping hypergraph ----
       start = std::chrono::steady_clock::now();
+      const bool want_hp1 = std::find(options.models.begin(), options.models.end(), Model::kHp1) != options.models.end();
+      // With band_start, hp1's bands come first: the grid takes their cuts.
+      JaggedCuts band_cuts;
+      const ScreenAssignment hp1_bands = want_hp1 && options.model.band_start
+                                             ? runBands(workload, setup.clustering, holdersOf(Model::kHp1), k,
+                                                        options.model.epsilon, &band_cuts)
+                                             : ScreenAssignment{};
       const ScreenGrid grid = remapGrid(workload, k, options.target_cells, options.refine_grid, options.align_grid,
-                                        nullptr, options.model.jagged_stripes);
+                                        nullptr, options.model.jagged_stripes,
+                                        band_cuts.rows.empty() ? nullptr : &band_cuts);
       const RemapHypergraph rh = buildRemapHypergraph(workload, grid, setup.clustering);
       const double t_hf = secondsSince(start);
       // With look-ahead, hp1's nets also cover the cells under the clusters' footprints in the
@@ -135,7 +144,6 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       // hp1's result does not depend on the model list; hp1 is charged their time.
       // With replicas kept each model has its own holders (what its last frame left where), and
       // hp1's warm starts are computed on hp1's.
-      const bool want_hp1 = std::find(options.models.begin(), options.models.end(), Model::kHp1) != options.models.end();
       std::map<std::pair<Model, const ClusterRanks*>, ScreenAssignment> done;
       auto get = [&](Model m, const ClusterRanks& h) -> const ScreenAssignment& {
         auto it = done.find({m, &h});
@@ -147,6 +155,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
           case Model::kJagged:
             a = runJagged(workload, setup.clustering, h, k, 1, nullptr, nullptr, options.model.jagged_stripes);
             break;
+          case Model::kBands: a = runBands(workload, setup.clustering, h, k, options.model.epsilon); break;
           case Model::kJaggedGrid:
             a = runJagged(workload, setup.clustering, h, k, grid.g, nullptr, nullptr, options.model.jagged_stripes);
             break;
@@ -163,7 +172,9 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         done.emplace(std::make_pair(Model::kHp1, &h),
                      options.warm_starts
                          ? runHp1Warm(rh1, workload, h, k, options.model, two,
-                                      options.model.jagged_start ? get(Model::kJagged, h) : none)
+                                      !options.model.jagged_start ? none
+                                      : options.model.band_start  ? hp1_bands
+                                                                  : get(Model::kJagged, h))
                          : runHp1(rh1, h, k, options.model));
       }
       for (size_t m = 0; m < options.models.size(); ++m) {
@@ -213,7 +224,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         }
         r.km1 = a.km1;
         r.t_wlc = t_wlc;
-        r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid ? 0.0 : t_hf + (model == Model::kHp1 ? t_hf_ahead : 0.0);
+        r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid || model == Model::kBands ? 0.0 : t_hf + (model == Model::kHp1 ? t_hf_ahead : 0.0);
         r.t_hp = a.t_hp;
         if (options.keep_regions) r.pixel_rank = a.pixel_rank;
         records.push_back(r);

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -21,6 +22,7 @@
 #include <sstream>
 
 #include "partitioner/metrics.h"
+#include "remap/bands.h"
 #include "remap/chunks.h"
 #include "remap/cluster_data.h"
 #include "remap/clusters.h"
@@ -490,6 +492,62 @@ TEST_CASE("Jagged with K stripes cuts the screen into K horizontal bands of bala
     if (y > 0 && y < grid.height) CHECK(grid.row_of_y[y] != grid.row_of_y[y - 1]);
   CHECK_THROWS_AS(jaggedCuts(f.workload, k, 1, 4), std::invalid_argument);  // 4 does not divide 6
   CHECK_THROWS_AS(jaggedCuts(f.workload, k, 1, -1), std::invalid_argument);
+}
+
+TEST_CASE("Bands: K horizontal bands within the bound, cut where they migrate least, nothing when the view stays") {
+  const Rank k = 3;
+  const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 48, 10);
+  const ClusterRanks owners = holdersFromOwners(f.owner);
+  const double eps = 0.1;
+  JaggedCuts cuts;
+  const ScreenAssignment a = runBands(f.workload, f.clustering, owners, k, eps, &cuts);
+  CHECK(a.model == Model::kBands);
+  const int w = f.workload.width, h = f.workload.height;
+  std::vector<Rank> order;
+  for (int y = 0; y < h; ++y) {
+    const Rank* row = a.pixel_rank.data() + static_cast<size_t>(y) * w;
+    CHECK(std::all_of(row, row + w, [&](Rank r) { return r == row[0]; }));
+    if (order.empty() || order.back() != row[0]) order.push_back(row[0]);
+  }
+  CHECK(std::set<Rank>(order.begin(), order.end()).size() == order.size());  // each rank one band
+  REQUIRE(cuts.rows.size() == static_cast<size_t>(k) + 1);
+  const auto loads = rankLoads(f.workload.pixel_load, a.pixel_rank, k);
+  const double total = f.workload.totalPixelLoad();
+  for (double l : loads) CHECK(l <= (1.0 + eps) * total / k * (1.0 + 1e-12));
+  auto tvoc = [&](std::span<const Rank> pixels, const ClusterRanks& holders) {
+    return totalVolumeOfCommunication(migrationPlan(clusterCoverage(f.workload, pixels, k), holders), f.clustering);
+  };
+  // Brute force over every pair of cuts with the same order of ranks: none within the bound moves less.
+  std::vector<Rank> rank_of_band(k);
+  for (Rank b = 0; b < k; ++b) rank_of_band[b] = a.pixel_rank[static_cast<size_t>(std::min(cuts.rows[b], h - 1)) * w];
+  std::vector<double> row_load(h, 0.0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) row_load[y] += f.workload.pixel_load[static_cast<size_t>(y) * w + x];
+  std::int64_t best = std::numeric_limits<std::int64_t>::max();
+  std::vector<Rank> pixels(a.pixel_rank.size());
+  for (int y1 = 0; y1 <= h; ++y1)
+    for (int y2 = y1; y2 <= h; ++y2) {
+      const int c[4] = {0, y1, y2, h};
+      bool fits = true;
+      for (Rank b = 0; b < k && fits; ++b) {
+        double l = 0.0;
+        for (int y = c[b]; y < c[b + 1]; ++y) l += row_load[y];
+        fits = l <= (1.0 + eps) * total / k;
+      }
+      if (!fits) continue;
+      for (Rank b = 0; b < k; ++b)
+        std::fill(pixels.begin() + static_cast<std::ptrdiff_t>(c[b]) * w, pixels.begin() + static_cast<std::ptrdiff_t>(c[b + 1]) * w,
+                  rank_of_band[b]);
+      best = std::min(best, tvoc(pixels, owners));
+    }
+  CHECK(tvoc(a.pixel_rank, owners) == best);
+  // (On this instance the load-splitting cuts of jagged's K stripes are not the cheapest.)
+  CHECK(best < tvoc(runJagged(f.workload, f.clustering, owners, k, 1, nullptr, nullptr, k).pixel_rank, owners));
+  // The same view again with what the bands sent kept: nothing to move.
+  const ClusterRanks held = nextHolders(f.owner, clusterCoverage(f.workload, a.pixel_rank, k));
+  CHECK(tvoc(runBands(f.workload, f.clustering, held, k, eps).pixel_rank, held) == 0);
+  CHECK(parseModel("bands") == Model::kBands);
+  CHECK(std::string(modelName(Model::kBands)) == "bands");
 }
 
 TEST_CASE("A look-ahead net covers the cells under its cluster in this view and the later ones") {
