@@ -67,6 +67,12 @@ void addFlags(cli::Parser& parser) {
                   "p of jagged's p x q regions, for jagged, hp1's jagged start and the aligned grid; K makes K "
                   "horizontal bands, which a turntable (--rotate) at elevation 0 barely moves (default 0: the largest "
                   "divisor of K not above sqrt K) (--simulate, mpirun)", "0");
+  parser.addSwitch("", "band-start",
+                   "hp1 starts from K horizontal bands cut where they migrate least (model bands) and the grid takes "
+                   "their cuts; for a turntable at elevation 0 (--simulate, mpirun)");
+  parser.addValue("", "band-eps", "E",
+                  "balance bound of those bands (default 0: --eps); looser lets the cuts stay where the data is "
+                  "(--simulate, mpirun)", "0");
   parser.addSwitch("", "no-two-phase-start",
                    "hp1 starts from jagged alone, not also from the two-phase solution (with --jagged-stripes K: "
                    "keeps the bands) (--simulate, mpirun)");
@@ -113,6 +119,10 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, 
                           std::to_string(stripes));
   f.model.jagged_stripes = static_cast<remap::Rank>(stripes);
   f.model.two_phase_start = !args.has("no-two-phase-start");
+  f.model.band_start = args.has("band-start");
+  f.model.band_epsilon = args.real("band-eps", 0.0);
+  if (!(f.model.band_epsilon >= 0.0 && f.model.band_epsilon < 10.0))
+    throw cli::UsageError("--band-eps: E must be in [0, 10)");
   return f;
 }
 

@@ -152,7 +152,7 @@ remap::Workload RemapPipeline::gatherWorkload(const pvr::Camera& camera) {
 }
 
 RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload, const remap::RemapHypergraph& rh,
-                                                const remap::JaggedCuts* cuts) {
+                                                const remap::JaggedCuts* cuts, const remap::ScreenAssignment* bands) {
   const auto start = Clock::now();
   remap::ModelOptions options = _options.partition;
   const bool hypergraph_model = _options.model == remap::Model::kHp1 || _options.model == remap::Model::kHp2;
@@ -165,9 +165,10 @@ RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload,
         const remap::ScreenAssignment none;
         const remap::ScreenAssignment two = options.two_phase_start ? remap::runTwoPhaseStart(rh, _holders, _size, options) : none;
         const remap::ScreenAssignment jag =
-            options.jagged_start ? remap::runJagged(workload, _clustering, _holders, _size, 1, &rh.grid, cuts,
-                                                      options.jagged_stripes)
-                                 : none;
+            !options.jagged_start ? none
+            : bands               ? *bands
+                                  : remap::runJagged(workload, _clustering, _holders, _size, 1, &rh.grid, cuts,
+                                                     options.jagged_stripes);
         a = remap::runHp1Warm(rh, workload, _holders, _size, options, two, jag);
       } else {
         a = remap::runHp1(rh, _holders, _size, options);
@@ -433,16 +434,25 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     t_wlc = secondsSince(start);
     start = Clock::now();
     // The grid's jagged cuts serve hp1's jagged start and jagged itself: computed once.
-    remap::JaggedCuts cuts;
+    remap::JaggedCuts cuts, band_cuts;
+    // With band_start, hp1's bands come first: the grid takes their cuts (remap/bands.h).
+    const bool bands_first = _options.model == remap::Model::kHp1 && _options.warm_starts &&
+                             _options.partition.band_start && _options.partition.jagged_start;
+    const remap::ScreenAssignment bands =
+        bands_first ? remap::runBands(workload, _clustering, _holders, _size,
+                                      _options.partition.band_epsilon > 0.0 ? _options.partition.band_epsilon
+                                                                            : _options.partition.epsilon,
+                                      &band_cuts)
+                    : remap::ScreenAssignment{};
     const remap::ScreenGrid grid =
         remap::remapGrid(workload, _size, _options.target_cells, _options.refine_grid, _options.align_grid, &cuts,
-                         _options.partition.jagged_stripes);
+                         _options.partition.jagged_stripes, bands_first ? &band_cuts : nullptr);
     const remap::RemapHypergraph rh = remap::buildRemapHypergraph(workload, grid, _clustering);
     t_hf = secondsSince(start);
     // The last partition's pixel map goes before the new one is made, whose storage can then take
     // its pages: made while it lived, each frame's map grew the heap by its 4 bytes a pixel.
     _last.pixel_rank = std::vector<remap::Rank>();  // (= {} would keep its capacity)
-    _last = assign(workload, rh, cuts.rows.empty() ? nullptr : &cuts);
+    _last = assign(workload, rh, cuts.rows.empty() ? nullptr : &cuts, bands_first ? &bands : nullptr);
     _last_screen_cells = rh.numScreenVertices();
     _last_nets = rh.numNets();
     _last_li_est = remap::loadImbalance(remap::rankLoads(workload.pixel_load, _last.pixel_rank, _size));

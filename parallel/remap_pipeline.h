@@ -166,7 +166,9 @@ class RemapPipeline {
   void setUpRead(LocalChunk chunk, const pvr::Bounds& bounds, const pvr::ValueRange& range);
   remap::Workload gatherWorkload(const pvr::Camera& camera);
   // `cuts`: jagged's cuts at pixel granularity if the caller has them (remapGrid's), else null.
-  Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh, const remap::JaggedCuts* cuts);
+  // bands: hp1's jagged start when band_start is on (remap/bands.h), already computed.
+  Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh, const remap::JaggedCuts* cuts,
+                    const remap::ScreenAssignment* bands = nullptr);
   // After a shared render: pixels a helper drew from a volume that lacked a cell go back to their
   // owners, who draw them again. `drawn` becomes the spans this rank's image holds; returns the
   // rank's missing cells (in pixels it owns).

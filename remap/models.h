@@ -92,6 +92,9 @@ struct ModelOptions {
   // hp1's jagged start is runBands's bands (bands.h) and the aligned grid takes their cuts: for a
   // turntable at elevation 0 (`remap_simulate bstart=1`; see the README).
   bool band_start = false;
+  // The balance bound of those bands (0: epsilon). Looser than epsilon, the cuts can stay where the
+  // data is and hp1's rebalancing and polish then meet epsilon cell by cell.
+  double band_epsilon = 0.0;
 };
 
 struct ScreenAssignment {

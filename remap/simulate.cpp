@@ -109,34 +109,39 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       const double t_wlc = secondsSince(start);
       // ---- screen grid and remapping hypergraph ----
       start = std::chrono::steady_clock::now();
-      const bool want_hp1 = std::find(options.models.begin(), options.models.end(), Model::kHp1) != options.models.end();
-      // With band_start, hp1's bands come first: the grid takes their cuts.
-      JaggedCuts band_cuts;
-      const ScreenAssignment hp1_bands = want_hp1 && options.model.band_start
-                                             ? runBands(workload, setup.clustering, holdersOf(Model::kHp1), k,
-                                                        options.model.epsilon, &band_cuts)
-                                             : ScreenAssignment{};
       const ScreenGrid grid = remapGrid(workload, k, options.target_cells, options.refine_grid, options.align_grid,
-                                        nullptr, options.model.jagged_stripes,
-                                        band_cuts.rows.empty() ? nullptr : &band_cuts);
+                                        nullptr, options.model.jagged_stripes);
       const RemapHypergraph rh = buildRemapHypergraph(workload, grid, setup.clustering);
       const double t_hf = secondsSince(start);
-      // With look-ahead, hp1's nets also cover the cells under the clusters' footprints in the
-      // next views; those work loads and that hypergraph are hp1's alone, charged to its t_hf.
-      std::optional<RemapHypergraph> rh_ahead;
-      double t_hf_ahead = 0.0;
-      if (options.look_ahead > 0) {
+      // hp1's own hypergraph, where it differs from the others': with band_start its grid takes the
+      // cuts of the bands it starts from (their time is charged with them, as its jagged start's);
+      // with look-ahead its nets also cover the cells under the clusters' footprints in the next
+      // views. Its time is charged to hp1's t_hf alone.
+      const bool want_hp1 = std::find(options.models.begin(), options.models.end(), Model::kHp1) != options.models.end();
+      ScreenAssignment hp1_bands;
+      std::optional<ScreenGrid> band_grid;
+      std::optional<RemapHypergraph> rh_hp1;
+      double t_hf_hp1 = 0.0;
+      if (want_hp1 && (options.model.band_start || options.look_ahead > 0)) {
+        JaggedCuts band_cuts;
+        if (options.model.band_start) {
+          const double bound = options.model.band_epsilon > 0.0 ? options.model.band_epsilon : options.model.epsilon;
+          hp1_bands = runBands(workload, setup.clustering, holdersOf(Model::kHp1), k, bound, &band_cuts);
+        }
         start = std::chrono::steady_clock::now();
+        if (options.model.band_start)
+          band_grid.emplace(remapGrid(workload, k, options.target_cells, options.refine_grid, options.align_grid,
+                                      nullptr, 0, &band_cuts));
         std::vector<Workload> later;
         for (int g = f + 1; g < std::min(options.frames, f + 1 + options.look_ahead); ++g) {
           // (The exact scheme's footprints are the inside-outside ones: no later truth render.)
           later.push_back(computeWorkload(mesh, setup.clustering, cameras[g],
                                           scheme == WorkloadScheme::kExact ? WorkloadScheme::kInsideOutside : scheme));
         }
-        rh_ahead.emplace(buildRemapHypergraph(workload, grid, setup.clustering, later));
-        t_hf_ahead = secondsSince(start);
+        rh_hp1.emplace(buildRemapHypergraph(workload, band_grid ? *band_grid : grid, setup.clustering, later));
+        t_hf_hp1 = secondsSince(start);
       }
-      const RemapHypergraph& rh1 = rh_ahead ? *rh_ahead : rh;
+      const RemapHypergraph& rh1 = rh_hp1 ? *rh_hp1 : rh;
 
       // ---- the models: hp2 and jagged first, since with warm starts they seed hp1 ----
       // hp1's warm starts are always hp2 (with fewer initial tries: runTwoPhaseStart) and jagged
@@ -190,8 +195,8 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         r.model = model;
         r.scheme = scheme;
         r.azimuth = view.azimuth;
-        r.g = grid.g;
         const RemapHypergraph& partitioned = model == Model::kHp1 ? rh1 : rh;  // the hypergraph the model saw
+        r.g = partitioned.grid.g;
         r.screen_cells = partitioned.numScreenVertices();
         r.nets = partitioned.numNets();
         r.pins = static_cast<std::int64_t>(partitioned.pins.size());
@@ -224,7 +229,9 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         }
         r.km1 = a.km1;
         r.t_wlc = t_wlc;
-        r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid || model == Model::kBands ? 0.0 : t_hf + (model == Model::kHp1 ? t_hf_ahead : 0.0);
+        r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid || model == Model::kBands
+                     ? 0.0
+                     : t_hf + (model == Model::kHp1 ? t_hf_hp1 : 0.0);
         r.t_hp = a.t_hp;
         if (options.keep_regions) r.pixel_rank = a.pixel_rank;
         records.push_back(r);

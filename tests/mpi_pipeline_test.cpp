@@ -267,7 +267,7 @@ TEST_CASE("Chunks completed across ranks know the whole mesh's neighbours") {
   if (size > 1) CHECK(cut_faces > 0);
 }
 
-TEST_CASE("The pipeline's clusters and migration volume are those of the one-process simulation, replicas kept 1 or 3 frames or dropped") {
+TEST_CASE("The pipeline's clusters and migration volume are those of the one-process simulation, replicas kept 1 or 3 frames or dropped, hp1 from bands") {
   const pvr::TetMesh mesh = pvr::makeDefaultScene();
   const pvr::TransferFunction tf = pvr::TransferFunction::load("scene");
   int size = 1;
@@ -276,13 +276,18 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
   struct Case {
     bool keep;
     int replica_frames;
+    bool bands;  // hp1 starts from the bands model (band_start), which runs as a model too
   };
-  for (const Case c : {Case{true, 1}, Case{false, 1}, Case{true, 3}}) {
+  for (const Case c : {Case{true, 1, false}, Case{false, 1, false}, Case{true, 3, false}, Case{true, 1, true}}) {
     const bool keep = c.keep;
     CAPTURE(keep);
     CAPTURE(c.replica_frames);
-    remap::SimulationOptions sim = smallSimulation(size, keep, {remap::Model::kHp1, remap::Model::kJagged});
+    CAPTURE(c.bands);
+    remap::SimulationOptions sim = smallSimulation(
+        size, keep, {remap::Model::kHp1, c.bands ? remap::Model::kBands : remap::Model::kJagged});
     sim.replica_frames = c.replica_frames;
+    sim.model.band_start = c.bands;
+    sim.model.band_epsilon = c.bands ? 0.2 : 0.0;
     const remap::SimulationSetup setup = remap::prepareSimulation(mesh, sim);
     const auto records = remap::simulate(mesh, sim, setup);
     for (remap::Model model : sim.models) {
@@ -292,6 +297,8 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
       options.target_cells = sim.target_cells;
       options.keep_replicas = keep;
       options.replica_frames = c.replica_frames;
+      options.partition.band_start = sim.model.band_start;
+      options.partition.band_epsilon = sim.model.band_epsilon;
       par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
       // Clustered chunk by chunk on the ranks, the clusters are those of the whole-mesh clustering,
       // id for id, and so is the static distribution.

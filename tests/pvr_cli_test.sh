@@ -295,6 +295,25 @@ assert of(p4j, "hp1") == of(p4j, "hp1", "km1"), "hp1's km1 is not its TVoC"
 PY
   then ok "--simulate: --jagged-stripes and --no-two-phase-start reach the models"; else bad "--simulate: --jagged-stripes / --no-two-phase-start"; fi
 fi
+# --band-start: hp1 starts from the bands model's bands (and --band-eps loosens their bound); the
+# bands model itself runs as --model bands.
+"$pvr" --simulate 4 --frames 2 --size 120x120 --model hp1,bands --no-true-load --json --no-two-phase-start \
+  >"$work/sim_b0" 2>/dev/null
+"$pvr" --simulate 4 --frames 2 --size 120x120 --model hp1,bands --no-true-load --json --no-two-phase-start \
+  --band-start --band-eps 0.2 >"$work/sim_b1" 2>/dev/null
+if command -v python3 >/dev/null; then
+  if python3 - "$work/sim_b0" "$work/sim_b1" <<'PY'
+import json, sys
+b0, b1 = ([json.loads(line) for line in open(f)] for f in sys.argv[1:3])
+assert len(b0) == len(b1) == 4
+of = lambda records, model, field="tvoc_bytes": [r[field] for r in records if r["model"] == model]
+assert of(b0, "bands") == of(b1, "bands"), "--band-start changed the bands model"
+assert of(b0, "hp1") != of(b1, "hp1"), "--band-start did not change hp1"
+assert of(b1, "hp1") == of(b1, "hp1", "km1"), "hp1's km1 is not its TVoC"
+PY
+  then ok "--simulate: --band-start and --band-eps reach hp1, --model bands runs"; else bad "--simulate: --band-start / --model bands"; fi
+fi
+usage_error "--band-eps below 0" --simulate 4 --band-eps -0.1 --size 50x50
 usage_error "--jagged-stripes that does not divide K" --simulate 4 --jagged-stripes 3 --size 50x50
 usage_error "--jagged-stripes below 0" --simulate 4 --jagged-stripes -1 --size 50x50
 

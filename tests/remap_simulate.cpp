@@ -8,7 +8,7 @@
 //   mesh=default|comb|bluntfin  k=4  frames=12  rotate=30  az=0  el=0  size=800
 //   models=hp1,hp2,jagged,jagged-grid,bands  scheme=inside-outside  cells=450  clusters=100  dist=sca  eps=0.05
 //   truth=1  refine=1  vw=1  ew=FA  preset=default|fast|quality  seed=1  fm=0  lp=4  warm=1
-//   tries=4 kp=2 bfm=1 (partitioner knobs, 0 = preset)  own=0 jstart=1 (hp1: also partition the one-phase hypergraph itself; jagged warm start) keep=0 (ranks keep the last frame's replicas) align=0 (jagged's cuts added to the screen grid) hp2start=1 (hp1 also starts from hp2) stries=2 (initial tries of that start) hstart=0 (hp1 also starts from the holders' vote) anneal=0 (simulated-annealing moves after hp1's polish) bstart=0 (hp1 starts from the bands model, bands.h, and the grid takes their cuts) jp=0 (jagged's stripes p, 0 = the largest divisor of K not above sqrt K; K = horizontal bands) ahead=0 (hp1's nets also cover the next H views' footprints) fixzoom=0 (every frame's camera gets the sequence's widest window) threads=1 (of the recursive bisection)
+//   tries=4 kp=2 bfm=1 (partitioner knobs, 0 = preset)  own=0 jstart=1 (hp1: also partition the one-phase hypergraph itself; jagged warm start) keep=0 (ranks keep the last frame's replicas) align=0 (jagged's cuts added to the screen grid) hp2start=1 (hp1 also starts from hp2) stries=2 (initial tries of that start) hstart=0 (hp1 also starts from the holders' vote) anneal=0 (simulated-annealing moves after hp1's polish) bstart=0 (hp1 starts from the bands model, bands.h, and the grid takes their cuts) beps=0 (those bands' bound, 0 = eps) jp=0 (jagged's stripes p, 0 = the largest divisor of K not above sqrt K; K = horizontal bands) ahead=0 (hp1's nets also cover the next H views' footprints) fixzoom=0 (every frame's camera gets the sequence's widest window) threads=1 (of the recursive bisection)
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
                                          {"az", "0"}, {"el", "0"}, {"size", "800"}, {"models", "hp1,hp2,jagged"},
                                          {"scheme", "inside-outside"}, {"cells", "450"}, {"clusters", "100"},
                                          {"dist", "sca"}, {"eps", "0.05"}, {"truth", "1"}, {"refine", "1"},
-                                         {"vw", "1"}, {"ew", "FA"}, {"preset", "fast"}, {"seed", "1"}, {"fm", "0"}, {"lp", "4"}, {"tries", "4"}, {"kp", "2"}, {"bfm", "1"}, {"warm", "1"}, {"own", "0"}, {"jstart", "1"}, {"keep", "0"}, {"align", "0"}, {"hp2start", "1"}, {"stries", "2"}, {"threads", "1"}, {"hstart", "0"}, {"rframes", "1"}, {"jp", "0"}, {"bstart", "0"}, {"ahead", "0"}, {"fixzoom", "0"}, {"anneal", "0"}};
+                                         {"vw", "1"}, {"ew", "FA"}, {"preset", "fast"}, {"seed", "1"}, {"fm", "0"}, {"lp", "4"}, {"tries", "4"}, {"kp", "2"}, {"bfm", "1"}, {"warm", "1"}, {"own", "0"}, {"jstart", "1"}, {"keep", "0"}, {"align", "0"}, {"hp2start", "1"}, {"stries", "2"}, {"threads", "1"}, {"hstart", "0"}, {"rframes", "1"}, {"jp", "0"}, {"bstart", "0"}, {"beps", "0"}, {"ahead", "0"}, {"fixzoom", "0"}, {"anneal", "0"}};
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       const auto eq = arg.find('=');
@@ -112,6 +112,7 @@ int main(int argc, char** argv) {
     o.model.holder_start = a["hstart"] != "0";
     o.model.jagged_stripes = number(a, "jp", asInt);
     o.model.band_start = a["bstart"] != "0";
+    o.model.band_epsilon = number(a, "beps", asReal);
     o.look_ahead = number(a, "ahead", asInt);
     o.fixed_zoom = a["fixzoom"] != "0";
     o.model.anneal_moves = number(a, "anneal", asLong);
