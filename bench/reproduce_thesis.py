@@ -385,33 +385,44 @@ def oracle(cfg):
 
 def bands(cfg):
     """Not in the thesis: the target's turntable (azimuth steps at elevation 0) keeps a point on its
-    screen row, so K horizontal bands (jagged with p = K: remap_simulate jp=K) barely move from frame to
-    frame. hp1 started from them alone (hp2start=0), at eps = 0.01 on 2,000 screen cells, against the
-    thesis's jagged and pvr's default hp1; K = 24, aligned grid, replicas kept (pvr's default)."""
+    screen row, so K horizontal bands barely move from frame to frame. Jagged with p = K (jp=K), hp1
+    from those stripes, the bands model (remap/bands.h: the cuts that migrate least within the bound,
+    by dynamic programming), and hp1 from the bands model's bands with a looser bound for them
+    (bstart=1 beps=0.12) and eps = 0.01 on 2,000 screen cells, against the thesis's jagged and pvr's
+    default hp1; K = 24, aligned grid, replicas kept (pvr's default)."""
     k = cfg["fig_k"][-1]
-    band_knobs = {"jp": k, "hp2start": 0, "eps": 0.01, "cells": 2000}
+    stripe_knobs = {"jp": k, "hp2start": 0, "eps": 0.01, "cells": 2000}
+    band_knobs = {"bstart": 1, "beps": 0.12, "hp2start": 0, "eps": 0.01, "cells": 2000}
     for mesh, _, name in MESHES:
         base = {"keep": 1, "align": 1}
-        default, _ = run_simulation(cfg["sim"], mesh, k, cfg["frames"], cfg["rotate"], cfg["fig_size"],
-                                    models="hp1,jagged", extra=base)
-        banded, _ = run_simulation(cfg["sim"], mesh, k, cfg["frames"], cfg["rotate"], cfg["fig_size"],
-                                   models="hp1,jagged", extra=dict(base, **band_knobs))
-        jp, jp_li = mb(default, "jagged"), li_pct(default, "jagged")
+        runs = {}
+        for key, models, knobs in (("default", "hp1,jagged", {}), ("stripes", "hp1,jagged", stripe_knobs),
+                                   ("bands", "hp1,hp2,bands", band_knobs)):
+            runs[key], _ = run_simulation(cfg["sim"], mesh, k, cfg["frames"], cfg["rotate"], cfg["fig_size"],
+                                          models=models, extra=dict(base, **knobs))
+        jp, jp_li = mb(runs["default"], "jagged"), li_pct(runs["default"], "jagged")
+        p = jaggedStripes(k)
         rows = []
-        for label, recs, model in (("jagged %d x %d (the thesis's)" % (jaggedStripes(k), k // jaggedStripes(k)), default, "jagged"),
-                                   ("hp1, pvr's default", default, "hp1"),
-                                   ("jagged, %d bands" % k, banded, "jagged"),
-                                   ("hp1 from the bands", banded, "hp1")):
+        for label, key, model in (("jagged %d x %d (the thesis's)" % (p, k // p), "default", "jagged"),
+                                  ("hp1, pvr's default", "default", "hp1"),
+                                  ("jagged, %d stripes (jp=%d)" % (k, k), "stripes", "jagged"),
+                                  ("hp1 from the stripes", "stripes", "hp1"),
+                                  ("bands model (eps = 0.01)", "bands", "bands"),
+                                  ("hp1 from the bands", "bands", "hp1"),
+                                  ("hp2 at the same eps", "bands", "hp2")):
+            recs = runs[key]
             rows.append([label, f(mb(recs, model)), f(mb(recs, model) / jp, 3), f(li_pct(recs, model)),
                          f(100 * avg(recs, model, field="li_est"))])
-        hp, hp_li = mb(banded, "hp1"), li_pct(banded, "hp1")
-        met = hp <= 0.65 * jp and hp_li <= 5.0 and jp_li >= hp_li - 1.0
+        notes = []
+        for label, key, knobs in (("hp1 from the stripes", "stripes", stripe_knobs), ("hp1 from the bands", "bands", band_knobs)):
+            hp, hp_li = mb(runs[key], "hp1"), li_pct(runs[key], "hp1")
+            met = hp <= 0.65 * jp and hp_li <= 5.0 and jp_li >= hp_li - 1.0
+            notes.append("%s: %s; issue 4's TVoC target (hp1 <= 0.65 x jagged, true LI <= 5%%, jagged's LI not lower "
+                         "by more than 1 point): %s" % (label, " ".join("%s=%s" % kv for kv in knobs.items()),
+                                                        "met" if met else "not met"))
         table("Turntable bands - %s, K=%d, %dx%d, %d frames x %g deg, aligned grid, replicas kept (not in the thesis)" %
               (name, k, cfg["fig_size"], cfg["fig_size"], cfg["frames"], cfg["rotate"]),
-              ["partition", "TVoC MB", "/jagged", "LI% true", "LI% est"], rows,
-              ["hp1 from the bands: %s; issue 4's TVoC target (hp1 <= 0.65 x jagged, true LI <= 5%%, jagged's LI "
-               "not lower by more than 1 point): %s" %
-               (" ".join("%s=%s" % kv for kv in band_knobs.items()), "met" if met else "not met")])
+              ["partition", "TVoC MB", "/jagged", "LI% true", "LI% est"], rows, notes)
 
 
 def jaggedStripes(k):
@@ -473,7 +484,7 @@ def main():
         else:
             oracle(cfg)
     if "bands" in tables:
-        if REPLAY is not None and not any("'jp'" in key for key in REPLAY):
+        if REPLAY is not None and not any("'bstart'" in key for key in REPLAY):
             print("\nTurntable bands - not in the --replay file (saved before the table existed)")
         else:
             bands(cfg)
