@@ -68,11 +68,12 @@ void addFlags(cli::Parser& parser) {
                   "horizontal bands, which a turntable (--rotate) at elevation 0 barely moves (default 0: the largest "
                   "divisor of K not above sqrt K) (--simulate, mpirun)", "0");
   parser.addSwitch("", "band-start",
-                   "hp1 starts from K horizontal bands cut where they migrate least (model bands) and the grid takes "
-                   "their cuts; for a turntable at elevation 0 (--simulate, mpirun)");
+                   "hp1 starts from K horizontal bands cut where they migrate least (as --model bands does) and its "
+                   "grid takes their cuts; for a turntable at elevation 0; needs hp1 and the aligned grid "
+                   "(--simulate, mpirun)");
   parser.addValue("", "band-eps", "E",
-                  "balance bound of those bands (default 0: --eps); looser lets the cuts stay where the data is "
-                  "(--simulate, mpirun)", "0");
+                  "with --band-start: balance bound of those bands (default: --eps); looser lets the cuts stay where "
+                  "the data is while hp1 still meets --eps; --model bands itself uses --eps (--simulate, mpirun)");
   parser.addSwitch("", "no-two-phase-start",
                    "hp1 starts from jagged alone, not also from the two-phase solution (with --jagged-stripes K: "
                    "keeps the bands) (--simulate, mpirun)");
@@ -120,9 +121,17 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, 
   f.model.jagged_stripes = static_cast<remap::Rank>(stripes);
   f.model.two_phase_start = !args.has("no-two-phase-start");
   f.model.band_start = args.has("band-start");
-  f.model.band_epsilon = args.real("band-eps", 0.0);
-  if (!(f.model.band_epsilon >= 0.0 && f.model.band_epsilon < 10.0))
-    throw cli::UsageError("--band-eps: E must be in [0, 10)");
+  if (args.has("band-eps")) {
+    if (!f.model.band_start) throw cli::UsageError("--band-eps: only with --band-start");
+    f.model.band_epsilon = args.real("band-eps", 0.0);
+    if (!(f.model.band_epsilon > 0.0 && f.model.band_epsilon < 10.0))
+      throw cli::UsageError("--band-eps: E must be in (0, 10)");
+  }
+  if (f.model.band_start) {
+    if (std::find(f.models.begin(), f.models.end(), remap::Model::kHp1) == f.models.end())
+      throw cli::UsageError("--band-start: starts hp1, which --model does not include");
+    if (!f.align_grid) throw cli::UsageError("--band-start: aligns hp1's grid to the bands, not with --uniform-grid");
+  }
   return f;
 }
 

@@ -432,10 +432,10 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     auto start = Clock::now();
     remap::Workload workload = gatherWorkload(camera);
     t_wlc = secondsSince(start);
-    start = Clock::now();
     // The grid's jagged cuts serve hp1's jagged start and jagged itself: computed once.
     remap::JaggedCuts cuts, band_cuts;
-    // With band_start, hp1's bands come first: the grid takes their cuts (remap/bands.h).
+    // With band_start, hp1's bands come first: the grid takes their cuts (remap/bands.h). Their
+    // time is hp1's (runHp1Warm charges them as its jagged start), not the grid's.
     const bool bands_first = _options.model == remap::Model::kHp1 && _options.warm_starts &&
                              _options.partition.band_start && _options.partition.jagged_start;
     const remap::ScreenAssignment bands =
@@ -444,6 +444,7 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
                                                                             : _options.partition.epsilon,
                                       &band_cuts)
                     : remap::ScreenAssignment{};
+    start = Clock::now();
     const remap::ScreenGrid grid =
         remap::remapGrid(workload, _size, _options.target_cells, _options.refine_grid, _options.align_grid, &cuts,
                          _options.partition.jagged_stripes, bands_first ? &band_cuts : nullptr);

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // The migration of a band [y0, y1) given to rank r is the bytes of the clusters whose rows meet
-// it and that r does not hold. A cluster with rows [lo, hi] meets [y0, y1) when lo < y1 and
+// it and that r does not hold. A cluster's rows are taken as the range from its footprint's first
+// to its last row: exact for a footprint without empty rows between, an upper bound otherwise. A cluster with rows [lo, hi] meets [y0, y1) when lo < y1 and
 // hi >= y0; since hi < y0 implies lo < y1, that count is (clusters with lo < y1) − (clusters with
 // hi < y0): two prefix sums per rank over the rows, so each band's cost is O(1) and the dynamic
 // programme is O(K · rows · rows a band can span).
@@ -78,7 +79,12 @@ ScreenAssignment runBands(const Workload& workload, const Clustering& clustering
     prefix[y + 1] = prefix[y] + row;
     heaviest_row = std::max(heaviest_row, row);
   }
-  const double bound = std::max(heaviest_row, (1.0 + epsilon) * prefix[height] / k);
+  // Rows are coarse steps: K bands within (1 + ε) of the mean may not exist at all. Jagged's
+  // stripes exist, so their heaviest band is always reachable, and the bands never end up less
+  // balanced than those stripes.
+  double heaviest_stripe = 0.0;
+  for (Rank b = 0; b < k; ++b) heaviest_stripe = std::max(heaviest_stripe, prefix[stripes.rows[b + 1]] - prefix[stripes.rows[b]]);
+  const double bound = std::max({heaviest_row, heaviest_stripe, (1.0 + epsilon) * prefix[height] / k});
 
   // ---- dynamic programme: best[b][y] = least migration of bands 0..b−1 covering rows [0, y) ----
   constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
@@ -102,7 +108,7 @@ ScreenAssignment runBands(const Workload& workload, const Clustering& clustering
     }
     best.swap(next);
   }
-  // Rows too coarse for K bands within the bound (each a sizeable share of the load): jagged's cuts.
+  // The stripes' cuts meet the bound, so best[height] is finite (kept as a guard all the same).
   std::vector<int> cuts = stripes.rows;
   if (best[height] != kNone) {
     cuts.back() = height;

@@ -8,9 +8,9 @@
 // the load is split evenly, and so moves them with every change of the row loads. runBands keeps
 // the bands' order of ranks (from that jagged solution's matching) and chooses the cuts by dynamic
 // programming over the pixel rows: among all cuts whose every band's load is at most (1 + ε) of
-// the mean, the ones with the least migration volume, exactly: a cluster must go to the rank of
-// every band its rows meet unless that rank holds it, and a cluster's rows are those of its
-// footprint.
+// the mean, the ones with the least migration volume: a cluster must go to the rank of every band
+// its rows meet unless that rank holds it, its rows taken as its footprint's first to last (exact
+// unless a footprint skips rows).
 #pragma once
 
 #include "remap/clusters.h"
@@ -21,8 +21,8 @@
 namespace remap {
 
 // A pixel map of k horizontal bands (model kBands; t_hp includes the jagged start's matching).
-// When no cuts meet the bound (a single row heavier than it), the bound is raised to the heaviest
-// row's load.
+// The bound is raised to the heaviest of jagged's K stripes (or row) where that is more: rows are
+// coarse steps, those stripes always fit, so the bands are never less balanced than they are.
 // cuts_out: the bands as jagged cuts (k + 1 rows, each stripe's columns {0, width}).
 ScreenAssignment runBands(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders, Rank k,
                           double epsilon, JaggedCuts* cuts_out = nullptr);

@@ -122,14 +122,16 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       std::optional<ScreenGrid> band_grid;
       std::optional<RemapHypergraph> rh_hp1;
       double t_hf_hp1 = 0.0;
-      if (want_hp1 && (options.model.band_start || options.look_ahead > 0)) {
+      // (The bands as hp1's jagged start: as in the pipeline, only with warm starts and that start.)
+      const bool band_start = options.model.band_start && options.warm_starts && options.model.jagged_start;
+      if (want_hp1 && (band_start || options.look_ahead > 0)) {
         JaggedCuts band_cuts;
-        if (options.model.band_start) {
+        if (band_start) {
           const double bound = options.model.band_epsilon > 0.0 ? options.model.band_epsilon : options.model.epsilon;
           hp1_bands = runBands(workload, setup.clustering, holdersOf(Model::kHp1), k, bound, &band_cuts);
         }
         start = std::chrono::steady_clock::now();
-        if (options.model.band_start)
+        if (band_start)
           band_grid.emplace(remapGrid(workload, k, options.target_cells, options.refine_grid, options.align_grid,
                                       nullptr, 0, &band_cuts));
         std::vector<Workload> later;
@@ -178,7 +180,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
                      options.warm_starts
                          ? runHp1Warm(rh1, workload, h, k, options.model, two,
                                       !options.model.jagged_start ? none
-                                      : options.model.band_start  ? hp1_bands
+                                      : band_start                ? hp1_bands
                                                                   : get(Model::kJagged, h))
                          : runHp1(rh1, h, k, options.model));
       }
@@ -231,7 +233,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         r.t_wlc = t_wlc;
         r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid || model == Model::kBands
                      ? 0.0
-                     : t_hf + (model == Model::kHp1 ? t_hf_hp1 : 0.0);
+                     : (model == Model::kHp1 && band_grid ? 0.0 : t_hf) + (model == Model::kHp1 ? t_hf_hp1 : 0.0);
         r.t_hp = a.t_hp;
         if (options.keep_regions) r.pixel_rank = a.pixel_rank;
         records.push_back(r);

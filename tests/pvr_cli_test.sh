@@ -313,7 +313,10 @@ assert of(b1, "hp1") == of(b1, "hp1", "km1"), "hp1's km1 is not its TVoC"
 PY
   then ok "--simulate: --band-start and --band-eps reach hp1, --model bands runs"; else bad "--simulate: --band-start / --model bands"; fi
 fi
-usage_error "--band-eps below 0" --simulate 4 --band-eps -0.1 --size 50x50
+usage_error "--band-eps below 0" --simulate 4 --band-start --band-eps -0.1 --size 50x50
+usage_error "--band-eps without --band-start" --simulate 4 --band-eps 0.1 --size 50x50
+usage_error "--band-start without hp1" --simulate 4 --band-start --model jagged --size 50x50
+usage_error "--band-start with --uniform-grid" --simulate 4 --band-start --uniform-grid --size 50x50
 usage_error "--jagged-stripes that does not divide K" --simulate 4 --jagged-stripes 3 --size 50x50
 usage_error "--jagged-stripes below 0" --simulate 4 --jagged-stripes -1 --size 50x50
 
