@@ -129,16 +129,23 @@ TEST_CASE("Clusters cover every cell exactly once under all six weighting scheme
   }
 }
 
+// The default scene in chunks of about cells_per_chunk cells, 100 clusters asked for per chunk;
+// checked to cover every cell once.
+Clustering hundredClustersPerChunkOf(int cells_per_chunk) {
+  const pvr::TetMesh& mesh = scene();
+  const Chunks chunks(mesh.numCells(), static_cast<Rank>(mesh.numCells() / cells_per_chunk));
+  ClusterOptions co;
+  co.clusters_per_chunk = 100;
+  Clustering cl = buildClusters(mesh, chunks, co);
+  CHECK(checkClustering(mesh, chunks, cl) == "");
+  return cl;
+}
+
 TEST_CASE("A chunk with no more cells than the clusters asked for gets a cluster per cell") {
   // K large against the mesh (4096 ranks on the Combustion chamber: 52 cells a chunk, 100
   // clusters asked for): METIS is not asked for as many parts as vertices.
   const pvr::TetMesh& mesh = scene();
-  const Rank k = static_cast<Rank>(mesh.numCells() / 5);
-  const Chunks chunks(mesh.numCells(), k);
-  ClusterOptions co;
-  co.clusters_per_chunk = 100;
-  const Clustering cl = buildClusters(mesh, chunks, co);
-  CHECK(checkClustering(mesh, chunks, cl) == "");
+  const Clustering cl = hundredClustersPerChunkOf(5);
   CHECK(cl.numClusters() == mesh.numCells());
   for (ClusterId c = 0; c < cl.numClusters(); ++c) CHECK(cl.clusters[c].cells.size() == 1);
 }
@@ -148,11 +155,7 @@ TEST_CASE("A chunk of about two cells a cluster still gets about the clusters as
   // each chunk about its 100 (a few more where growing hits a pocket), each one connected.
   const pvr::TetMesh& mesh = scene();
   const Rank k = static_cast<Rank>(mesh.numCells() / 200);
-  const Chunks chunks(mesh.numCells(), k);
-  ClusterOptions co;
-  co.clusters_per_chunk = 100;
-  const Clustering cl = buildClusters(mesh, chunks, co);
-  CHECK(checkClustering(mesh, chunks, cl) == "");
+  const Clustering cl = hundredClustersPerChunkOf(200);
   std::vector<int> per_chunk(k, 0);
   for (const Cluster& c : cl.clusters) ++per_chunk[c.chunk];
   for (Rank p = 0; p < k; ++p) {
