@@ -41,8 +41,9 @@ ScreenAssignment runBands(const Workload& workload, const Clustering& clustering
     placed[r] = 1;
   }
 
-  // ---- per rank, bytes of the clusters it does not hold, by first and by last row ----
-  // not_held_lo[r][y + 1] − not_held_lo[r][0]: such clusters with lo <= y; likewise by hi.
+  // ---- bytes of the visible clusters by first row (lo) and last row (hi), prefix-summed ----
+  // all_lo[y]: clusters with lo < y; held_lo[r · rows + y]: those of them rank r holds; likewise
+  // all_hi / held_hi with hi < y. What r does not hold is the difference.
   const size_t rows = static_cast<size_t>(height) + 1;
   std::vector<std::int64_t> all_lo(rows, 0), all_hi(rows, 0);
   std::vector<std::int64_t> held_lo(static_cast<size_t>(k) * rows, 0), held_hi(held_lo.size(), 0);
@@ -73,18 +74,15 @@ ScreenAssignment runBands(const Workload& workload, const Clustering& clustering
 
   // ---- row loads and the bound ----
   std::vector<double> prefix(rows, 0.0);
-  double heaviest_row = 0.0;
-  for (int y = 0; y < height; ++y) {
-    const double row = runSum(workload.pixel_load.data() + static_cast<size_t>(y) * width, width);
-    prefix[y + 1] = prefix[y] + row;
-    heaviest_row = std::max(heaviest_row, row);
-  }
+  for (int y = 0; y < height; ++y)
+    prefix[y + 1] = prefix[y] + runSum(workload.pixel_load.data() + static_cast<size_t>(y) * width, width);
   // Rows are coarse steps: K bands within (1 + ε) of the mean may not exist at all. Jagged's
-  // stripes exist, so their heaviest band is always reachable, and the bands never end up less
-  // balanced than those stripes.
+  // stripes do, so the bound is at least their heaviest band (computed from the same prefix sums,
+  // so that their cuts pass the test below exactly), and the bands are never less balanced.
   double heaviest_stripe = 0.0;
-  for (Rank b = 0; b < k; ++b) heaviest_stripe = std::max(heaviest_stripe, prefix[stripes.rows[b + 1]] - prefix[stripes.rows[b]]);
-  const double bound = std::max({heaviest_row, heaviest_stripe, (1.0 + epsilon) * prefix[height] / k});
+  for (Rank b = 0; b < k; ++b)
+    heaviest_stripe = std::max(heaviest_stripe, prefix[stripes.rows[b + 1]] - prefix[stripes.rows[b]]);
+  const double bound = std::max(heaviest_stripe, (1.0 + epsilon) * prefix[height] / k);
 
   // ---- dynamic programme: best[b][y] = least migration of bands 0..b−1 covering rows [0, y) ----
   constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();

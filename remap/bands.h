@@ -21,8 +21,8 @@
 namespace remap {
 
 // A pixel map of k horizontal bands (model kBands; t_hp includes the jagged start's matching).
-// The bound is raised to the heaviest of jagged's K stripes (or row) where that is more: rows are
-// coarse steps, those stripes always fit, so the bands are never less balanced than they are.
+// The bound is raised to the heaviest of jagged's K stripes where that is more: rows are coarse
+// steps, those stripes always fit, so the bands are never less balanced than they are.
 // cuts_out: the bands as jagged cuts (k + 1 rows, each stripe's columns {0, width}).
 ScreenAssignment runBands(const Workload& workload, const Clustering& clustering, const ClusterRanks& holders, Rank k,
                           double epsilon, JaggedCuts* cuts_out = nullptr);
