@@ -436,13 +436,10 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
     remap::JaggedCuts cuts, band_cuts;
     // With band_start, hp1's bands come first: the grid takes their cuts (remap/bands.h). Their
     // time is hp1's (runHp1Warm charges them as its jagged start), not the grid's.
-    const bool bands_first = _options.model == remap::Model::kHp1 && _options.warm_starts &&
-                             _options.partition.band_start && _options.partition.jagged_start;
+    const bool bands_first =
+        _options.model == remap::Model::kHp1 && _options.partition.bandsStartHp1(_options.warm_starts);
     const remap::ScreenAssignment bands =
-        bands_first ? remap::runBands(workload, _clustering, _holders, _size,
-                                      _options.partition.band_epsilon > 0.0 ? _options.partition.band_epsilon
-                                                                            : _options.partition.epsilon,
-                                      &band_cuts)
+        bands_first ? remap::runBands(workload, _clustering, _holders, _size, _options.partition.bandBound(), &band_cuts)
                     : remap::ScreenAssignment{};
     start = Clock::now();
     const remap::ScreenGrid grid =

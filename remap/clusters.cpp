@@ -111,7 +111,8 @@ std::vector<idx_t> partitionChunk(const pvr::TetMesh& mesh, pvr::CellId begin, p
     idx_t label = 0, left = n;
     for (idx_t root = 0; root < n; ++root) {
       if (taken[root]) continue;
-      const idx_t share = std::max<idx_t>(1, (left + std::max<idx_t>(1, nparts - label) - 1) / std::max<idx_t>(1, nparts - label));
+      const idx_t clusters_left = std::max<idx_t>(1, nparts - label);
+      const idx_t share = std::max<idx_t>(1, (left + clusters_left - 1) / clusters_left);  // rounded up
       queue.assign(1, root);
       taken[root] = 1;
       idx_t size = 0;

@@ -95,6 +95,12 @@ struct ModelOptions {
   // The balance bound of those bands (0: epsilon). Looser than epsilon, the cuts can stay where the
   // data is and hp1's rebalancing and polish then meet epsilon cell by cell.
   double band_epsilon = 0.0;
+
+  // The bound the bands of band_start are cut to.
+  double bandBound() const { return band_epsilon > 0.0 ? band_epsilon : epsilon; }
+  // Whether hp1 starts from the bands: band_start, and the jagged start they stand in for, with
+  // warm starts on (the caller's; the pipeline's and the simulation's own option).
+  bool bandsStartHp1(bool warm_starts) const { return band_start && jagged_start && warm_starts; }
 };
 
 struct ScreenAssignment {

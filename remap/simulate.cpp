@@ -122,14 +122,11 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       std::optional<ScreenGrid> band_grid;
       std::optional<RemapHypergraph> rh_hp1;
       double t_hf_hp1 = 0.0;
-      // (The bands as hp1's jagged start: as in the pipeline, only with warm starts and that start.)
-      const bool band_start = options.model.band_start && options.warm_starts && options.model.jagged_start;
+      const bool band_start = options.model.bandsStartHp1(options.warm_starts);
       if (want_hp1 && (band_start || options.look_ahead > 0)) {
         JaggedCuts band_cuts;
-        if (band_start) {
-          const double bound = options.model.band_epsilon > 0.0 ? options.model.band_epsilon : options.model.epsilon;
-          hp1_bands = runBands(workload, setup.clustering, holdersOf(Model::kHp1), k, bound, &band_cuts);
-        }
+        if (band_start)
+          hp1_bands = runBands(workload, setup.clustering, holdersOf(Model::kHp1), k, options.model.bandBound(), &band_cuts);
         start = std::chrono::steady_clock::now();
         if (band_start)
           band_grid.emplace(remapGrid(workload, k, options.target_cells, options.refine_grid, options.align_grid,
@@ -231,9 +228,9 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         }
         r.km1 = a.km1;
         r.t_wlc = t_wlc;
-        r.t_hf = model == Model::kJagged || model == Model::kJaggedGrid || model == Model::kBands
-                     ? 0.0
-                     : (model == Model::kHp1 && band_grid ? 0.0 : t_hf) + (model == Model::kHp1 ? t_hf_hp1 : 0.0);
+        // Pixel models form no hypergraph; hp1 on a grid of its own is charged that one only.
+        const bool pixel_model = model == Model::kJagged || model == Model::kJaggedGrid || model == Model::kBands;
+        r.t_hf = pixel_model ? 0.0 : model == Model::kHp1 ? (band_grid ? 0.0 : t_hf) + t_hf_hp1 : t_hf;
         r.t_hp = a.t_hp;
         if (options.keep_regions) r.pixel_rank = a.pixel_rank;
         records.push_back(r);
