@@ -10,6 +10,7 @@ add_library(partitioner
   coarsening.cpp
   initial_partitioning.cpp
   fm_refiner.cpp
+  large_nets.cpp
   multilevel.cpp
   recursive_bisection.cpp
   kway_refiner.cpp

@@ -11,13 +11,14 @@
 #include <vector>
 
 #include "partitioner/bisection.h"
+#include "partitioner/large_nets.h"
 #include "partitioner/random.h"
 
 namespace hgp {
 
 struct CoarseningOptions {
   Weight max_cluster_weight = kMaxWeight;
-  VertexId large_net = 1000;  // nets with more pins are ignored when rating neighbours
+  VertexId large_net = kLargeNetFloor;  // nets with more pins are ignored when rating neighbours
   double max_shrink = 2.5;    // stop clustering a level once |V| shrank by this factor
 };
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "partitioner/bisection.h"
+#include "partitioner/large_nets.h"
 #include "partitioner/random.h"
 
 namespace hgp {
@@ -20,7 +21,7 @@ namespace hgp {
 struct FlowOptions {
   int rounds = 2;                 // network solves per call; stops early without improvement
   VertexId max_region = 20000;    // vertices per side of the region
-  VertexId large_net = 1000;      // nets larger than this do not grow the region
+  VertexId large_net = kLargeNetFloor;  // nets larger than this do not grow the region
   // A side's region may hold what the other side can absorb plus this many times the slack of
   // the bounds; larger regions find better cuts, and cuts that then break a bound are rejected.
   double region_scale = 8.0;

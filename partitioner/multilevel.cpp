@@ -2,10 +2,12 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Read this first: the V-cycle of one bisection.
+//   0. large nets     — set aside the nets too large to guide a bisection (large_nets.h);
 //   1. coarsening     — cluster and contract until the contraction limit or no progress;
 //   2. initial        — greedy growing + FM on the coarsest level, best of several tries;
 //   3. uncoarsening   — project the sides to each finer level and run FM there;
-//   4. V-cycles       — coarsen again without crossing sides, refine back up, keep if better.
+//   4. V-cycles       — coarsen again without crossing sides, refine back up, keep if better;
+//   5. restoring      — FM once more on the input, large nets included.
 #include "partitioner/multilevel.h"
 
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include "partitioner/flow_refiner.h"
 #include "partitioner/fm_refiner.h"
 #include "partitioner/initial_partitioning.h"
+#include "partitioner/large_nets.h"
 
 namespace hgp {
 
@@ -49,10 +52,9 @@ BisectionQuality qualityOf(const Hypergraph& hg, const std::vector<Side>& side, 
   return bisectionQuality(bisectionCut(hg, side), weight, bounds);
 }
 
-}  // namespace
-
-std::vector<Side> multilevelBisection(const Hypergraph& hg, const BisectionBounds& bounds, Weight target0,
-                                      const std::vector<PartId>& communities, const Options& options, Random& rng) {
+// Steps 1-4 on a hypergraph without large nets.
+std::vector<Side> vcycleBisection(const Hypergraph& hg, const BisectionBounds& bounds, Weight target0,
+                                  const std::vector<PartId>& communities, const Options& options, Random& rng) {
   const FmOptions fm{options.fm_passes, options.fm_stop_moves};
   const VertexId limit = std::max<VertexId>(2, options.contraction_limit);
   const Weight max_cluster_weight = std::max<Weight>(1, hg.totalVertexWeight() / limit);
@@ -83,6 +85,24 @@ std::vector<Side> multilevelBisection(const Hypergraph& hg, const BisectionBound
       side = std::move(candidate);
     }
   }
+  return side;
+}
+
+}  // namespace
+
+std::vector<Side> multilevelBisection(const Hypergraph& hg, const BisectionBounds& bounds, Weight target0,
+                                      const std::vector<PartId>& communities, const Options& options, Random& rng) {
+  // 0. large nets
+  const VertexId threshold = largeNetThreshold(hg);
+  if (!hasLargeNets(hg, threshold)) return vcycleBisection(hg, bounds, target0, communities, options, rng);
+  const Hypergraph guide = withoutLargeNets(hg, threshold);
+
+  // 1-4. on the nets that guide
+  std::vector<Side> side = vcycleBisection(guide, bounds, target0, communities, options, rng);
+
+  // 5. restoring
+  TwoWayFm refiner;
+  refiner.refine(hg, bounds, side, FmOptions{options.fm_passes, options.fm_stop_moves}, rng);
   return side;
 }
 

@@ -36,7 +36,7 @@ void Options::applyPreset() {
     VertexId contraction_limit;
   };
   const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, -1, -1, -1, -1, 200}
-                      : preset == Preset::Default ? Knobs{20, 4, 250, -1, 1, 4, 1, 2, 1, -1, 1, 320}
+                      : preset == Preset::Default ? Knobs{100, 4, 250, -1, 2, 4, 1, 2, -1, -1, 1, 320}
                                                   : Knobs{30, 6, 400, 1, 3, 6, 2, 3, 1, 2, 1, 320};
   auto fill = [](auto& knob, auto value) {
     if (knob == 0) knob = value;

@@ -23,6 +23,7 @@
 #include "partitioner/hypergraph_builder.h"
 #include "partitioner/kway_flows.h"
 #include "partitioner/kway_refiner.h"
+#include "partitioner/large_nets.h"
 #include "partitioner/metrics.h"
 #include "partitioner/partitioned_hypergraph.h"
 #include "partitioner/partitioner.h"
@@ -550,5 +551,55 @@ TEST_CASE("The maximum-weight assignment equals brute force on small matrices") 
       best = std::max(best, sum);
     } while (std::next_permutation(perm.begin(), perm.end()));
     CHECK(got == best);
+  }
+}
+
+TEST_CASE("Large nets are left out of a bisection's guide but still count in its cut") {
+  // Two 50 x 50 grids joined by one edge, and five nets of 2,000 random pins each spanning both
+  // grids: the best bisection separates the grids and cuts the bridge and the five large nets.
+  const VertexId w = 50, half = w * w;
+  HypergraphBuilder b(2 * half);
+  for (VertexId g = 0; g < 2; ++g)
+    for (VertexId y = 0; y < w; ++y)
+      for (VertexId x = 0; x < w; ++x) {
+        const VertexId v = g * half + y * w + x;
+        if (x + 1 < w) {
+          const VertexId pins[] = {v, v + 1};
+          b.addNet(pins);
+        }
+        if (y + 1 < w) {
+          const VertexId pins[] = {v, v + w};
+          b.addNet(pins);
+        }
+      }
+  const VertexId bridge[] = {half - 1, half};
+  b.addNet(bridge);
+  Random rng(7);
+  for (int n = 0; n < 5; ++n) {
+    std::vector<VertexId> pins(2 * half);
+    for (VertexId v = 0; v < 2 * half; ++v) pins[v] = v;
+    rng.shuffle(std::span<VertexId>(pins));
+    pins.resize(2000);
+    b.addNet(pins);
+  }
+  const Hypergraph hg = std::move(b).build();
+
+  const VertexId threshold = largeNetThreshold(hg);
+  CHECK(threshold == kLargeNetFloor);
+  CHECK(hasLargeNets(hg, threshold));
+  const Hypergraph guide = withoutLargeNets(hg, threshold);
+  CHECK(guide.numVertices() == hg.numVertices());
+  CHECK(guide.numNets() == hg.numNets() - 5);
+  CHECK(guide.totalVertexWeight() == hg.totalVertexWeight());
+  CHECK_FALSE(hasLargeNets(guide, threshold));
+
+  for (std::uint64_t seed : {1, 2, 3}) {
+    Options options;
+    options.k = 2;
+    options.epsilon = 0.0;
+    options.seed = seed;
+    const Result r = partition(hg, options);
+    checkResult(hg, options, r, true);
+    CHECK(r.cut == 6);
   }
 }
