@@ -6,6 +6,7 @@ add_library(partitioner
   hmetis_io.cpp
   generators.cpp
   options.cpp
+  objective.cpp
   partitioned_hypergraph.cpp
   coarsening.cpp
   initial_partitioning.cpp

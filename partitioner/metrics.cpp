@@ -44,6 +44,10 @@ Weight cutNets(const Hypergraph& hg, std::span<const PartId> parts) {
   return total;
 }
 
+Weight objectiveValue(const Hypergraph& hg, std::span<const PartId> parts, Objective objective) {
+  return objective == Objective::Cut ? cutNets(hg, parts) : km1(hg, parts);
+}
+
 std::vector<Weight> partWeights(const Hypergraph& hg, std::span<const PartId> parts, PartId k) {
   std::vector<Weight> weights(static_cast<size_t>(k), 0);
   for (VertexId v = 0; v < hg.numVertices(); ++v) weights[parts[v]] += hg.vertexWeight(v);

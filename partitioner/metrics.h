@@ -14,11 +14,14 @@
 #include <vector>
 
 #include "partitioner/hypergraph.h"
+#include "partitioner/objective.h"
 
 namespace hgp {
 
 Weight km1(const Hypergraph& hg, std::span<const PartId> parts);
 Weight cutNets(const Hypergraph& hg, std::span<const PartId> parts);
+// km1 or cut, as `objective` says.
+Weight objectiveValue(const Hypergraph& hg, std::span<const PartId> parts, Objective objective);
 std::vector<Weight> partWeights(const Hypergraph& hg, std::span<const PartId> parts, PartId k);
 // ⌈W/K⌉, the weight of a perfectly balanced part.
 Weight perfectPartWeight(Weight total, PartId k);

@@ -28,16 +28,23 @@ PartitionedHypergraph::PartitionedHypergraph(const Hypergraph& hg, PartId k, std
       if (masks) _part_mask[n] |= std::uint64_t{1} << _parts[v];
     }
     _km1 += hg.netCost(n) * (_connectivity[n] - 1);
+    if (_connectivity[n] > 1) _cut += hg.netCost(n);
   }
 }
 
-Weight PartitionedHypergraph::gain(VertexId v, PartId to) const {
+Weight PartitionedHypergraph::gain(VertexId v, PartId to, Objective objective) const {
   const PartId from = _parts[v];
   if (from == to) return 0;
   Weight g = 0;
   for (NetId n : _hg->nets(v)) {
-    if (pinCount(n, from) == 1) g += _hg->netCost(n);
-    if (pinCount(n, to) == 0) g -= _hg->netCost(n);
+    const VertexId size = _hg->netSize(n);
+    if (objective == Objective::Cut) {
+      if (pinCount(n, from) == 1 && pinCount(n, to) == size - 1 && size > 1) g += _hg->netCost(n);
+      if (pinCount(n, from) == size && size > 1) g -= _hg->netCost(n);
+    } else {
+      if (pinCount(n, from) == 1) g += _hg->netCost(n);
+      if (pinCount(n, to) == 0) g -= _hg->netCost(n);
+    }
   }
   return g;
 }
@@ -48,12 +55,12 @@ void PartitionedHypergraph::move(VertexId v, PartId to) {
   for (NetId n : _hg->nets(v)) {
     std::int32_t* row = &_pin_count[static_cast<size_t>(n) * _k];
     if (--row[from] == 0) {
-      --_connectivity[n];
+      if (--_connectivity[n] == 1) _cut -= _hg->netCost(n);
       _km1 -= _hg->netCost(n);
       if (!_part_mask.empty()) _part_mask[n] &= ~(std::uint64_t{1} << from);
     }
     if (row[to]++ == 0) {
-      ++_connectivity[n];
+      if (++_connectivity[n] == 2) _cut += _hg->netCost(n);
       _km1 += _hg->netCost(n);
       if (!_part_mask.empty()) _part_mask[n] |= std::uint64_t{1} << to;
     }
@@ -66,6 +73,8 @@ void PartitionedHypergraph::move(VertexId v, PartId to) {
 std::string PartitionedHypergraph::check() const {
   const Weight fresh = hgp::km1(*_hg, _parts);
   if (fresh != _km1) return "km1 tracked " + std::to_string(_km1) + " but recomputed " + std::to_string(fresh);
+  const Weight fresh_cut = cutNets(*_hg, _parts);
+  if (fresh_cut != _cut) return "cut tracked " + std::to_string(_cut) + " but recomputed " + std::to_string(fresh_cut);
   const auto weights = partWeights(*_hg, _parts, _k);
   for (PartId p = 0; p < _k; ++p)
     if (weights[p] != _part_weight[p])

@@ -3,8 +3,8 @@
 //
 // K-way partition state over an immutable Hypergraph: the part of every vertex, part weights,
 // the pin count of every (net, part) pair and the connectivity λ(n) of every net, kept
-// incrementally under move(), with the km1 objective tracked alongside. check() recomputes all
-// of it from scratch.
+// incrementally under move(), with both objectives, km1 and cut, tracked alongside. check()
+// recomputes all of it from scratch.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "partitioner/hypergraph.h"
+#include "partitioner/objective.h"
 
 namespace hgp {
 
@@ -33,9 +34,14 @@ class PartitionedHypergraph {
   bool hasPartMasks() const { return !_part_mask.empty(); }
   std::uint64_t partMask(NetId n) const { return _part_mask[n]; }
   Weight km1() const { return _km1; }
+  Weight cut() const { return _cut; }
+  Weight objective(Objective objective) const { return objective == Objective::Cut ? _cut : _km1; }
 
-  // km1 decrease if v moved to part `to`: Σ c(n)·([pc(n, from) = 1] − [pc(n, to) = 0]).
-  Weight gain(VertexId v, PartId to) const;
+  // Decrease of the objective if v moved from its part a to part `to`, with |n| the size of n:
+  //   km1: Σ c(n)·([pc(n, a) = 1] − [pc(n, to) = 0])
+  //   cut: Σ c(n)·([pc(n, a) = 1 ∧ pc(n, to) = |n| − 1 > 0] − [pc(n, a) = |n| > 1])
+  // (a single-pin net is never cut, so moving its pin gains nothing under either).
+  Weight gain(VertexId v, PartId to, Objective objective = Objective::Km1) const;
   // Moves v (fixed vertices too: callers keep them in place) and updates everything.
   void move(VertexId v, PartId to);
 
@@ -51,6 +57,7 @@ class PartitionedHypergraph {
   std::vector<PartId> _connectivity;
   std::vector<std::uint64_t> _part_mask;  // k <= 64 only
   Weight _km1 = 0;
+  Weight _cut = 0;
 };
 
 }  // namespace hgp

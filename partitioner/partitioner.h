@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // The public entry point of the partitioner: a balanced K-way partition minimizing km1
-// (connectivity − 1) by multilevel recursive bisection followed by direct K-way refinement.
+// (connectivity − 1) or the cut, as Options::objective says, by multilevel recursive bisection
+// followed by direct K-way refinement.
 // Fixed vertices (including zero-weight ones) always end in their part. Deterministic: the same
 // hypergraph, options and seed give the same partition.
 //
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "partitioner/hypergraph.h"
+#include "partitioner/objective.h"
 
 namespace hgp {
 
@@ -35,6 +37,7 @@ struct Options {
   double epsilon = 0.03;
   std::uint64_t seed = 1;
   Preset preset = Preset::Default;
+  Objective objective = Objective::Km1;
 
   // Knobs set from the preset by applyPreset() wherever they are left at 0; set them before
   // calling partition() to tune. A negative value turns a knob off.
@@ -60,6 +63,7 @@ struct Options {
   void validate() const;
 };
 
+// Both objectives are reported, whichever was minimized.
 struct Result {
   std::vector<PartId> parts;   // part of each vertex, in [0, k)
   Weight km1 = 0;
