@@ -14,9 +14,11 @@ namespace {
 
 constexpr PartId kMaxPairsPerNet = 8;  // a net in more parts adds every pair: cap the quadratic cost
 
-// Cut cost between every pair of parts (a < b), from the nets touching both.
+// Cut cost between every pair of parts (a < b), from the nets touching both (under cut, from the
+// nets touching only those two: the others cannot become uncut by a move between them).
 std::vector<std::pair<Weight, std::pair<PartId, PartId>>> cutPairs(const Hypergraph& hg, PartId k,
-                                                                   const std::vector<PartId>& parts) {
+                                                                   const std::vector<PartId>& parts,
+                                                                   Objective objective) {
   std::map<std::pair<PartId, PartId>, Weight> cost;
   std::vector<NetId> stamp(k, kInvalidNet);
   std::vector<PartId> present;
@@ -28,6 +30,7 @@ std::vector<std::pair<Weight, std::pair<PartId, PartId>>> cutPairs(const Hypergr
         present.push_back(parts[v]);
       }
     if (present.size() < 2 || static_cast<PartId>(present.size()) > kMaxPairsPerNet) continue;
+    if (objective == Objective::Cut && present.size() > 2) continue;
     std::sort(present.begin(), present.end());
     for (std::size_t i = 0; i < present.size(); ++i)
       for (std::size_t j = i + 1; j < present.size(); ++j) cost[{present[i], present[j]}] += hg.netCost(e);
@@ -41,14 +44,14 @@ std::vector<std::pair<Weight, std::pair<PartId, PartId>>> cutPairs(const Hypergr
 }  // namespace
 
 Weight kwayFlowRefine(const Hypergraph& hg, PartId k, std::vector<PartId>& parts, Weight max_part_weight, int rounds,
-                      Random& rng) {
+                      Random& rng, Objective objective) {
   if (k < 2 || rounds <= 0) return 0;
   Weight total_gain = 0;
   std::vector<VertexId> local(hg.numVertices(), kInvalidVertex);
   std::vector<NetId> net_stamp(hg.numNets(), kInvalidNet);
   FlowOptions flow;
   flow.rounds = rounds;
-  for (const auto& [pair_cost, pair] : cutPairs(hg, k, parts)) {
+  for (const auto& [pair_cost, pair] : cutPairs(hg, k, parts, objective)) {
     const auto [a, b] = pair;
     // Sub-hypergraph of a ∪ b: side 0 = a, side 1 = b; fixed vertices keep their side.
     std::vector<VertexId> vertices;
@@ -77,7 +80,8 @@ Weight kwayFlowRefine(const Hypergraph& hg, PartId k, std::vector<PartId>& parts
         const std::size_t start = pins.size();
         for (VertexId u : hg.pins(e))
           if (local[u] != kInvalidVertex) pins.push_back(local[u]);
-        if (pins.size() - start < 2) {
+        const bool outside = pins.size() - start < static_cast<std::size_t>(hg.netSize(e));
+        if (pins.size() - start < 2 || (objective == Objective::Cut && outside)) {
           pins.resize(start);
           continue;
         }

@@ -4,7 +4,13 @@
 // For a vertex v in part a, with A(b) = Σ_{n ∋ v, pc(n, b) > 0} c(n) the cost of v's nets that
 // already touch part b, the km1 gain of moving v to b is
 //   g(v, b) = Σ_{n ∋ v, pc(n, a) = 1} c(n) − (Σ_{n ∋ v} c(n) − A(b)),
-// so one sweep over v's nets gives the gains to every adjacent part at once.
+// so one sweep over v's nets gives the gains to every adjacent part at once. The cut gain has the
+// same shape: a net becomes uncut when v is its last pin in a and all others are in b, and an
+// uncut net of more than one pin (all in a) becomes cut whatever b is. With
+// B(b) = Σ_{n ∋ v, pc(n, a) = 1, λ(n) = 2, pc(n, b) > 0} c(n),
+//   g_cut(v, b) = B(b) − Σ_{n ∋ v, λ(n) = 1, |n| > 1} c(n).
+// For k = 2 both formulas give the same gain for every move, so both objectives find the same
+// partition.
 #include "partitioner/kway_refiner.h"
 
 #include <algorithm>
@@ -25,7 +31,7 @@ struct Move {
 
 class MoveFinder {
  public:
-  explicit MoveFinder(PartId k) : _affinity(k, 0), _stamp(k, kInvalidNet) {}
+  MoveFinder(PartId k, Objective objective) : _objective(objective), _affinity(k, 0), _stamp(k, kInvalidNet) {}
 
   // Best target for v among the parts its nets touch (or, with `any_part`, all parts) whose
   // weight allows it; ties go to the lighter part.
@@ -33,29 +39,36 @@ class MoveFinder {
     const Hypergraph& hg = phg.hypergraph();
     const PartId from = phg.partOf(v);
     const PartId k = phg.k();
-    Weight benefit = 0, incident = 0;
+    const bool cut = _objective == Objective::Cut;
+    // g(v, b) = base + affinity(b): km1 base = benefit − incident, cut base = −(uncut nets' cost).
+    Weight base = 0;
     _touched.clear();
     for (NetId n : hg.nets(v)) {
       const Weight c = hg.netCost(n);
-      incident += c;
-      if (phg.pinCount(n, from) == 1) benefit += c;
-      if (phg.connectivity(n) == 1) continue;  // only `from`
+      if (phg.connectivity(n) == 1) {  // only `from`
+        if (cut ? hg.netSize(n) > 1 : phg.pinCount(n, from) > 1) base -= c;
+        continue;
+      }
+      if (!cut) base += (phg.pinCount(n, from) == 1 ? c : 0) - c;
+      // Every part of n is a candidate; under cut only a net v alone holds in `from` and whose
+      // other pins share one part adds to that part's affinity.
+      const Weight share = !cut ? c : phg.pinCount(n, from) == 1 && phg.connectivity(n) == 2 ? c : 0;
       // The parts holding pins of n: from a bit mask of its pin counts, built without a branch, or
       // from its pins when the net is small against k. (Walking the pins of every net, as this did
       // for nets of at most k pins, was most of the K-way refinement's time at K = 24: a dependent
       // load and an unpredictable branch per pin.)
       if (4 * static_cast<std::int64_t>(hg.netSize(n)) < k) {
-        for (VertexId u : hg.pins(n)) add(phg.partOf(u), from, n, c);
+        for (VertexId u : hg.pins(n)) add(phg.partOf(u), from, n, share);
       } else if (phg.hasPartMasks()) {
         // The same parts in the same (ascending) order as the pin-count scan below, kept as bits.
-        for (std::uint64_t mask = phg.partMask(n); mask != 0; mask &= mask - 1) add(std::countr_zero(mask), from, n, c);
+        for (std::uint64_t mask = phg.partMask(n); mask != 0; mask &= mask - 1) add(std::countr_zero(mask), from, n, share);
       } else {
         const std::int32_t* count = phg.pinCounts(n);
         for (PartId first = 0; first < k; first += 32) {
           const PartId last = std::min<PartId>(k, first + 32);
           std::uint32_t mask = 0;
           for (PartId b = first; b < last; ++b) mask |= static_cast<std::uint32_t>(count[b] > 0) << (b - first);
-          for (; mask != 0; mask &= mask - 1) add(first + std::countr_zero(mask), from, n, c);
+          for (; mask != 0; mask &= mask - 1) add(first + std::countr_zero(mask), from, n, share);
         }
       }
     }
@@ -63,7 +76,7 @@ class MoveFinder {
     const Weight w = hg.vertexWeight(v);
     auto consider = [&](PartId b, Weight affinity) {
       if (phg.partWeight(b) + w > max_part_weight.of(b) && w > 0) return;
-      const Weight g = benefit - (incident - affinity);
+      const Weight g = base + affinity;
       if (best.to == kInvalidPart || g > best.gain || (g == best.gain && phg.partWeight(b) < phg.partWeight(best.to))) {
         best.to = b;
         best.gain = g;
@@ -87,6 +100,7 @@ class MoveFinder {
     _stamp[b] = n;
     _affinity[b] += c;
   }
+  Objective _objective;
   std::vector<Weight> _affinity;
   std::vector<NetId> _stamp;
   std::vector<PartId> _touched;
@@ -94,9 +108,10 @@ class MoveFinder {
 
 }  // namespace
 
-Weight kwayRefine(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, int passes, Random& rng) {
+Weight kwayRefine(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, int passes, Random& rng,
+                  Objective objective) {
   const Hypergraph& hg = phg.hypergraph();
-  MoveFinder finder(phg.k());
+  MoveFinder finder(phg.k(), objective);
   Weight total_gain = 0;
   std::vector<std::uint8_t> queued(hg.numVertices(), 0);
   std::vector<VertexId> boundary;
@@ -142,10 +157,11 @@ Weight kwayRefine(PartitionedHypergraph& phg, const PartCapacity& max_part_weigh
   return total_gain;
 }
 
-Weight kwayFm(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, int passes, int stop_moves, Random& rng) {
+Weight kwayFm(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, int passes, int stop_moves, Random& rng,
+              Objective objective) {
   const Hypergraph& hg = phg.hypergraph();
   const VertexId n = hg.numVertices();
-  MoveFinder finder(phg.k());
+  MoveFinder finder(phg.k(), objective);
   GainQueue queue(n);
   std::vector<PartId> target(n, kInvalidPart);
   std::vector<std::uint8_t> locked(n, 0);
@@ -157,7 +173,7 @@ Weight kwayFm(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, i
   std::vector<VertexId> boundary;
   std::vector<std::uint32_t> rated_at(n, 0);
   std::uint32_t move_stamp = 0;
-  const Weight initial = phg.km1();
+  const Weight initial = phg.objective(objective);
   // Neighbours are re-rated after a move only through nets this small; larger nets leave stale
   // keys that are corrected when the vertex reaches the top of the queue.
   constexpr VertexId kUpdateNetSize = 64;
@@ -172,7 +188,7 @@ Weight kwayFm(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, i
     else queue.insert(v, m.gain);
   };
   for (int pass = 0; pass < passes; ++pass) {
-    const Weight start = phg.km1();
+    const Weight start = phg.objective(objective);
     std::fill(locked.begin(), locked.end(), 0);
     boundary.clear();
     for (NetId e = 0; e < hg.numNets(); ++e) {
@@ -188,7 +204,7 @@ Weight kwayFm(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, i
     for (VertexId v : boundary) rate(v);
 
     log.clear();
-    Weight best = phg.km1();
+    Weight best = phg.objective(objective);
     std::size_t best_prefix = 0;
     while (!queue.empty()) {
       const VertexId v = queue.top();
@@ -206,7 +222,7 @@ Weight kwayFm(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, i
       locked[v] = 1;
       log.push_back({v, phg.partOf(v)});
       phg.move(v, m.to);
-      const Weight now = phg.km1();
+      const Weight now = phg.objective(objective);
       if (now < best) {
         best = now;
         best_prefix = log.size();
@@ -214,7 +230,8 @@ Weight kwayFm(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, i
         break;
       }
       // Only nets whose pin count in `from` fell to 0 or 1, or in `to` rose to 1 or 2, change a
-      // neighbour's gains; each neighbour is re-rated once per move.
+      // neighbour's gains (the cut gains too: they change only where λ(n) passes 1 or 2 or a part
+      // keeps one pin); each neighbour is re-rated once per move.
       const PartId from = log.back().from;
       ++move_stamp;
       for (NetId e : hg.nets(v)) {
@@ -229,17 +246,17 @@ Weight kwayFm(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, i
     }
     queue.clear();
     for (std::size_t i = log.size(); i > best_prefix; --i) phg.move(log[i - 1].v, log[i - 1].from);
-    if (phg.km1() >= start) break;
+    if (phg.objective(objective) >= start) break;
   }
 #ifdef PVR_HEAVY_ASSERTIONS
   if (const std::string problem = phg.check(); !problem.empty()) throw std::logic_error("k-way FM: " + problem);
 #endif
-  return initial - phg.km1();
+  return initial - phg.objective(objective);
 }
 
-bool rebalance(PartitionedHypergraph& phg, const PartCapacity& max_part_weight) {
+bool rebalance(PartitionedHypergraph& phg, const PartCapacity& max_part_weight, Objective objective) {
   const Hypergraph& hg = phg.hypergraph();
-  MoveFinder finder(phg.k());
+  MoveFinder finder(phg.k(), objective);
   auto overloaded = [&] {
     for (PartId p = 0; p < phg.k(); ++p)
       if (phg.partWeight(p) > max_part_weight.of(p)) return true;

@@ -15,8 +15,8 @@ namespace {
 void refineLevel(const Hypergraph& level, PartId k, std::vector<PartId>& parts, Weight max_part_weight,
                  const Options& options, Random& rng) {
   PartitionedHypergraph phg(level, k, std::move(parts));
-  kwayRefine(phg, max_part_weight, options.kway_passes, rng);
-  kwayFm(phg, max_part_weight, options.kway_passes, options.fm_stop_moves, rng);
+  kwayRefine(phg, max_part_weight, options.kway_passes, rng, options.objective);
+  kwayFm(phg, max_part_weight, options.kway_passes, options.fm_stop_moves, rng, options.objective);
   parts = phg.parts();
 }
 

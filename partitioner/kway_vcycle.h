@@ -15,7 +15,7 @@
 
 namespace hgp {
 
-// Refines `parts` in place; km1 never increases and no part grows beyond `max_part_weight`
+// Refines `parts` in place; options.objective never increases and no part grows beyond `max_part_weight`
 // (parts already heavier only get lighter). Fixed vertices stay.
 void kwayVcycle(const Hypergraph& hg, PartId k, std::vector<PartId>& parts, Weight max_part_weight,
                 const Options& options, Random& rng);

@@ -51,18 +51,18 @@ void refineKway(const Hypergraph& hg, const Options& options, const RecursionTar
   const PartId k = options.k;
   if (!isFeasible(hg, parts, k, options.epsilon)) {
     PartitionedHypergraph phg(hg, k, std::move(parts));
-    rebalance(phg, targets.max_part_weight);
+    rebalance(phg, targets.max_part_weight, options.objective);
     parts = phg.parts();
   }
   if (options.kway_vcycles > 0) {
     for (int c = 0; c < options.kway_vcycles; ++c) kwayVcycle(hg, k, parts, targets.max_part_weight, options, rng);
   } else if (options.kway_passes > 0) {
     PartitionedHypergraph phg(hg, k, std::move(parts));
-    kwayRefine(phg, targets.max_part_weight, options.kway_passes, rng);
+    kwayRefine(phg, targets.max_part_weight, options.kway_passes, rng, options.objective);
     parts = phg.parts();
   }
   if (options.kway_flow_rounds > 0)
-    kwayFlowRefine(hg, k, parts, targets.max_part_weight, options.kway_flow_rounds, rng);
+    kwayFlowRefine(hg, k, parts, targets.max_part_weight, options.kway_flow_rounds, rng, options.objective);
 }
 
 // Recursive bisection, then the K-way refinement the options ask for.
@@ -139,7 +139,8 @@ Result partition(const Hypergraph& hg, Options options) {
       const bool feasible = isFeasible(hg, result.parts, k, options.epsilon);
       const bool candidate_feasible = isFeasible(hg, candidate, k, options.epsilon);
       if (candidate_feasible > feasible ||
-          (candidate_feasible == feasible && km1(hg, candidate) < km1(hg, result.parts)))
+          (candidate_feasible == feasible &&
+           objectiveValue(hg, candidate, options.objective) < objectiveValue(hg, result.parts, options.objective)))
         result.parts = std::move(candidate);
     }
   }

@@ -33,7 +33,8 @@ BisectionBounds bisectionBounds(Weight weight, PartId k, PartId first_part, cons
   return b;
 }
 
-Hypergraph extractSide(const Hypergraph& hg, const std::vector<Side>& side, Side s, std::vector<VertexId>& to_parent) {
+Hypergraph extractSide(const Hypergraph& hg, const std::vector<Side>& side, Side s, Objective objective,
+                       std::vector<VertexId>& to_parent) {
   std::vector<VertexId> local(hg.numVertices(), kInvalidVertex);
   to_parent.clear();
   for (VertexId v = 0; v < hg.numVertices(); ++v)
@@ -56,7 +57,8 @@ Hypergraph extractSide(const Hypergraph& hg, const std::vector<Side>& side, Side
     const std::size_t start = pins.size();
     for (VertexId v : hg.pins(e))
       if (side[v] == s) pins.push_back(local[v]);
-    if (pins.size() - start < 2) {
+    const bool cut = pins.size() - start < static_cast<std::size_t>(hg.netSize(e));
+    if (pins.size() - start < 2 || (cut && objective == Objective::Cut)) {
       pins.resize(start);
       continue;
     }
@@ -99,7 +101,7 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
   Random sub_rng[2] = {rng.split(), rng.split()};
   auto half = [&](Side s, const Options& half_options) {
     std::vector<VertexId> to_parent;
-    const Hypergraph sub = extractSide(hg, side, s, to_parent);
+    const Hypergraph sub = extractSide(hg, side, s, options.objective, to_parent);
     std::vector<PartId> sub_communities;
     if (!communities.empty())
       for (VertexId v : to_parent) sub_communities.push_back(communities[v]);
