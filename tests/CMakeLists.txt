@@ -9,6 +9,7 @@ add_executable(partitioner_tests
   hmetis_io_test.cpp
   metrics_test.cpp
   partitioner_test.cpp
+  objective_test.cpp
   annealing_test.cpp
 )
 target_link_libraries(partitioner_tests PRIVATE partitioner doctest::doctest pvr_compile_flags)
