@@ -4,6 +4,8 @@ target_link_libraries(cli PRIVATE pvr_compile_flags)
 
 add_executable(hgpart hgpart.cpp)
 target_link_libraries(hgpart PRIVATE partitioner cli pvr_compile_flags)
+# `hgpart --version` prints the project's VERSION.
+target_compile_definitions(hgpart PRIVATE PVR_VERSION="${PROJECT_VERSION}")
 install(TARGETS hgpart RUNTIME DESTINATION bin)
 
 # The renderer CLI: sequential, --simulate K, and under mpirun.

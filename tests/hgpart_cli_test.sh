@@ -3,8 +3,9 @@
 # SPDX-License-Identifier: Apache-2.0
 #
 # End-to-end tests of the hgpart CLI: exit codes (0 feasible, 2 bad input or usage, 3
-# infeasible), one-line error messages that name file, line and defect, --json output, -o files
-# and --demo. Run by CTest as
+# infeasible), one-line error messages that name file, line and defect, --json output, partition
+# files (--partition-file, -w), the KaHyPar-style flags (-h FILE, -o km1|cut, -m, -t, -w,
+# --preset-type, --version) and --demo. Run by CTest as
 #   bash hgpart_cli_test.sh HGPART_BIN SHARED_DIR TEST_DATA_DIR
 # Parts that need SHARED_DIR are skipped (with a message) when it is absent. The last line is
 # "N passed, M failed"; the exit status is non-zero on any failure.
@@ -84,8 +85,8 @@ is_one_json_object() {
 # json_keys_present TEXT: every documented key appears.
 json_keys_present() {
   local key
-  for key in instance vertices nets pins k eps seed preset km1 cut imbalance feasible time_s read_s \
-    fixed_vertices warnings; do
+  for key in instance vertices nets pins k eps seed preset objective mode km1 cut imbalance feasible time_s read_s \
+    fixed_vertices partition_files warnings; do
     grep -qF "\"$key\":" <<<"$1" || { echo "$key"; return 1; }
   done
 }
@@ -104,6 +105,26 @@ check_partition_file() {
   fi
 }
 
+# recount HGR PART: "CUT KM1" of the partition, from the two files alone (net weights when the
+# header's fmt is 1 or 11), to hold the reported figures against.
+recount() {
+  awk 'NR == FNR { part[FNR] = $1; next }
+       /^%/ { next }
+       !header { header = 1; nets = $1; weighted = (NF > 2 && $3 % 10 == 1); next }
+       seen < nets {
+         seen++; w = 1; first = 1
+         if (weighted) { w = $1; first = 2 }
+         delete present; lambda = 0
+         for (i = first; i <= NF; i++) if (!(part[$i] in present)) { present[part[$i]] = 1; lambda++ }
+         if (lambda > 1) cut += w
+         km1 += w * (lambda - 1)
+       }
+       END { print cut + 0, km1 + 0 }' "$2" "$1"
+}
+
+# json_number TEXT KEY: the number after "KEY": in TEXT.
+json_number() { grep -o "\"$2\": [0-9]*" <<<"$1" | head -n1 | awk '{ print $2 }'; }
+
 # ---------------------------------------------------------------------------------------------
 # Usage
 # ---------------------------------------------------------------------------------------------
@@ -113,7 +134,8 @@ if [ "$rc" -ne 0 ]; then
   fail "--help exits 0" "exit $rc"
 else
   missing=""
-  for flag in -k -e -f --seed --preset -o --json --demo --help; do
+  for flag in -h --hypergraph -k -e -o -m -f --fixed --seed -t --threads --preset-type -w --partition-file --json --demo \
+    --version --help; do
     grep -qE -- "(^|[ ,])$flag( |,|$)" <<<"$out" || missing="$missing $flag"
   done
   if [ -n "$missing" ]; then fail "--help lists every flag" "missing:$missing"; else pass "--help exits 0 and lists every flag"; fi
@@ -235,7 +257,7 @@ run "$seven" -k 2
 [ "$rc" -eq 0 ] && grep -q 'km1' <<<"$out" && pass "the human summary names km1" ||
   fail "the human summary names km1" "exit $rc, stdout: $(head -n1 <<<"$out")"
 
-run "$seven" -k 4 -f "$data/fix_valid.fix" -o "$tmp/fixed.part"
+run "$seven" -k 4 -f "$data/fix_valid.fix" --partition-file "$tmp/fixed.part"
 if [ "$rc" -ne 0 ]; then
   fail "a valid fix file is honoured" "exit $rc: $(head -n1 <<<"$err")"
 elif [ "$(sed -n '2p;4p;7p' "$tmp/fixed.part" | tr '\n' ' ')" != "0 3 1 " ]; then
@@ -243,10 +265,10 @@ elif [ "$(sed -n '2p;4p;7p' "$tmp/fixed.part" | tr '\n' ' ')" != "0 3 1 " ]; the
 else
   pass "a valid fix file is honoured"
 fi
-check_partition_file "-o writes |V| lines of parts in [0, k)" "$tmp/fixed.part" 7 4
+check_partition_file "--partition-file writes |V| lines of parts in [0, k)" "$tmp/fixed.part" 7 4
 
 # The same weights with these fixed vertices admit no part weight <= 10 = (1 + 0.03) * ceil(39 / 4).
-run "$data/crlf_line_endings.hgr" -k 4 -f "$data/fix_valid.fix" -o "$tmp/infeasible.part"
+run "$data/crlf_line_endings.hgr" -k 4 -f "$data/fix_valid.fix" --partition-file "$tmp/infeasible.part"
 if [ "$rc" -ne 3 ]; then
   fail "an infeasible instance exits 3" "exit $rc: $(head -n1 <<<"$err")"
 elif ! grep -q 'infeasible' <<<"$err"; then
@@ -267,12 +289,12 @@ run "$data/trailing_content.hgr" -k 2 --json
 [ "$rc" -eq 0 ] && grep -q 'ignored 1 line' <<<"$out" && is_one_json_object "$out" &&
   pass "warnings appear in the JSON warnings array" || fail "warnings appear in the JSON warnings array" "exit $rc: $out"
 
-run "$seven" -k 3 --seed 7 -o "$tmp/a.part"
-run "$seven" -k 3 --seed 7 -o "$tmp/b.part"
+run "$seven" -k 3 --seed 7 --partition-file "$tmp/a.part"
+run "$seven" -k 3 --seed 7 --partition-file "$tmp/b.part"
 cmp -s "$tmp/a.part" "$tmp/b.part" && pass "the same seed gives the same partition" ||
   fail "the same seed gives the same partition" "a.part and b.part differ"
 
-expect_error "an unwritable output path exits 2" "cannot write" "$seven" -k 2 -o "$tmp/no_such_dir/out.part"
+expect_error "an unwritable output path exits 2" "cannot write" "$seven" -k 2 --partition-file "$tmp/no_such_dir/out.part"
 
 run --demo
 [ "$rc" -eq 0 ] && grep -q 'km1' <<<"$out" && pass "--demo exits 0 and prints a summary" ||
@@ -283,6 +305,73 @@ if [ "$rc" -eq 0 ] && is_one_json_object "$out" && grep -q '"fixed_vertices": 4'
 else
   fail "--demo --json reports its k fixed processors" "exit $rc: $(head -c 200 <<<"$out")"
 fi
+
+# ---------------------------------------------------------------------------------------------
+# KaHyPar-style command line: -h FILE, -o km1|cut, -m, -t, -w, --preset-type, --version
+# ---------------------------------------------------------------------------------------------
+
+run -h "$seven" -k 2
+[ "$rc" -eq 0 ] && grep -q '^km1 ' <<<"$out" && grep -q '^cut ' <<<"$out" &&
+  pass "-h FILE -k 2 partitions and prints km1 and cut" || fail "-h FILE -k 2 partitions and prints km1 and cut" "exit $rc: $(head -n1 <<<"$err")"
+expect_partition "--hypergraph=FILE partitions" --hypergraph="$seven" -k 2
+expect_error "-h without a file is a usage error that says what -h is now" "--help prints the help" -h
+expect_error "-h followed by another flag is a usage error" "-h takes the hypergraph file" -h -k 2
+expect_error "-h FILE and a positional FILE are a usage error" "the input is given twice" -h "$seven" "$seven" -k 2
+
+run --version
+[ "$rc" -eq 0 ] && grep -qE '^hgpart [0-9]+\.[0-9]+(\.[0-9]+)?$' <<<"$out" && pass "--version prints 'hgpart X.Y.Z' and exits 0" ||
+  fail "--version prints 'hgpart X.Y.Z' and exits 0" "exit $rc, stdout: $out"
+
+expect_error "-o bogus is a usage error" "unknown objective 'bogus'" "$seven" -k 2 -o bogus
+expect_error "-o OUT.part (the old output flag) is a usage error pointing to --partition-file" "use --partition-file PATH" \
+  "$seven" -k 2 -o "$tmp/old.part"
+[ ! -e "$tmp/old.part" ] && pass "-o OUT.part writes no file" || fail "-o OUT.part writes no file" "$tmp/old.part exists"
+run "$seven" -k 3 --json
+grep -q '"objective": "km1"' <<<"$out" && pass "the default objective is km1" || fail "the default objective is km1" "$out"
+run "$seven" -k 3 -o cut --json
+[ "$rc" -eq 0 ] && grep -q '"objective": "cut"' <<<"$out" && pass "-o cut is reported as the objective" ||
+  fail "-o cut is reported as the objective" "exit $rc: $out"
+expect_partition "--objective=km1 partitions" "$seven" -k 3 --objective=km1
+
+expect_error "-m bogus is a usage error" "unknown mode 'bogus'" "$seven" -k 2 -m bogus
+expect_partition "-m recursive partitions" "$seven" -k 3 -m recursive
+run "$seven" -k 3 -m direct --json
+[ "$rc" -eq 0 ] && grep -q '"mode": "direct"' <<<"$out" && pass "-m direct partitions and is reported" ||
+  fail "-m direct partitions and is reported" "exit $rc: $out"
+
+expect_partition "--preset-type quality is accepted" "$seven" -k 3 --preset-type quality
+expect_partition "--preset-type=fast is accepted" "$seven" -k 3 --preset-type=fast
+expect_partition "--preset quality (the old spelling) is still accepted" "$seven" -k 3 --preset quality
+expect_error "--preset and --preset-type together are a flag given twice" "given twice" "$seven" -k 3 --preset fast --preset-type quality
+expect_error "an unknown --preset-type is a usage error" "unknown preset 'strong'" "$seven" -k 3 --preset-type strong
+expect_partition "--fix, --fixed and -f are the same flag" "$seven" -k 4 --fixed "$data/fix_valid.fix"
+expect_error "-t 0 is a usage error" "N must be in [1, 1024]" "$seven" -k 2 -t 0
+
+# -w: KaHyPar's file name next to the input, ending in .hgpart; EPS as written on the command line.
+mkdir -p "$tmp/w"
+cp "$seven" "$tmp/w/in.hgr"
+run -h "$tmp/w/in.hgr" -k 3 -e 0.10 --seed 4 -w --partition-file "$tmp/w_copy.part"
+named="$tmp/w/in.hgr.part3.epsilon0.10.seed4.hgpart"
+if [ "$rc" -ne 0 ]; then
+  fail "-w writes FILE.part<K>.epsilon<EPS>.seed<S>.hgpart next to the input" "exit $rc: $(head -n1 <<<"$err")"
+else
+  check_partition_file "-w writes FILE.part<K>.epsilon<EPS>.seed<S>.hgpart next to the input with |V| lines" "$named" 7 3
+  grep -qF "written    $named" <<<"$out" && pass "the summary names the file -w wrote" || fail "the summary names the file -w wrote" "$out"
+  cmp -s "$named" "$tmp/w_copy.part" && pass "-w and --partition-file write the same partition" ||
+    fail "-w and --partition-file write the same partition" "files differ"
+fi
+run -h "$tmp/w/in.hgr" -k 2 -e 0.03 -o km1 -m direct --seed 1 -t 2 --preset-type default -w 1 --json
+[ "$rc" -eq 0 ] && [ -f "$tmp/w/in.hgr.part2.epsilon0.03.seed1.hgpart" ] && grep -q 'part2.epsilon0.03.seed1.hgpart' <<<"$out" &&
+  pass "a KaHyPar command line (-h -k -e -o -m --seed -t --preset-type -w 1) runs and writes its file" ||
+  fail "a KaHyPar command line (-h -k -e -o -m --seed -t --preset-type -w 1) runs and writes its file" "exit $rc: $(head -n1 <<<"$err")"
+run -h "$tmp/w/in.hgr" -k 4 --write-partition-file=true
+[ "$rc" -eq 0 ] && [ -f "$tmp/w/in.hgr.part4.epsilon0.03.seed1.hgpart" ] && pass "--write-partition-file=true (Mt-KaHyPar's spelling) works like -w" ||
+  fail "--write-partition-file=true (Mt-KaHyPar's spelling) works like -w" "exit $rc: $(head -n1 <<<"$err")"
+run -h "$tmp/w/in.hgr" -k 5 -w false
+[ "$rc" -eq 0 ] && [ ! -e "$tmp/w/in.hgr.part5.epsilon0.03.seed1.hgpart" ] && pass "-w false writes nothing" ||
+  fail "-w false writes nothing" "exit $rc, $(ls "$tmp/w")"
+expect_error "-w maybe is a usage error" "takes true, false, 1 or 0" -h "$tmp/w/in.hgr" -k 2 --write-partition=maybe
+expect_error "-w with --demo is a usage error" "-w writes next to the input file" --demo -w
 
 # ---------------------------------------------------------------------------------------------
 # Shared instances
@@ -308,7 +397,7 @@ else
     expect_partition "shared $name partitions into 2 parts" "$shared/$name" -k 2
   done
 
-  run "$shared/ISPD98_ibm01.hgr" -k 4 -f "$shared/ibm01.k4.p1.fix" -o "$tmp/ibm01.part" --json
+  run "$shared/ISPD98_ibm01.hgr" -k 4 -f "$shared/ibm01.k4.p1.fix" --partition-file "$tmp/ibm01.part" --json
   if [ "$rc" -ne 0 ]; then
     fail "ibm01 with its fix file" "exit $rc: $(head -n1 <<<"$err")"
   elif ! is_one_json_object "$out" || ! grep -q '"fixed_vertices": 127' <<<"$out"; then
@@ -319,9 +408,27 @@ else
     [ "$moved" -eq 0 ] && pass "ibm01 with its fix file keeps all 127 fixed vertices" ||
       fail "ibm01 with its fix file keeps all 127 fixed vertices" "$moved moved"
   fi
-  check_partition_file "-o on ibm01 writes 12752 lines" "$tmp/ibm01.part" 12752 4
+  check_partition_file "--partition-file on ibm01 writes 12752 lines" "$tmp/ibm01.part" 12752 4
   expect_error "a fix file for another hypergraph exits 2" "ibm01.k4.p1.fix:8: too many lines" \
     "$seven" -k 4 -f "$shared/ibm01.k4.p1.fix"
+
+  # -o cut on ibm01 at k = 4: the reported cut and km1 are those of the written partition.
+  run -h "$shared/ISPD98_ibm01.hgr" -k 4 -e 0.03 -o cut --seed 2 --partition-file "$tmp/ibm01.cut.part" --json
+  if [ "$rc" -ne 0 ] || ! grep -q '"objective": "cut"' <<<"$out"; then
+    fail "-o cut on ibm01 at k = 4 reports objective cut" "exit $rc: $(head -c 300 <<<"$out")"
+  else
+    read -r cut km1 < <(recount "$shared/ISPD98_ibm01.hgr" "$tmp/ibm01.cut.part")
+    [ "$cut" = "$(json_number "$out" cut)" ] && [ "$km1" = "$(json_number "$out" km1)" ] &&
+      pass "-o cut on ibm01 at k = 4 reports the cut and km1 recounted from its partition file ($cut, $km1)" ||
+      fail "-o cut on ibm01 at k = 4 reports the cut and km1 recounted from its partition file" \
+        "recounted cut $cut, km1 $km1; reported $(json_number "$out" cut), $(json_number "$out" km1)"
+  fi
+
+  # Threads split the recursion only on big enough halves: ibm01 at k = 8 has them.
+  run -h "$shared/ISPD98_ibm01.hgr" -k 8 -o cut -t 1 --partition-file "$tmp/ibm01.t1.part"
+  run -h "$shared/ISPD98_ibm01.hgr" -k 8 -o cut -t 2 --partition-file "$tmp/ibm01.t2.part"
+  [ "$rc" -eq 0 ] && cmp -s "$tmp/ibm01.t1.part" "$tmp/ibm01.t2.part" && pass "-t 2 gives the same partition as -t 1 (ibm01, k = 8)" ||
+    fail "-t 2 gives the same partition as -t 1 (ibm01, k = 8)" "exit $rc or the partitions differ"
 fi
 
 echo "$passed passed, $failed failed"
