@@ -2,9 +2,12 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Presets trade time for quality. `fast`: one plain multilevel run per bisection (FM only) and
-// K-way label propagation at the end. `default`: coarsening inside communities, FM plus max-flow
-// refinement at every level of every bisection, and one multilevel K-way refinement cycle.
-// `quality`: three runs per bisection, a V-cycle each, two K-way cycles and pairwise K-way flows.
+// K-way label propagation at the end. `default`: two multilevel runs per bisection, each with a
+// hundred initial tries and FM plus max-flow refinement at every level, then one multilevel K-way
+// refinement cycle. The bisection's outcome varies far more between runs than between knob
+// settings, so `quality` keeps default's knobs and adds runs (six), a V-cycle each, a second K-way
+// cycle and pairwise K-way flows: its first runs repeat default's, so it never does worse on a
+// bisection. Community-restricted coarsening (`communities`) stays available, off in every preset.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -37,7 +40,7 @@ void Options::applyPreset() {
   };
   const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, -1, -1, -1, -1, 200}
                       : preset == Preset::Default ? Knobs{100, 4, 250, -1, 2, 4, 1, 2, -1, -1, 1, 320}
-                                                  : Knobs{30, 6, 400, 1, 3, 6, 2, 3, 1, 2, 1, 320};
+                                                  : Knobs{100, 4, 250, 1, 6, 4, 2, 2, -1, 2, 1, 320};
   auto fill = [](auto& knob, auto value) {
     if (knob == 0) knob = value;
   };

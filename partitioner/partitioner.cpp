@@ -72,6 +72,9 @@ std::vector<PartId> partitionKway(const Hypergraph& hg, Options options, const R
   std::vector<PartId> parts(hg.numVertices(), 0);
   std::vector<VertexId> identity(hg.numVertices());
   for (VertexId v = 0; v < hg.numVertices(); ++v) identity[v] = v;
+  // Split first, so that the K-way refinement's generator does not depend on how many runs the
+  // recursive bisection made.
+  Random refine_rng = rng.split();
   std::vector<PartId> communities;
   if (options.communities > 0) communities = detectCommunities(hg, CommunityOptions{}, rng);
   recursiveBisection(hg, identity, communities, 0, k, targets, options, rng, parts);
@@ -79,7 +82,7 @@ std::vector<PartId> partitionKway(const Hypergraph& hg, Options options, const R
   // K-way state holds a pin count per (net, part); past this size the recursive bisection's
   // partition is returned as it is (only for K far above |V|, where most parts stay empty).
   if (!kwayStateFits(hg, k)) return parts;
-  refineKway(hg, options, targets, rng, parts);
+  refineKway(hg, options, targets, refine_rng, parts);
   return parts;
 }
 

@@ -80,6 +80,9 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
   const PartId k0 = k / 2;
   const Weight target0 = static_cast<Weight>(static_cast<long double>(hg.totalVertexWeight()) * k0 / k);
 
+  // The halves' generators are split before the runs, so that a preset with more runs repeats
+  // the runs of one with fewer (same knobs otherwise) and can only find a better bisection.
+  Random sub_rng[2] = {rng.split(), rng.split()};
   std::vector<Side> side;
   BisectionQuality best;
   for (int run = 0; run < std::max(1, options.bisection_runs); ++run) {
@@ -94,11 +97,10 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
     }
   }
 
-  // The two halves are independent: each gets its own generator, split from `rng` in side order
-  // before either runs, and writes disjoint entries of `parts`. So with options.threads > 1 side 0
-  // runs on a thread of its own (and splits the threads further), and the partition is the same
-  // for any number of threads.
-  Random sub_rng[2] = {rng.split(), rng.split()};
+  // The two halves are independent: each has its own generator (sub_rng, split in side order
+  // above) and writes disjoint entries of `parts`. So with options.threads > 1 side 0 runs on a
+  // thread of its own (and splits the threads further), and the partition is the same for any
+  // number of threads.
   auto half = [&](Side s, const Options& half_options) {
     std::vector<VertexId> to_parent;
     const Hypergraph sub = extractSide(hg, side, s, options.objective, to_parent);
