@@ -56,7 +56,7 @@ cli::Parser makeParser() {
        "    [--integrator midpoint|samples:N|exact] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
        "--error-report [--report-csv FILE.csv] [--report-repeats N] [--report-ert T] (same mesh/view/size flags)",
        "--simulate K [--frames F] [--rotate DEG] [--model LIST] [--scheme LIST] [--cells N] [--clusters C]",
-       "    [--distribution nca|sca] [--eps E] [--no-true-load] (same mesh/view/size flags)",
+       "    [--distribution nca|sca] [--eps E] [--no-true-load] [--dump-hypergraph PATTERN.hgr] (same mesh/view/size flags)",
        "[--frames F] [--rotate DEG]: F views, frame f at azimuth AZ + f*DEG (--out takes a pattern: out/f_%04d.png)",
        "... under mpirun -np K: per frame work load, remap (--model hp1|hp2|jagged [--portfolio]), cluster",
        "    migration and rendering of each rank's region; [--distribution nca|sca] [--scheme S] [--regions PATTERN.png]",
@@ -304,6 +304,8 @@ int run(int argc, char** argv, const par::MpiSession& session) {
         "rank");
   if (!parallel && args.has("regions") && !simulate_command::requested(args))
     throw cli::UsageError("--regions needs mpirun with more than one rank, or --simulate K");
+  if (args.has("dump-hypergraph") && !simulate_command::requested(args))
+    throw cli::UsageError("--dump-hypergraph needs --simulate K");
   const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);
   // --serial-baseline: every rank reads the whole mesh too (what pvr without mpirun renders).
   const auto whole_mesh = [&s] { return s.mesh ? pvr::readMesh(*s.mesh) : pvr::makeDefaultScene(); };

@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "partitioner/hmetis_io.h"
 #include "remap/region_map.h"
 #include "remap/simulate.h"
 #include "renderer/visibility.h"
@@ -78,6 +79,10 @@ void addFlags(cli::Parser& parser) {
                    "hp1 starts from jagged alone, not also from the two-phase solution (with --jagged-stripes K: "
                    "keeps the bands) (--simulate, mpirun)");
   parser.addSwitch("", "no-true-load", "skip the per-frame render that measures li_true (--simulate)");
+  parser.addValue("", "dump-hypergraph", "PATTERN.hgr",
+                  "--simulate: write each frame's hypergraph hp1 partitions (hMETIS fmt 11, processor vertices of "
+                  "weight 0 last) and beside it PATTERN.fix fixing them; a pattern with one integer field for the "
+                  "frame (with several schemes _SCHEME is added to the name)");
   parser.addValue("", "threads", "N",
                   "threads of the partitioner's recursive bisection and of --simulate's per-frame render (the "
                   "partition and the image are the same for any N; --simulate: default the machine's cores; mpirun: "
@@ -156,6 +161,25 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   o.distribution = flags.distribution;
   o.model = flags.model;
   o.true_load = !args.has("no-true-load");
+  if (args.has("dump-hypergraph")) {
+    const std::string pattern = args.string("dump-hypergraph", "");
+    if (std::filesystem::path(pattern).extension() != ".hgr")
+      throw cli::UsageError("--dump-hypergraph: expected a .hgr name or pattern, got '" + pattern + "'");
+    frame_names::checkPattern(pattern, "--dump-hypergraph");
+    if (std::find(o.models.begin(), o.models.end(), remap::Model::kHp1) == o.models.end())
+      throw cli::UsageError("--dump-hypergraph: writes hp1's hypergraph, which --model does not include");
+    const bool several_schemes = o.schemes.size() > 1;
+    o.on_hp1_hypergraph = [pattern, several_schemes, frames = o.frames](int frame, remap::WorkloadScheme scheme,
+                                                                       const hgp::Hypergraph& hg) {
+      std::filesystem::path hgr = frame_names::frameName(pattern, static_cast<size_t>(frame), frames);
+      if (several_schemes) {
+        hgr = hgr.parent_path() / hgr.stem();
+        hgr += std::string("_") + remap::workloadSchemeName(scheme) + ".hgr";
+      }
+      hgp::writeHgr(hg, hgr.string());  // both through a temporary file and a rename
+      hgp::writePartition(std::filesystem::path(hgr).replace_extension(".fix").string(), hg.fixedParts());
+    };
+  }
 
   o.keep_regions = !regions.empty();
   o.keep_replicas = flags.keep_replicas;

@@ -169,6 +169,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
       };
       if (want_hp1) {
         const ClusterRanks& h = holdersOf(Model::kHp1);
+        if (options.on_hp1_hypergraph) options.on_hp1_hypergraph(f, scheme, toOnePhaseHypergraph(rh1, h, k));
         const ScreenAssignment none;
         const ScreenAssignment two = options.warm_starts && options.model.two_phase_start
                                          ? runTwoPhaseStart(rh1, h, k, options.model)

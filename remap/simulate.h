@@ -12,10 +12,12 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <optional>
 #include <vector>
 
+#include "partitioner/hypergraph.h"
 #include "remap/clusters.h"
 #include "remap/distribution.h"
 #include "remap/models.h"
@@ -61,6 +63,9 @@ struct SimulationOptions {
   // instead of its own fit, which zooms as the bounding box turns. An experiment
   // (`remap_simulate fixzoom=1`); images and work loads change with it.
   bool fixed_zoom = false;
+  // Called with the one-phase hypergraph hp1 partitions, per frame and scheme, before it does so
+  // (fixed processor vertices included), for `pvr --simulate --dump-hypergraph`. Empty: not built.
+  std::function<void(int frame, WorkloadScheme scheme, const hgp::Hypergraph& hg)> on_hp1_hypergraph;
 };
 
 struct SimulationRecord {

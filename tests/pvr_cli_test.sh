@@ -328,6 +328,28 @@ else
 fi
 usage_error "--regions without mpirun or --simulate" --regions "$work/x.png"
 
+# --dump-hypergraph writes the hypergraph hp1 partitions per frame: |V| = screen cells + K, |E| =
+# nets of the record, fmt 11, and a .fix file with the K processor vertices (last) fixed to 0..K-1.
+"$pvr" --simulate 3 --frames 2 --size 120x100 --model hp1 --no-true-load --json \
+  --dump-hypergraph "$work/dump_%d.hgr" >"$work/dump.json" 2>/dev/null
+if python3 - "$work" <<'PY'
+import json, sys
+work = sys.argv[1]
+for r in (json.loads(line) for line in open(work + "/dump.json")):
+    name = f"{work}/dump_{r['frame']}"
+    nets, vertices, fmt = open(name + ".hgr").readline().split()
+    fix = [int(x) for x in open(name + ".fix")]
+    v = r["screen_cells"] + 3
+    assert (int(nets), int(vertices), fmt) == (r["nets"], v, "11"), (nets, vertices, fmt, r)
+    assert fix == [-1] * r["screen_cells"] + [0, 1, 2], fix[-5:]
+PY
+then ok "--simulate --dump-hypergraph writes hp1's hypergraph and its fixed processors per frame"
+else bad "--simulate --dump-hypergraph writes hp1's hypergraph and its fixed processors per frame"
+fi
+usage_error "--dump-hypergraph without --simulate" --dump-hypergraph "$work/x.hgr"
+usage_error "--dump-hypergraph without hp1" --simulate 3 --model jagged --dump-hypergraph "$work/x.hgr" --size 50x50
+usage_error "--dump-hypergraph without .hgr" --simulate 3 --dump-hypergraph "$work/x.txt" --size 50x50
+
 usage_error "an unknown flag" --bogus
 usage_error "--simulate 0" --simulate 0
 
