@@ -13,6 +13,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(PVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PVR_HEAVY_ASSERTIONS "Enable costly from-scratch consistency checks (FM gains, pin counts)" OFF)
 option(PVR_BUILD_TESTS "Build the doctest suite" ON)
+option(PVR_BENCH_PEERS "Build the peer partitioners of bench/ (Zoltan PHG; bench/setup_peers.sh sets it)" OFF)
 set(PVR_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared data (datasets, hypergraphs)")
 
 # The instruction set. Default "auto": x86-64-v3 (AVX2, FMA; every x86 CPU since 2013-2015) when
@@ -73,6 +74,9 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/remap/CMakeLists.txt")
   add_subdirectory(remap)
 endif()
 add_subdirectory(apps)
+if(PVR_BENCH_PEERS)
+  add_subdirectory(bench)
+endif()
 
 if(PVR_BUILD_TESTS)
   enable_testing()
