@@ -13,13 +13,21 @@ def table_rows(path):
     A table starts at a line beginning with '|' (its header), the |---| separator is skipped, and
     it ends at the first line that does not begin with '|'. A missing file gives no rows.
     """
+    return [row for _, row in headed_table_rows(path)]
+
+
+def headed_table_rows(path):
+    """As table_rows, each row paired with the text of the last '#' heading above its table."""
     if not os.path.exists(path):
         return []
     rows = []
     header = None
+    heading = ""
     with open(path, encoding="utf-8") as f:
         for line in f:
             line = line.strip()
+            if line.startswith("#"):
+                heading = line.lstrip("#").strip()
             if not line.startswith("|"):
                 header = None
                 continue
@@ -29,5 +37,5 @@ def table_rows(path):
                 continue
             if all(re.fullmatch(r":?-+:?", c) for c in cells):
                 continue
-            rows.append(dict(zip(header, cells)))
+            rows.append((heading, dict(zip(header, cells))))
     return rows
