@@ -269,7 +269,11 @@ def summarize(runs):
 
 
 def ratio(a, b):
-    return a / b if a is not None and b else None
+    if a is None or b is None:
+        return None
+    if b == 0:  # both zero: as good; the reference zero and ours not: infinitely worse
+        return 1.0 if a == 0 else math.inf
+    return a / b
 
 
 def fmt(x, digits=3):

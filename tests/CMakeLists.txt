@@ -21,6 +21,15 @@ doctest_discover_tests(partitioner_tests)
 add_test(NAME hgpart_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hgpart_cli_test.sh
   $<TARGET_FILE:hgpart> ${PVR_SHARED_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# The hypergraph suite's scripts (bench/generate_hypergraphs.py, hypergraph_check.py,
+# hypergraph_suite.py) on tiny generated instances, so that they cannot rot.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME bench_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_scripts_test.sh ${Python3_EXECUTABLE}
+    $<TARGET_FILE:hgpart> $<TARGET_FILE:pvr> ${PVR_SHARED_DIR})
+  set_tests_properties(bench_scripts PROPERTIES TIMEOUT 120)
+endif()
+
 # Renderer mesh layer: readers, face adjacency, cell splits, generators.
 if(TARGET renderer)
 find_package(ZLIB REQUIRED)
