@@ -30,14 +30,16 @@
 #                     (10^6 vertices, 6.9 * 10^6 pins).
 #
 # Beside the files it writes instances.tsv (name, file, class, counts, fix file and its K), which
-# bench/hypergraph_suite.py reads. An instance whose file exists from a run with the same seed and
-# scale is kept, not written again (--force rewrites).
+# bench/hypergraph_suite.py reads. An instance whose file exists from a run of this same script
+# with the same seed and scale is kept, not written again (--force rewrites; the remap dumps depend
+# on the pvr build too).
 #
 #   bench/generate_hypergraphs.py                      # everything into /tmp/hgp_instances
 #   bench/generate_hypergraphs.py --tiny --out DIR     # scale 0.01, for the ctest
 #   bench/generate_hypergraphs.py --only sat_primal,remap_comb_k24
 import argparse
 import bisect
+import hashlib
 import itertools
 import math
 import os
@@ -51,7 +53,7 @@ import time
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MANIFEST = "instances.tsv"
 MANIFEST_FIELDS = ["name", "file", "class", "vertices", "nets", "pins", "max_net", "max_degree", "fix", "fix_k",
-                   "seed", "scale"]
+                   "seed", "scale", "generator"]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -432,6 +434,12 @@ INSTANCES = [
 ]
 
 
+def generator_version():
+    """A digest of this script: files written by another version of it are written again."""
+    with open(os.path.abspath(__file__), "rb") as f:
+        return hashlib.sha1(f.read()).hexdigest()[:12]
+
+
 def read_manifest(directory):
     path = os.path.join(directory, MANIFEST)
     if not os.path.exists(path):
@@ -495,13 +503,14 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     manifest = read_manifest(args.out)
     generator = Generator(args)
+    version = generator_version()
     written = []
     for name, klass, make in INSTANCES:
         if name not in wanted:
             continue
         old = manifest.get(name)
         if (not args.force and old and old["seed"] == str(args.seed) and float(old["scale"]) == args.scale
-                and os.path.exists(os.path.join(args.out, old["file"]))):
+                and old["generator"] == version and os.path.exists(os.path.join(args.out, old["file"]))):
             written.append(old)
             continue
         start = time.monotonic()
@@ -512,7 +521,7 @@ def main():
             manifest.pop(name, None)
             continue
         row = {"name": name, "file": name + ".hgr", "class": klass, "fix": "", "fix_k": "",
-               "seed": args.seed, "scale": args.scale, **stats}
+               "seed": args.seed, "scale": args.scale, "generator": version, **stats}
         manifest[name] = row
         write_manifest(args.out, manifest)
         written.append(row)

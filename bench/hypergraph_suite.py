@@ -318,7 +318,7 @@ class Table:
         return out
 
 
-def run_row(tools, table, block, inst, k, eps, fixed, hg, reference, kahypar, runs_out):
+def run_row(tools, table, block, inst, k, eps, fixed, hg, reference, kahypar, runs_out, ref_note=""):
     fixed_parts = hypergraph_check.read_fixed(inst.fix, hg.num_vertices) if fixed else None
     per = {}
     for tool, preset in tools.configs():
@@ -338,7 +338,8 @@ def run_row(tools, table, block, inst, k, eps, fixed, hg, reference, kahypar, ru
     for (tool, preset), s in per.items():
         cells += [fmt(s["best"]), fmt(s["time"], 2)]
     cells += [fmt(ref)] + [fmt(x) for x in row["ratios"].values()] + [fmt(row["kahypar_ratio"])]
-    notes = [f"{'zoltan' if t == 'zoltan' else p}: {s['note']}" for (t, p), s in per.items() if s["note"]]
+    notes = ([ref_note] if ref_note else []) + \
+        [f"{'zoltan' if t == 'zoltan' else p}: {s['note']}" for (t, p), s in per.items() if s["note"]]
     cells.append("; ".join(notes))
     table.add(cells)
     return row
@@ -347,26 +348,27 @@ def run_row(tools, table, block, inst, k, eps, fixed, hg, reference, kahypar, ru
 def run_suite(args, tools, instances, table, notes):
     suite_ref = published_cuts(os.path.join(args.shared, "hypergraphs", "suite", "REFERENCE.md"))
     kahypar = parse_reference(os.path.join(args.shared, "hypergraphs", "REFERENCE.md"))
-    plan = []  # (block, instance, k, eps, fixed, reference)
+    plan = []  # (block, instance, k, eps, fixed, reference, note on the reference)
     for block in args.blocks:
         for inst in instances:
             if block == "published" and (inst.origin == "suite" or inst.file == "ISPD98_ibm01.hgr"):
-                ref = suite_ref.get((inst.file, 2, 0.04))
+                ref, note = suite_ref.get((inst.file, 2, 0.04)), ""
                 if ref is None and (inst.file, 2) in kahypar:
-                    ref = kahypar[(inst.file, 2)]["best"]  # at eps 0.03: a stricter balance than 0.04
+                    # KaHyPar's best at eps 0.03, a stricter balance than 0.04: a fair bound.
+                    ref, note = kahypar[(inst.file, 2)]["best"], "reference: KaHyPar at eps 0.03 (REFERENCE.md)"
                 if ref is None:
                     notes.append(f"published: no reference for {inst.file}")
-                plan.append((block, inst, 2, 0.04, False, ref))
+                plan.append((block, inst, 2, 0.04, False, ref, note))
             elif block == "peer":
-                plan += [(block, inst, k, 0.03, False, None) for k in args.ks]
+                plan += [(block, inst, k, 0.03, False, None, "") for k in args.ks]
             elif block == "fixed" and inst.fix:
-                plan.append((block, inst, inst.fix_k, 0.05, True, None))
+                plan.append((block, inst, inst.fix_k, 0.05, True, None, ""))
     rows, runs, current, hg = [], [], None, None
     titles = {"published": "k = 2, eps 0.04: best published cut (suite/REFERENCE.md)",
               "peer": "eps 0.03: Zoltan PHG's best in this run (KaHyPar: REFERENCE.md)",
               "fixed": "remap hypergraphs at their K, processors fixed, eps 0.05: Zoltan PHG's best"}
     block_now = None
-    for block, inst, k, eps, fixed, ref in plan:
+    for block, inst, k, eps, fixed, ref, ref_note in plan:
         if block != block_now:
             table.start(titles[block])
             block_now = block
@@ -375,7 +377,9 @@ def run_suite(args, tools, instances, table, notes):
         if k > hg.num_vertices:
             notes.append(f"skipped {inst.name} at k = {k}: only {hg.num_vertices} vertices")
             continue
-        rows.append(run_row(tools, table, block, inst, k, eps, fixed, hg, ref, kahypar.get((inst.file, k)), runs))
+        # REFERENCE.md's KaHyPar figures are at eps 0.03: the peer block's.
+        kahypar_row = kahypar.get((inst.file, k)) if block == "peer" else None
+        rows.append(run_row(tools, table, block, inst, k, eps, fixed, hg, ref, kahypar_row, runs, ref_note))
     return rows, runs
 
 
