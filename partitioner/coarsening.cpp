@@ -2,11 +2,16 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Rating: a free vertex u rates each neighbouring cluster C by
-//   r(u, C) = Σ_{n ∋ u, n ∩ C ≠ ∅} c(n) / (|n| − 1),
-// the heavy-connectivity score (a net of size s spreads its cost over its s − 1 partners), and
-// joins the best cluster it may join (weight cap, fixed parts, sides). Only singleton vertices
-// look for a cluster, in random order; a vertex may join a cluster that already has members,
-// which coarsens stars and high-degree vertices far better than pairwise matching.
+//   r(u, C) = Σ_{n ∋ u, n ∩ C ≠ ∅} c(n) / (|n| − 1) / max(1, w(C)),
+// the heavy-connectivity score (a net of size s spreads its cost over its s − 1 partners) per
+// unit of the cluster's weight, and joins the best cluster it may join (weight cap, fixed parts,
+// sides). Only singleton vertices look for a cluster, in random order; a vertex may join a
+// cluster that already has members, which coarsens stars and high-degree vertices far better
+// than pairwise matching. Without the division a growing cluster outrates its neighbours (it
+// touches more of u's nets) and swallows its surroundings up to the weight cap, wherever the
+// hypergraph's natural cuts run; dividing by w(C) keeps clusters of similar weight, so that the
+// coarse levels keep the cuts of the input (w(u) is the same for all of u's candidates, so this
+// is the usual penalty 1 / (w(u)·w(C))).
 #include "partitioner/coarsening.h"
 
 #include <algorithm>
@@ -52,7 +57,7 @@ VertexId clusterVertices(const Hypergraph& fine, const CoarseningOptions& option
     double best_rating = 0.0;
     const PartId fixed_u = cluster_fixed[u];
     for (VertexId c : rated) {
-      const double r = rating[c];
+      const double r = rating[c] / static_cast<double>(std::max<Weight>(1, cluster_weight[c]));
       rating[c] = 0.0;
       if (r <= best_rating) continue;
       if (cluster_weight[c] + cluster_weight[u] > options.max_cluster_weight) continue;
