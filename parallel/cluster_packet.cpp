@@ -93,6 +93,16 @@ std::vector<std::uint8_t> PackedCluster::foldFaces() const {
   return out;
 }
 
+std::vector<std::uint8_t> PackedCluster::invertedFlags() const {
+  std::vector<std::uint8_t> out;
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    if (inverted(c)) {
+      if (out.empty()) out.assign(cells.size(), 0);
+      out[c] = 1;
+    }
+  return out;
+}
+
 std::vector<PackedCluster> packClusters(const pvr::TetMesh& mesh, const remap::Clustering& clustering) {
   std::vector<remap::ClusterId> ids(clustering.clusters.size());
   for (std::size_t c = 0; c < ids.size(); ++c) ids[c] = static_cast<remap::ClusterId>(c);

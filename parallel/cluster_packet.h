@@ -51,6 +51,8 @@ struct PackedCluster {
   // 4 per cell, non-zero at the fold faces inside the cluster; empty when it has none
   // (remap::clusterWorkload's fold_faces).
   std::vector<std::uint8_t> foldFaces() const;
+  // 1 per cell, non-zero where inverted(); empty when no cell is (remap::clusterWorkload's inverted).
+  std::vector<std::uint8_t> invertedFlags() const;
 };
 
 // Every cluster of `clustering` cut out of `mesh` (which needs face adjacency), in cluster order.

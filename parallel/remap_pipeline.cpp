@@ -98,7 +98,8 @@ remap::Workload RemapPipeline::gatherWorkload(const pvr::Camera& camera) {
   for (size_t i = 0; i < _own.size(); ++i) {
     const PackedCluster& p = _own[i];
     const remap::ClusterWorkload share =
-        remap::clusterWorkload(p.id, p.positions, p.cells, p.neighbor_cluster, _own_folds[i], camera, _options.scheme);
+        remap::clusterWorkload(p.id, p.positions, p.cells, p.neighbor_cluster, _own_folds[i], _own_inverted[i], camera,
+                               _options.scheme);
     ids.push_back(p.id);
     span_counts.push_back(static_cast<std::int32_t>(share.footprint.size()));
     loads.push_back(share.load);

@@ -186,6 +186,7 @@ class RemapPipeline {
   remap::ClusterRanks _holders;  // who holds each cluster when a frame starts
   std::vector<PackedCluster> _own;       // the clusters this rank owns (static)
   std::vector<std::vector<std::uint8_t>> _own_folds;  // their fold-face flags (PackedCluster::foldFaces)
+  std::vector<std::vector<std::uint8_t>> _own_inverted;  // their inverted-cell flags (PackedCluster::invertedFlags)
   std::vector<PackedCluster> _replicas;  // copies of other ranks' clusters this frame needs
   std::vector<std::byte> _send_buffer, _recv_buffer;
   GatherBuffers _gather_buffers;

@@ -221,7 +221,11 @@ void RemapPipeline::setUp(LocalChunk chunk, std::vector<CutFace> cuts) {
   for (size_t offset = 0; offset < arrived.size();) _own.push_back(readPacket(arrived, offset));
   std::sort(_own.begin(), _own.end(), [](const PackedCluster& a, const PackedCluster& b) { return a.id < b.id; });
   _own_folds.clear();
-  for (const PackedCluster& p : _own) _own_folds.push_back(p.foldFaces());
+  _own_inverted.clear();
+  for (const PackedCluster& p : _own) {
+    _own_folds.push_back(p.foldFaces());
+    _own_inverted.push_back(p.invertedFlags());
+  }
   remap::ClusterId expected = 0;
   for (remap::ClusterId c = 0; c < n; ++c) expected += _owner[c] == _rank;
   if (static_cast<remap::ClusterId>(_own.size()) != expected)

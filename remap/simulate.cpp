@@ -74,10 +74,10 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
   pvr::RenderOptions truth_options;
   truth_options.count_intersections = true;
   truth_options.threads = options.model.threads;  // the same counts on any number of threads
-  std::vector<std::uint8_t> inverted;
+  // The work load reads the cells as the renderer does, so it needs the flags too.
+  const std::vector<std::uint8_t> inverted = pvr::invertedCells(mesh);
   if (need_render) {
     truth_options.convex = pvr::boundaryIsConvex(mesh);
-    inverted = pvr::invertedCells(mesh);
     truth_options.inverted = std::span<const std::uint8_t>(inverted);
   }
   // Who holds which cluster when a frame starts: the static owners, or with keep_replicas per
@@ -105,7 +105,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
     for (WorkloadScheme scheme : options.schemes) {
       // ---- work load ----
       auto start = std::chrono::steady_clock::now();
-      const Workload workload = computeWorkload(mesh, setup.clustering, camera, scheme, intersections);
+      const Workload workload = computeWorkload(mesh, setup.clustering, camera, scheme, intersections, inverted);
       const double t_wlc = secondsSince(start);
       // ---- screen grid and remapping hypergraph ----
       start = std::chrono::steady_clock::now();
@@ -135,7 +135,8 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         for (int g = f + 1; g < std::min(options.frames, f + 1 + options.look_ahead); ++g) {
           // (The exact scheme's footprints are the inside-outside ones: no later truth render.)
           later.push_back(computeWorkload(mesh, setup.clustering, cameras[g],
-                                          scheme == WorkloadScheme::kExact ? WorkloadScheme::kInsideOutside : scheme));
+                                          scheme == WorkloadScheme::kExact ? WorkloadScheme::kInsideOutside : scheme,
+                                          {}, inverted));
         }
         rh_hp1.emplace(buildRemapHypergraph(workload, band_grid ? *band_grid : grid, setup.clustering, later));
         t_hf_hp1 = secondsSince(start);

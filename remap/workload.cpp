@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "remap/raster.h"
+#include "renderer/traversal.h"
 
 namespace remap {
 
@@ -43,11 +44,12 @@ namespace {
 
 // One cluster's load and footprint. `cells` lists the cluster's cells as node quadruples indexing
 // `px` (the nodes' pixel coordinates); external(i, f) says whether face f of the i-th
-// cell lies on the cluster's surface. Shared by the whole-mesh pass and the per-cluster entry
-// point so that both give the same doubles in the same order.
-template <typename External>
+// cell lies on the cluster's surface, inverted(i) whether the renderer reads the cell the other
+// way round. Shared by the whole-mesh pass and the per-cluster entry point so that both give the
+// same doubles in the same order.
+template <typename External, typename Inverted>
 double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::span<const PixelPoint> px,
-                      External&& external, WorkloadScheme scheme, int width, int height,
+                      External&& external, Inverted&& inverted, WorkloadScheme scheme, int width, int height,
                       std::vector<pvr::PixelSpan>& local) {
   local.clear();
   double load = 0.0;
@@ -66,10 +68,11 @@ double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::sp
       // against the view direction for both cameras (pixel rows grow downwards, so a face that
       // looks at the camera, counter-clockwise seen from outside, is clockwise here). It replaces
       // a 3D normal against the view direction (t_wlc of pvr --simulate 2 at 1200x1200: 23-27 ->
-      // 19-23 ms), and it is the renderer's test: rays enter faces by the same orientation.
+      // 19-23 ms), and it is the renderer's test: rays enter faces by the same orientation, read
+      // backwards in an inverted cell (workload.h says why that matters).
       const PixelPoint &a = px[n0], &b = px[n1], &d = px[n2];
       const double twice_area = (b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x);
-      if (!(twice_area < 0.0)) continue;  // back-facing or edge-on
+      if (!((inverted(i) ? -twice_area : twice_area) < 0.0)) continue;  // back-facing or edge-on
       load += 0.5 * std::abs(twice_area);
       if (!external(i, f)) continue;
       if (scheme == WorkloadScheme::kCellBox) {
@@ -109,8 +112,8 @@ std::vector<PixelPoint> pixelPoints(std::span<const pvr::Vec3> positions, const 
 ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> positions,
                                 std::span<const std::array<pvr::NodeId, 4>> cells,
                                 std::span<const std::array<ClusterId, 4>> neighbor_cluster,
-                                std::span<const std::uint8_t> fold_faces, const pvr::Camera& camera,
-                                WorkloadScheme scheme) {
+                                std::span<const std::uint8_t> fold_faces, std::span<const std::uint8_t> inverted,
+                                const pvr::Camera& camera, WorkloadScheme scheme) {
   if (scheme == WorkloadScheme::kExact)
     throw std::invalid_argument("clusterWorkload: the exact scheme needs the renderer's intersection counts");
   if (neighbor_cluster.size() != cells.size())
@@ -119,12 +122,16 @@ ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> posit
   if (!fold_faces.empty() && fold_faces.size() != 4 * cells.size())
     throw std::invalid_argument("clusterWorkload: " + std::to_string(fold_faces.size()) + " fold flags for " +
                                 std::to_string(cells.size()) + " cells");
+  if (!inverted.empty() && inverted.size() != cells.size())
+    throw std::invalid_argument("clusterWorkload: " + std::to_string(inverted.size()) + " inverted flags for " +
+                                std::to_string(cells.size()) + " cells");
   const std::vector<PixelPoint> px = pixelPoints(positions, camera);
   ClusterWorkload out;
   auto surface = [&](size_t i, int f) {
     return neighbor_cluster[i][f] != self || (!fold_faces.empty() && fold_faces[4 * i + static_cast<size_t>(f)] != 0);
   };
-  out.load = measureCluster(cells, px, surface, scheme, camera.width(), camera.height(), out.footprint);
+  auto flipped = [&](size_t i) { return !inverted.empty() && inverted[i] != 0; };
+  out.load = measureCluster(cells, px, surface, flipped, scheme, camera.width(), camera.height(), out.footprint);
   return out;
 }
 
@@ -214,12 +221,21 @@ Workload assembleWorkload(int width, int height, WorkloadScheme scheme, std::vec
 }
 
 Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering, const pvr::Camera& camera,
-                         WorkloadScheme scheme, std::span<const std::uint32_t> intersections) {
+                         WorkloadScheme scheme, std::span<const std::uint32_t> intersections,
+                         std::optional<std::span<const std::uint8_t>> inverted) {
   const int width = camera.width(), height = camera.height();
   const size_t num_pixels = static_cast<size_t>(width) * height;
   if (scheme == WorkloadScheme::kExact && intersections.size() != num_pixels)
     throw std::invalid_argument("computeWorkload: the exact scheme needs " + std::to_string(num_pixels) +
                                 " per-pixel intersection counts, got " + std::to_string(intersections.size()));
+  std::vector<std::uint8_t> own_flags;
+  if (!inverted) {
+    own_flags = pvr::invertedCells(mesh);
+    inverted = std::span<const std::uint8_t>(own_flags);
+  }
+  if (!inverted->empty() && inverted->size() != static_cast<size_t>(mesh.numCells()))
+    throw std::invalid_argument("computeWorkload: " + std::to_string(inverted->size()) + " inverted flags for " +
+                                std::to_string(mesh.numCells()) + " cells");
   const ClusterId n = clustering.numClusters();
   std::vector<double> cluster_load(n, 0.0);
   std::vector<std::int64_t> span_offsets(static_cast<size_t>(n) + 1, 0);
@@ -240,7 +256,8 @@ Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering,
       return nb == pvr::kNoCell || clustering.cluster_of_cell[nb] != c ||
              (!fold.empty() && fold[static_cast<size_t>(ids[i]) * 4 + static_cast<size_t>(f)] != 0);
     };
-    cluster_load[c] = measureCluster(cells, px, external, scheme, width, height, local);
+    auto flipped = [&](size_t i) { return !inverted->empty() && (*inverted)[static_cast<size_t>(ids[i])] != 0; };
+    cluster_load[c] = measureCluster(cells, px, external, flipped, scheme, width, height, local);
     spans.insert(spans.end(), local.begin(), local.end());
     span_offsets[c + 1] = static_cast<std::int64_t>(spans.size());
   }

@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -55,13 +56,18 @@ struct Workload {
 // gives per cell face the cluster across it (kNoCluster on the mesh boundary), so a face is on the
 // cluster's surface when it names another cluster. `fold_faces` (4 per cell, or empty when the
 // cluster has none) marks its faces that are fold faces of the mesh (pvr::TetMesh::foldFaces).
-// The estimating schemes only (not kExact).
+// `inverted` (1 per cell, or empty when none is) marks the cells the renderer reads the other way
+// round (pvr::invertedCells of the whole mesh). The estimating schemes only (not kExact).
 //
 // Why folds count as surface: a ray through a cell of the cluster, followed backwards, stays in
 // the cluster from cell to cell until it leaves through a surface face, which faces the camera
 // and so covers the pixel; but where the mesh folds over itself the cell behind a face lies on
 // the same side of it, and the chain ends at that fold face instead. So the footprint takes the
 // front-facing fold faces too, or a rank would not receive a cluster its recast rays cross.
+// Front-facing is the renderer's test, inverted cells read backwards: rays enter a flat cell on
+// the mesh boundary (which only invertedCells' vote orients) through a face that looks back-facing
+// as listed, and a cluster entered only there would have no footprint under those rays, so a rank
+// drawing them could lack it with no cut face to tell.
 struct ClusterWorkload {
   double load = 0.0;                     // Load(C), pixels
   std::vector<pvr::PixelSpan> footprint;  // sorted, disjoint
@@ -69,8 +75,8 @@ struct ClusterWorkload {
 ClusterWorkload clusterWorkload(ClusterId self, std::span<const pvr::Vec3> positions,
                                 std::span<const std::array<pvr::NodeId, 4>> cells,
                                 std::span<const std::array<ClusterId, 4>> neighbor_cluster,
-                                std::span<const std::uint8_t> fold_faces, const pvr::Camera& camera,
-                                WorkloadScheme scheme);
+                                std::span<const std::uint8_t> fold_faces, std::span<const std::uint8_t> inverted,
+                                const pvr::Camera& camera, WorkloadScheme scheme);
 
 // The frame's Workload from every cluster's load and footprint (cluster c's spans are
 // spans[span_offsets[c] .. [c+1])): builds the load image. Given the shares clusterWorkload
@@ -83,8 +89,11 @@ Workload assembleWorkload(int width, int height, WorkloadScheme scheme, std::vec
                           std::span<const std::uint32_t> intersections = {}, std::vector<double> recycled = {});
 
 // `intersections` (width × height, from pvr::render with count_intersections) is needed by kExact
-// only. Throws std::invalid_argument when kExact has no or wrongly sized intersections.
+// only. `inverted` as pvr::RenderOptions::inverted: the mesh's invertedCells (or an empty span for
+// none), computed here when not given. Throws std::invalid_argument when kExact has no or wrongly
+// sized intersections, or `inverted` the wrong size.
 Workload computeWorkload(const pvr::TetMesh& mesh, const Clustering& clustering, const pvr::Camera& camera,
-                         WorkloadScheme scheme, std::span<const std::uint32_t> intersections = {});
+                         WorkloadScheme scheme, std::span<const std::uint32_t> intersections = {},
+                         std::optional<std::span<const std::uint8_t>> inverted = std::nullopt);
 
 }  // namespace remap

@@ -121,13 +121,13 @@ TEST_CASE("The pipeline over PLOT3D chunks read by every rank renders the sequen
   const pvr::TetMesh whole = pvr::readPlot3d(files.xyz, files.q);
   const pvr::TransferFunction tf = pvr::TransferFunction::load("default");
   // Sharing as by default, and with every shared pixel left to a helper, with the footprints
-  // grown by a pixel (default) and not at all: this grid's flat layer and coarse cells make rays
-  // graze clusters their footprints miss, so helpers must hand such pixels back (redrawn_pixels).
+  // grown by a pixel (default) and not at all. Rays enter this grid through flat cells of the
+  // collapsed layer, which only the inverted-cell vote orients: footprints that misjudged their
+  // faces left such rays to helpers lacking the cluster (remap/workload.h).
   struct Case {
     par::PipelineOptions::Sharing sharing;
     int margin;
   };
-  std::int64_t redrawn_without_margin = 0;
   for (const Case c : {Case{par::PipelineOptions::Sharing::kOn, 1}, Case{par::PipelineOptions::Sharing::kHelpersOnly, 1},
                        Case{par::PipelineOptions::Sharing::kHelpersOnly, 0}}) {
     CAPTURE(static_cast<int>(c.sharing));
@@ -154,10 +154,8 @@ TEST_CASE("The pipeline over PLOT3D chunks read by every rank renders the sequen
       const pvr::RenderResult expected = pvr::render(whole, camera, tf, sequential, pvr::PixelSet::fullFrame(64, 48));
       pvr::test::checkMatchesSequential(frame, expected.image);
       CHECK(expected.stats.lost_rays == 0);
-      if (c.margin == 0) redrawn_without_margin += frame.redrawn_pixels;
     }
   }
-  if (worldRank() == 0 && pvr::test::worldSize() == 2) CHECK(redrawn_without_margin > 0);  // the hand-back path ran
 }
 
 TEST_CASE("On the real PLOT3D data every rank's own chunk is the chunk rank 0 would have sent") {

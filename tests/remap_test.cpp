@@ -36,8 +36,11 @@
 #include "remap/screen_grid.h"
 #include "remap/simulate.h"
 #include "remap/workload.h"
+#include "renderer/cell_split.h"
+#include "renderer/face_adjacency.h"
 #include "renderer/generators.h"
 #include "renderer/mesh_io.h"
+#include "renderer/traversal.h"
 
 using namespace remap;
 
@@ -450,6 +453,70 @@ TEST_CASE("Every cluster covering a screen cell is sent to that cell's processor
       }
     }
   }
+}
+
+TEST_CASE("A cluster's footprint holds every pixel whose ray crosses one of its cells, flat inverted cells too") {
+  // The grid of tests/mpi_chunk_read_test.cpp: left-handed (z downwards), so TetMesh flips every
+  // solid tet, and with a collapsed layer whose flat tets only the vote of pvr::invertedCells
+  // orients. Where such a flat cell lies on the boundary, rays enter the mesh through it; a
+  // footprint that judged its faces by their listing left those pixels to ranks lacking the
+  // cluster, with no cut face to tell (the pipeline's images then differed from the sequential).
+  constexpr int kNi = 6, kNj = 5, kNk = 7;
+  std::vector<pvr::Vec3> positions;
+  std::vector<double> values;
+  for (int k = 0; k < kNk; ++k)
+    for (int j = 0; j < kNj; ++j)
+      for (int i = 0; i < kNi; ++i) {
+        const double depth = k <= 3 ? k : k - 1.0, shift = k == 4 ? 0.3 : 0.0;
+        positions.push_back({i + 0.15 * j + shift, 1.1 * j + 0.05 * i * i, -0.8 * depth});
+        values.push_back(0.0);
+      }
+  auto node_of = [](int i, int j, int k) { return static_cast<pvr::NodeId>(i + kNi * (j + kNj * k)); };
+  pvr::TetMesh mesh(std::move(positions), pvr::splitStructuredGrid(kNi, kNj, kNk, pvr::HexSplit::kFive, node_of),
+                    std::move(values), "s");
+  pvr::buildFaceAdjacency(mesh);
+  const std::vector<std::uint8_t> inverted = pvr::invertedCells(mesh);
+  REQUIRE(!inverted.empty());
+  constexpr int kWidth = 64, kHeight = 48;
+  std::int64_t crossings = 0;
+  for (const Rank k : {2, 3, 4}) {
+    ClusterOptions co;
+    co.clusters_per_chunk = 8;
+    const Clustering clustering = buildClusters(mesh, Chunks(mesh.numCells(), k), co);
+    for (const pvr::ViewAngles view : {pvr::ViewAngles{25, 15, 1}, pvr::ViewAngles{110, -30, 1},
+                                       pvr::ViewAngles{200, 40, 1}, pvr::ViewAngles{290, -60, 1}}) {
+      CAPTURE(k);
+      CAPTURE(view.azimuth);
+      const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), kWidth, kHeight, view);
+      const Workload workload = computeWorkload(mesh, clustering, camera, WorkloadScheme::kInsideOutside);
+      // Each footprint grown by a pixel: the scan conversion may end a pixel short of a ray that
+      // grazes the outline (pixel sharing's margin covers that), never more.
+      std::vector<std::uint8_t> near(static_cast<size_t>(clustering.numClusters()) * kWidth * kHeight, 0);
+      for (ClusterId c = 0; c < clustering.numClusters(); ++c)
+        for (const pvr::PixelSpan& s : workload.footprint(c))
+          for (int y = std::max(0, s.y - 1); y <= std::min(kHeight - 1, s.y + 1); ++y)
+            for (int x = std::max(0, s.x0 - 1); x < std::min(kWidth, s.x1 + 1); ++x)
+              near[(static_cast<size_t>(c) * kHeight + y) * kWidth + x] = 1;
+      // Every cell every walk of the renderer crosses, zero-length ones included.
+      const pvr::ProjectedMesh projected(mesh, camera, inverted);
+      pvr::EntryTable entries;
+      entries.build(projected, std::vector<std::uint8_t>(static_cast<size_t>(kWidth) * kHeight, 1));
+      int outside = 0;
+      for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x)
+          for (const pvr::EntryHit& hit : entries.at(static_cast<std::int64_t>(y) * kWidth + x)) {
+            pvr::CellWalker walker(projected, camera.pixelCenter(x, y), hit, mesh.numCells() + 1);
+            pvr::Segment segment;
+            while (walker.next(segment)) {
+              ++crossings;
+              const ClusterId c = clustering.cluster_of_cell[segment.cell];
+              outside += !near[(static_cast<size_t>(c) * kHeight + y) * kWidth + x];
+            }
+          }
+      CHECK(outside == 0);
+    }
+  }
+  CHECK(crossings > 10000);
 }
 
 TEST_CASE("Jagged partitioning gives K regions with balanced load") {
