@@ -63,6 +63,11 @@ if(NOT PVR_SANITIZE)
     ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
 
+# The partitioner's experiment driver: every hgp::Options knob on an hMETIS file;
+# bench/seed_spread.py runs it. Not a test.
+add_executable(partitioner_knobs partitioner_knobs.cpp)
+target_link_libraries(partitioner_knobs PRIVATE partitioner pvr_compile_flags)
+
 # Remap layer: clusters, work load, remapping hypergraph, models, simulation.
 if(TARGET remap)
 add_executable(remap_tests
