@@ -206,11 +206,8 @@ class Tools:
         self.hgpart = args.hgpart
         if not os.access(self.hgpart, os.X_OK):
             raise SystemExit(f"hypergraph_suite: {self.hgpart} not built (scripts/setup.sh)")
-        help_text = subprocess.run([self.hgpart, "--help"], capture_output=True, text=True)
-        text = help_text.stdout + help_text.stderr
-        # The CLI is changing (issue 20 item 4): -o becomes the objective, --preset-type arrives.
-        self.partition_flag = "--partition-file" if "--partition-file" in text else "-o"
-        self.preset_flag = "--preset-type" if "--preset-type" in text else "--preset"
+        self.partition_flag = "--partition-file"
+        self.preset_flag = "--preset-type"
         self.zoltan = None
         if not args.no_peer:
             if os.access(args.zoltan, os.X_OK):
