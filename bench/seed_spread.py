@@ -44,7 +44,7 @@ def published_cuts(shared):
             best[name.removesuffix(".hgr")] = int(row["cut"])
     for row in table_rows(os.path.join(shared, "hypergraphs", "REFERENCE.md")):
         if row.get("instance") == "ISPD98_ibm01.hgr" and row.get("k") == "2":
-            best["ISPD98_ibm01"] = int(row["KaHyPar best km1"])
+            best["ISPD98_ibm01"] = int(row["kahypar best km1"])
     return best
 
 
