@@ -37,11 +37,11 @@ def published_cuts(shared):
     best = {}
     suite_ref = os.path.join(shared, "hypergraphs", "suite", "REFERENCE.md")
     for row in table_rows(suite_ref):
-        name = row.get("instance", "")
+        name = row.get("instance", "").removesuffix(".hgr")
         if "best" in row and name.startswith("ISPD98") and name not in best:
-            best[name.removesuffix(".hgr")] = int(row["best"])  # the first table: UBfactor 2
+            best[name] = int(row["best"])  # the first table: UBfactor 2 (-e 0.04)
         if row.get("k") == "2" and "cut" in row:
-            best[name.removesuffix(".hgr")] = int(row["cut"])
+            best[name] = int(row["cut"])
     for row in table_rows(os.path.join(shared, "hypergraphs", "REFERENCE.md")):
         if row.get("instance") == "ISPD98_ibm01.hgr" and row.get("k") == "2":
             best["ISPD98_ibm01"] = int(row["kahypar best km1"])
