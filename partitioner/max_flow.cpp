@@ -6,11 +6,33 @@
 
 namespace hgp {
 
-void MaxFlow::addArc(Node from, Node to, Weight capacity) {
-  _arcs.push_back({to, _first[from], capacity});
-  _first[from] = static_cast<std::int32_t>(_arcs.size()) - 1;
-  _arcs.push_back({from, _first[to], 0});
-  _first[to] = static_cast<std::int32_t>(_arcs.size()) - 1;
+void MaxFlow::addArc(Node from, Node to, Weight capacity) { _added.push_back({from, to, capacity}); }
+
+void MaxFlow::layOut() {
+  // Arc 2i is the i-th added arc, 2i + 1 its reverse; a node lists its arcs newest first.
+  const std::size_t arcs = 2 * _added.size();
+  _first_arc.assign(static_cast<std::size_t>(_nodes) + 1, 0);
+  for (const AddedArc& a : _added) {
+    ++_first_arc[a.from + 1];
+    ++_first_arc[a.to + 1];
+  }
+  for (Node v = 0; v < _nodes; ++v) _first_arc[v + 1] += _first_arc[v];
+  std::vector<std::int32_t> fill(_first_arc.begin(), _first_arc.end() - 1);
+  std::vector<std::int32_t> position(arcs);
+  for (std::size_t id = arcs; id-- > 0;) {
+    const AddedArc& a = _added[id / 2];
+    position[id] = fill[id % 2 == 0 ? a.from : a.to]++;
+  }
+  _arcs.resize(arcs);
+  for (std::size_t i = 0; i < _added.size(); ++i) {
+    const AddedArc& a = _added[i];
+    const std::int32_t forward = position[2 * i], reverse = position[2 * i + 1];
+    _arcs[forward] = {a.to, reverse, a.capacity};
+    _arcs[reverse] = {a.from, forward, 0};
+  }
+  _added = {};
+  _level.assign(_nodes, 0);
+  _next_arc.assign(_nodes, 0);
 }
 
 bool MaxFlow::buildLevels(Node s, Node t) {
@@ -21,7 +43,7 @@ bool MaxFlow::buildLevels(Node s, Node t) {
   for (std::size_t head = 0; head < _queue.size(); ++head) {
     const Node v = _queue[head];
     if (_level[t] >= 0 && _level[v] >= _level[t]) break;  // deeper nodes cannot be on a shortest path
-    for (std::int32_t a = _first[v]; a >= 0; a = _arcs[a].next)
+    for (std::int32_t a = _first_arc[v]; a < _first_arc[v + 1]; ++a)
       if (_arcs[a].residual > 0 && _level[_arcs[a].to] < 0) {
         _level[_arcs[a].to] = _level[v] + 1;
         _queue.push_back(_arcs[a].to);
@@ -36,13 +58,13 @@ bool MaxFlow::buildLevels(Node s, Node t) {
 Weight MaxFlow::push(Node v, Node t, Weight limit) {
   if (v == t) return limit;
   Weight total = 0;
-  for (std::int32_t& a = _next_arc[v]; a >= 0; a = _arcs[a].next) {
+  for (std::int32_t& a = _next_arc[v]; a < _first_arc[v + 1]; ++a) {
     Arc& arc = _arcs[a];
     if (arc.residual <= 0 || _level[arc.to] != _level[v] + 1) continue;
     const Weight pushed = push(arc.to, t, std::min(limit - total, arc.residual));
     if (pushed > 0) {
       arc.residual -= pushed;
-      _arcs[a ^ 1].residual += pushed;
+      _arcs[arc.partner].residual += pushed;
       total += pushed;
       if (total == limit) return total;  // this arc may still carry more: keep it current
     }
@@ -52,9 +74,10 @@ Weight MaxFlow::push(Node v, Node t, Weight limit) {
 }
 
 Weight MaxFlow::solve(Node s, Node t, Weight limit) {
+  if (_first_arc.empty()) layOut();
   Weight flow = 0;
   while (flow < limit && buildLevels(s, t)) {
-    for (Node v = 0; v < nodes(); ++v) _next_arc[v] = _first[v];
+    std::copy(_first_arc.begin(), _first_arc.end() - 1, _next_arc.begin());
     flow += push(s, t, kInfinity);
   }
   return flow;
@@ -67,7 +90,7 @@ std::vector<std::uint8_t> MaxFlow::reachableFromSource(Node s) const {
   while (!stack.empty()) {
     const Node v = stack.back();
     stack.pop_back();
-    for (std::int32_t a = _first[v]; a >= 0; a = _arcs[a].next)
+    for (std::int32_t a = _first_arc[v]; a < _first_arc[v + 1]; ++a)
       if (_arcs[a].residual > 0 && !seen[_arcs[a].to]) {
         seen[_arcs[a].to] = 1;
         stack.push_back(_arcs[a].to);
@@ -78,16 +101,16 @@ std::vector<std::uint8_t> MaxFlow::reachableFromSource(Node s) const {
 
 std::vector<std::uint8_t> MaxFlow::reachingSink(Node t) const {
   // u can reach t iff some arc u→w with residual > 0 has w reaching t; walk reverse arcs: the
-  // pair partner a^1 of an arc into v starts at v, so arc a^1 is u→v with residual _arcs[a^1].
+  // partner of an arc v→u is u→v, whose residual says whether u reaches v.
   std::vector<std::uint8_t> seen(nodes(), 0);
   std::vector<Node> stack{t};
   seen[t] = 1;
   while (!stack.empty()) {
     const Node v = stack.back();
     stack.pop_back();
-    for (std::int32_t a = _first[v]; a >= 0; a = _arcs[a].next) {
+    for (std::int32_t a = _first_arc[v]; a < _first_arc[v + 1]; ++a) {
       const Node u = _arcs[a].to;
-      if (!seen[u] && _arcs[a ^ 1].residual > 0) {
+      if (!seen[u] && _arcs[_arcs[a].partner].residual > 0) {
         seen[u] = 1;
         stack.push_back(u);
       }
@@ -108,19 +131,19 @@ std::vector<std::int32_t> MaxFlow::residualComponents() const {
     if (index[root] >= 0) continue;
     call.push_back(root);
     index[root] = low[root] = next_index++;
-    arc[root] = _first[root];
+    arc[root] = _first_arc[root];
     stack.push_back(root);
     on_stack[root] = 1;
     while (!call.empty()) {
       const Node v = call.back();
       bool descended = false;
-      for (; arc[v] >= 0; arc[v] = _arcs[arc[v]].next) {
+      for (; arc[v] < _first_arc[v + 1]; ++arc[v]) {
         const Arc& a = _arcs[arc[v]];
         if (a.residual <= 0) continue;
         const Node w = a.to;
         if (index[w] < 0) {
           index[w] = low[w] = next_index++;
-          arc[w] = _first[w];
+          arc[w] = _first_arc[w];
           stack.push_back(w);
           on_stack[w] = 1;
           call.push_back(w);

@@ -2,9 +2,11 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Dinic's maximum flow on a directed graph with 64-bit capacities: BFS levels from the source,
-// then blocking flows by DFS along level-increasing arcs. Arcs are stored in pairs (arc, reverse)
-// so the residual graph needs no extra structure. Used by the flow refiner on networks of a few
-// thousand nodes.
+// then blocking flows by DFS along level-increasing arcs. Arcs are added as pairs (arc, reverse);
+// the first solve() lays them out per tail node (CSR, each arc knowing its partner), since the
+// phases scan every arc again and again and a linked list of arcs would jump through memory.
+// Each node's arcs keep the order newest first, so the flow found does not depend on the layout.
+// Used by the flow refiner on networks of up to a few hundred thousand nodes.
 #pragma once
 
 #include <cstdint>
@@ -19,14 +21,10 @@ class MaxFlow {
   using Node = std::int32_t;
   static constexpr Weight kInfinity = kMaxWeight / 4;
 
-  explicit MaxFlow(Node nodes) : _first(nodes, -1), _level(nodes), _next_arc(nodes) {}
-  Node addNode() {
-    _first.push_back(-1);
-    _level.push_back(0);
-    _next_arc.push_back(0);
-    return static_cast<Node>(_first.size()) - 1;
-  }
-  Node nodes() const { return static_cast<Node>(_first.size()); }
+  explicit MaxFlow(Node nodes) : _nodes(nodes) {}
+  // Nodes and arcs are added before the first solve().
+  Node addNode() { return _nodes++; }
+  Node nodes() const { return _nodes; }
   void addArc(Node from, Node to, Weight capacity);
   // Maximum flow from s to t; stops early (returning a value ≥ limit) once the flow reaches
   // `limit`, since a flow that large cannot improve the cut.
@@ -42,15 +40,22 @@ class MaxFlow {
   std::vector<std::int32_t> residualComponents() const;
 
  private:
+  struct AddedArc {
+    Node from, to;
+    Weight capacity;
+  };
   struct Arc {
     Node to;
-    std::int32_t next;
+    std::int32_t partner;  // position of the reverse arc
     Weight residual;
   };
+  void layOut();
   bool buildLevels(Node s, Node t);
   Weight push(Node v, Node t, Weight limit);
+  Node _nodes = 0;
+  std::vector<AddedArc> _added;           // until layOut()
+  std::vector<std::int32_t> _first_arc;   // node v's arcs are _arcs[_first_arc[v] .. _first_arc[v + 1])
   std::vector<Arc> _arcs;
-  std::vector<std::int32_t> _first;
   std::vector<std::int32_t> _level;
   std::vector<std::int32_t> _next_arc;
   std::vector<Node> _queue;
