@@ -3,11 +3,12 @@
 //
 // Presets trade time for quality. `fast`: one plain multilevel run per bisection (FM only) and
 // K-way label propagation at the end. `default`: two multilevel runs per bisection, each with a
-// hundred initial tries and FM plus max-flow refinement at every level, then one multilevel K-way
-// refinement cycle. The bisection's outcome varies far more between runs than between knob
-// settings, so `quality` keeps default's knobs and adds runs (six), a V-cycle each, a second K-way
-// cycle and pairwise K-way flows: its first runs repeat default's, so it never does worse on a
-// bisection. Community-restricted coarsening (`communities`) stays available, off in every preset.
+// hundred initial tries and FM plus max-flow refinement at every level, the first coarsening
+// freely and the second inside Louvain communities (circuits do better one way, SAT formulas
+// and meshes the other), then one multilevel K-way refinement cycle. The bisection's outcome
+// varies far more between runs than between knob settings, so `quality` keeps default's knobs
+// and adds runs (six, alternating the same way), a V-cycle each, a second K-way cycle and
+// pairwise K-way flows: its first runs repeat default's, so it never does worse on a bisection.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -39,8 +40,8 @@ void Options::applyPreset() {
     VertexId contraction_limit;
   };
   const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, -1, -1, -1, -1, 200}
-                      : preset == Preset::Default ? Knobs{100, 4, 250, -1, 2, 4, 1, 2, -1, -1, 1, 320}
-                                                  : Knobs{100, 4, 250, 1, 6, 4, 2, 2, -1, 2, 1, 320};
+                      : preset == Preset::Default ? Knobs{100, 4, 250, -1, 2, 4, 1, 2, 2, -1, 1, 320}
+                                                  : Knobs{100, 4, 250, 1, 6, 4, 2, 2, 2, 2, 1, 320};
   auto fill = [](auto& knob, auto value) {
     if (knob == 0) knob = value;
   };

@@ -49,7 +49,7 @@ struct Options {
   int kway_passes = 0;            // passes of K-way label propagation and K-way FM per level
   int kway_vcycles = 0;           // multilevel K-way refinement cycles after recursive bisection
   VertexId contraction_limit = 0; // coarsening stops at this many vertices
-  int communities = 0;            // > 0: coarsen inside Louvain communities first
+  int communities = 0;            // 1: coarsen inside Louvain communities first; 2: only in odd runs
   int flow_rounds = 0;            // max-flow refinement rounds per level of each bisection
   int kway_flow_rounds = 0;       // max-flow rounds per pair of parts after recursive bisection
   int relabel_start = 0;          // > 0: with fixed vertices, also try a free partition relabelled to them

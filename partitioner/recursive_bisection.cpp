@@ -13,6 +13,10 @@
 
 namespace hgp {
 
+namespace {
+const std::vector<PartId> kNoCommunities;
+}  // namespace
+
 BisectionBounds bisectionBounds(Weight weight, PartId k, PartId first_part, const RecursionTargets& targets) {
   BisectionBounds b;
   const PartId k0 = k / 2;
@@ -87,7 +91,11 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
   BisectionQuality best;
   for (int run = 0; run < std::max(1, options.bisection_runs); ++run) {
     Random run_rng = rng.split();
-    std::vector<Side> candidate = multilevelBisection(hg, bounds, target0, communities, options, run_rng);
+    // With communities = 2 the runs alternate: even runs coarsen freely, odd runs inside the
+    // communities (each wins on other classes of hypergraphs); with 1 every run does.
+    const bool inside_communities = options.communities == 1 || run % 2 == 1;
+    std::vector<Side> candidate =
+        multilevelBisection(hg, bounds, target0, inside_communities ? communities : kNoCommunities, options, run_rng);
     Weight weight[2];
     sideWeights(hg, candidate, weight);
     const BisectionQuality q = bisectionQuality(bisectionCut(hg, candidate), weight, bounds);
