@@ -52,10 +52,12 @@ BisectionQuality qualityOf(const Hypergraph& hg, const std::vector<Side>& side, 
   return bisectionQuality(bisectionCut(hg, side), weight, bounds);
 }
 
+FmOptions fmOptionsOf(const Options& options) { return FmOptions{options.fm_passes, options.fm_stop_moves}; }
+
 // Steps 1-4 on a hypergraph without large nets.
 std::vector<Side> vcycleBisection(const Hypergraph& hg, const BisectionBounds& bounds, Weight target0,
                                   const std::vector<PartId>& communities, const Options& options, Random& rng) {
-  const FmOptions fm{options.fm_passes, options.fm_stop_moves};
+  const FmOptions fm = fmOptionsOf(options);
   const VertexId limit = std::max<VertexId>(2, options.contraction_limit);
   const Weight max_cluster_weight = std::max<Weight>(1, hg.totalVertexWeight() / limit);
 
@@ -102,7 +104,7 @@ std::vector<Side> multilevelBisection(const Hypergraph& hg, const BisectionBound
 
   // 5. restoring
   TwoWayFm refiner;
-  refiner.refine(hg, bounds, side, FmOptions{options.fm_passes, options.fm_stop_moves}, rng);
+  refiner.refine(hg, bounds, side, fmOptionsOf(options), rng);
   return side;
 }
 
