@@ -10,8 +10,8 @@
 // as Mt-KaHyPar spells it), so that its users' command lines work; -h is therefore the input and
 // --help the help.
 //
-// Exit codes: 0 feasible partition, 3 partition produced but not within ε, 2 bad flag or bad input
-// (one line naming file, line and reason), 1 internal error (the partitioner misbehaved).
+// Exit codes: 0 feasible partition, 3 partition produced but not within ε, 2 bad flag, bad input
+// or out of memory (one line naming file, line and reason), 1 internal error (the partitioner misbehaved).
 // Exceptions are caught only in main.
 #include <charconv>
 #include <chrono>
@@ -290,6 +290,9 @@ int main(int argc, char** argv) {
     return cli::kExitUsage;
   } catch (const std::invalid_argument& e) {  // options or fixed parts the partitioner rejects
     std::fprintf(stderr, "hgpart: error: %s\n", e.what());
+    return cli::kExitUsage;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "hgpart: error: out of memory (the hypergraph or K is larger than this machine holds)\n");
     return cli::kExitUsage;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hgpart: internal error: %s\n", e.what());

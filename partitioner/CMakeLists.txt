@@ -12,6 +12,7 @@ add_library(partitioner
   initial_partitioning.cpp
   fm_refiner.cpp
   large_nets.cpp
+  isolated_vertices.cpp
   multilevel.cpp
   recursive_bisection.cpp
   kway_refiner.cpp

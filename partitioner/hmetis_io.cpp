@@ -9,6 +9,10 @@
 // hypergraph exists, so a caller never sees a half-valid one.
 #include "partitioner/hmetis_io.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
@@ -138,9 +142,33 @@ std::string plural(std::int64_t count, const char* one, const char* many) {
   return std::to_string(count) + " " + (count == 1 ? one : many);
 }
 
+// Bytes this process can hold: physical memory, or less when an address-space or data limit is
+// set (ulimit -v / -d).
+std::uint64_t memoryLimitBytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page_size = sysconf(_SC_PAGESIZE);
+  std::uint64_t limit = pages > 0 && page_size > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size)
+                                                   : std::numeric_limits<std::uint64_t>::max();
+  for (int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    rlimit r{};
+    if (getrlimit(resource, &r) == 0 && r.rlim_cur != RLIM_INFINITY) limit = std::min<std::uint64_t>(limit, r.rlim_cur);
+  }
+  return limit;
+}
+
+std::string gigabytes(std::uint64_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f GB", static_cast<double>(bytes) / 1e9);
+  return text;
+}
+
 // ---------------------------------------------------------------------------------------------
 // .hgr reader
 // ---------------------------------------------------------------------------------------------
+
+// What a hypergraph costs per vertex, from reading to the written partition (builder, CSR
+// offsets, weights, parts of the search and of the result).
+constexpr std::uint64_t kBytesPerVertex = 32;
 
 class HgrReader {
  public:
@@ -151,7 +179,16 @@ class HgrReader {
     // The builder allocates per vertex, and a header may claim up to 2^31 - 1 vertices. When |V|
     // is out of all proportion to the file (only possible without vertex weights, which need a
     // line per vertex), validate the whole file first so that a lying header fails cheaply.
-    if (static_cast<std::uint64_t>(_num_vertices) > 8 * _text.size() + (1u << 20)) HgrReader(_path, _text).validate();
+    if (static_cast<std::uint64_t>(_num_vertices) > 8 * _text.size() + (1u << 20)) {
+      HgrReader(_path, _text).validate();
+      // The file is valid; |V| may still be more than the machine holds (isolated vertices need
+      // no line of their own). Say so before the builder tries.
+      const std::uint64_t needed = kBytesPerVertex * static_cast<std::uint64_t>(_num_vertices);
+      if (needed > memoryLimitBytes()) {
+        fail(_header_line, "out of memory: |V| = " + std::to_string(_num_vertices) + " vertices need about " + gigabytes(needed) +
+                               ", more than the " + gigabytes(memoryLimitBytes()) + " this process may use");
+      }
+    }
     HypergraphBuilder builder(_num_vertices);
     // Every pin takes at least a digit and a separator, and so does every net line.
     const auto bound = static_cast<std::int64_t>(_text.size() / 2 + 1);
@@ -210,6 +247,7 @@ class HgrReader {
                                          : "bad header: no header line (only comments and blank lines)");
     } while (isBlankLine(line));  // blank lines before the header carry no meaning
 
+    _header_line = _lines.lineNumber();
     Tokens tokens(line);
     std::string_view token[3];
     int count = 0;
@@ -347,6 +385,7 @@ class HgrReader {
   std::string_view _text;
   LineReader _lines;
   HypergraphBuilder* _builder = nullptr;  // null while only validating
+  std::int64_t _header_line = 0;
   NetId _num_nets = 0;
   VertexId _num_vertices = 0;
   int _fmt = 0;

@@ -1,8 +1,8 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// partition(): checks, recursive bisection, direct K-way refinement, rebalancing when needed,
-// and the final metrics, which are recomputed from scratch rather than trusted from the search.
+// partition(): checks, isolated vertices grouped, recursive bisection, direct K-way refinement,
+// rebalancing when needed, and the final metrics, which are recomputed from scratch rather than trusted from the search.
 #include "partitioner/partitioner.h"
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 
 #include "partitioner/assignment.h"
 #include "partitioner/community_detection.h"
+#include "partitioner/isolated_vertices.h"
 #include "partitioner/kway_flows.h"
 #include "partitioner/kway_refiner.h"
 #include "partitioner/kway_vcycle.h"
@@ -115,6 +116,25 @@ std::vector<PartId> relabeledFreeStart(const Hypergraph& hg, const Options& opti
   return parts;
 }
 
+// The search: recursive bisection and K-way refinement, and for fixed vertices the relabeled
+// free start when it does better.
+std::vector<PartId> searchParts(const Hypergraph& hg, const Options& options, const RecursionTargets& targets) {
+  const PartId k = options.k;
+  Random rng(options.seed);
+  std::vector<PartId> parts = partitionKway(hg, options, targets, rng);
+  if (options.relabel_start > 0 && hg.hasFixedVertices() && kwayStateFits(hg, k)) {
+    Random relabel_rng = rng.split();
+    std::vector<PartId> candidate = relabeledFreeStart(hg, options, targets, relabel_rng);
+    const bool feasible = isFeasible(hg, parts, k, options.epsilon);
+    const bool candidate_feasible = isFeasible(hg, candidate, k, options.epsilon);
+    if (candidate_feasible > feasible ||
+        (candidate_feasible == feasible &&
+         objectiveValue(hg, candidate, options.objective) < objectiveValue(hg, parts, options.objective)))
+      parts = std::move(candidate);
+  }
+  return parts;
+}
+
 }  // namespace
 
 Result partition(const Hypergraph& hg, Options options) {
@@ -133,19 +153,12 @@ Result partition(const Hypergraph& hg, Options options) {
 
   Result result;
   result.parts.assign(hg.numVertices(), 0);
-  if (k > 1) {
-    Random rng(options.seed);
-    result.parts = partitionKway(hg, options, targets, rng);
-    if (options.relabel_start > 0 && hg.hasFixedVertices() && kwayStateFits(hg, k)) {
-      Random relabel_rng = rng.split();
-      std::vector<PartId> candidate = relabeledFreeStart(hg, options, targets, relabel_rng);
-      const bool feasible = isFeasible(hg, result.parts, k, options.epsilon);
-      const bool candidate_feasible = isFeasible(hg, candidate, k, options.epsilon);
-      if (candidate_feasible > feasible ||
-          (candidate_feasible == feasible &&
-           objectiveValue(hg, candidate, options.objective) < objectiveValue(hg, result.parts, options.objective)))
-        result.parts = std::move(candidate);
-    }
+  if (k > 1 && worthGroupingIsolated(hg)) {
+    const IsolatedGrouping grouping = groupFreeIsolated(hg, isolatedGroupBound(hg, k, targets.max_part_weight));
+    result.parts = expandGrouping(grouping, searchParts(grouping.compact, options, targets));
+    rebalanceWithIsolated(hg, k, targets.max_part_weight, result.parts);
+  } else if (k > 1) {
+    result.parts = searchParts(hg, options, targets);
   }
   if (const std::string problem = validatePartition(hg, result.parts, k); !problem.empty())
     throw std::logic_error("partitioner produced an invalid partition: " + problem);

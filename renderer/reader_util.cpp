@@ -41,6 +41,16 @@ std::streamoff sizeOf(const std::filesystem::path& file, std::ifstream& in) {
 
 }  // namespace
 
+std::int64_t countProduct(const std::filesystem::path& file, int line, const std::string& field, std::int64_t a,
+                          std::int64_t b) {
+  constexpr std::int64_t kMost = std::int64_t{1} << 62;
+  if (a < 0 || b < 0 || (b != 0 && a > kMost / b)) {
+    throw MeshError(file, line, field, "the counts " + std::to_string(a) + " x " + std::to_string(b) +
+                                           " give more values than any file can hold");
+  }
+  return a * b;
+}
+
 std::string readFileBytes(const std::filesystem::path& file) {
   std::ifstream in = openBinary(file);
   const std::streamoff size = sizeOf(file, in);

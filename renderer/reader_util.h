@@ -51,6 +51,18 @@ T loadBytes(const char* p, bool big_endian) {
   return v;
 }
 
+// The rule every reader applies to a count it reads: the range first (the caller: non-negative,
+// within what the format allows), then every product of counts without overflow (here), then
+// the result against the bytes the file can still hold (the caller knows how many bytes a value
+// takes) -- all before anything is allocated. Returns a * b for counts a, b >= 0, or throws
+// MeshError(file, line, field, ...) naming both when the product exceeds 2^62 values.
+std::int64_t countProduct(const std::filesystem::path& file, int line, const std::string& field, std::int64_t a,
+                          std::int64_t b);
+
+// More components than any attribute a solver writes (tensors have 9); the bound keeps a
+// component count an int.
+constexpr std::int64_t kMaxComponents = 1 << 16;
+
 // Full-token parses: false unless the whole token is a number. Accepts a leading '+', "nan",
 // "inf" (the caller decides whether non-finite values are allowed).
 bool parseDouble(std::string_view token, double& value);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -13,21 +14,39 @@
 namespace pvr {
 namespace {
 
+// A value for a message: short and exact enough to find in the file.
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+// Point i (0-based) against the rules of the text format; `previous` is point i - 1 (null for
+// the first). "" when it is fine, else what is wrong, prefixed with "point N: ".
+std::string checkPoint(size_t i, const TfPoint& p, const TfPoint* previous) {
+  const std::string at = "point " + std::to_string(i + 1) + ": ";
+  if (!(p.t >= 0.0 && p.t <= 1.0)) return at + "t must be in [0, 1], got " + number(p.t);
+  for (double c : {p.r, p.g, p.b}) {
+    if (!(c >= 0.0 && c <= 1.0)) return at + "colour components must be in [0, 1], got " + number(c);
+  }
+  if (!(p.sigma >= 0.0 && p.sigma <= TransferFunction::kMaxSigma)) {
+    return at + "sigma must be in [0, 1e15], got " + number(p.sigma);
+  }
+  if (previous && !(p.t > previous->t)) return at + "t must increase strictly (previous " + number(previous->t) + ")";
+  return "";
+}
+
 std::string checkPoints(const std::vector<TfPoint>& points) {
   if (points.empty()) return "no control points";
   for (size_t i = 0; i < points.size(); ++i) {
-    const TfPoint& p = points[i];
-    const std::string at = "point " + std::to_string(i + 1) + ": ";
-    if (!(p.t >= 0.0 && p.t <= 1.0)) return at + "t must be in [0, 1], got " + std::to_string(p.t);
-    for (double c : {p.r, p.g, p.b}) {
-      if (!(c >= 0.0 && c <= 1.0)) return at + "colour components must be in [0, 1], got " + std::to_string(c);
-    }
-    if (!(p.sigma >= 0.0) || !std::isfinite(p.sigma))
-      return at + "sigma must be finite and >= 0, got " + std::to_string(p.sigma);
-    if (i > 0 && !(p.t > points[i - 1].t))
-      return at + "t must increase strictly (previous " + std::to_string(points[i - 1].t) + ")";
+    if (std::string problem = checkPoint(i, points[i], i > 0 ? &points[i - 1] : nullptr); !problem.empty()) return problem;
   }
   return "";
+}
+
+// First point at or after t among points [from, last], t inside the points' span.
+size_t pointAtOrAfter(const TfPoint* p, size_t from, size_t last, double t) {
+  return static_cast<size_t>(std::lower_bound(p + from, p + last, t, [](const TfPoint& q, double x) { return q.t < x; }) - p);
 }
 
 // Piecewise-linear ramps given separately for colour and opacity, merged on the union of their knots.
@@ -120,10 +139,9 @@ TransferFunction TransferFunction::readFile(const std::filesystem::path& path) {
         fail("field " + std::to_string(i + 1) + ": not a finite number: '" + tokens[i] + "'");
     }
     const TfPoint p{v[0], v[1], v[2], v[3], v[4]};
-    std::vector<TfPoint> with = points;
-    with.push_back(p);
-    // Check the new point in context so the message points at its line.
-    if (const std::string problem = checkPoints(with); !problem.empty()) fail(problem.substr(problem.find(": ") + 2));
+    // Checked against its predecessor here, so the message names its line.
+    const std::string problem = checkPoint(points.size(), p, points.empty() ? nullptr : &points.back());
+    if (!problem.empty()) fail(problem.substr(problem.find(": ") + 2));
     points.push_back(p);
   }
   if (points.empty()) throw TransferFunctionError(path.string() + ": no control points (lines 't r g b sigma')");
@@ -135,8 +153,7 @@ TfSample TransferFunction::atNormalized(double t) const {
   const size_t n = _points.size();
   if (t <= p[0].t) return {p[0].r, p[0].g, p[0].b, p[0].sigma};
   if (t >= p[n - 1].t) return {p[n - 1].r, p[n - 1].g, p[n - 1].b, p[n - 1].sigma};
-  size_t i = 1;
-  while (p[i].t < t) ++i;  // a handful of points: a linear scan beats a binary search
+  const size_t i = pointAtOrAfter(p, 1, n - 1, t);
   const TfPoint& a = p[i - 1];
   const TfPoint& b = p[i];
   const double w = (t - a.t) / (b.t - a.t);
@@ -146,7 +163,13 @@ TfSample TransferFunction::atNormalized(double t) const {
 
 TransferFunction TransferFunction::scaledExtinction(double factor) const {
   std::vector<TfPoint> points = _points;
-  for (TfPoint& p : points) p.sigma *= factor;
+  for (TfPoint& p : points) {
+    p.sigma *= factor;
+    if (!(p.sigma >= 0.0 && p.sigma <= kMaxSigma)) {
+      throw TransferFunctionError("scaling the extinction by " + number(factor) + " gives sigma " + number(p.sigma) +
+                                  ", outside [0, 1e15]");
+    }
+  }
   return TransferFunction(std::move(points));
 }
 
@@ -164,9 +187,8 @@ ScalarTransfer::ScalarTransfer(const TransferFunction& tf, ValueRange range)
     _lines[i] = {a.t, a.r, a.g, a.b, a.sigma, (b.r - a.r) * inv, (b.g - a.g) * inv, (b.b - a.b) * inv, (b.sigma - a.sigma) * inv};
   }
   _bucket.resize(kBuckets + 1);
-  for (int b = 0; b <= kBuckets; ++b) {
+  for (size_t b = 0, i = 1; b <= kBuckets; ++b) {
     const double t0 = static_cast<double>(b) / kBuckets;
-    size_t i = 1;
     while (i + 1 < _points.size() && _points[i].t < t0) ++i;
     _bucket[b] = i;
   }

@@ -11,7 +11,7 @@
 //     # t    r    g    b    sigma
 //     0.0   0    0    1    0
 //     1.0   1    0    0    0.6
-// t strictly increasing in [0, 1], r g b in [0, 1], sigma >= 0 and finite; at least one point.
+// t strictly increasing in [0, 1], r g b in [0, 1], sigma in [0, 1e15]; at least one point.
 // Errors throw TransferFunctionError "file:line: what".
 //
 // Presets: "default" is the ramp of datasets/REFERENCE.md (blue, cyan, green, yellow, red at
@@ -58,6 +58,10 @@ class TransferFunction {
   // A preset name, or else a file path.
   static TransferFunction load(const std::string& preset_or_path);
   static std::vector<std::string> presetNames();
+
+  // The largest extinction accepted: optical depths of any mesh stay far from overflow, and no
+  // physical medium on any length scale people mesh needs more.
+  static constexpr double kMaxSigma = 1e15;
 
   std::span<const TfPoint> points() const { return _points; }
   TfSample atNormalized(double t) const;
@@ -126,8 +130,11 @@ class ScalarTransfer {
     const size_t last = _points.size() - 1;
     if (t <= p[0].t) return {p[0].r, p[0].g, p[0].b, p[0].sigma};
     if (t >= p[last].t) return {p[last].r, p[last].g, p[last].b, p[last].sigma};
-    size_t i = _bucket[static_cast<size_t>(t * kBuckets)];
-    while (p[i].t < t) ++i;  // first point at or after t; i >= 1 here
+    // First point at or after t (i >= 1 here), searched within t's bucket.
+    const auto b = static_cast<size_t>(t * kBuckets);
+    const size_t end = std::min(_bucket[std::min<size_t>(b + 1, kBuckets)] + 1, last);
+    const size_t i = static_cast<size_t>(
+        std::lower_bound(p + _bucket[b], p + end, t, [](const TfPoint& q, double x) { return q.t < x; }) - p);
     return lerp(i, t);
   }
   std::vector<std::int16_t> _fine_piece;  // the i of lerp for the whole bucket, or 0: use atSlow

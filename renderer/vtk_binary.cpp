@@ -30,6 +30,42 @@ std::uint64_t headerInt(const std::string& bytes, size_t index, const BlockHeade
   return h.header_bytes == 8 ? loadBytes<std::uint64_t>(p, !h.little_endian) : loadBytes<std::uint32_t>(p, !h.little_endian);
 }
 
+// Appends the `usize` bytes that block `b` inflates to. The output grows as zlib fills it, each
+// step at most doubling what is already there, so a block that claims more than it holds fails
+// before the claim is allocated.
+void inflateBlock(const std::string& compressed, std::uint64_t usize, std::uint64_t b, std::string& out) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) throw std::runtime_error("zlib cannot start inflating");
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
+  z.avail_in = static_cast<uInt>(compressed.size());
+  const size_t start = out.size();
+  std::uint64_t produced = 0;
+  int rc = Z_OK;
+  while (produced < usize && rc == Z_OK) {
+    constexpr std::uint64_t kFirstStep = std::uint64_t{1} << 16;
+    const std::uint64_t step = std::min<std::uint64_t>({usize - produced, std::max(kFirstStep, produced), std::uint64_t{1} << 30});
+    out.resize(start + produced + step);
+    z.next_out = reinterpret_cast<Bytef*>(out.data() + start + produced);
+    z.avail_out = static_cast<uInt>(step);
+    rc = inflate(&z, Z_NO_FLUSH);
+    produced += step - z.avail_out;
+  }
+  // A complete block ends its stream exactly at usize bytes.
+  if (rc == Z_OK && produced == usize) {
+    unsigned char probe = 0;
+    z.next_out = &probe;
+    z.avail_out = 1;
+    rc = inflate(&z, Z_FINISH);
+    if (z.avail_out == 0) rc = Z_DATA_ERROR;  // more bytes than declared
+  }
+  inflateEnd(&z);
+  out.resize(start + produced);
+  if (rc != Z_STREAM_END || produced != usize) {
+    throw std::runtime_error("zlib block " + std::to_string(b) + " does not inflate to " + std::to_string(usize) +
+                             " bytes (zlib code " + std::to_string(rc) + ", " + std::to_string(produced) + " bytes)");
+  }
+}
+
 }  // namespace
 
 bool RawSource::read(size_t n, std::string& out) {
@@ -73,13 +109,16 @@ bool Base64Source::read(size_t n, std::string& out) {
   return true;
 }
 
-std::string readArrayPayload(ByteSource& source, const BlockHeader& h) {
+std::string readArrayPayload(ByteSource& source, const BlockHeader& h, std::uint64_t expected_bytes) {
   std::string head;
   if (!h.zlib) {
     if (!source.read(h.header_bytes, head)) throw std::runtime_error("data ends inside the byte-count header");
     const std::uint64_t n = headerInt(head, 0, h);
+    if (n != expected_bytes) {
+      throw std::runtime_error("header announces " + std::to_string(n) + " bytes, the array needs " + std::to_string(expected_bytes));
+    }
     std::string data;
-    if (n > (std::uint64_t{1} << 40) || !source.read(static_cast<size_t>(n), data)) {
+    if (!source.read(static_cast<size_t>(n), data)) {
       throw std::runtime_error("header announces " + std::to_string(n) + " bytes, the data ends before");
     }
     return data;
@@ -88,8 +127,15 @@ std::string readArrayPayload(ByteSource& source, const BlockHeader& h) {
   const std::uint64_t blocks = headerInt(head, 0, h);
   const std::uint64_t block_size = headerInt(head, 1, h);
   const std::uint64_t last_size = headerInt(head, 2, h);
-  if (blocks > (std::uint64_t{1} << 24) || block_size > (std::uint64_t{1} << 32)) {
-    throw std::runtime_error("implausible compression header (" + std::to_string(blocks) + " blocks of " + std::to_string(block_size) + " bytes)");
+  if (blocks > (std::uint64_t{1} << 24) || block_size > (std::uint64_t{1} << 32) || last_size > block_size) {
+    throw std::runtime_error("implausible compression header (" + std::to_string(blocks) + " blocks of " + std::to_string(block_size) +
+                             " bytes, the last " + std::to_string(last_size) + ")");
+  }
+  const auto blockBytes = [&](std::uint64_t b) { return (b + 1 == blocks && last_size != 0) ? last_size : block_size; };
+  const std::uint64_t declared = blocks == 0 ? 0 : (blocks - 1) * block_size + blockBytes(blocks - 1);
+  if (declared != expected_bytes) {
+    throw std::runtime_error("compression header declares " + std::to_string(declared) + " bytes, the array needs " +
+                             std::to_string(expected_bytes));
   }
   std::string sizes;
   if (!source.read(static_cast<size_t>(blocks) * h.header_bytes, sizes)) throw std::runtime_error("data ends inside the block size list");
@@ -97,7 +143,7 @@ std::string readArrayPayload(ByteSource& source, const BlockHeader& h) {
   std::string compressed;
   for (std::uint64_t b = 0; b < blocks; ++b) {
     const std::uint64_t csize = headerInt(sizes, static_cast<size_t>(b), h);
-    const std::uint64_t usize = (b + 1 == blocks && last_size != 0) ? last_size : block_size;
+    const std::uint64_t usize = blockBytes(b);
     compressed.clear();
     if (csize > (std::uint64_t{1} << 34) || !source.read(static_cast<size_t>(csize), compressed)) {
       throw std::runtime_error("data ends inside compressed block " + std::to_string(b));
@@ -107,15 +153,7 @@ std::string readArrayPayload(ByteSource& source, const BlockHeader& h) {
       throw std::runtime_error("block " + std::to_string(b) + " claims " + std::to_string(usize) + " bytes from " +
                                std::to_string(csize) + " compressed bytes");
     }
-    const size_t at = out.size();
-    out.resize(at + usize);
-    uLongf got = static_cast<uLongf>(usize);
-    const int rc = uncompress(reinterpret_cast<Bytef*>(out.data() + at), &got, reinterpret_cast<const Bytef*>(compressed.data()),
-                              static_cast<uLong>(compressed.size()));
-    if (rc != Z_OK || got != usize) {
-      throw std::runtime_error("zlib block " + std::to_string(b) + " does not inflate to " + std::to_string(usize) +
-                               " bytes (zlib code " + std::to_string(rc) + ")");
-    }
+    inflateBlock(compressed, usize, b, out);
   }
   return out;
 }

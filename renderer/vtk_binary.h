@@ -55,9 +55,12 @@ struct BlockHeader {
   bool zlib = false;
 };
 
-// The payload of one array (after its header, inflated when zlib). Throws std::runtime_error
-// naming what was short or corrupt.
-std::string readArrayPayload(ByteSource& source, const BlockHeader& header);
+// The payload of one array (after its header, inflated when zlib), which must be exactly
+// `expected_bytes` long (what the array's count and type need). Throws std::runtime_error naming
+// what was short or corrupt. The sizes the headers declare are compared with `expected_bytes`
+// before anything is read or inflated, and inflating grows the output only as zlib produces it:
+// a lying header costs no more memory than the bytes behind it.
+std::string readArrayPayload(ByteSource& source, const BlockHeader& header, std::uint64_t expected_bytes);
 
 std::string encodeBase64(std::string_view bytes);  // for writers and tests
 

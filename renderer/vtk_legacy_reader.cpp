@@ -136,6 +136,11 @@ class Parser {
     }
   }
 
+  // a * b for two counts of the keyword being read (io::countProduct's rule).
+  std::int64_t product(const std::string& field, std::int64_t a, std::int64_t b) const {
+    return io::countProduct(_file, keyword_line > 0 ? keyword_line : _line, field, a, b);
+  }
+
   std::vector<double> reals(Scalar type, std::int64_t n, const std::string& field) {
     checkRoom(type, n, field);
     if (binary && locate) {
@@ -237,6 +242,7 @@ class Parser {
     fail(field, what, keyword_line > 0 ? keyword_line : _line);
   }
   const char* binaryBlock(Scalar type, std::int64_t n, const std::string& field) {
+    checkRoom(type, n, field);
     const size_t bytes = static_cast<size_t>(n) * scalarSize(type);
     if (_data.size() - _pos < bytes) {
       failAt(field, "binary data truncated: needs " + std::to_string(bytes) + " bytes, " + std::to_string(_data.size() - _pos) +
@@ -375,7 +381,7 @@ TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, s
       const std::int64_t n = in.count(kw, "point count");
       const Scalar t = in.type(kw);
       in.endLine(kw);
-      const std::vector<double> xyz = in.reals(t, 3 * n, kw);
+      const std::vector<double> xyz = in.reals(t, in.product(kw, 3, n), kw);
       if (located) {
         located->points = in.last_block;
       } else {
@@ -440,14 +446,14 @@ TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, s
         in.word("LOOKUP_TABLE", "table name");
         in.endLine("LOOKUP_TABLE");
       }
-      keep(name, static_cast<int>(components), t, in.reals(t, section_size * components, kw));
+      keep(name, static_cast<int>(components), t, in.reals(t, in.product(kw, section_size, components), kw));
     } else if (kw == "VECTORS" || kw == "NORMALS" || kw == "TENSORS" || kw == "TENSORS6") {
       needSection(kw);
       const std::string name(in.word(kw, "array name"));
       const Scalar t = in.type(kw);
       in.endLine(kw);
       const int components = kw == "TENSORS" ? 9 : kw == "TENSORS6" ? 6 : 3;
-      std::vector<double> data = in.reals(t, section_size * components, kw);
+      std::vector<double> data = in.reals(t, in.product(kw, section_size, components), kw);
       if (kw == "VECTORS") keep(name, components, t, std::move(data));
     } else if (kw == "TEXTURE_COORDINATES") {
       needSection(kw);
@@ -455,7 +461,7 @@ TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, s
       const std::int64_t dim = in.count(kw, "dimension");
       const Scalar t = in.type(kw);
       in.endLine(kw);
-      in.reals(t, section_size * dim, kw);
+      in.reals(t, in.product(kw, section_size, dim), kw);
     } else if (kw == "GLOBAL_IDS" || kw == "PEDIGREE_IDS") {
       needSection(kw);
       in.word(kw, "array name");
@@ -467,12 +473,12 @@ TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, s
       in.word(kw, "array name");
       const std::int64_t n = in.count(kw, "component count");
       in.endLine(kw);
-      in.skipColors(section_size * n, kw);
+      in.skipColors(in.product(kw, section_size, n), kw);
     } else if (kw == "LOOKUP_TABLE") {
       in.word(kw, "table name");
       const std::int64_t n = in.count(kw, "table size");
       in.endLine(kw);
-      in.skipColors(4 * n, kw);
+      in.skipColors(in.product(kw, 4, n), kw);
     } else if (kw == "FIELD") {
       in.word(kw, "field name");
       const std::int64_t n = in.count(kw, "array count");
@@ -483,10 +489,13 @@ TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, s
         if (name == "NULL_ARRAY") continue;
         const std::string field = "FIELD array '" + io::percentDecode(name) + "'";
         const std::int64_t components = in.count(field, "component count");
+        if (components < 1 || components > io::kMaxComponents) {
+          in.fail(field, "component count " + std::to_string(components) + " is not in [1, " + std::to_string(io::kMaxComponents) + "]");
+        }
         const std::int64_t tuples = in.count(field, "tuple count");
         const Scalar t = in.type(field);
         in.endLine(field);
-        std::vector<double> data = in.reals(t, components * tuples, field);
+        std::vector<double> data = in.reals(t, in.product(field, components, tuples), field);
         if (section != Section::kPoint || tuples == section_size) keep(name, static_cast<int>(components), t, std::move(data));
         if (in.peekIs("METADATA")) {
           in.next();

@@ -53,6 +53,10 @@ class Decoder {
   [[noreturn]] void fail(const ArrayDesc& a, const std::string& what) const {
     throw MeshError(_file, a.line, "DataArray '" + a.name + "'", what);
   }
+  // a * b for two counts that size array `a` (io::countProduct's rule).
+  size_t product(const ArrayDesc& a, std::int64_t x, std::int64_t y) const {
+    return static_cast<size_t>(io::countProduct(_file, a.line, "DataArray '" + a.name + "'", x, y));
+  }
 
   // count values (tuples * components), as doubles; integers are converted exactly up to 2^53.
   std::vector<double> reals(const ArrayDesc& a, size_t count) const {
@@ -116,11 +120,12 @@ class Decoder {
   std::string binaryPayload(const ArrayDesc& a, size_t count) const {
     const size_t w = typeSize(a.type);
     if (w == 0) fail(a, "unsupported type '" + a.type + "'");
+    const auto bytes = static_cast<std::uint64_t>(product(a, static_cast<std::int64_t>(count), static_cast<std::int64_t>(w)));
     std::string payload;
     try {
       if (a.format == "binary") {
         io::Base64Source source(a.text, 0);
-        payload = io::readArrayPayload(source, _vtu.header);
+        payload = io::readArrayPayload(source, _vtu.header, bytes);
       } else if (a.format == "appended") {
         if (_vtu.appended_base == std::string::npos) fail(a, "format is appended but the file has no <AppendedData> block");
         if (a.offset < 0) fail(a, "appended array without an offset attribute");
@@ -128,10 +133,10 @@ class Decoder {
         if (at > _bytes.size()) fail(a, "offset " + std::to_string(a.offset) + " lies past the end of the file");
         if (_vtu.appended_encoding == "base64") {
           io::Base64Source source(_bytes, at);
-          payload = io::readArrayPayload(source, _vtu.header);
+          payload = io::readArrayPayload(source, _vtu.header, bytes);
         } else {
           io::RawSource source(_bytes, at);
-          payload = io::readArrayPayload(source, _vtu.header);
+          payload = io::readArrayPayload(source, _vtu.header, bytes);
         }
       } else {
         fail(a, "unknown format '" + a.format + "'");
@@ -231,9 +236,13 @@ VtuFile scan(const std::filesystem::path& file, std::string_view bytes) {
         a.name = tag->attribute("Name") ? *tag->attribute("Name") : std::string();
         a.type = tag->attribute("type") ? *tag->attribute("type") : std::string();
         a.format = tag->attribute("format") ? *tag->attribute("format") : std::string("ascii");
-        a.components = static_cast<int>(intAttribute(file, line, *tag, "NumberOfComponents", 1));
+        const std::int64_t components = intAttribute(file, line, *tag, "NumberOfComponents", 1);
+        if (components < 1 || components > io::kMaxComponents) {
+          throw MeshError(file, line, "DataArray '" + a.name + "'",
+                          "NumberOfComponents = " + std::to_string(components) + " is not in [1, " + std::to_string(io::kMaxComponents) + "]");
+        }
+        a.components = static_cast<int>(components);
         a.offset = intAttribute(file, line, *tag, "offset", -1);
-        if (a.components < 1) throw MeshError(file, line, "DataArray '" + a.name + "'", "NumberOfComponents must be at least 1");
         const std::string_view parent = stack.empty() ? std::string_view() : stack.back();
         a.place = parent == "Points" ? Place::kPoints : parent == "Cells" ? Place::kCells : parent == "PointData" ? Place::kPointData
                   : parent == "CellData" ? Place::kCellData : Place::kOther;
@@ -282,7 +291,7 @@ TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, Mesh
   // ---- points ----
   const ArrayDesc& pts = findArray(file, vtu, Place::kPoints, {}, "Points");
   if (pts.components != 3) decode.fail(pts, "points need 3 components, found " + std::to_string(pts.components));
-  const std::vector<double> xyz = decode.reals(pts, 3 * num_points);
+  const std::vector<double> xyz = decode.reals(pts, decode.product(pts, 3, vtu.points));
   std::vector<Vec3> points(num_points);
   for (size_t p = 0; p < num_points; ++p) points[p] = {xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]};
 
@@ -317,7 +326,7 @@ TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, Mesh
   std::vector<double> values;
   if (pick.found) {
     const ArrayDesc& a = *point_arrays[pick.array];
-    values = io::extractScalar(decode.reals(a, num_points * a.components), a.components, pick.component, num_points);
+    values = io::extractScalar(decode.reals(a, decode.product(a, vtu.points, a.components)), a.components, pick.component, num_points);
   } else {
     report.warnings.push_back(file.string() + ": no point data; the scalar is zero everywhere");
   }

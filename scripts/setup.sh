@@ -7,7 +7,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
 
 # Debian packages the project needs; each one is a dependency named in the README.
-packages=(g++ cmake make mpich libmpich-dev libmetis-dev libglm-dev libstb-dev doctest-dev zlib1g-dev)
+packages=(g++ cmake make mpich libmpich-dev libmetis-dev libglm-dev libstb-dev doctest-dev zlib1g-dev time)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

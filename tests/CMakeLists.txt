@@ -105,6 +105,13 @@ add_test(NAME mpi_failure_aborts_all_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(mpi_failure_aborts_all_ranks PROPERTIES TIMEOUT 90)
 endif()
 
+# The inputs fuzzing found: clean one-line errors within the memory bound.
+if(Python3_EXECUTABLE)
+  add_test(NAME reader_regressions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regressions_test.sh
+    $<TARGET_FILE:pvr> $<TARGET_FILE:hgpart> ${Python3_EXECUTABLE})
+  set_tests_properties(reader_regressions PROPERTIES TIMEOUT 300)
+endif()
+
 # pvr end to end: mpiexec images equal the sequential image, failures end all ranks, --simulate.
 add_test(NAME pvr_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pvr_cli_test.sh $<TARGET_FILE:pvr> ${MPIEXEC_EXECUTABLE})
 set_tests_properties(pvr_cli PROPERTIES TIMEOUT 400 ENVIRONMENT "PVR_SHARED_DIR=${PVR_SHARED_DIR}")
