@@ -21,6 +21,7 @@
 #include "partitioner/generators.h"
 #include "partitioner/hmetis_io.h"
 #include "partitioner/hypergraph_builder.h"
+#include "partitioner/isolated_vertices.h"
 #include "partitioner/kway_flows.h"
 #include "partitioner/kway_refiner.h"
 #include "partitioner/large_nets.h"
@@ -201,6 +202,61 @@ TEST_CASE("A net with 10^4 pins is partitioned") {
     options.k = k;
     checkResult(hg, options, partition(hg, options), true);
   }
+}
+
+namespace {
+
+// `base` followed by `isolated` vertices without nets, weighing `weight(i)`; every 97th is fixed
+// to part i % k when `fix_some`.
+template <class WeightOf>
+Hypergraph withIsolated(const Hypergraph& base, VertexId isolated, WeightOf weight, PartId k, bool fix_some) {
+  std::vector<Weight> weights(base.vertexWeights().begin(), base.vertexWeights().end());
+  std::vector<PartId> fixed(base.numVertices(), kInvalidPart);
+  for (VertexId i = 0; i < isolated; ++i) {
+    weights.push_back(weight(i));
+    fixed.push_back(fix_some && i % 97 == 0 ? static_cast<PartId>(i % k) : kInvalidPart);
+  }
+  return Hypergraph(base.numVertices() + isolated, {base.netOffsets().begin(), base.netOffsets().end()},
+                    {base.pinArray().begin(), base.pinArray().end()}, std::move(weights),
+                    {base.netCosts().begin(), base.netCosts().end()}, fix_some ? fixed : std::vector<PartId>{});
+}
+
+}  // namespace
+
+TEST_CASE("Many isolated vertices, unit, zero or up to 10^4 in weight, some fixed, are balanced exactly where they can be") {
+  const Hypergraph base = randomHypergraph(300, 400, 5, 3);
+  for (PartId k : {2, 7}) {
+    for (bool fix_some : {false, true}) {
+      const Hypergraph unit = withIsolated(base, 20000, [](VertexId) { return 1; }, k, fix_some);
+      const Hypergraph zero = withIsolated(base, 20000, [](VertexId) { return 0; }, k, fix_some);
+      const Hypergraph heavy = withIsolated(base, 20000, [](VertexId i) { return 1 + (i * 7919) % 10000; }, k, fix_some);
+      for (const Hypergraph* hg : {&unit, &zero, &heavy}) {
+        REQUIRE(worthGroupingIsolated(*hg));
+        for (double eps : {0.0, 0.03}) {
+          Options options;
+          options.k = k;
+          options.epsilon = eps;
+          INFO("k = " << k << ", fixed = " << fix_some << ", eps = " << eps << ", weights = " << (hg == &unit ? "unit" : hg == &zero ? "zero" : "heavy"));
+          const Result r = partition(*hg, options);
+          // Unit isolated vertices can fill every part to the exact perfect weight.
+          checkResult(*hg, options, r, eps > 0.0 || hg != &heavy);
+          for (VertexId v = 0; v < hg->numVertices(); ++v)
+            if (hg->isFixed(v)) REQUIRE(r.parts[v] == hg->fixedPart(v));
+          CHECK(partition(*hg, options).parts == r.parts);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("Isolated vertices move from an overloaded part to the lightest ones and nothing else moves") {
+  const Hypergraph hg = withIsolated(randomHypergraph(50, 60, 4, 5), 1000, [](VertexId) { return 1; }, 4, false);
+  std::vector<PartId> parts(hg.numVertices(), 0);
+  const Weight bound = maxPartWeight(hg.totalVertexWeight(), 4, 0.0);
+  rebalanceWithIsolated(hg, 4, bound, parts);
+  CHECK(isFeasible(hg, parts, 4, 0.0));
+  for (VertexId v = 0; v < hg.numVertices(); ++v)
+    if (hg.degree(v) > 0) CHECK(parts[v] == 0);
 }
 
 TEST_CASE("k larger than the number of vertices gives a valid partition") {
