@@ -198,7 +198,7 @@ SharePlan SharePlanner::plan(const remap::Workload& workload, std::span<const re
 
 // ---- counters ----
 
-ShareCounters::ShareCounters(MPI_Comm comm) : _comm(comm) {
+ShareCounters::ShareCounters(MPI_Comm comm) {
   MPI_Comm_size(comm, &_ranks);
   MPI_Comm_rank(comm, &_rank);
   void* base = nullptr;

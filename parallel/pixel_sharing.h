@@ -83,7 +83,6 @@ class ShareCounters {
   std::int64_t claim(remap::Rank owner, remap::Rank helper, std::int64_t units, bool front);
 
  private:
-  MPI_Comm _comm;
   int _ranks = 0, _rank = 0;
   MPI_Win _window = MPI_WIN_NULL;
   std::int64_t* _counters = nullptr;

@@ -290,8 +290,8 @@ class HgrReader {
       if (_has_net_weights) {
         if (!tokens.next(token)) fail(_lines.lineNumber(), emptyNetReason(n, "a blank line"));
         cost = weight(token, "net weight");
-        if (cost > kMaxWeight - _total_net_cost)
-          fail(_lines.lineNumber(), "total net weight overflows 64 bits (integer overflow)");
+        if (cost > kMaxTotalWeight - _total_net_cost)
+          fail(_lines.lineNumber(), "total net weight overflows the supported maximum 2^60");
         _total_net_cost += cost;
       }
       _net.clear();
@@ -340,8 +340,8 @@ class HgrReader {
       if (tokens.next(token))
         fail(_lines.lineNumber(),
              "unexpected token " + quoted(token) + " after the weight of vertex " + std::to_string(v + 1));
-      if (w > kMaxWeight - _total_vertex_weight)
-        fail(_lines.lineNumber(), "total vertex weight overflows 64 bits (integer overflow)");
+      if (w > kMaxTotalWeight - _total_vertex_weight)
+        fail(_lines.lineNumber(), "total vertex weight overflows the supported maximum 2^60");
       _total_vertex_weight += w;
       _vertex_weights.push_back(w);
     }

@@ -36,14 +36,14 @@ Hypergraph::Hypergraph(VertexId num_vertices, std::vector<std::int64_t> net_offs
   for (VertexId v = 0; v < num_vertices; ++v) {
     if (_vertex_weights[v] < 0)
       throw std::invalid_argument("hypergraph: negative weight of vertex " + std::to_string(v));
-    if (_vertex_weights[v] > kMaxWeight - _total_vertex_weight)
-      throw std::invalid_argument("hypergraph: total vertex weight overflows 64 bits");
+    if (_vertex_weights[v] > kMaxTotalWeight - _total_vertex_weight)
+      throw std::invalid_argument("hypergraph: total vertex weight overflows the supported maximum 2^60");
     _total_vertex_weight += _vertex_weights[v];
   }
   for (NetId n = 0; n < m; ++n) {
     if (_net_costs[n] < 0) throw std::invalid_argument("hypergraph: negative cost of net " + std::to_string(n));
-    if (_net_costs[n] > kMaxWeight - _total_net_cost)
-      throw std::invalid_argument("hypergraph: total net cost overflows 64 bits");
+    if (_net_costs[n] > kMaxTotalWeight - _total_net_cost)
+      throw std::invalid_argument("hypergraph: total net cost overflows the supported maximum 2^60");
     _total_net_cost += _net_costs[n];
   }
 

@@ -54,11 +54,13 @@ std::vector<Weight> partWeights(const Hypergraph& hg, std::span<const PartId> pa
   return weights;
 }
 
-Weight perfectPartWeight(Weight total, PartId k) { return (total + k - 1) / k; }
+Weight perfectPartWeight(Weight total, PartId k) { return total / k + (total % k != 0); }
 
 Weight maxPartWeight(Weight total, PartId k, double epsilon) {
   const long double bound = (1.0L + epsilon) * static_cast<long double>(perfectPartWeight(total, k));
-  return static_cast<Weight>(std::floor(bound + 1e-9L));
+  // No part can weigh more than the total, which is at most kMaxTotalWeight: a larger bound (a
+  // huge epsilon) is clamped there instead of overflowing.
+  return static_cast<Weight>(std::min(std::floor(bound + 1e-9L), static_cast<long double>(kMaxTotalWeight)));
 }
 
 double imbalance(const Hypergraph& hg, std::span<const PartId> parts, PartId k) {

@@ -20,5 +20,9 @@ inline constexpr PartId kInvalidPart = -1;  // "free" in a fixed-part array, "un
 inline constexpr VertexId kInvalidVertex = -1;
 inline constexpr NetId kInvalidNet = -1;
 inline constexpr Weight kMaxWeight = std::numeric_limits<Weight>::max();
+// The largest total vertex weight and total net cost a hypergraph may have. Far below 2^63, so
+// that a part weight plus a vertex weight, (1 + eps) times a part's share, the flow network's
+// infinity (kMaxWeight / 4) above any cut, and sums of a few objectives never overflow.
+inline constexpr Weight kMaxTotalWeight = Weight{1} << 60;
 
 }  // namespace hgp

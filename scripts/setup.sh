@@ -8,6 +8,9 @@ build=${1:-$root/build}
 
 # Debian packages the project needs; each one is a dependency named in the README.
 packages=(g++ cmake make mpich libmpich-dev libmetis-dev libglm-dev libstb-dev doctest-dev zlib1g-dev time)
+# The sanitizer and fuzz build (scripts/sanitize.sh, scripts/fuzz.sh) compiles with clang and
+# links its ASan, UBSan and libFuzzer runtimes.
+if [[ "${CMAKE_ARGS:-}" == *clang* ]]; then packages+=(clang libclang-rt-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

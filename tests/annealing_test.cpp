@@ -49,7 +49,10 @@ DemoCase demoCase(int grid, PartId k, std::uint64_t seed) {
 
 TEST_CASE("Annealing from a partition that fits never ends above it and keeps fixed vertices and the bound") {
   const DemoCase c = demoCase(20, 6, 3);
-  const auto& [k, hg, r, bound] = c;
+  const PartId k = c.k;
+  const Hypergraph& hg = c.hg;
+  const Result& r = c.multilevel;
+  const Weight bound = c.bound;
   REQUIRE(r.feasible);
   for (double start_acceptance : {0.3, 0.05}) {
     PartitionedHypergraph phg(hg, k, r.parts);
@@ -84,7 +87,10 @@ TEST_CASE("Annealing is deterministic for a seed") {
 
 TEST_CASE("Annealing from a random start reaches the multilevel partition's km1, label propagation does not") {
   const DemoCase c = demoCase(16, 4, 5);
-  const auto& [k, hg, r, bound] = c;
+  const PartId k = c.k;
+  const Hypergraph& hg = c.hg;
+  const Result& r = c.multilevel;
+  const Weight bound = c.bound;
   Random start_rng(9);
   const std::vector<PartId> start = randomParts(hg, k, start_rng);
 
@@ -132,7 +138,9 @@ TEST_CASE("Annealing handles zero-weight vertices, huge weights and costs, and a
 
 TEST_CASE("Annealing from a start over the bound ends at a partition within it") {
   const DemoCase c = demoCase(20, 5, 8);
-  const auto& [k, hg, r, bound] = c;
+  const PartId k = c.k;
+  const Hypergraph& hg = c.hg;
+  const Weight bound = c.bound;
   // Every free vertex in part 0: far over the bound.
   std::vector<PartId> start(hg.numVertices(), 0);
   for (VertexId v = 0; v < hg.numVertices(); ++v)
@@ -148,7 +156,10 @@ TEST_CASE("Annealing from a start over the bound ends at a partition within it")
 
 TEST_CASE("Annealing keeps the start when no partition fits, and per-part bounds when some do") {
   const DemoCase c = demoCase(12, 3, 4);
-  const auto& [k, hg, r, bound] = c;
+  const PartId k = c.k;
+  const Hypergraph& hg = c.hg;
+  const Result& r = c.multilevel;
+  const Weight bound = c.bound;
   {
     // A bound below the heaviest vertex: nothing fits, so the start comes back unchanged.
     Weight heaviest = 0;
