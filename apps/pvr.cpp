@@ -49,11 +49,19 @@
 namespace {
 
 
+// Mean of the pixels' error bounds over the pixels with a ray, summed in pixel order (the same
+// for any number of threads).
+double meanBound(const pvr::RenderResult& result) {
+  double sum = 0.0;
+  for (float b : result.error_bounds) sum += b;
+  return result.stats.rays > 0 ? sum / static_cast<double>(result.stats.rays) : 0.0;
+}
+
 cli::Parser makeParser() {
   cli::Parser parser(
       "pvr",
       {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--tf FILE|PRESET] [--size WxH] [--view AZ,EL[,ZOOM]] [--fov DEG]",
-       "    [--integrator midpoint|samples:N|exact] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
+       "    [--integrator midpoint|samples:N|exact|adaptive [--tolerance T]] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
        "--error-report [--report-csv FILE.csv] [--report-repeats N] [--report-ert T] (same mesh/view/size flags)",
        "--simulate K [--frames F] [--rotate DEG] [--model LIST] [--scheme LIST] [--cells N] [--clusters C]",
        "    [--distribution nca|sca] [--eps E] [--no-true-load] [--dump-hypergraph PATTERN.hgr] (same mesh/view/size flags)",
@@ -70,7 +78,13 @@ cli::Parser makeParser() {
   parser.addValue("", "size", "WxH", "image size in pixels", "800x800");
   parser.addValue("", "view", "AZ,EL[,ZOOM]", "azimuth, elevation in degrees and zoom; ';' separates frames", "0,0,1");
   parser.addValue("", "fov", "DEG", "perspective camera with this vertical field of view in (0, 170); 0 = orthographic", "0");
-  parser.addValue("", "integrator", "KIND", "midpoint, samples:N or exact", "midpoint");
+  parser.addValue("", "integrator", "KIND",
+                  "midpoint, samples:N, exact, or adaptive (the cheapest of midpoint and exact per segment that keeps "
+                  "every pixel within --tolerance)",
+                  "midpoint");
+  parser.addValue("", "tolerance", "T",
+                  "with --integrator adaptive: the bound on every pixel's error, per premultiplied colour channel, in (0, 1]",
+                  "1e-4");
   parser.addValue("", "ert", "T", "early ray termination opacity threshold in (0, 1]; 1 = off", "1");
   parser.addValue("", "out", "IMG", "write the image (.png or .pfm); with several frames a pattern with one integer "
                   "field (out/frame_%04d.pfm), else IMG.<frame>.png", "no image");
@@ -206,6 +220,13 @@ Settings settingsFrom(const cli::Args& args) {
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(std::string("--integrator: ") + e.what());
   }
+  if (args.has("tolerance")) {
+    if (s.integrator.kind != pvr::IntegratorSpec::Kind::kAdaptive)
+      throw cli::UsageError("--tolerance needs --integrator adaptive");
+    s.integrator.tolerance = args.real("tolerance", pvr::IntegratorSpec::kDefaultTolerance);
+    if (!(s.integrator.tolerance > 0.0 && s.integrator.tolerance <= 1.0))
+      throw cli::UsageError("--tolerance: T must be in (0, 1], got " + *args.value("tolerance"));
+  }
   s.ert = args.real("ert", 1.0);
   if (!(s.ert > 0.0 && s.ert <= 1.0)) throw cli::UsageError("--ert: T must be in (0, 1], got " + *args.value("ert"));
   if (args.has("out")) {
@@ -306,6 +327,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     throw cli::UsageError("--regions needs mpirun with more than one rank, or --simulate K");
   if (args.has("dump-hypergraph") && !simulate_command::requested(args))
     throw cli::UsageError("--dump-hypergraph needs --simulate K");
+  const auto read_start = std::chrono::steady_clock::now();
   const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);
   // --serial-baseline: every rank reads the whole mesh too (what pvr without mpirun renders).
   const auto whole_mesh = [&s] { return s.mesh ? pvr::readMesh(*s.mesh) : pvr::makeDefaultScene(); };
@@ -351,6 +373,8 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   } else {
     mesh = pvr::makeDefaultScene();
   }
+  // Reading the transfer function and the mesh, splitting cells, building the adjacency.
+  const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - read_start).count();
 
   if (simulate_command::requested(args))
     return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""), &tf);
@@ -407,6 +431,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
       o += ", \"visible_cells\": " + std::to_string(volume->numCells());
       o += std::string(", \"convex\": ") + (st.convex ? "true" : "false");
       o += ", \"threads\": " + std::to_string(threads);
+      o += ", \"read_s\": " + cli::jsonNumber(read_s);
       o += ", \"time_s\": " + cli::jsonNumber(time_s) + ", \"setup_s\": " + cli::jsonNumber(st.setup_s) +
            ", \"walk_s\": " + cli::jsonNumber(st.walk_s);
       o += ", \"rays\": " + std::to_string(st.rays) + ", \"samples\": " + std::to_string(st.samples);
@@ -415,6 +440,12 @@ int run(int argc, char** argv, const par::MpiSession& session) {
            ", \"terminated_rays\": " + std::to_string(st.terminated_rays);
       o += ", \"steps_per_s\": " + cli::jsonNumber(time_s > 0.0 ? st.steps / time_s : 0.0);
       o += ", \"t_lr\": " + cli::jsonNumber(time_s) + ", \"t_frame\": " + cli::jsonNumber(time_s);
+      if (!result.error_bounds.empty()) {
+        o += ", \"tolerance\": " + cli::jsonNumber(s.integrator.tolerance);
+        o += ", \"error_bound_max\": " + cli::jsonNumber(st.error_bound_max);
+        o += ", \"error_bound_mean\": " + cli::jsonNumber(meanBound(result));
+        o += ", \"exact_share\": " + cli::jsonNumber(st.samples > 0 ? static_cast<double>(st.exact_segments) / st.samples : 0.0);
+      }
       o += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));
       o += "}";
       std::cout << o << std::endl;
@@ -422,6 +453,11 @@ int run(int argc, char** argv, const par::MpiSession& session) {
       std::cout << "frame " << frame << ": " << mesh_name << " " << cellsText(mesh, *volume) << ", " << s.width << "x"
                 << s.height << ", " << s.integrator.name() << ", " << time_s << " s, " << st.samples << " samples, "
                 << st.segments << " segments"
+                << (result.error_bounds.empty()
+                        ? std::string()
+                        : ", error bound " + cli::jsonNumber(st.error_bound_max) + " (mean " + cli::jsonNumber(meanBound(result)) +
+                              "), exact on " + cli::jsonNumber(100.0 * st.exact_segments / std::max<std::int64_t>(1, st.samples)) +
+                              "% of the segments")
                 << (st.recast_rays ? ", " + std::to_string(st.recast_rays) + " rays recast cell by cell (" +
                                          std::to_string(st.lost_rays) + " walks lost)"
                                    : ", " + std::to_string(st.lost_rays) + " lost rays")

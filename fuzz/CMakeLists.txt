@@ -7,7 +7,8 @@ set(pvr_fuzz_harnesses
   fuzz_vtk_legacy:renderer
   fuzz_vtu:renderer
   fuzz_plot3d:renderer
-  fuzz_transfer_function:renderer)
+  fuzz_transfer_function:renderer
+  fuzz_cli:cli)
 foreach(entry ${pvr_fuzz_harnesses})
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

@@ -125,6 +125,8 @@ put("fuzz_hgr", "fmt1.hgr", "% comment\n2 3 1\n7 1 2 3\n0 2 3\n")
 put("fuzz_hgr", "fmt10.hgr", "2 3 10\n1 2\n2 3\n5\n0\n1\n")
 put("fuzz_part_files", "fix.bin", bytes([4, 3]) + b"-1\n0\n2\n-1\n")
 put("fuzz_part_files", "part.bin", bytes([3, 2]) + b"0\n1\n1\n")
+put("fuzz_cli", "hgpart.bin", b"\0".join([b"-h", b"ibm01.hgr", b"-k", b"8", b"-e", b"0.03", b"--seed=3", b"-w", b"1", b"--json"]))
+put("fuzz_cli", "pvr.bin", b"\0".join([b"--size", b"800x600", b"--write-partition-file=false", b"--", b"-k"]))
 put("fuzz_transfer_function", "ramp.tf", "# t r g b sigma\n0 0 0 1 0\n0.5 0 1 0 0.1\n1 1 0 0 0.6\n")
 
 data = root / "tests" / "data"

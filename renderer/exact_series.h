@@ -91,5 +91,13 @@ double quadratureTail(double sigma0, double sigma1, double piece, double opacity
   return {opacity, quadratureTail(sigma0, sigma1, piece, opacity, reference)};
 }
 
+// A bound on pieceOptics' error in `tail` (not in reference mode): the series' truncation error,
+// or the quadrature's tolerance for thicker pieces. A piece's colour error is this times
+// |c1 - c0|; its opacity is closed form.
+inline double pieceOpticsError(double sigma0, double sigma1, double piece) {
+  constexpr double kSeriesError = 4e-10, kQuadratureError = 1e-8;
+  const double r = std::abs(sigma0 * piece) + std::abs(0.5 * (sigma1 - sigma0) * piece);
+  return r <= kSeriesRadius ? kSeriesError : kQuadratureError;
+}
 
 }  // namespace pvr::detail

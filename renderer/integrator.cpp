@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace pvr {
@@ -72,6 +73,19 @@ IntegratorSpec IntegratorSpec::parse(const std::string& text) {
   if (text == "midpoint") return {Kind::kMidpoint, 1};
   if (text == "exact") return {Kind::kExact, 1};
   if (text == "exact-reference") return {Kind::kExact, 1, true};
+  if (text == "adaptive") return {Kind::kAdaptive, 1, false, kDefaultTolerance};
+  if (text.rfind("adaptive:", 0) == 0) {
+    const std::string t = text.substr(9);
+    size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(t, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == t.size() && !t.empty() && value > 0.0 && value <= 1.0) return {Kind::kAdaptive, 1, false, value};
+    throw std::invalid_argument("integrator '" + text + "': the tolerance T must be a number in (0, 1]");
+  }
   if (text.rfind("samples:", 0) == 0) {
     const std::string n = text.substr(8);
     size_t used = 0;
@@ -97,6 +111,11 @@ std::string IntegratorSpec::name() const {
       return "samples:" + std::to_string(samples);
     case Kind::kExact:
       return reference ? "exact-reference" : "exact";
+    case Kind::kAdaptive: {
+      char text[32];
+      std::snprintf(text, sizeof text, "adaptive:%g", tolerance);
+      return text;
+    }
   }
   return "?";
 }
@@ -106,9 +125,11 @@ Integrator::Integrator(const ScalarTransfer& transfer, IntegratorSpec spec, doub
   if (!(ert > 0.0 && ert <= 1.0)) throw std::invalid_argument("early ray termination threshold must be in (0, 1]");
   if (spec.kind == IntegratorSpec::Kind::kSamples && spec.samples < 1)
     throw std::invalid_argument("samples:N needs N >= 1");
+  if (spec.kind == IntegratorSpec::Kind::kAdaptive && !(spec.tolerance > 0.0 && spec.tolerance <= 1.0))
+    throw std::invalid_argument("adaptive integration needs a tolerance in (0, 1]");
 }
 
-RayColor Integrator::exactSegmentSplit(const Segment& seg, const TfSample& entry) const {
+RayColor Integrator::exactSegmentSplit(const Segment& seg, const TfSample& entry, double* error) const {
   RayColor out;
   const double length = seg.t_out - seg.t_in;
   TfSample c0 = entry;
@@ -134,6 +155,10 @@ RayColor Integrator::exactSegmentSplit(const Segment& seg, const TfSample& entry
     const TfSample c1 = _transfer->at(s1);
     if (piece > 0.0 && (c0.sigma > 0.0 || c1.sigma > 0.0)) {
       const auto [opacity, tail] = pieceOptics(c0.sigma, c1.sigma, piece, _spec.reference);  // tail = I / L - T(L)
+      if (error) {
+        const double dc = std::max({std::abs(c1.r - c0.r), std::abs(c1.g - c0.g), std::abs(c1.b - c0.b)});
+        *error += transmitted * dc * detail::pieceOpticsError(c0.sigma, c1.sigma, piece);
+      }
       const double t_end = 1.0 - opacity;
       out.r += transmitted * (c0.r * opacity + (c1.r - c0.r) * tail);
       out.g += transmitted * (c0.g * opacity + (c1.g - c0.g) * tail);

@@ -22,9 +22,25 @@
 //    < 4e-10); otherwise adaptive Simpson (absolute error 1e-8 per unit length in I, so per colour
 //    channel), cut off where the optical depth reaches 50. exact-reference always takes the
 //    quadrature, to 1e-12.
+//  * adaptive (tolerance T): per segment the cheaper of midpoint and exact that keeps the ray's
+//    error bound within T. On one linear piece (no breakpoint inside) midpoint's opacity is exact
+//    (sigma is linear, so the optical depth is sigma_mid L), and its colour differs from the exact
+//    one by (c1 - c0) (I / L - T(L) - alpha / 2) = integral (c - c_mid) sigma T dx, which is at
+//    most |c1 - c0| (|sigma1 - sigma0| L + (max sigma L)^2) / 12 (write the integral as
+//    integral (x - L/2) (w(x) - w(L/2)) dx with w = sigma T, |w'| <= |sigma'| + sigma^2, and
+//    integral (x - L/2)^2 dx = L^3 / 12). Opacities being exact, the transmittance in front of
+//    every segment is exact too, so the pixel's error is at most the sum over segments of
+//    transmittance times segment error: midpoint is taken while that sum stays within T (front to
+//    back), exact otherwise (its own error, the series' 4e-10 or the quadrature's 1e-8 times
+//    |c1 - c0|, counts as well), and segments that cross a breakpoint always take exact. Early ray
+//    termination adds what it leaves out, 1 - A. RayColor::bound is the per-pixel result.
+//    (samples:N would cost N exponentials for an error of midpoint's / N^2; the series is cheaper
+//    at any accuracy that midpoint alone does not reach, so it is not a third choice.)
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -35,20 +51,28 @@
 namespace pvr {
 
 struct IntegratorSpec {
-  enum class Kind { kMidpoint, kSamples, kExact };
+  enum class Kind { kMidpoint, kSamples, kExact, kAdaptive };
   Kind kind = Kind::kMidpoint;
   int samples = 1;  // for kSamples, >= 1
   // kExact only: the converged reference, adaptive quadrature to 1e-12 on every piece with no
   // series shortcut ("exact-reference"; slow, for error reports and tests).
   bool reference = false;
+  // kAdaptive only: the bound on every pixel's error, per premultiplied channel, in (0, 1].
+  double tolerance = kDefaultTolerance;
+  static constexpr double kDefaultTolerance = 1e-4;
 
-  // "midpoint", "samples:N", "exact", "exact-reference"; throws std::invalid_argument naming the text.
+  // "midpoint", "samples:N", "exact", "exact-reference", "adaptive" (default tolerance) or
+  // "adaptive:T"; throws std::invalid_argument naming the text.
   static IntegratorSpec parse(const std::string& text);
   std::string name() const;
 };
 
 struct RayColor {
   double r = 0.0, g = 0.0, b = 0.0, a = 0.0;  // premultiplied
+  // adaptive only: the bound on this ray's error so far (each channel), and how many of its
+  // segments took the exact rule.
+  double bound = 0.0;
+  std::int32_t exact_segments = 0;
 };
 
 // What the exact integrator remembers from one segment to the next along a walk: the exit of a
@@ -71,6 +95,7 @@ class Integrator {
     if constexpr (K == IntegratorSpec::Kind::kMidpoint) return addMidpoint(segment, ray);
     if constexpr (K == IntegratorSpec::Kind::kSamples) return addSamples(segment, ray);
     if constexpr (K == IntegratorSpec::Kind::kExact) return addExact(segment, ray, &carry);
+    if constexpr (K == IntegratorSpec::Kind::kAdaptive) return addAdaptive(segment, ray, carry);
   }
   IntegratorSpec::Kind kind() const { return _spec.kind; }
   bool terminated(const RayColor& ray) const { return ray.a >= _ert; }
@@ -79,14 +104,18 @@ class Integrator {
   // composite themselves).
   // carry: the previous segment's exit along the same walk, or null.
   RayColor exactSegment(const Segment& segment, ExactCarry* carry = nullptr) const;
-  // The general case of exactSegment: breakpoints inside the segment (out of line).
-  RayColor exactSegmentSplit(const Segment& segment, const TfSample& entry) const;
+  // The general case of exactSegment: breakpoints inside the segment (out of line). `error`,
+  // when given, receives a bound on the result's error (each channel).
+  RayColor exactSegmentSplit(const Segment& segment, const TfSample& entry, double* error = nullptr) const;
 
  private:
   void compositePiece(double r, double g, double b, double alpha, RayColor& ray) const;
   bool addMidpoint(const Segment& segment, RayColor& ray) const;
   bool addSamples(const Segment& segment, RayColor& ray) const;
   bool addExact(const Segment& segment, RayColor& ray, ExactCarry* carry = nullptr) const;
+  bool addAdaptive(const Segment& segment, RayColor& ray, ExactCarry& carry) const;
+  // Composites a segment's own colour and opacity `c` behind `ray`.
+  static void compositeSegment(const RayColor& c, RayColor& ray);
 
   const ScalarTransfer* _transfer;
   IntegratorSpec _spec;
@@ -111,6 +140,10 @@ inline bool Integrator::add(const Segment& segment, RayColor& ray) const {
       return addSamples(segment, ray);
     case IntegratorSpec::Kind::kExact:
       return addExact(segment, ray);
+    case IntegratorSpec::Kind::kAdaptive: {
+      ExactCarry carry;
+      return addAdaptive(segment, ray, carry);
+    }
   }
   return true;
 }
@@ -158,8 +191,7 @@ inline RayColor Integrator::exactSegment(const Segment& seg, ExactCarry* carry) 
   return exactSegmentSplit(seg, in.c);
 }
 
-inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* carry) const {
-  const RayColor c = exactSegment(seg, carry);
+inline void Integrator::compositeSegment(const RayColor& c, RayColor& ray) {
   if (c.a > 0.0) {
     const double w = 1.0 - ray.a;
     ray.r = mulAdd(w, c.r, ray.r);
@@ -167,7 +199,52 @@ inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* 
     ray.b = mulAdd(w, c.b, ray.b);
     ray.a = mulAdd(w, c.a, ray.a);
   }
+}
+
+inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* carry) const {
+  compositeSegment(exactSegment(seg, carry), ray);
   return !(_ert_on && ray.a >= _ert);
+}
+
+inline bool Integrator::addAdaptive(const Segment& seg, RayColor& ray, ExactCarry& carry) const {
+  const ScalarTransfer::Lookup in = carry.s == seg.s_in ? carry.at : _transfer->lookup(seg.s_in);
+  const ScalarTransfer::Lookup exit = _transfer->lookup(seg.s_out);
+  carry = {seg.s_out, exit};
+  const double length = seg.t_out - seg.t_in;
+  if (!(length > 0.0)) return !(_ert_on && ray.a >= _ert);
+  const double front = 1.0 - ray.a;  // transmittance in front of the segment, exact
+  RayColor c;
+  if (in.below >= 0 && in.below == exit.below) [[likely]] {
+    const TfSample& c0 = in.c;
+    const TfSample& c1 = exit.c;
+    if (c0.sigma > 0.0 || c1.sigma > 0.0) {
+      const double dc = std::max({std::abs(c1.r - c0.r), std::abs(c1.g - c0.g), std::abs(c1.b - c0.b)});
+      const double thick = std::max(c0.sigma, c1.sigma) * length;
+      const double midpoint_error = dc * (std::abs(c1.sigma - c0.sigma) * length + thick * thick) * (1.0 / 12.0);
+      if (ray.bound + front * midpoint_error <= _spec.tolerance) {
+        const double opacity = detail::opacityOf(0.5 * (c0.sigma + c1.sigma) * length);
+        c = {0.5 * (c0.r + c1.r) * opacity, 0.5 * (c0.g + c1.g) * opacity, 0.5 * (c0.b + c1.b) * opacity, opacity};
+        ray.bound += front * midpoint_error;
+      } else {
+        const auto [opacity, tail] = detail::pieceOptics(c0.sigma, c1.sigma, length, false);
+        c = {mulAdd(c0.r, opacity, (c1.r - c0.r) * tail), mulAdd(c0.g, opacity, (c1.g - c0.g) * tail),
+             mulAdd(c0.b, opacity, (c1.b - c0.b) * tail), opacity};
+        ray.bound += front * dc * detail::pieceOpticsError(c0.sigma, c1.sigma, length);
+        ++ray.exact_segments;
+      }
+    }
+  } else {
+    double error = 0.0;
+    c = exactSegmentSplit(seg, in.c, &error);
+    ray.bound += front * error;
+    ++ray.exact_segments;
+  }
+  compositeSegment(c, ray);
+  if (_ert_on && ray.a >= _ert) {
+    ray.bound += 1.0 - ray.a;  // what the rest of the ray could still have added
+    return false;
+  }
+  return true;
 }
 
 }  // namespace pvr

@@ -86,6 +86,13 @@ void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& 
                  std::int64_t walks, RenderResult& result, RenderStats& stats) {
   stats.samples += crossed;
   stats.segments += walks;
+  if (!result.error_bounds.empty()) {
+    // Rounded up, so the float never claims less than the ray's bound.
+    const auto bound = static_cast<float>(colour.bound);
+    result.error_bounds[pixel] = static_cast<double>(bound) < colour.bound ? std::nextafter(bound, 1.0f) : bound;
+    stats.exact_segments += colour.exact_segments;
+    stats.error_bound_max = std::max(stats.error_bound_max, colour.bound);
+  }
   if (frame.count_intersections) {
     result.intersections[pixel] = static_cast<std::uint32_t>(crossed);
     result.segment_counts[pixel] = static_cast<std::uint32_t>(walks);
@@ -250,6 +257,7 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
   entries.build(projected, mask);
   const ScalarTransfer transfer(tf, options.range ? *options.range : mesh.valueRange());
   const Integrator integrator(transfer, options.integrator, options.ert);
+  if (integrator.kind() == IntegratorSpec::Kind::kAdaptive) result.error_bounds.assign(mask.size(), 0.0f);
   if (options.count_intersections) {
     result.intersections.assign(mask.size(), 0);
     result.segment_counts.assign(mask.size(), 0);
@@ -287,6 +295,10 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
       case IntegratorSpec::Kind::kExact:
         if (perspective) walkOneByOne<IntegratorSpec::Kind::kExact, true>(frame, source, result, tally);
         else walkOneByOne<IntegratorSpec::Kind::kExact, false>(frame, source, result, tally);
+        break;
+      case IntegratorSpec::Kind::kAdaptive:
+        if (perspective) walkOneByOne<IntegratorSpec::Kind::kAdaptive, true>(frame, source, result, tally);
+        else walkOneByOne<IntegratorSpec::Kind::kAdaptive, false>(frame, source, result, tally);
         break;
     }
   };

@@ -13,6 +13,7 @@
 // lost walk, drawn again cell by cell (recast.h), whose counters then count the recast.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -88,6 +89,11 @@ struct RenderStats {
   std::int64_t lost_rays = 0;
   std::int64_t recast_rays = 0;
   std::int64_t terminated_rays = 0;  // stopped by ert
+  // adaptive integration: segments that took the exact rule (the others took midpoint), and the
+  // largest of the pixels' error bounds (their mean comes from RenderResult::error_bounds, summed
+  // in pixel order, so that it is the same for any number of threads).
+  std::int64_t exact_segments = 0;
+  double error_bound_max = 0.0;
   bool convex = false;
   double setup_s = 0.0;  // projection + entry faces
   double walk_s = 0.0;   // traversal + compositing
@@ -97,6 +103,8 @@ struct RenderStats {
   void addRays(const RenderStats& more) {
     rays += more.rays, samples += more.samples, segments += more.segments, steps += more.steps;
     lost_rays += more.lost_rays, recast_rays += more.recast_rays, terminated_rays += more.terminated_rays;
+    exact_segments += more.exact_segments;
+    error_bound_max = std::max(error_bound_max, more.error_bound_max);
   }
 };
 
@@ -105,6 +113,7 @@ struct RenderResult {
   RenderStats stats;
   std::vector<std::uint32_t> intersections;   // ray-cell intersections per pixel, when asked for
   std::vector<std::uint32_t> segment_counts;  // ray segments (walks) per pixel, when asked for
+  std::vector<float> error_bounds;            // adaptive integration: each pixel's error bound (per channel)
   std::vector<CellFace> cut_crossings;        // distinct cut faces rays entered or left through, sorted
   std::vector<std::int64_t> cut_pixels;       // the pixels (y · width + x) whose rays did, sorted
 };

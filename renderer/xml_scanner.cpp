@@ -55,7 +55,14 @@ std::string decodeXmlEntities(std::string_view raw) {
 
 int XmlScanner::lineOf(size_t offset) const {
   offset = std::min(offset, _text.size());
-  return 1 + static_cast<int>(std::count(_text.begin(), _text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  if (offset < _counted_to) {
+    _counted_to = 0;
+    _lines_before = 0;
+  }
+  _lines_before += static_cast<int>(std::count(_text.begin() + static_cast<std::ptrdiff_t>(_counted_to),
+                                               _text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  _counted_to = offset;
+  return 1 + _lines_before;
 }
 
 std::optional<XmlTag> XmlScanner::next(std::string* text) {

@@ -46,6 +46,10 @@ class XmlScanner {
  private:
   std::string_view _text;
   size_t _pos = 0;
+  // lineOf's last answer: the readers ask in increasing order, so counting resumes from there
+  // (counting from the start each time made a file of many tags quadratic).
+  mutable size_t _counted_to = 0;
+  mutable int _lines_before = 0;
 };
 
 std::string decodeXmlEntities(std::string_view raw);

@@ -45,6 +45,7 @@ add_executable(renderer_tests
   renderer_render_test.cpp
   renderer_error_report_test.cpp
   renderer_stability_test.cpp
+  renderer_adaptive_test.cpp
   renderer_recast_test.cpp
   renderer_vtk_parts_test.cpp
   renderer_visibility_test.cpp
