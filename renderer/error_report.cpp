@@ -50,8 +50,20 @@ std::string format(const char* fmt, double x) {
 }
 
 ErrorRow rowOf(const ErrorSetting& setting, const Timed& timed, const Image& reference) {
-  return {setting, timed.time_s, timed.result.stats.samples, timed.result.stats.terminated_rays,
-          imageErrors(timed.result.image, reference)};
+  const RenderResult& r = timed.result;
+  ErrorRow row{setting, timed.time_s, r.stats.samples, r.stats.terminated_rays, imageErrors(r.image, reference)};
+  if (!r.error_bounds.empty()) {
+    double sum = 0.0;
+    for (size_t i = 0; i < r.image.data().size(); ++i) {
+      const double error = std::abs(static_cast<double>(r.image.data()[i]) - reference.data()[i]);
+      row.over_bound += error > r.error_bounds[i / 4] + 2e-7;
+    }
+    for (float b : r.error_bounds) sum += b;
+    row.bound_max = r.stats.error_bound_max;
+    row.bound_mean = r.stats.rays > 0 ? sum / static_cast<double>(r.stats.rays) : 0.0;
+    row.exact_share = r.stats.samples > 0 ? static_cast<double>(r.stats.exact_segments) / r.stats.samples : 0.0;
+  }
+  return row;
 }
 
 }  // namespace
@@ -68,6 +80,11 @@ std::vector<ErrorSetting> defaultErrorSettings(double ert_on) {
   for (const IntegratorSpec& spec : specs) {
     settings.push_back({spec, 1.0});
     settings.push_back({spec, ert_on});
+  }
+  for (double tolerance : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
+    IntegratorSpec adaptive = IntegratorSpec::parse("adaptive");
+    adaptive.tolerance = tolerance;
+    settings.push_back({adaptive, 1.0});
   }
   return settings;
 }
@@ -112,14 +129,20 @@ ErrorReport runErrorReport(const TetMesh& mesh, const Camera& camera, const Tran
 
 std::string errorReportTable(const ErrorReport& report) {
   std::string out = "setting                             time_s    samples     rmse_r    rmse_g    rmse_b    rmse_a"
-                    "     max_r     max_g     max_b     max_a\n";
+                    "     max_r     max_g     max_b     max_a  bound_max exact_share over_bound\n";
   auto line = [&](const ErrorRow& row, const std::string& name) {
-    char buffer[320];
-    std::snprintf(buffer, sizeof buffer, "%-34s %7.3f %10lld  %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e\n",
+    char buffer[400];
+    std::snprintf(buffer, sizeof buffer, "%-34s %7.3f %10lld  %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e",
                   name.c_str(), row.time_s, static_cast<long long>(row.samples), row.errors.rmse[0],
                   row.errors.rmse[1], row.errors.rmse[2], row.errors.rmse[3], row.errors.max_abs[0],
                   row.errors.max_abs[1], row.errors.max_abs[2], row.errors.max_abs[3]);
     out += buffer;
+    if (row.setting.integrator.kind == IntegratorSpec::Kind::kAdaptive) {
+      std::snprintf(buffer, sizeof buffer, "  %9.2e %10.1f%% %10lld", row.bound_max, 100.0 * row.exact_share,
+                    static_cast<long long>(row.over_bound));
+      out += buffer;
+    }
+    out += '\n';
   };
   line(report.reference, "reference (" + report.reference.setting.name() + ")");
   for (const ErrorRow& row : report.rows) line(row, row.setting.name());
@@ -129,7 +152,7 @@ std::string errorReportTable(const ErrorReport& report) {
 std::string errorReportCsv(const ErrorReport& report) {
   std::string out =
       "setting,integrator,ert,width,height,time_s,samples,terminated_rays,rmse_r,rmse_g,rmse_b,rmse_a,max_r,max_g,"
-      "max_b,max_a\n";
+      "max_b,max_a,bound_max,bound_mean,exact_share,over_bound\n";
   auto line = [&](const ErrorRow& row, const std::string& name) {
     char buffer[512];
     std::snprintf(buffer, sizeof buffer, "%s,%s,%.17g,%d,%d,%.6f,%lld,%lld", name.c_str(),
@@ -142,6 +165,9 @@ std::string errorReportCsv(const ErrorReport& report) {
         out += buffer;
       }
     }
+    std::snprintf(buffer, sizeof buffer, ",%.6e,%.6e,%.6f,%lld", row.bound_max, row.bound_mean, row.exact_share,
+                  static_cast<long long>(row.over_bound));
+    out += buffer;
     out += '\n';
   };
   line(report.reference, "reference");
@@ -156,13 +182,15 @@ Image errorReportPlot(const ErrorReport& report, int width, int height) {
   std::vector<std::string> kinds;
   std::vector<ScatterPoint> points;
   for (const ErrorRow& row : report.rows) {
-    const std::string kind = row.setting.integrator.name();
+    // The adaptive rows, one per tolerance, make one curve.
+    const bool adaptive = row.setting.integrator.kind == IntegratorSpec::Kind::kAdaptive;
+    const std::string kind = adaptive ? std::string("adaptive (T = 1e-2 ... 1e-6)") : row.setting.integrator.name();
     auto it = std::find(kinds.begin(), kinds.end(), kind);
     const int index = static_cast<int>(it - kinds.begin());
     if (it == kinds.end()) kinds.push_back(kind);
     const bool ert = row.setting.ert < 1.0;
-    points.push_back({row.time_s, row.errors.worstRmse(), index % 5, palette[index % 8], !ert,
-                      kind + (ert ? " ert=" + format("%g", row.setting.ert) : "")});
+    points.push_back({row.time_s, row.errors.worstRmse(), adaptive ? 4 : index % 5, adaptive ? PlotColor{0.0f, 0.0f, 0.0f} : palette[index % 8],
+                      !ert, kind + (ert ? " ert=" + format("%g", row.setting.ert) : "")});
   }
   return logLogScatter(points, "time per frame (s)", "rmse, worst channel", width, height);
 }

@@ -31,7 +31,8 @@ struct ErrorSetting {
   std::string name() const;  // e.g. "samples:4 ert=0.99"
 };
 
-// midpoint, samples:1, 2, 4, 8, 16 and exact, each with ert = 1 (off) and ert = `ert_on`.
+// midpoint, samples:1, 2, 4, 8, 16 and exact, each with ert = 1 (off) and ert = `ert_on`, then
+// adaptive for tolerances 1e-2 ... 1e-6 (ert = 1).
 std::vector<ErrorSetting> defaultErrorSettings(double ert_on = 0.99);
 
 // The converged reference: exact-reference, ert 1.
@@ -52,6 +53,11 @@ struct ErrorRow {
   std::int64_t samples = 0;
   std::int64_t terminated_rays = 0;
   ChannelErrors errors;
+  // adaptive only (else zero): the largest and the mean of the pixels' reported error bounds, the
+  // share of segments that took the exact rule, and the pixel channels whose measured error
+  // exceeds their reported bound by more than float rounding (2e-7): zero when the bound holds.
+  double bound_max = 0.0, bound_mean = 0.0, exact_share = 0.0;
+  std::int64_t over_bound = 0;
 };
 
 struct ErrorReport {

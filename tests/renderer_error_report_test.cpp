@@ -43,7 +43,7 @@ TEST_CASE("The error report's reference has zero error against itself and sample
   const TetMesh mesh = smallBox();
   const Camera camera = Camera::fitted(mesh.bounds(), 48, 40, {30.0, 20.0, 1.0});
   const auto settings = defaultErrorSettings(0.99);
-  REQUIRE(settings.size() == 14);
+  REQUIRE(settings.size() == 19);
   const ErrorReport report = runErrorReport(mesh, camera, thickTf(), settings, 1, boundaryIsConvex(mesh));
   for (int c = 0; c < 4; ++c) {
     CHECK(report.reference.errors.rmse[c] == 0.0);
@@ -64,8 +64,19 @@ TEST_CASE("The error report's reference has zero error against itself and sample
   // With early termination the error can only grow (those rays stop short of the reference).
   CHECK(rowNamed(report, "exact ert=0.99").errors.worstRmse() >= exact.errors.worstRmse());
 
+  // Adaptive: the measured error within the reported bound in every pixel, error falling with T.
+  previous = 1.0;
+  for (const char* t : {"0.01", "0.001", "0.0001", "1e-05", "1e-06"}) {
+    CAPTURE(t);
+    const ErrorRow& row = rowNamed(report, std::string("adaptive:") + t + " ert=1");
+    CHECK(row.over_bound == 0);
+    CHECK(row.errors.worstRmse() <= std::stod(t));
+    CHECK(row.errors.worstRmse() <= previous);
+    previous = row.errors.worstRmse();
+  }
+
   const std::string csv = errorReportCsv(report);
-  CHECK(std::count(csv.begin(), csv.end(), '\n') == 16);  // header, reference, 14 settings
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 21);  // header, reference, 19 settings
   CHECK(csv.rfind("setting,integrator,ert,", 0) == 0);
   const Image plot = errorReportPlot(report, 400, 300);
   CHECK(plot.width() == 400);
