@@ -22,20 +22,24 @@
 //    < 4e-10); otherwise adaptive Simpson (absolute error 1e-8 per unit length in I, so per colour
 //    channel), cut off where the optical depth reaches 50. exact-reference always takes the
 //    quadrature, to 1e-12.
-//  * adaptive (tolerance T): per segment the cheaper of midpoint and exact that keeps the ray's
-//    error bound within T. On one linear piece (no breakpoint inside) midpoint's opacity is exact
-//    (sigma is linear, so the optical depth is sigma_mid L), and its colour differs from the exact
-//    one by (c1 - c0) (I / L - T(L) - alpha / 2) = integral (c - c_mid) sigma T dx, which is at
-//    most |c1 - c0| (|sigma1 - sigma0| L + (max sigma L)^2) / 12 (write the integral as
-//    integral (x - L/2) (w(x) - w(L/2)) dx with w = sigma T, |w'| <= |sigma'| + sigma^2, and
-//    integral (x - L/2)^2 dx = L^3 / 12). Opacities being exact, the transmittance in front of
-//    every segment is exact too, so the pixel's error is at most the sum over segments of
-//    transmittance times segment error: midpoint is taken while that sum stays within T (front to
-//    back), exact otherwise (its own error, the series' 4e-10 or the quadrature's 1e-8 times
-//    |c1 - c0|, counts as well), and segments that cross a breakpoint always take exact. Early ray
-//    termination adds what it leaves out, 1 - A. RayColor::bound is the per-pixel result.
-//    (samples:N would cost N exponentials for an error of midpoint's / N^2; the series is cheaper
-//    at any accuracy that midpoint alone does not reach, so it is not a third choice.)
+//  * adaptive (tolerance T): per segment the cheapest of three rules that keeps the ray's error
+//    bound within T. On one linear piece (no breakpoint inside), with a = sigma0 L and
+//    d = (sigma1 - sigma0) L, every rule has the exact opacity (sigma is linear, so the optical
+//    depth is a + d/2) and differs only in the tail I / L - T(L), the colour being
+//    c0 alpha + (c1 - c0) tail:
+//      - midpoint, tail = alpha / 2 (c_mid alpha). Its colour error is c' times
+//        integral (x - L/2) (w(x) - w(L/2)) dx with w = sigma T, |w'| <= |sigma'| + sigma^2 and
+//        integral (x - L/2)^2 dx = L^3 / 12, so at most |c1 - c0| (|d| + m^2) / 12, m = max sigma L.
+//      - corrected: tail = alpha / 2 + ((a + d) T(L) - a) / 12, the trapezoid rule for
+//        integral T du with its Euler-Maclaurin end correction (T'(0) = -a, T'(1) = -(a + d) T(L)).
+//        Its remainder is at most max |T''''| / 720 <= (m^4 + 6 m^2 |d| + 3 d^2) / 720, times |c1 - c0|.
+//      - exact (the series or the quadrature), its own error 4e-10 or 1e-8 times |c1 - c0|.
+//    Opacities being exact, the transmittance in front of each segment is exact, so the pixel's
+//    error is at most the sum over segments of transmittance times segment error: front to back,
+//    each segment takes the first rule whose error keeps that sum within T. Segments that cross
+//    a breakpoint take exact. Early ray termination adds what it leaves out, 1 - A.
+//    RayColor::bound is the per-pixel result. (samples:N would cost N exponentials for midpoint's
+//    error / N^2; the corrected rule costs a few multiplications for a fourth-order one.)
 #pragma once
 
 #include <algorithm>
@@ -70,8 +74,9 @@ struct IntegratorSpec {
 struct RayColor {
   double r = 0.0, g = 0.0, b = 0.0, a = 0.0;  // premultiplied
   // adaptive only: the bound on this ray's error so far (each channel), and how many of its
-  // segments took the exact rule.
+  // segments took the corrected and the exact rule.
   double bound = 0.0;
+  std::int32_t corrected_segments = 0;
   std::int32_t exact_segments = 0;
 };
 
@@ -91,7 +96,7 @@ class Integrator {
   bool add(const Segment& segment, RayColor& ray) const;
   // The same for a kind known at compile time (the render loop dispatches once per frame).
   template <IntegratorSpec::Kind K>
-  bool addAs(const Segment& segment, RayColor& ray, ExactCarry& carry) const {
+  [[gnu::always_inline]] bool addAs(const Segment& segment, RayColor& ray, ExactCarry& carry) const {
     if constexpr (K == IntegratorSpec::Kind::kMidpoint) return addMidpoint(segment, ray);
     if constexpr (K == IntegratorSpec::Kind::kSamples) return addSamples(segment, ray);
     if constexpr (K == IntegratorSpec::Kind::kExact) return addExact(segment, ray, &carry);
@@ -206,7 +211,8 @@ inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* 
   return !(_ert_on && ray.a >= _ert);
 }
 
-inline bool Integrator::addAdaptive(const Segment& seg, RayColor& ray, ExactCarry& carry) const {
+// (Forced inline, as the walk's other integrators are: called once per cell.)
+[[gnu::always_inline]] inline bool Integrator::addAdaptive(const Segment& seg, RayColor& ray, ExactCarry& carry) const {
   const ScalarTransfer::Lookup in = carry.s == seg.s_in ? carry.at : _transfer->lookup(seg.s_in);
   const ScalarTransfer::Lookup exit = _transfer->lookup(seg.s_out);
   carry = {seg.s_out, exit};
@@ -218,20 +224,29 @@ inline bool Integrator::addAdaptive(const Segment& seg, RayColor& ray, ExactCarr
     const TfSample& c0 = in.c;
     const TfSample& c1 = exit.c;
     if (c0.sigma > 0.0 || c1.sigma > 0.0) {
+      // With a = sigma0 L and d = (sigma1 - sigma0) L, the colour is c0 alpha + (c1 - c0) tail.
+      const double a = c0.sigma * length, d = (c1.sigma - c0.sigma) * length;
+      const double opacity = detail::opacityOf(a + 0.5 * d);
       const double dc = std::max({std::abs(c1.r - c0.r), std::abs(c1.g - c0.g), std::abs(c1.b - c0.b)});
-      const double thick = std::max(c0.sigma, c1.sigma) * length;
-      const double midpoint_error = dc * (std::abs(c1.sigma - c0.sigma) * length + thick * thick) * (1.0 / 12.0);
+      const double thick = std::max(a, a + d);  // max sigma L
+      const double midpoint_error = dc * (std::abs(d) + thick * thick) * (1.0 / 12.0);
+      const double corrected_error =
+          dc * (thick * thick * (thick * thick + 6.0 * std::abs(d)) + 3.0 * d * d) * (1.0 / 720.0);
+      double tail;
       if (ray.bound + front * midpoint_error <= _spec.tolerance) {
-        const double opacity = detail::opacityOf(0.5 * (c0.sigma + c1.sigma) * length);
-        c = {0.5 * (c0.r + c1.r) * opacity, 0.5 * (c0.g + c1.g) * opacity, 0.5 * (c0.b + c1.b) * opacity, opacity};
+        tail = 0.5 * opacity;  // c0 alpha + (c1 - c0) alpha / 2 = c_mid alpha
         ray.bound += front * midpoint_error;
+      } else if (ray.bound + front * corrected_error <= _spec.tolerance) {
+        tail = mulAdd((a + d) * (1.0 - opacity) - a, 1.0 / 12.0, 0.5 * opacity);
+        ray.bound += front * corrected_error;
+        ++ray.corrected_segments;
       } else {
-        const auto [opacity, tail] = detail::pieceOptics(c0.sigma, c1.sigma, length, false);
-        c = {mulAdd(c0.r, opacity, (c1.r - c0.r) * tail), mulAdd(c0.g, opacity, (c1.g - c0.g) * tail),
-             mulAdd(c0.b, opacity, (c1.b - c0.b) * tail), opacity};
+        tail = detail::pieceOptics(c0.sigma, c1.sigma, length, false).tail;
         ray.bound += front * dc * detail::pieceOpticsError(c0.sigma, c1.sigma, length);
         ++ray.exact_segments;
       }
+      c = {mulAdd(c0.r, opacity, (c1.r - c0.r) * tail), mulAdd(c0.g, opacity, (c1.g - c0.g) * tail),
+           mulAdd(c0.b, opacity, (c1.b - c0.b) * tail), opacity};
     }
   } else {
     double error = 0.0;

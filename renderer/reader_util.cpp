@@ -219,9 +219,10 @@ TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, c
   }
   const auto num_points = static_cast<std::int64_t>(points.size());
   for (size_t p = 0; p < points.size(); ++p) {
-    if (!isFinite(points[p])) {
+    if (!isMeshPosition(points[p])) {
       std::ostringstream s;
-      s << "point " << p << " is (" << points[p].x << ", " << points[p].y << ", " << points[p].z << "), not finite";
+      s << "point " << p << " is (" << points[p].x << ", " << points[p].y << ", " << points[p].z << "), "
+        << (isFinite(points[p]) ? "beyond +-1e50" : "not finite");
       throw MeshError(file, where.points_line, where.points_field, s.str());
     }
   }

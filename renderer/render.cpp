@@ -91,6 +91,7 @@ void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& 
     const auto bound = static_cast<float>(colour.bound);
     result.error_bounds[pixel] = static_cast<double>(bound) < colour.bound ? std::nextafter(bound, 1.0f) : bound;
     stats.exact_segments += colour.exact_segments;
+    stats.corrected_segments += colour.corrected_segments;
     stats.error_bound_max = std::max(stats.error_bound_max, colour.bound);
   }
   if (frame.count_intersections) {

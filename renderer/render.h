@@ -89,9 +89,11 @@ struct RenderStats {
   std::int64_t lost_rays = 0;
   std::int64_t recast_rays = 0;
   std::int64_t terminated_rays = 0;  // stopped by ert
-  // adaptive integration: segments that took the exact rule (the others took midpoint), and the
+  // adaptive integration: segments that took the corrected and the exact rule (the others took
+  // midpoint), and the
   // largest of the pixels' error bounds (their mean comes from RenderResult::error_bounds, summed
   // in pixel order, so that it is the same for any number of threads).
+  std::int64_t corrected_segments = 0;
   std::int64_t exact_segments = 0;
   double error_bound_max = 0.0;
   bool convex = false;
@@ -103,7 +105,7 @@ struct RenderStats {
   void addRays(const RenderStats& more) {
     rays += more.rays, samples += more.samples, segments += more.segments, steps += more.steps;
     lost_rays += more.lost_rays, recast_rays += more.recast_rays, terminated_rays += more.terminated_rays;
-    exact_segments += more.exact_segments;
+    exact_segments += more.exact_segments, corrected_segments += more.corrected_segments;
     error_bound_max = std::max(error_bound_max, more.error_bound_max);
   }
 };

@@ -26,7 +26,8 @@ TetMesh::TetMesh(CheckedCells, std::vector<Vec3> positions, std::vector<std::arr
     throw std::invalid_argument("TetMesh: more nodes or cells than 32-bit ids can hold");
   }
   for (size_t n = 0; n < _positions.size(); ++n) {
-    if (!isFinite(_positions[n])) throw std::invalid_argument("TetMesh: position of node " + std::to_string(n) + " is not finite");
+    if (!isMeshPosition(_positions[n]))
+      throw std::invalid_argument("TetMesh: position of node " + std::to_string(n) + " is not finite or beyond +-1e50");
     _bounds.extend(_positions[n]);
   }
   setScalar(std::move(values), std::move(scalar_name));

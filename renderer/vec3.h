@@ -30,6 +30,15 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
 inline double length(const Vec3& a) { return std::sqrt(dot(a, a)); }
 inline bool isFinite(const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
 
+// The largest coordinate magnitude a mesh may have: a product of three coordinate differences
+// (orientation tests, volumes) and the camera's window stay far from overflow below it, and no
+// length scale anyone meshes comes near it (the observable universe is 1e27 m).
+inline constexpr double kMaxCoordinate = 1e50;
+// Finite and within +-kMaxCoordinate on every axis: what every reader requires of a node.
+inline bool isMeshPosition(const Vec3& a) {
+  return isFinite(a) && std::fabs(a.x) <= kMaxCoordinate && std::fabs(a.y) <= kMaxCoordinate && std::fabs(a.z) <= kMaxCoordinate;
+}
+
 // det[b-a, c-a, d-a]: six times the signed volume of tet (a, b, c, d); positive when d lies on
 // the side of triangle (a, b, c) that its counter-clockwise normal points to.
 inline double orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {

@@ -685,9 +685,9 @@ VtkLegacyParts::Points VtkLegacyParts::readPoints(std::int64_t begin, std::int64
 Vec3 VtkLegacyParts::pointAt(std::int64_t p) const {
   const Vec3 x{realAt(_data, _layout.points, 3 * p), realAt(_data, _layout.points, 3 * p + 1),
                realAt(_data, _layout.points, 3 * p + 2)};
-  if (!isFinite(x)) {
+  if (!isMeshPosition(x)) {
     std::ostringstream s;
-    s << "point " << p << " is (" << x.x << ", " << x.y << ", " << x.z << "), not finite";
+    s << "point " << p << " is (" << x.x << ", " << x.y << ", " << x.z << "), " << (isFinite(x) ? "beyond +-1e50" : "not finite");
     throw MeshError(_file, _layout.points_line, "POINTS", s.str());
   }
   return x;
