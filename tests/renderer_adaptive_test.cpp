@@ -131,7 +131,7 @@ TEST_CASE("Adaptive integration gives the same image and bounds for any number o
   CHECK(one.stats.exact_segments == three.stats.exact_segments);
 }
 
-TEST_CASE("The adaptive integrator's spelling: adaptive, adaptive:T, and tolerances outside (0, 1] refused") {
+TEST_CASE("The adaptive integrator is spelled adaptive or adaptive:T, and tolerances T outside 0 < T <= 1 are refused") {
   CHECK(IntegratorSpec::parse("adaptive").tolerance == IntegratorSpec::kDefaultTolerance);
   CHECK(IntegratorSpec::parse("adaptive:1e-6").tolerance == 1e-6);
   CHECK(IntegratorSpec::parse("adaptive:1e-6").name() == "adaptive:1e-06");
