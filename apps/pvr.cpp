@@ -444,6 +444,8 @@ int run(int argc, char** argv, const par::MpiSession& session) {
         o += ", \"tolerance\": " + cli::jsonNumber(s.integrator.tolerance);
         o += ", \"error_bound_max\": " + cli::jsonNumber(st.error_bound_max);
         o += ", \"error_bound_mean\": " + cli::jsonNumber(meanBound(result));
+        o += ", \"corrected_share\": " +
+             cli::jsonNumber(st.samples > 0 ? static_cast<double>(st.corrected_segments) / st.samples : 0.0);
         o += ", \"exact_share\": " + cli::jsonNumber(st.samples > 0 ? static_cast<double>(st.exact_segments) / st.samples : 0.0);
       }
       o += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));
@@ -456,7 +458,9 @@ int run(int argc, char** argv, const par::MpiSession& session) {
                 << (result.error_bounds.empty()
                         ? std::string()
                         : ", error bound " + cli::jsonNumber(st.error_bound_max) + " (mean " + cli::jsonNumber(meanBound(result)) +
-                              "), exact on " + cli::jsonNumber(100.0 * st.exact_segments / std::max<std::int64_t>(1, st.samples)) +
+                              "), corrected on " +
+                              cli::jsonNumber(100.0 * st.corrected_segments / std::max<std::int64_t>(1, st.samples)) +
+                              "% and exact on " + cli::jsonNumber(100.0 * st.exact_segments / std::max<std::int64_t>(1, st.samples)) +
                               "% of the segments")
                 << (st.recast_rays ? ", " + std::to_string(st.recast_rays) + " rays recast cell by cell (" +
                                          std::to_string(st.lost_rays) + " walks lost)"

@@ -62,6 +62,7 @@ ErrorRow rowOf(const ErrorSetting& setting, const Timed& timed, const Image& ref
     row.bound_max = r.stats.error_bound_max;
     row.bound_mean = r.stats.rays > 0 ? sum / static_cast<double>(r.stats.rays) : 0.0;
     row.exact_share = r.stats.samples > 0 ? static_cast<double>(r.stats.exact_segments) / r.stats.samples : 0.0;
+    row.corrected_share = r.stats.samples > 0 ? static_cast<double>(r.stats.corrected_segments) / r.stats.samples : 0.0;
   }
   return row;
 }
@@ -129,7 +130,7 @@ ErrorReport runErrorReport(const TetMesh& mesh, const Camera& camera, const Tran
 
 std::string errorReportTable(const ErrorReport& report) {
   std::string out = "setting                             time_s    samples     rmse_r    rmse_g    rmse_b    rmse_a"
-                    "     max_r     max_g     max_b     max_a  bound_max exact_share over_bound\n";
+                    "     max_r     max_g     max_b     max_a  bound_max corrected   exact over_bound\n";
   auto line = [&](const ErrorRow& row, const std::string& name) {
     char buffer[400];
     std::snprintf(buffer, sizeof buffer, "%-34s %7.3f %10lld  %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e",
@@ -138,8 +139,8 @@ std::string errorReportTable(const ErrorReport& report) {
                   row.errors.max_abs[1], row.errors.max_abs[2], row.errors.max_abs[3]);
     out += buffer;
     if (row.setting.integrator.kind == IntegratorSpec::Kind::kAdaptive) {
-      std::snprintf(buffer, sizeof buffer, "  %9.2e %10.1f%% %10lld", row.bound_max, 100.0 * row.exact_share,
-                    static_cast<long long>(row.over_bound));
+      std::snprintf(buffer, sizeof buffer, "  %9.2e %8.1f%% %6.1f%% %10lld", row.bound_max, 100.0 * row.corrected_share,
+                    100.0 * row.exact_share, static_cast<long long>(row.over_bound));
       out += buffer;
     }
     out += '\n';
@@ -152,7 +153,7 @@ std::string errorReportTable(const ErrorReport& report) {
 std::string errorReportCsv(const ErrorReport& report) {
   std::string out =
       "setting,integrator,ert,width,height,time_s,samples,terminated_rays,rmse_r,rmse_g,rmse_b,rmse_a,max_r,max_g,"
-      "max_b,max_a,bound_max,bound_mean,exact_share,over_bound\n";
+      "max_b,max_a,bound_max,bound_mean,corrected_share,exact_share,over_bound\n";
   auto line = [&](const ErrorRow& row, const std::string& name) {
     char buffer[512];
     std::snprintf(buffer, sizeof buffer, "%s,%s,%.17g,%d,%d,%.6f,%lld,%lld", name.c_str(),
@@ -165,8 +166,8 @@ std::string errorReportCsv(const ErrorReport& report) {
         out += buffer;
       }
     }
-    std::snprintf(buffer, sizeof buffer, ",%.6e,%.6e,%.6f,%lld", row.bound_max, row.bound_mean, row.exact_share,
-                  static_cast<long long>(row.over_bound));
+    std::snprintf(buffer, sizeof buffer, ",%.6e,%.6e,%.6f,%.6f,%lld", row.bound_max, row.bound_mean, row.corrected_share,
+                  row.exact_share, static_cast<long long>(row.over_bound));
     out += buffer;
     out += '\n';
   };

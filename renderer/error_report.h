@@ -54,9 +54,9 @@ struct ErrorRow {
   std::int64_t terminated_rays = 0;
   ChannelErrors errors;
   // adaptive only (else zero): the largest and the mean of the pixels' reported error bounds, the
-  // share of segments that took the exact rule, and the pixel channels whose measured error
+  // shares of segments that took the corrected and the exact rule, and the pixel channels whose measured error
   // exceeds their reported bound by more than float rounding (2e-7): zero when the bound holds.
-  double bound_max = 0.0, bound_mean = 0.0, exact_share = 0.0;
+  double bound_max = 0.0, bound_mean = 0.0, corrected_share = 0.0, exact_share = 0.0;
   std::int64_t over_bound = 0;
 };
 
