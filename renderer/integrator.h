@@ -227,16 +227,16 @@ inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* 
       // With a = sigma0 L and d = (sigma1 - sigma0) L, the colour is c0 alpha + (c1 - c0) tail.
       const double a = c0.sigma * length, d = (c1.sigma - c0.sigma) * length;
       const double opacity = detail::opacityOf(a + 0.5 * d);
-      const double dc = std::max({std::abs(c1.r - c0.r), std::abs(c1.g - c0.g), std::abs(c1.b - c0.b)});
+      const double dc = std::max(std::max(std::abs(c1.r - c0.r), std::abs(c1.g - c0.g)), std::abs(c1.b - c0.b));
       const double thick = std::max(a, a + d);  // max sigma L
-      const double midpoint_error = dc * (std::abs(d) + thick * thick) * (1.0 / 12.0);
-      const double corrected_error =
-          dc * (thick * thick * (thick * thick + 6.0 * std::abs(d)) + 3.0 * d * d) * (1.0 / 720.0);
-      double tail;
-      if (ray.bound + front * midpoint_error <= _spec.tolerance) {
+      const double thick2 = thick * thick, spread = std::abs(d);
+      const double midpoint_error = dc * (spread + thick2) * (1.0 / 12.0);
+      double tail, corrected_error;
+      if (ray.bound + front * midpoint_error <= _spec.tolerance) [[likely]] {
         tail = 0.5 * opacity;  // c0 alpha + (c1 - c0) alpha / 2 = c_mid alpha
         ray.bound += front * midpoint_error;
-      } else if (ray.bound + front * corrected_error <= _spec.tolerance) {
+      } else if (corrected_error = dc * (thick2 * (thick2 + 6.0 * spread) + 3.0 * d * d) * (1.0 / 720.0);
+                 ray.bound + front * corrected_error <= _spec.tolerance) {
         tail = mulAdd((a + d) * (1.0 - opacity) - a, 1.0 / 12.0, 0.5 * opacity);
         ray.bound += front * corrected_error;
         ++ray.corrected_segments;
