@@ -31,6 +31,18 @@ for np in 2 3 4; do
   fi
 done
 
+"$pvr" --size 160x120 --view 30,20 --integrator adaptive:1e-5 --out "$work/seq_adaptive.pfm" >/dev/null 2>&1 || bad "sequential adaptive render"
+for np in 2 3; do
+  if timeout 120 "$mpiexec" -n "$np" "$pvr" --size 160x120 --view 30,20 --integrator adaptive:1e-5 --out "$work/np${np}_adaptive.pfm" \
+       >/dev/null 2>&1 && cmp -s "$work/seq_adaptive.pfm" "$work/np${np}_adaptive.pfm"; then
+    ok "adaptive integration under mpiexec -n $np gives the sequential image bit for bit"
+  else
+    bad "adaptive integration under mpiexec -n $np gives the sequential image bit for bit"
+  fi
+done
+usage_error "--tolerance without --integrator adaptive" --tolerance 1e-3
+usage_error "--tolerance 0" --integrator adaptive --tolerance 0
+
 timeout 60 "$mpiexec" -n 2 "$pvr" --mesh "$work/missing.vtk" >"$work/out" 2>"$work/err"
 rc=$?
 if [ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "pvr: rank [01]: .*missing.vtk" "$work/err"; then
