@@ -3,7 +3,7 @@
 //
 // The adaptive integrator keeps its promise: in every pixel and channel the image differs from
 // the exact reference by no more than the bound it reports, on smooth and on stiff cases
-// (extinction 1e6, a step transfer function, a coarse 6-tet cube, a layer of slivers), with and
+// (extinction 1e6, a step transfer function, a coarse 6-tet cube, a layer of 1e-12-thick slivers), with and
 // without early ray termination; the bound is the tolerance asked for, and the image and bounds
 // are the same for any number of threads.
 #include <doctest/doctest.h>
@@ -48,6 +48,24 @@ TetMesh box(int n, HexSplit split, ScalarFunction scalar) {
   return mesh;
 }
 
+// A 4x4x3 box of hexes whose middle layer is squeezed to 1e-12 in z: a layer of slivers.
+TetMesh sliverBox() {
+  BoxMeshOptions o;
+  o.nx = o.ny = 4;
+  o.nz = 3;
+  const TetMesh raw = makeBoxMesh(o);
+  std::vector<Vec3> positions(raw.positions().begin(), raw.positions().end());
+  for (Vec3& p : positions) {
+    const long layer = std::lround(p.z * 3.0);
+    p.z = layer == 0 ? 0.0 : layer == 1 ? 0.5 : layer == 2 ? 0.5 + 1e-12 : 1.0;
+  }
+  std::vector<double> values(positions.size());
+  for (size_t i = 0; i < positions.size(); ++i) values[i] = wavyScalar(positions[i]);
+  TetMesh mesh(positions, {raw.cells().begin(), raw.cells().end()}, values, "s");
+  buildFaceAdjacency(mesh);
+  return mesh;
+}
+
 // Transparent up to t = 0.5, then a jump to extinction 4 per unit length within 1e-6.
 TransferFunction stepTf() {
   return TransferFunction({{0.0, 0.2, 0.4, 1.0, 0.0}, {0.5, 0.2, 0.4, 1.0, 0.0}, {0.5 + 1e-6, 1.0, 0.5, 0.1, 4.0},
@@ -78,6 +96,7 @@ TEST_CASE("Adaptive integration stays within its reported bound in every pixel, 
   const TetMesh cube = box(1, HexSplit::kSix, linearScalar);
   const TetMesh wavy = box(6, HexSplit::kFive, wavyScalar);
   const TetMesh scene = makeDefaultScene();
+  const TetMesh slivers = sliverBox();
   struct Case {
     const char* name;
     const TetMesh* mesh;
@@ -85,7 +104,8 @@ TEST_CASE("Adaptive integration stays within its reported bound in every pixel, 
   };
   for (const Case c : {Case{"coarse cube, smooth", &cube, &smooth}, Case{"coarse cube, step", &cube, &step},
                        Case{"wavy box, smooth", &wavy, &smooth}, Case{"wavy box, extinction 1e6", &wavy, &dense},
-                       Case{"wavy box, step", &wavy, &step}, Case{"scene, smooth", &scene, &smooth}}) {
+                       Case{"wavy box, step", &wavy, &step}, Case{"scene, smooth", &scene, &smooth},
+                       Case{"sliver layer, smooth", &slivers, &smooth}, Case{"sliver layer, extinction 1e6", &slivers, &dense}}) {
     for (const ViewAngles view : {ViewAngles{0, 0, 1}, ViewAngles{35, 25, 1}}) {
       const Camera camera = Camera::fitted(c.mesh->bounds(), 40, 32, view);
       const RenderResult reference = renderWith(*c.mesh, camera, *c.tf, IntegratorSpec::parse("exact-reference"));
