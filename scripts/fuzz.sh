@@ -43,6 +43,9 @@ for h in "${harnesses[@]}"; do
   printf '%-24s %8s %12s %8s %8s  %s\n' "$h" "$seconds" "${execs:-0}" "${cov:-0}" "${ft:-0}" "$findings"
   printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$h" "$seconds" "${execs:-0}" "${cov:-0}" "$rc" >>"$build/fuzz-log.tsv"
 done
+# Everything fuzzed so far with this build directory, per harness.
+awk -F'\t' '{t[$2] += $3; e[$2] += $4} END {for (h in t) printf "total so far: %-24s %7d s %12d executions\n", h, t[h], e[h]}' \
+  "$build/fuzz-log.tsv" | sort
 if [ "$failed" -ne 0 ]; then
   echo "fuzz: findings above; inputs in $build/fuzz-findings, logs beside them" >&2
   exit 1
