@@ -29,7 +29,7 @@ void printHeader(const Frames& s, const par::RemapPipeline& pipeline, const std:
     std::cout << pipeline.visibleCells() << " of " << pipeline.totalCells() << " cells visible, ";
   std::cout << pipeline.numClusters() << " clusters ("
             << remap::distributionName(o.distribution) << ", setup " << pipeline.setupSeconds() << " s), model "
-            << remap::modelName(o.model) << ", scheme " << remap::workloadSchemeName(o.scheme) << ", " << s.width << "x"
+            << remap::modelName(o.plan.model) << ", scheme " << remap::workloadSchemeName(o.scheme) << ", " << s.width << "x"
             << s.height << ", " << s.integrator.name() << "\n";
   std::cout << "frame  azimuth  li_est  li_true  tvoc_MB  migr_MB  missing   t_wlc    t_hf    t_hp    t_cm    t_lr  "
                "t_frame   helped\n";
@@ -73,22 +73,20 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   if (flags.models.size() != 1 || flags.schemes.size() != 1)
     throw cli::UsageError("--model and --scheme: under mpirun give one of each");
   par::PipelineOptions o;
-  o.model = flags.models.front();
+  o.plan = flags.plan;
+  o.plan.model = flags.models.front();
   o.scheme = flags.schemes.front();
   if (o.scheme == remap::WorkloadScheme::kExact)
     throw cli::UsageError("--scheme exact needs a full render per frame: use it with --simulate");
-  o.target_cells = flags.target_cells;
   o.clusters = flags.clusters;
   o.distribution = flags.distribution;
-  o.partition = flags.model;
-  if (o.partition.threads > 1 && !session.threadsAllowed())
+  if (o.plan.partition.threads > 1 && !session.threadsAllowed())
     throw cli::UsageError("--threads: this MPI library does not support threads beside MPI (MPI_THREAD_FUNNELED)");
   o.visible_under = &tf;  // the frames below use the same transfer function
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");
   o.keep_replicas = flags.keep_replicas;
   o.replica_frames = flags.replica_frames;
-  o.align_grid = flags.align_grid;
   if (args.has("no-sharing")) o.sharing = par::PipelineOptions::Sharing::kOff;
   const std::int64_t history = args.integer("share-history", 1);
   if (history < 0 || history > 64) throw cli::UsageError("--share-history: N must be in 0..64, got " + std::to_string(history));
@@ -157,7 +155,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     const pvr::RenderStats& st = f.totals;
     if (s.json) {
       std::string j = "{\"frame\": " + std::to_string(frame) + ", \"K\": " + std::to_string(f.k);
-      j += ", \"model\": " + cli::jsonString(remap::modelName(o.model));
+      j += ", \"model\": " + cli::jsonString(remap::modelName(o.plan.model));
       j += ", \"scheme\": " + cli::jsonString(remap::workloadSchemeName(o.scheme));
       j += ", \"distribution\": " + cli::jsonString(remap::distributionName(o.distribution));
       j += ", \"mesh\": " + cli::jsonString(mesh_name) + ", \"clusters\": " + std::to_string(pipeline.numClusters());

@@ -102,7 +102,7 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, 
   if (f.schemes.empty()) throw cli::UsageError("--scheme: no scheme given");
   const std::int64_t cells = args.integer("cells", 450);
   if (cells < 3 || cells > 1 << 24) throw cli::UsageError("--cells: N must be in [3, 16777216]");
-  f.target_cells = static_cast<int>(cells);
+  f.plan.target_cells = static_cast<int>(cells);
   const std::int64_t clusters = args.integer("clusters", 100);
   if (clusters < 1 || clusters > 1 << 24) throw cli::UsageError("--clusters: C must be in [1, 16777216]");
   f.clusters.clusters_per_chunk = static_cast<int>(clusters);
@@ -113,29 +113,29 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, 
     throw cli::UsageError("--replica-frames: N must be in 1..64, got " + std::to_string(replica_frames));
   if (replica_frames > 1 && !f.keep_replicas) throw cli::UsageError("--replica-frames: not with --drop-replicas");
   f.replica_frames = static_cast<int>(replica_frames);
-  f.align_grid = !args.has("uniform-grid");
-  f.model.epsilon = args.real("eps", 0.05);
-  if (!(f.model.epsilon >= 0.0 && f.model.epsilon < 10.0)) throw cli::UsageError("--eps: E must be in [0, 10)");
+  f.plan.align_grid = !args.has("uniform-grid");
+  f.plan.partition.epsilon = args.real("eps", 0.05);
+  if (!(f.plan.partition.epsilon >= 0.0 && f.plan.partition.epsilon < 10.0)) throw cli::UsageError("--eps: E must be in [0, 10)");
   const std::int64_t threads = args.integer("threads", default_threads);
   if (threads < 1 || threads > 1024) throw cli::UsageError("--threads: N must be in [1, 1024]");
-  f.model.threads = static_cast<int>(threads);
+  f.plan.partition.threads = static_cast<int>(threads);
   const std::int64_t stripes = args.integer("jagged-stripes", 0);
   if (stripes < 0 || (stripes > 0 && k % stripes != 0))
     throw cli::UsageError("--jagged-stripes: P must be 0 or divide K = " + std::to_string(k) + ", got " +
                           std::to_string(stripes));
-  f.model.jagged_stripes = static_cast<remap::Rank>(stripes);
-  f.model.two_phase_start = !args.has("no-two-phase-start");
-  f.model.band_start = args.has("band-start");
+  f.plan.partition.jagged_stripes = static_cast<remap::Rank>(stripes);
+  f.plan.partition.two_phase_start = !args.has("no-two-phase-start");
+  f.plan.partition.band_start = args.has("band-start");
   if (args.has("band-eps")) {
-    if (!f.model.band_start) throw cli::UsageError("--band-eps: only with --band-start");
-    f.model.band_epsilon = args.real("band-eps", 0.0);
-    if (!(f.model.band_epsilon > 0.0 && f.model.band_epsilon < 10.0))
+    if (!f.plan.partition.band_start) throw cli::UsageError("--band-eps: only with --band-start");
+    f.plan.partition.band_epsilon = args.real("band-eps", 0.0);
+    if (!(f.plan.partition.band_epsilon > 0.0 && f.plan.partition.band_epsilon < 10.0))
       throw cli::UsageError("--band-eps: E must be in (0, 10)");
   }
-  if (f.model.band_start) {
+  if (f.plan.partition.band_start) {
     if (std::find(f.models.begin(), f.models.end(), remap::Model::kHp1) == f.models.end())
       throw cli::UsageError("--band-start: starts hp1, which --model does not include");
-    if (!f.align_grid) throw cli::UsageError("--band-start: aligns hp1's grid to the bands, not with --uniform-grid");
+    if (!f.plan.align_grid) throw cli::UsageError("--band-start: aligns hp1's grid to the bands, not with --uniform-grid");
   }
   return f;
 }
@@ -156,10 +156,9 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   const RemapFlags flags = remapFlags(args, "hp1,hp2,jagged", cores, o.k);
   o.models = flags.models;
   o.schemes = flags.schemes;
-  o.target_cells = flags.target_cells;
   o.clusters = flags.clusters;
   o.distribution = flags.distribution;
-  o.model = flags.model;
+  o.plan = flags.plan;
   o.true_load = !args.has("no-true-load");
   if (args.has("dump-hypergraph")) {
     const std::string pattern = args.string("dump-hypergraph", "");
@@ -184,7 +183,6 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   o.keep_regions = !regions.empty();
   o.keep_replicas = flags.keep_replicas;
   o.replica_frames = flags.replica_frames;
-  o.align_grid = flags.align_grid;
   // As under mpirun, the cells the transfer function makes fully transparent are not simulated
   // (no rank would render or migrate them); the camera keeps the whole mesh's box.
   std::optional<pvr::SubMesh> visible_part;

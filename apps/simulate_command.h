@@ -11,6 +11,7 @@
 #include "apps/cli.h"
 #include "remap/clusters.h"
 #include "remap/distribution.h"
+#include "remap/frame_plan.h"
 #include "remap/models.h"
 #include "remap/workload.h"
 #include "renderer/camera.h"
@@ -26,13 +27,11 @@ void addFlags(cli::Parser& parser);
 struct RemapFlags {
   std::vector<remap::Model> models;
   std::vector<remap::WorkloadScheme> schemes;
-  int target_cells = 450;
+  remap::PlanOptions plan;  // its model: the first of `models`
   remap::ClusterOptions clusters;
   remap::Distribution distribution = remap::Distribution::kSca;
-  remap::ModelOptions model;
   bool keep_replicas = true;  // --drop-replicas turns it off
   int replica_frames = 1;     // --replica-frames
-  bool align_grid = true;     // --uniform-grid turns it off
 };
 // default_threads: of the partitioner (--threads), when the flag is absent; k: the number of
 // processors, which --jagged-stripes must divide.

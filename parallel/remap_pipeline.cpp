@@ -12,10 +12,7 @@
 #include <string>
 
 #include "parallel/image_exchange.h"
-#include "remap/bands.h"
 #include "remap/metrics.h"
-#include "remap/remap_hypergraph.h"
-#include "remap/screen_grid.h"
 
 namespace par {
 namespace {
@@ -152,78 +149,48 @@ remap::Workload RemapPipeline::gatherWorkload(const pvr::Camera& camera) {
                                  std::move(offsets), std::move(ordered), {}, std::move(_spare_load));
 }
 
-RemapPipeline::Assignment RemapPipeline::assign(const remap::Workload& workload, const remap::RemapHypergraph& rh,
-                                                const remap::JaggedCuts* cuts, const remap::ScreenAssignment* bands) {
-  const auto start = Clock::now();
-  remap::ModelOptions options = _options.partition;
-  const bool hypergraph_model = _options.model == remap::Model::kHp1 || _options.model == remap::Model::kHp2;
+remap::FramePlan RemapPipeline::planAndAgree(const remap::Workload& workload) {
+  remap::PlanOptions options = _options.plan;
+  const bool hypergraph_model = remap::partitionsHypergraph(options.model);
   const bool portfolio = _options.portfolio && hypergraph_model && _size > 1;
-  if (portfolio) options.seed += static_cast<std::uint64_t>(_rank);
-  remap::ScreenAssignment a;
-  switch (_options.model) {
-    case remap::Model::kHp1:
-      if (_options.warm_starts) {
-        const remap::ScreenAssignment none;
-        const remap::ScreenAssignment two = options.two_phase_start ? remap::runTwoPhaseStart(rh, _holders, _size, options) : none;
-        const remap::ScreenAssignment jag =
-            !options.jagged_start ? none
-            : bands               ? *bands
-                                  : remap::runJagged(workload, _clustering, _holders, _size, 1, &rh.grid, cuts,
-                                                     options.jagged_stripes);
-        a = remap::runHp1Warm(rh, workload, _holders, _size, options, two, jag);
-      } else {
-        a = remap::runHp1(rh, _holders, _size, options);
-      }
-      break;
-    case remap::Model::kHp2: a = remap::runHp2(rh, _holders, _size, options); break;
-    case remap::Model::kJagged:
-      a = remap::runJagged(workload, _clustering, _holders, _size, 1, nullptr, cuts, options.jagged_stripes);
-      break;
-    case remap::Model::kBands: a = remap::runBands(workload, _clustering, _holders, _size, options.epsilon); break;
-    case remap::Model::kJaggedGrid:
-      a = remap::runJagged(workload, _clustering, _holders, _size, rh.grid.g, nullptr, nullptr, options.jagged_stripes);
-      break;
-  }
+  if (portfolio) options.partition.seed += static_cast<std::uint64_t>(_rank);
   _used_speeds.clear();
-  if (_options.adapt_speed && hypergraph_model && _speeds.size() == static_cast<size_t>(_size)) {
-    a = remap::fitToSpeeds(rh, _holders, _size, a, _speeds, options);
-    _used_speeds = _speeds;
-  }
-  Assignment out;
-  out.km1 = a.km1;
+  if (_options.adapt_speed && hypergraph_model && _speeds.size() == static_cast<size_t>(_size)) _used_speeds = _speeds;
+  const remap::FrameInputs in{workload, _clustering, _window->holders(), _size, _used_speeds};
+  remap::FramePlan plan = remap::planFrame(in, options);
+  const auto start = Clock::now();
   if (portfolio) {
     // Each rank's TVoC; the lowest wins (ties: the lower rank), and the winner broadcasts its cells.
-    const std::int64_t tvoc = remap::totalVolumeOfCommunication(
-        remap::migrationPlan(remap::clusterCoverage(workload, a.pixel_rank, _size), _holders), _clustering);
     std::vector<std::int64_t> all(_size);
-    MPI_Allgather(&tvoc, 1, MPI_INT64_T, all.data(), 1, MPI_INT64_T, _comm);
+    MPI_Allgather(&plan.tvoc_bytes, 1, MPI_INT64_T, all.data(), 1, MPI_INT64_T, _comm);
     const int winner = static_cast<int>(std::min_element(all.begin(), all.end()) - all.begin());
-    std::vector<remap::Rank> cells = a.cell_rank;
-    cells.resize(rh.grid.numCells());
+    std::vector<remap::Rank> cells = plan.assignment.cell_rank;
+    cells.resize(plan.hypergraph.grid.numCells());
+    std::int64_t km1 = plan.assignment.km1;
     MPI_Bcast(cells.data(), static_cast<int>(cells.size()), MPI_INT32_T, winner, _comm);
-    MPI_Bcast(&out.km1, 1, MPI_INT64_T, winner, _comm);
-    out.pixel_rank = remap::pixelsFromCells(rh.grid, cells);
+    MPI_Bcast(&km1, 1, MPI_INT64_T, winner, _comm);
+    remap::adoptCells(plan, in, std::move(cells), km1);
   } else {
-    out.pixel_rank = std::move(a.pixel_rank);
     // Same inputs and seed on every rank must give the same assignment; prove it (cheaply). A
     // pixel map made from screen cells is a function of the cells and the grid's lines, which
     // are 10^3 numbers where the map is 10^6.
+    const remap::ScreenAssignment& a = plan.assignment;
     std::uint64_t h = 0;
     if (!a.cell_rank.empty()) {
       constexpr std::uint64_t kPrime = 1099511628211ull;
       h = hashOf(a.cell_rank);
-      h = (h ^ hashOf(rh.grid.col_start)) * kPrime;
-      h = (h ^ hashOf(rh.grid.row_start)) * kPrime;
+      h = (h ^ hashOf(plan.hypergraph.grid.col_start)) * kPrime;
+      h = (h ^ hashOf(plan.hypergraph.grid.row_start)) * kPrime;
     } else {
-      h = hashOf(out.pixel_rank);
+      h = hashOf(a.pixel_rank);
     }
     const std::uint64_t mine[2] = {h, ~h};
     std::uint64_t least[2] = {0, 0};  // the smallest hash and the complement of the largest
     MPI_Allreduce(mine, least, 2, MPI_UINT64_T, MPI_MIN, _comm);
     if (least[0] != ~least[1]) throw std::runtime_error("remap: the ranks computed different screen assignments");
   }
-  out.t_hp = secondsSince(start);
-  return out;
+  plan.t_hp += secondsSince(start);
+  return plan;
 }
 
 void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::ClusterRanks& coverage,
@@ -273,20 +240,14 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
   // share_history with sharing, else 0): replicas this frame's region needs; copies the models
   // count as held (me in H_1 .. H_{V-1}); for helping only, copies me in H_V .. H_{V+S-1}. The plan
   // did not send again what the models knew this rank held (me in H_1 .. H_V).
-  const int visible = visibleFrames(), helping = helpingFrames();
-  auto in_window = [&](remap::ClusterId c, int from, int to) {  // me in H_from .. H_to
-    for (int i = from; i <= to && i <= static_cast<int>(_coverage_history.size()); ++i) {
-      const auto covers = _coverage_history[i - 1].of(c);
-      if (std::binary_search(covers.begin(), covers.end(), _rank)) return true;
-    }
-    return false;
-  };
+  const int visible = _window->keptFrames(), helping = _window->helpingFrames();
+  auto in_window = [&](remap::ClusterId c, int from, int to) { return _window->covered(c, _rank, from, to); };
   std::vector<PackedCluster> pool = std::move(_replicas);
   for (PackedCluster& p : _stale) pool.push_back(std::move(p));
   _replicas.clear();
   _stale.clear();
   std::vector<std::uint8_t> held(n, 0);  // the plan counted this rank as holding it
-  if (_options.keep_replicas)
+  if (_window->keepsReplicas())
     for (const PackedCluster& p : pool) held[p.id] = in_window(p.id, 1, visible);
   std::vector<PackedCluster> arrived;
   arrived.reserve(static_cast<size_t>(incoming));
@@ -304,7 +265,7 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
     const auto covers = coverage.of(p.id);
     if (std::binary_search(covers.begin(), covers.end(), _rank)) {
       _replicas.push_back(std::move(p));
-    } else if ((_options.keep_replicas && in_window(p.id, 1, visible - 1)) ||
+    } else if ((_window->keepsReplicas() && in_window(p.id, 1, visible - 1)) ||
                (helping > 0 && in_window(p.id, visible, visible + helping - 1))) {
       _stale.push_back(std::move(p));
     }
@@ -312,13 +273,6 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
   for (PackedCluster& p : pool)
     if (held[p.id] != 2) keep(std::move(p));
   for (PackedCluster& p : arrived) keep(std::move(p));
-}
-
-remap::ClusterRanks RemapPipeline::holdersAfter(const remap::ClusterRanks& coverage, int frames_back) const {
-  remap::ClusterRanks out = remap::nextHolders(_owner, coverage);
-  for (int i = 0; i < frames_back && i < static_cast<int>(_coverage_history.size()); ++i)
-    out = remap::mergeRanks(out, _coverage_history[i]);
-  return out;
 }
 
 std::int64_t RemapPipeline::settleShared(const pvr::Camera& camera, const pvr::TransferFunction& tf,
@@ -331,7 +285,7 @@ std::int64_t RemapPipeline::settleShared(const pvr::Camera& camera, const pvr::T
   std::vector<std::vector<std::int64_t>> back(_size);
   bool own_cut = false;
   for (std::int64_t p : local.cut_pixels) {
-    const remap::Rank owner = _last.pixel_rank[p];
+    const remap::Rank owner = _plan->assignment.pixel_rank[p];
     if (owner == _rank) own_cut = true;
     else back[owner].push_back(p);
   }
@@ -394,6 +348,243 @@ std::int64_t RemapPipeline::settleShared(const pvr::Camera& camera, const pvr::T
   }
   return missing + extra_missing;
 }
+void RemapPipeline::glueVolume(std::vector<const PackedCluster*> held, const std::vector<remap::ClusterId>& volume_ids) {
+  std::sort(held.begin(), held.end(), [](const PackedCluster* a, const PackedCluster* b) { return a->id < b->id; });
+  const bool same_clusters =
+      _volume && std::equal(held.begin(), held.end(), volume_ids.begin(), volume_ids.end(),
+                            [](const PackedCluster* a, remap::ClusterId id) { return a->id == id; });
+  // The same clusters as last frame: the volume stays (the replicas' contents are static), but
+  // it must point at this frame's packets, as the old replicas are gone.
+  if (same_clusters) {
+    _volume->held = std::move(held);
+    return;
+  }
+  // The new volume is glued from the packets alone: the old one goes first, and the new one's
+  // arrays take its pages instead of growing the heap into fresh ones (a fault each).
+  _volume.reset();
+  _volume = assembleVolume(std::move(held), numClusters(), _scalar_name);
+}
+
+void RemapPipeline::holdEverything(int width, int height, bool same_view, RankMaxima& times) {
+  if (!_plan || !same_view) {
+    _plan.emplace();
+    _plan->assignment.pixel_rank.assign(static_cast<size_t>(width) * height, 0);
+  }
+  if (_volume) return;
+  const auto start = Clock::now();
+  std::vector<const PackedCluster*> held;
+  for (const PackedCluster& p : _own) held.push_back(&p);
+  glueVolume(std::move(held), {});
+  times.t_cm = secondsSince(start);
+}
+
+void RemapPipeline::remapFrame(const pvr::Camera& camera, RankMaxima& times, std::int64_t* sent, PipelineFrame& out) {
+  out.remapped = true;
+  // Set again when the frame is done: a frame that throws half-way (after freeing the last plan
+  // or volume below) leaves the next call to remap from scratch.
+  _last_view.reset();
+  // ---- 1. work load ----
+  auto start = Clock::now();
+  remap::Workload workload = gatherWorkload(camera);
+  times.t_wlc = secondsSince(start);
+  // ---- 2. plan ----
+  // The last plan's pixel map goes before the new one is made, whose storage can then take its
+  // pages: made while it lived, each frame's map grew the heap by its 4 bytes a pixel.
+  _plan.reset();
+  _plan = planAndAgree(workload);
+  const remap::FramePlan& plan = *_plan;
+  times.t_hf = plan.t_hf;
+  times.t_hp = plan.t_hp;
+  // ---- 3. who can draw what: a rank's volume holds its own clusters, the replicas this
+  // frame's region needs and, stale, those of the window's earlier remaps (migrate) ----
+  if (sharing()) {
+    start = Clock::now();
+    const remap::ClusterRanks volumes = _window->volumesAfter(plan.coverage);
+    _share = _share_planner.plan(workload, plan.assignment.pixel_rank, volumes, _size, _rank, _options.share_margin);
+    _share_volume_size = 0;
+    for (remap::ClusterId c = 0; c < numClusters(); ++c) {
+      const auto in = volumes.of(c);
+      _share_volume_size += std::binary_search(in.begin(), in.end(), _rank);
+    }
+    out.t_share = secondsSince(start);
+  }
+  // ---- 4. migration ----
+  start = Clock::now();
+  // The ids the volume was glued from, read now: migration replaces the replica packets the
+  // volume's pointers refer to.
+  std::vector<remap::ClusterId> volume_ids;
+  if (_volume)
+    for (const PackedCluster* p : _volume->held) volume_ids.push_back(p->id);
+  migrate(plan.migration, plan.coverage, sent);
+  _window->advance(plan.coverage);
+  // The volume: own clusters this rank's region needs (with sharing: all of them), the replicas
+  // and the stale copies.
+  std::vector<const PackedCluster*> held;
+  for (const PackedCluster& p : _own) {
+    const auto covers = plan.coverage.of(p.id);
+    if (sharing() || std::binary_search(covers.begin(), covers.end(), _rank)) held.push_back(&p);
+  }
+  for (const PackedCluster& p : _replicas) held.push_back(&p);
+  if (sharing())
+    for (const PackedCluster& p : _stale) held.push_back(&p);
+  // The plan must know this rank's volume exactly, or a helper could draw from a volume that
+  // lacks a cell.
+  if (sharing() && static_cast<std::int64_t>(held.size()) != _share_volume_size)
+    throw std::runtime_error("pixel sharing: this rank holds " + std::to_string(held.size()) +
+                             " clusters, the plan assumed " + std::to_string(_share_volume_size));
+  glueVolume(std::move(held), volume_ids);
+  times.t_cm = secondsSince(start);
+  _spare_load = std::move(workload.pixel_load);  // the next remap's load image, without zeroing it
+}
+
+RemapPipeline::LocalRender RemapPipeline::renderRegion(const pvr::Camera& camera, const pvr::TransferFunction& tf,
+                                                       pvr::RenderOptions options, RankMaxima& times) {
+  const int width = camera.width(), height = camera.height();
+  const bool share_now = sharing() && _share;
+  const pvr::PixelSet mine = _size == 1  ? pvr::PixelSet::fullFrame(width, height)
+                             : share_now ? _share->drawable()
+                                         : pixelsOf(_plan->assignment.pixel_rank, _rank, width, height);
+  std::optional<SharingSource> source;
+  if (share_now) {
+    source.emplace(*_share, *_share_counters, _comm, _options.sharing == PipelineOptions::Sharing::kOn);
+    options.source = &*source;
+  }
+  options.range = _value_range;
+  options.convex = false;  // a cut-out is not convex in general; the entry table copes either way
+  options.inverted = std::span<const std::uint8_t>(_volume->inverted);
+  options.cut_faces = _volume->cut_faces;
+  const auto start = Clock::now();
+  LocalRender local;
+  if (_volume->mesh.numCells() > 0) {
+    local.result = pvr::render(_volume->mesh, camera, tf, options, mine, std::move(_gather_buffers.canvas));
+  } else {
+    local.result.image = std::move(_gather_buffers.canvas);
+    local.result.image.reset(width, height);
+  }
+  times.t_lr = secondsSince(start);
+  // Waiting for the slowest renderer is idle time, measured here, before any other collective
+  // would absorb it.
+  const auto idle_start = Clock::now();
+  MPI_Barrier(_comm);
+  times.t_idle = secondsSince(idle_start);
+  if (!source) {
+    if (!local.result.cut_crossings.empty()) local.missing_cells = missingCells(*_volume, local.result.cut_crossings);
+    local.drawn = mine;
+    return local;
+  }
+  // Nothing to draw from: the exclusive pixels stay empty.
+  std::vector<pvr::PixelSpan> drawn = _volume->mesh.numCells() > 0 ? source->drawn() : _share->exclusive;
+  local.samples_for = source->samplesFor();
+  local.missing_cells =
+      settleShared(camera, tf, options, local.result, drawn, local.samples_for, &local.redrawn_pixels);
+  local.helped_pixels = source->helpedPixels();
+  local.drawn = pvr::PixelSet::fromSpans(std::move(drawn));
+  local.shared = true;
+  return local;
+}
+
+void RemapPipeline::updateSpeeds(const std::vector<RankRow>& rows) {
+  if (_options.adapt_speed && _size > 1) {
+    // Samples per second of each rank, averaged with the earlier frames (half weight each
+    // frame); a rank with too little work to time keeps its old figure.
+    if (_speeds.size() != static_cast<size_t>(_size)) _speeds.assign(_size, 0.0);
+    for (int r = 0; r < _size; ++r) {
+      if (rows[r].samples < 1e4 || !(rows[r].t_lr > 0.0)) continue;
+      const double speed = rows[r].samples / rows[r].t_lr;
+      _speeds[r] = _speeds[r] > 0.0 ? 0.5 * (_speeds[r] + speed) : speed;
+    }
+    if (std::any_of(_speeds.begin(), _speeds.end(), [](double v) { return !(v > 0.0); })) _speeds.clear();
+  }
+  if (!_speeds.empty()) {
+    // One noisy frame must not starve a rank: speeds stay within a factor 4 of the median.
+    std::vector<double> sorted = _speeds;
+    std::nth_element(sorted.begin(), sorted.begin() + _size / 2, sorted.end());
+    const double median = sorted[_size / 2];
+    for (double& v : _speeds) v = std::clamp(v, 0.25 * median, 4.0 * median);
+  }
+}
+
+void RemapPipeline::report(LocalRender local, RankMaxima times, std::int64_t sent_bytes, Clock::time_point frame_start,
+                           PipelineFrame& out) {
+  const pvr::RenderStats& st = local.result.stats;
+  // Under sharing the render's set is every pixel this rank could draw; count those it drew.
+  const RankCounts mine{local.shared ? local.drawn.size() : st.pixels,
+                        st.rays,
+                        st.samples,
+                        st.segments,
+                        st.steps,
+                        st.lost_rays,
+                        st.terminated_rays,
+                        st.recast_rays,
+                        local.missing_cells,
+                        sent_bytes,
+                        local.helped_pixels,
+                        local.redrawn_pixels};
+  RankCounts sum;
+  constexpr int kCounts = sizeof(RankCounts) / sizeof(std::int64_t);
+  static_assert(sizeof(RankCounts) == kCounts * sizeof(std::int64_t));
+  MPI_Reduce(&mine, &sum, kCounts, MPI_INT64_T, MPI_SUM, 0, _comm);
+  // The partition's true load: every pixel's samples charged to its owner, whoever drew it.
+  std::vector<std::int64_t> owner_samples(_size, 0);
+  if (local.shared)
+    MPI_Reduce(local.samples_for.data(), owner_samples.data(), _size, MPI_INT64_T, MPI_SUM, 0, _comm);
+  // Per rank, for the dissection (and the speeds): samples, segments, cells held, render time.
+  const RankRow row{static_cast<double>(st.samples), static_cast<double>(st.segments),
+                    static_cast<double>(_volume->mesh.numCells()), times.t_lr, st.setup_s};
+  constexpr int kRow = sizeof(RankRow) / sizeof(double);
+  static_assert(sizeof(RankRow) == kRow * sizeof(double));
+  std::vector<RankRow> rows(_size);
+  MPI_Allgather(&row, kRow, MPI_DOUBLE, rows.data(), kRow, MPI_DOUBLE, _comm);
+  updateSpeeds(rows);
+  std::vector<double> loads(_size, 0.0);
+  if (_rank == 0) {
+    for (int r = 0; r < _size; ++r) {
+      loads[r] = local.shared ? static_cast<double>(owner_samples[r]) : rows[r].samples;
+      out.rank_samples.push_back(static_cast<std::int64_t>(rows[r].samples));
+      out.rank_segments.push_back(static_cast<std::int64_t>(rows[r].segments));
+      out.rank_cells.push_back(static_cast<std::int64_t>(rows[r].cells));
+      out.rank_t_lr.push_back(rows[r].t_lr);
+      out.rank_t_setup.push_back(rows[r].t_setup);
+    }
+  }
+  const auto gather_start = Clock::now();
+  out.image = gatherImage(_comm, std::move(local.result.image), local.drawn, &_gather_buffers);
+  times.t_gather = secondsSince(gather_start);
+  times.t_frame = secondsSince(frame_start);
+  times.held_cells = static_cast<double>(_volume->mesh.numCells());
+  RankMaxima max;
+  constexpr int kTimes = sizeof(RankMaxima) / sizeof(double);
+  static_assert(sizeof(RankMaxima) == kTimes * sizeof(double));
+  MPI_Reduce(&times, &max, kTimes, MPI_DOUBLE, MPI_MAX, 0, _comm);
+
+  out.t_wlc = max.t_wlc, out.t_hf = max.t_hf, out.t_hp = max.t_hp, out.t_cm = max.t_cm, out.t_lr = max.t_lr;
+  out.t_idle = max.t_idle, out.t_gather = max.t_gather, out.t_frame = max.t_frame;
+  out.held_cells_max = static_cast<std::int64_t>(max.held_cells);
+  out.totals = st;
+  out.totals.pixels = sum.pixels, out.totals.rays = sum.rays, out.totals.samples = sum.samples;
+  out.totals.segments = sum.segments, out.totals.steps = sum.steps, out.totals.lost_rays = sum.lost_rays;
+  out.totals.terminated_rays = sum.terminated_rays, out.totals.recast_rays = sum.recast_rays;
+  out.helped_pixels = sum.helped_pixels;
+  out.redrawn_pixels = sum.redrawn_pixels;
+  out.missing_cells = sum.missing_cells;
+  out.migrated_bytes = sum.sent_bytes;
+  if (local.shared && _rank == 0 && sum.pixels != _share->assigned_pixels) {
+    // Every pixel of the partition drawn exactly once (counted as the plan read the pixel map), or
+    // the claims went wrong.
+    throw std::runtime_error("pixel sharing: the ranks drew " + std::to_string(sum.pixels) +
+                             " pixels, the partition has " + std::to_string(_share->assigned_pixels));
+  }
+  out.shared_pixels = local.shared ? _share->sharedPixels() : 0;
+  const remap::FramePlan& plan = *_plan;
+  out.tvoc_bytes = out.remapped ? plan.tvoc_bytes : 0;  // not remapped: nothing moved, the replicas stay
+  out.km1 = out.remapped ? plan.assignment.km1 : -1;
+  out.screen_cells = plan.hypergraph.numScreenVertices();
+  out.nets = plan.hypergraph.numNets();
+  out.li_est = plan.li_est;
+  out.li_true = _rank == 0 ? remap::loadImbalance(loads) : 0.0;
+  if (_rank == 0 && _options.pixel_owners) out.pixel_rank = plan.assignment.pixel_rank;
+  if (out.remapped) out.speeds = _used_speeds;
+}
 
 PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
                                    pvr::RenderOptions render_options) {
@@ -408,241 +599,13 @@ PipelineFrame RemapPipeline::frame(const pvr::ViewAngles& view, int width, int h
   const pvr::Camera camera = pvr::Camera::fitted(_bounds, width, height, view);
   PipelineFrame out;
   out.k = _size;
-  const bool same_view = _last_view && sameView(*_last_view, view) && _last_width == width && _last_height == height;
-  std::vector<const PackedCluster*> held;
-  // The ids the volume was glued from, read now: migration replaces the replica packets the
-  // volume's pointers refer to.
-  std::vector<remap::ClusterId> volume_ids;
-  if (_volume)
-    for (const PackedCluster* p : _volume->held) volume_ids.push_back(p->id);
-  double t_wlc = 0.0, t_hf = 0.0, t_cm = 0.0;
+  RankMaxima times;
   std::int64_t sent = 0;
-  bool rebuild = false;
-  if (_size == 1) {
-    // One rank holds every cluster and renders every pixel: nothing to remap.
-    if (!_volume || !same_view) _last.pixel_rank.assign(static_cast<size_t>(width) * height, 0);
-    if (!_volume) {
-      for (const PackedCluster& p : _own) held.push_back(&p);
-      rebuild = true;
-    }
-  } else if (!same_view) {
-    out.remapped = true;
-    // Set again when the frame is done: a frame that throws half-way (after freeing the last pixel
-    // map or volume below) leaves the next call to remap from scratch.
-    _last_view.reset();
-    auto start = Clock::now();
-    remap::Workload workload = gatherWorkload(camera);
-    t_wlc = secondsSince(start);
-    // The grid's jagged cuts serve hp1's jagged start and jagged itself: computed once.
-    remap::JaggedCuts cuts, band_cuts;
-    // With band_start, hp1's bands come first: the grid takes their cuts (remap/bands.h). Their
-    // time is hp1's (runHp1Warm charges them as its jagged start), not the grid's.
-    const bool bands_first =
-        _options.model == remap::Model::kHp1 && _options.partition.bandsStartHp1(_options.warm_starts);
-    const remap::ScreenAssignment bands =
-        bands_first ? remap::runBands(workload, _clustering, _holders, _size, _options.partition.bandBound(), &band_cuts)
-                    : remap::ScreenAssignment{};
-    start = Clock::now();
-    const remap::ScreenGrid grid =
-        remap::remapGrid(workload, _size, _options.target_cells, _options.refine_grid, _options.align_grid, &cuts,
-                         _options.partition.jagged_stripes, bands_first ? &band_cuts : nullptr);
-    const remap::RemapHypergraph rh = remap::buildRemapHypergraph(workload, grid, _clustering);
-    t_hf = secondsSince(start);
-    // The last partition's pixel map goes before the new one is made, whose storage can then take
-    // its pages: made while it lived, each frame's map grew the heap by its 4 bytes a pixel.
-    _last.pixel_rank = std::vector<remap::Rank>();  // (= {} would keep its capacity)
-    _last = assign(workload, rh, cuts.rows.empty() ? nullptr : &cuts, bands_first ? &bands : nullptr);
-    _last_screen_cells = rh.numScreenVertices();
-    _last_nets = rh.numNets();
-    _last_li_est = remap::loadImbalance(remap::rankLoads(workload.pixel_load, _last.pixel_rank, _size));
-    const remap::ClusterRanks coverage = remap::clusterCoverage(workload, _last.pixel_rank, _size);
-    const remap::ClusterRanks plan = remap::migrationPlan(coverage, _holders);
-    out.tvoc_bytes = remap::totalVolumeOfCommunication(plan, _clustering);
-    if (sharing()) {
-      // Who can draw what: a rank's volume holds its own clusters, the replicas this frame's
-      // region needs and, stale, those the regions of the last share_history remaps needed
-      // (migrate).
-      start = Clock::now();
-      const remap::ClusterRanks volumes = holdersAfter(coverage, visibleFrames() - 1 + helpingFrames());
-      _share = _share_planner.plan(workload, _last.pixel_rank, volumes, _size, _rank, _options.share_margin);
-      _share_volume_size = 0;
-      for (remap::ClusterId c = 0; c < numClusters(); ++c) {
-        const auto in = volumes.of(c);
-        _share_volume_size += std::binary_search(in.begin(), in.end(), _rank);
-      }
-      out.t_share = secondsSince(start);
-    }
-
-    start = Clock::now();
-    migrate(plan, coverage, &sent);
-    if (_options.keep_replicas) _holders = holdersAfter(coverage, visibleFrames() - 1);
-    // The volume: own clusters this rank's region needs (with sharing: all of them), the replicas
-    // and the stale copies.
-    for (const PackedCluster& p : _own) {
-      const auto covers = coverage.of(p.id);
-      if (sharing() || std::binary_search(covers.begin(), covers.end(), _rank)) held.push_back(&p);
-    }
-    for (const PackedCluster& p : _replicas) held.push_back(&p);
-    if (sharing())
-      for (const PackedCluster& p : _stale) held.push_back(&p);
-    // The plan must know this rank's volume exactly, or a helper could draw from a volume that
-    // lacks a cell.
-    if (sharing() && static_cast<std::int64_t>(held.size()) != _share_volume_size)
-      throw std::runtime_error("pixel sharing: this rank holds " + std::to_string(held.size()) +
-                               " clusters, the plan assumed " + std::to_string(_share_volume_size));
-    _coverage_history.push_front(coverage);
-    while (static_cast<int>(_coverage_history.size()) > visibleFrames() + helpingFrames()) _coverage_history.pop_back();
-    rebuild = true;
-    t_cm = secondsSince(start);
-    _spare_load = std::move(workload.pixel_load);  // the next remap's load image, without zeroing it
-  }
-  if (rebuild) {
-    const auto start = Clock::now();
-    std::sort(held.begin(), held.end(), [](const PackedCluster* a, const PackedCluster* b) { return a->id < b->id; });
-    const bool same_clusters =
-        _volume && std::equal(held.begin(), held.end(), volume_ids.begin(), volume_ids.end(),
-                              [](const PackedCluster* a, remap::ClusterId id) { return a->id == id; });
-    // The same clusters as last frame: the volume stays (the replicas' contents are static), but
-    // it must point at this frame's packets, as the old replicas are gone.
-    if (same_clusters) {
-      _volume->held = std::move(held);
-    } else {
-      // The new volume is glued from the packets alone: the old one goes first, and the new one's
-      // arrays take its pages instead of growing the heap into fresh ones (a fault each).
-      _volume.reset();
-      _volume = assembleVolume(std::move(held), numClusters(), _scalar_name);
-    }
-    t_cm += secondsSince(start);
-  }
-  // ---- local rendering ----
-  const bool share_now = sharing() && _share;
-  const pvr::PixelSet mine = _size == 1  ? pvr::PixelSet::fullFrame(width, height)
-                             : share_now ? _share->drawable()
-                                         : pixelsOf(_last.pixel_rank, _rank, width, height);
-  std::optional<SharingSource> source;
-  if (share_now) {
-    source.emplace(*_share, *_share_counters, _comm, _options.sharing == PipelineOptions::Sharing::kOn);
-    render_options.source = &*source;
-  }
-  render_options.range = _value_range;
-  render_options.convex = false;  // a cut-out is not convex in general; the entry table copes either way
-  render_options.inverted = std::span<const std::uint8_t>(_volume->inverted);
-  render_options.cut_faces = _volume->cut_faces;
-  const auto lr_start = Clock::now();
-  pvr::RenderResult local;
-  if (_volume->mesh.numCells() > 0) {
-    local = pvr::render(_volume->mesh, camera, tf, render_options, mine, std::move(_gather_buffers.canvas));
-  } else {
-    local.image = std::move(_gather_buffers.canvas);
-    local.image.reset(width, height);
-  }
-  const double t_lr = secondsSince(lr_start);
-
-  // Waiting for the slowest renderer is idle time, measured here, before any other collective
-  // would absorb it.
-  const auto idle_start = Clock::now();
-  MPI_Barrier(_comm);
-  const double t_idle = secondsSince(idle_start);
-  std::int64_t missing = 0, redrawn = 0;
-  std::vector<pvr::PixelSpan> drawn;
-  std::vector<std::int64_t> samples_for;  // with sharing: the samples drawn for each owner's pixels
-  if (source) {
-    drawn = _volume->mesh.numCells() > 0 ? source->drawn() : _share->exclusive;  // nothing to draw from: empty pixels
-    samples_for = source->samplesFor();
-    missing = settleShared(camera, tf, render_options, local, drawn, samples_for, &redrawn);
-  } else if (!local.cut_crossings.empty()) {
-    missing = missingCells(*_volume, local.cut_crossings);
-  }
-
-  // ---- totals at rank 0 ----
-  const pvr::RenderStats& st = local.stats;
-  const std::int64_t helped = source ? source->helpedPixels() : 0;
-  // Under sharing the render's set is every pixel this rank could draw; count those it drew.
-  const std::int64_t pixels = source ? pvr::PixelSet::fromSpans(drawn).size() : st.pixels;
-  const std::int64_t counters[12] = {pixels, st.rays, st.samples, st.segments, st.steps, st.lost_rays,
-                                     st.terminated_rays, missing, sent, st.recast_rays, helped, redrawn};
-  std::int64_t sums[12] = {};
-  MPI_Reduce(counters, sums, 12, MPI_INT64_T, MPI_SUM, 0, _comm);
-  // The partition's true load: every pixel's samples charged to its owner, whoever drew it.
-  std::vector<std::int64_t> owner_samples(_size, 0);
-  if (source) {
-    MPI_Reduce(samples_for.data(), owner_samples.data(), _size, MPI_INT64_T, MPI_SUM, 0, _comm);
-  }
-  // Per rank, for the dissection: samples, segments, cells held, render time.
-  constexpr int kPerRank = 5;
-  const double per_rank[kPerRank] = {static_cast<double>(st.samples), static_cast<double>(st.segments),
-                                     static_cast<double>(_volume->mesh.numCells()), t_lr, st.setup_s};
-  std::vector<double> ranks_table(static_cast<size_t>(_size) * kPerRank, 0.0);
-  MPI_Allgather(per_rank, kPerRank, MPI_DOUBLE, ranks_table.data(), kPerRank, MPI_DOUBLE, _comm);
-  if (_options.adapt_speed && _size > 1) {
-    // Samples per second of each rank, averaged with the earlier frames (half weight each
-    // frame); a rank with too little work to time keeps its old figure.
-    if (_speeds.size() != static_cast<size_t>(_size)) _speeds.assign(_size, 0.0);
-    for (int r = 0; r < _size; ++r) {
-      const double samples = ranks_table[kPerRank * r], seconds = ranks_table[kPerRank * r + 3];
-      if (samples < 1e4 || !(seconds > 0.0)) continue;
-      const double speed = samples / seconds;
-      _speeds[r] = _speeds[r] > 0.0 ? 0.5 * (_speeds[r] + speed) : speed;
-    }
-    if (std::any_of(_speeds.begin(), _speeds.end(), [](double v) { return !(v > 0.0); })) _speeds.clear();
-  }
-  if (!_speeds.empty()) {
-    // One noisy frame must not starve a rank: speeds stay within a factor 4 of the median.
-    std::vector<double> sorted = _speeds;
-    std::nth_element(sorted.begin(), sorted.begin() + _size / 2, sorted.end());
-    const double median = sorted[_size / 2];
-    for (double& v : _speeds) v = std::clamp(v, 0.25 * median, 4.0 * median);
-  }
-  std::vector<double> loads(_size, 0.0);
-  if (_rank == 0) {
-    for (int r = 0; r < _size; ++r) {
-      const double* row = ranks_table.data() + kPerRank * r;
-      loads[r] = source ? static_cast<double>(owner_samples[r]) : row[0];
-      out.rank_samples.push_back(static_cast<std::int64_t>(row[0]));
-      out.rank_segments.push_back(static_cast<std::int64_t>(row[1]));
-      out.rank_cells.push_back(static_cast<std::int64_t>(row[2]));
-      out.rank_t_lr.push_back(row[3]);
-      out.rank_t_setup.push_back(row[4]);
-    }
-  }
-  const auto gather_start = Clock::now();
-  out.image = gatherImage(_comm, std::move(local.image), source ? pvr::PixelSet::fromSpans(std::move(drawn)) : mine,
-                          &_gather_buffers);
-  const double t_gather = secondsSince(gather_start);
-  const double t_frame = secondsSince(frame_start);
-  const double times[9] = {t_wlc, t_hf, out.remapped ? _last.t_hp : 0.0, t_cm, t_lr, t_gather, t_frame,
-                           static_cast<double>(_volume->mesh.numCells()), t_idle};
-  double maxima[9] = {};
-  MPI_Reduce(times, maxima, 9, MPI_DOUBLE, MPI_MAX, 0, _comm);
-  out.t_idle = maxima[8];
-
-  out.t_wlc = maxima[0], out.t_hf = maxima[1], out.t_hp = maxima[2], out.t_cm = maxima[3], out.t_lr = maxima[4];
-  out.t_gather = maxima[5], out.t_frame = maxima[6];
-  out.held_cells_max = static_cast<std::int64_t>(maxima[7]);
-  out.totals = st;
-  out.totals.pixels = sums[0], out.totals.rays = sums[1], out.totals.samples = sums[2], out.totals.segments = sums[3];
-  out.totals.steps = sums[4], out.totals.lost_rays = sums[5], out.totals.terminated_rays = sums[6];
-  out.totals.recast_rays = sums[9];
-  out.helped_pixels = sums[10];
-  out.redrawn_pixels = sums[11];
-  if (source && _rank == 0) {
-    // Every pixel of the partition drawn exactly once, or the claims went wrong.
-    const std::int64_t expected = _share->assigned_pixels;  // counted as the plan read the pixel map
-    if (sums[0] != expected)
-      throw std::runtime_error("pixel sharing: the ranks drew " + std::to_string(sums[0]) + " pixels, the partition has " +
-                               std::to_string(expected));
-  }
-  out.shared_pixels = share_now ? _share->sharedPixels() : 0;
-  out.missing_cells = sums[7];
-  out.migrated_bytes = sums[8];
-  if (!out.remapped) out.tvoc_bytes = 0;  // nothing moved: the replicas of the last remap stay
-  out.km1 = out.remapped ? _last.km1 : -1;
-  out.screen_cells = _size == 1 ? 0 : _last_screen_cells;
-  out.nets = _size == 1 ? 0 : _last_nets;
-  out.li_est = _size == 1 ? 0.0 : _last_li_est;
-  out.li_true = _rank == 0 ? remap::loadImbalance(loads) : 0.0;
-  if (_rank == 0 && _options.pixel_owners) out.pixel_rank = _last.pixel_rank;
-  if (out.remapped) out.speeds = _used_speeds;
+  const bool same_view = _last_view && sameView(*_last_view, view) && _last_width == width && _last_height == height;
+  if (_size == 1) holdEverything(width, height, same_view, times);
+  else if (!same_view) remapFrame(camera, times, &sent, out);     // steps 1-4
+  LocalRender local = renderRegion(camera, tf, render_options, times);  // step 5
+  report(std::move(local), times, sent, frame_start, out);        // step 6
   _last_view = view;
   _last_width = width;
   _last_height = height;

@@ -11,29 +11,30 @@
 // and each cluster moves to its owner once, as a packet (cluster_packet.h). After that no rank
 // needs the whole mesh; rank 0 may drop it.
 //
-// Per frame (frame(), collective):
+// Per frame (frame(), collective), in the order of the code:
 //  1. work load (t_wlc): every rank measures the clusters it owns (remap::clusterWorkload) and the
 //     shares are allgathered, so every rank assembles the same remap::Workload;
-//  2. hypergraph formation (t_hf): screen grid and remapping hypergraph, on every rank;
-//  3. partitioning (t_hp): the model, with the same seed on every rank (every rank computes the
-//     same assignment; a hash of it is compared so a disagreement fails loudly), or with
-//     `portfolio` a different seed per rank and the lowest TVoC broadcast;
-//  4. cluster migration (t_cm): the plan from remap::migrationPlan, exactly, by one
-//     MPI_Alltoallv of packets from the static owners; receivers glue what they hold into a
-//     LocalVolume. With keep_replicas (default) a rank keeps the copies the last frame sent it, so
-//     the plan (and the models, which see every holder) leaves out what a rank already has, and
-//     drops the copies its new region no longer covers: a rank holds its own clusters plus at
-//     most the replicas of one frame (with sharing, those of the frame before too, for helping);
-//  5. local rendering (t_lr) of the rank's pixels from that volume, gathered at rank 0; with
-//     sharing (default) a rank that finishes early draws the pixels of other ranks it holds every
-//     cluster for (pixel_sharing.h), which leaves the image and the partition as they were.
+//  2. plan (t_hf, t_hp): remap::planFrame on every rank, the decision `pvr --simulate` makes
+//     (screen grid, hypergraph, model, coverage, migration plan), from the holders of the replica
+//     window; then agreement: with the same seed every rank must have planned the same (a hash
+//     is compared, so a disagreement fails loudly), or with `portfolio` each rank plans with its
+//     own seed and the lowest TVoC is broadcast;
+//  3. pixel sharing's plan (t_share): which pixels of other ranks each rank's volume can draw;
+//  4. cluster migration (t_cm): the plan, exactly, by one MPI_Alltoallv of packets from the static
+//     owners; the replica window moves on; each rank glues what it holds into a LocalVolume. With
+//     keep_replicas (default) a rank keeps the copies the last remap sent it, so the plan leaves
+//     out what a rank already has, and drops the copies its new region no longer covers;
+//  5. local rendering (t_lr) of the rank's pixels from that volume; with sharing (default) a rank
+//     that finishes early draws the pixels of other ranks it holds every cluster for
+//     (pixel_sharing.h), which leaves the image and the partition as they were;
+//  6. report: the counters summed and the times maximized at rank 0, the image gathered there.
 // Steps 1-4 are skipped when K = 1 (one rank renders everything from its clusters) and when the
-// view equals the previous frame's (the assignment and the replicas stay).
+// view equals the previous frame's (the plan and the replicas stay).
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -45,9 +46,9 @@
 #include "parallel/mpi_session.h"
 #include "parallel/pixel_sharing.h"
 #include "remap/distribution.h"
+#include "remap/frame_plan.h"
 #include "remap/metrics.h"
-#include "remap/remap_hypergraph.h"
-#include "remap/models.h"
+#include "remap/replica_window.h"
 #include "remap/workload.h"
 #include "renderer/camera.h"
 #include "renderer/render.h"
@@ -55,26 +56,20 @@
 namespace par {
 
 struct PipelineOptions {
-  remap::Model model = remap::Model::kHp1;
+  // The frame planner's settings (remap/frame_plan.h): the model, the grid, the partitioner.
+  remap::PlanOptions plan;
   remap::Distribution distribution = remap::Distribution::kSca;
   remap::WorkloadScheme scheme = remap::WorkloadScheme::kInsideOutside;
   remap::ClusterOptions clusters;
-  remap::ModelOptions partition;  // epsilon, seed, partitioner knobs
-  int target_cells = 450;
-  bool refine_grid = true;
-  bool align_grid = true;  // jagged's cut lines in the screen grid (remap::remapGrid)
-  bool warm_starts = true;  // hp1 refines hp2's and jagged's solutions too (remap::runHp1Warm)
   bool portfolio = false;
   // Give each rank a share of the load proportional to its speed measured over the last frames
   // (samples per second of local rendering), for ranks on unequal or shared processors. The image
   // does not change, but the partition then depends on timing: off by default (determinism).
   bool adapt_speed = false;
   // A rank keeps the replicas a frame sent it until the next frame, which then sends only what a
-  // rank lacks (remap::nextHolders); the models see every holder. Off: the thesis's model, every
-  // frame sends each needed cluster from its static owner again.
+  // rank lacks; with replica_frames, what the last that many remaps sent (remap/replica_window.h).
+  // Off: the thesis's model, every frame sends each needed cluster from its static owner again.
   bool keep_replicas = true;
-  // With keep_replicas: a rank keeps what the last replica_frames remaps sent it, and the models
-  // count it as held (1: the last frame's replicas only). More frames, less migration, more memory.
   int replica_frames = 1;
   // Ranks that finish their pixels early draw other ranks' pixels whose clusters they hold too
   // (pixel_sharing.h); the image, partition and migration do not change. kHelpersOnly leaves
@@ -152,11 +147,29 @@ class RemapPipeline {
   std::int64_t totalCells() const { return _total_cells; }
 
  private:
-  struct Assignment {
-    std::vector<remap::Rank> pixel_rank;
-    std::int64_t km1 = -1;
-    double t_hp = 0.0;
+  // What every rank counts in a frame, summed at rank 0 (one reduction, field by field).
+  struct RankCounts {
+    std::int64_t pixels = 0, rays = 0, samples = 0, segments = 0, steps = 0, lost_rays = 0, terminated_rays = 0,
+                 recast_rays = 0, missing_cells = 0, sent_bytes = 0, helped_pixels = 0, redrawn_pixels = 0;
   };
+  // Every rank's phase times and volume size, maximized at rank 0.
+  struct RankMaxima {
+    double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0, t_cm = 0.0, t_lr = 0.0, t_idle = 0.0, t_gather = 0.0, t_frame = 0.0;
+    double held_cells = 0.0;
+  };
+  // One rank's row of the per-rank table every rank receives.
+  struct RankRow {
+    double samples = 0.0, segments = 0.0, cells = 0.0, t_lr = 0.0, t_setup = 0.0;
+  };
+  // This rank's render of its region (step 5), settled with the helpers.
+  struct LocalRender {
+    pvr::RenderResult result;
+    pvr::PixelSet drawn = pvr::PixelSet::fromSpans({});  // the pixels this rank's image holds
+    std::vector<std::int64_t> samples_for;  // with sharing: the samples drawn for each owner's pixels
+    std::int64_t missing_cells = 0, helped_pixels = 0, redrawn_pixels = 0;
+    bool shared = false;
+  };
+
   // Both constructors' start: this rank's number, the ranks, the options that cannot work.
   void joinRanks();
   // The rest of the view-independent phase, once every rank has its chunk and its cut faces.
@@ -164,30 +177,52 @@ class RemapPipeline {
   // The rest of the two constructors that read chunks: faces across chunks, inverted flags, the
   // bounds and value range over every rank's (empty ones: +inf lows, -inf highs), setUp.
   void setUpRead(LocalChunk chunk, const pvr::Bounds& bounds, const pvr::ValueRange& range);
+
+  // One rank: it holds every cluster and draws every pixel, nothing to remap.
+  void holdEverything(int width, int height, bool same_view, RankMaxima& times);
+  // Steps 1-4 of a frame whose view changed; the plan becomes _plan.
+  void remapFrame(const pvr::Camera& camera, RankMaxima& times, std::int64_t* sent_bytes, PipelineFrame& out);
+  // Step 1: every rank's share of the work load, assembled alike on every rank.
   remap::Workload gatherWorkload(const pvr::Camera& camera);
-  // `cuts`: jagged's cuts at pixel granularity if the caller has them (remapGrid's), else null.
-  // bands: hp1's jagged start when band_start is on (remap/bands.h), already computed.
-  Assignment assign(const remap::Workload& workload, const remap::RemapHypergraph& rh, const remap::JaggedCuts* cuts,
-                    const remap::ScreenAssignment* bands = nullptr);
+  // Step 2: the frame planner on every rank, then the agreement: with the portfolio the lowest
+  // TVoC over the ranks' seeds wins, else every rank must have planned the same.
+  remap::FramePlan planAndAgree(const remap::Workload& workload);
+  // Step 4: sends the plan; with replicas kept drops those `coverage` and the window no longer give this rank.
+  void migrate(const remap::ClusterRanks& plan, const remap::ClusterRanks& coverage, std::int64_t* sent_bytes);
+  // The volume this rank draws from, glued from `held` (kept when its clusters, `volume_ids`, stay).
+  void glueVolume(std::vector<const PackedCluster*> held, const std::vector<remap::ClusterId>& volume_ids);
+  // Step 5.
+  LocalRender renderRegion(const pvr::Camera& camera, const pvr::TransferFunction& tf, pvr::RenderOptions options,
+                           RankMaxima& times);
   // After a shared render: pixels a helper drew from a volume that lacked a cell go back to their
   // owners, who draw them again. `drawn` becomes the spans this rank's image holds; returns the
   // rank's missing cells (in pixels it owns).
   std::int64_t settleShared(const pvr::Camera& camera, const pvr::TransferFunction& tf, pvr::RenderOptions options,
                             pvr::RenderResult& local, std::vector<pvr::PixelSpan>& drawn,
                             std::vector<std::int64_t>& samples_for, std::int64_t* redrawn);
-  // Sends the plan; with keep_replicas drops the replicas `coverage` no longer gives this rank.
-  void migrate(const remap::ClusterRanks& plan, const remap::ClusterRanks& coverage, std::int64_t* sent_bytes);
+  // The relative speeds of the ranks from this frame's table (adapt_speed).
+  void updateSpeeds(const std::vector<RankRow>& rows);
+  // Step 6: the frame's figures at rank 0, and the image gathered there.
+  void report(LocalRender local, RankMaxima times, std::int64_t sent_bytes,
+              std::chrono::steady_clock::time_point frame_start, PipelineFrame& out);
+
+  bool sharing() const {
+    return _options.sharing != PipelineOptions::Sharing::kOff && _size > 1 && _size <= kMaxSharingRanks;
+  }
 
   MPI_Comm _comm;
   int _rank = 0, _size = 1;
   PipelineOptions _options;
   remap::Clustering _clustering;  // sizes only: the cells lists stay empty off rank 0's setup
   std::vector<remap::Rank> _owner;
-  remap::ClusterRanks _holders;  // who holds each cluster when a frame starts
+  std::optional<remap::ReplicaWindow> _window;  // who holds what as a frame starts; the last remaps' coverages
   std::vector<PackedCluster> _own;       // the clusters this rank owns (static)
   std::vector<std::vector<std::uint8_t>> _own_folds;  // their fold-face flags (PackedCluster::foldFaces)
   std::vector<std::vector<std::uint8_t>> _own_inverted;  // their inverted-cell flags (PackedCluster::invertedFlags)
   std::vector<PackedCluster> _replicas;  // copies of other ranks' clusters this frame needs
+  // Copies of other ranks' clusters this frame's region does not need: kept while the window
+  // counts them as held and, with sharing, share_history more remaps (for helping only).
+  std::vector<PackedCluster> _stale;
   std::vector<std::byte> _send_buffer, _recv_buffer;
   GatherBuffers _gather_buffers;
   std::optional<LocalVolume> _volume;
@@ -196,28 +231,13 @@ class RemapPipeline {
   std::string _scalar_name;
   double _t_setup = 0.0;
   std::int64_t _visible_cells = 0, _total_cells = 0;
-  // The previous frame, for skipping the remap when the view did not change.
+  // The last remap's plan (with one rank: every pixel rank 0's), kept while the view stays.
+  std::optional<remap::FramePlan> _plan;
   std::optional<pvr::ViewAngles> _last_view;
   int _last_width = 0, _last_height = 0;
-  Assignment _last;
-  std::int64_t _last_screen_cells = 0, _last_nets = 0;
-  double _last_li_est = 0.0;
-  bool sharing() const {
-    return _options.sharing != PipelineOptions::Sharing::kOff && _size > 1 && _size <= kMaxSharingRanks;
-  }
-  // Remaps whose copies a rank keeps and the models count as held (at least the current one's),
-  // and the further ones kept for helping only.
-  int visibleFrames() const { return _options.keep_replicas ? std::max(1, _options.replica_frames) : 1; }
-  int helpingFrames() const { return sharing() ? std::max(0, _options.share_history) : 0; }
-  // Owner ∪ coverage ∪ the coverages of the last frames_back remaps (_coverage_history).
-  remap::ClusterRanks holdersAfter(const remap::ClusterRanks& coverage, int frames_back) const;
   SharePlanner _share_planner;
   std::optional<SharePlan> _share;             // this assignment's shared pixels
   std::int64_t _share_volume_size = 0;         // clusters the plan assumes this rank holds
-  std::deque<remap::ClusterRanks> _coverage_history;  // the last remaps' coverages, newest first
-  // Copies of other ranks' clusters this frame's region does not need: kept for replica_frames
-  // (the models know of them) and, with sharing, share_history more remaps (for helping only).
-  std::vector<PackedCluster> _stale;
   std::unique_ptr<ShareCounters> _share_counters;
   std::vector<double> _speeds;  // samples per second per rank, smoothed over frames (adapt_speed)
   std::vector<double> _used_speeds;

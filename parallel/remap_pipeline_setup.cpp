@@ -206,7 +206,8 @@ void RemapPipeline::setUp(LocalChunk chunk, std::vector<CutFace> cuts) {
   }
   if (seen != n) throw std::runtime_error("clustering: " + std::to_string(seen) + " cluster sizes for " + std::to_string(n) + " clusters");
   _owner = remap::distributeClusters(_clustering, _size, _options.distribution);
-  _holders = remap::holdersFromOwners(_owner);
+  _window.emplace(_owner, remap::ReplicaPolicy{_options.keep_replicas, _options.replica_frames,
+                                               sharing() ? std::max(0, _options.share_history) : 0});
 
   // ---- each cluster to its owner, once ----
   std::vector<std::vector<std::byte>> moving(_size);

@@ -17,6 +17,8 @@ add_library(remap
   models.cpp
   bands.cpp
   metrics.cpp
+  replica_window.cpp
+  frame_plan.cpp
   simulate.cpp
   region_map.cpp
 )

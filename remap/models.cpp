@@ -91,7 +91,7 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, 
   const auto start = std::chrono::steady_clock::now();
   const hgp::Hypergraph hg = toOnePhaseHypergraph(rh, holders, k);
   const hgp::VertexId v0 = rh.numScreenVertices();
-  const bool own = options.own_partition || warm_starts.empty();
+  const bool own = warm_starts.empty();
   hgp::Result result;
   if (own) result = hgp::partition(hg, partitionerOptions(k, options));
   std::vector<hgp::PartId> best = result.parts;
@@ -426,21 +426,6 @@ ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload,
   if (options.jagged_start)
     starts.push_back(!jagged.cell_rank.empty() ? jagged.cell_rank
                                                 : snapToGrid(rh.grid, jagged.pixel_rank, workload.pixel_load, k));
-  if (options.holder_start) {
-    // Per screen vertex, the bytes each rank already holds of the clusters covering it.
-    std::vector<double> score(static_cast<size_t>(rh.numScreenVertices()) * k, 0.0);
-    for (hgp::NetId n = 0; n < rh.numNets(); ++n)
-      for (Rank r : holders.of(rh.net_cluster[n]))
-        for (hgp::VertexId v : rh.netPins(n)) score[static_cast<size_t>(v) * k + r] += static_cast<double>(rh.net_costs[n]);
-    std::vector<Rank> cell_rank(rh.grid.numCells(), kNoRank);
-    for (hgp::VertexId v = 0; v < rh.numScreenVertices(); ++v) {
-      Rank best = 0;
-      for (Rank r = 1; r < k; ++r)
-        if (score[static_cast<size_t>(v) * k + r] > score[static_cast<size_t>(v) * k + best]) best = r;
-      cell_rank[rh.vertex_cell[v]] = best;
-    }
-    starts.push_back(std::move(cell_rank));
-  }
   const double t_snap = secondsSince(start);
   ScreenAssignment one = runHp1(rh, holders, k, options, starts);
   one.t_hp += t_snap + (options.two_phase_start ? two_phase.t_hp : 0.0) + (options.jagged_start ? jagged.t_hp : 0.0);

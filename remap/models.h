@@ -8,10 +8,8 @@
 //    jagged solutions, jagged snapped to the grid, which is exact on remapGrid's aligned grid);
 //    each is rebalanced to ε and improved by K-way label
 //    propagation (and optionally K-way FM) on the one-phase hypergraph, and the lowest km1 wins.
-//    With own_partition the multilevel partition of the one-phase hypergraph itself competes too;
-//    it is off by default because it never won on the data sets: the K processor vertices (hubs
-//    pinned to ~C nets all over the screen) make the partitioner's screen cut 10-17% worse. It
-//    stays a one-phase solution: the objective optimized and reported is the migration volume.
+//    Without warm starts the one-phase hypergraph is partitioned by the multilevel partitioner
+//    (docs/remap-model.md says why the starts win).
 //    `holders` (metrics.h) says who holds each cluster when the frame starts: the static owners,
 //    or with replicas kept also the ranks the last frame sent it to; processor p is pinned to the
 //    nets of every cluster it holds, and km1 is reported less the constant the extra holders add
@@ -46,51 +44,32 @@ const char* modelName(Model m);
 struct ModelOptions {
   double epsilon = 0.05;
   std::uint64_t seed = 1;
-  // Fast: on ~450-cell remap hypergraphs default/quality took 10-25x longer for no lower km1.
-  // The three knobs below override the preset (0 = the preset's value); measured on Combustion
-  // chamber at K = 24, 450 cells: 4 / 1 / 2 partitions in 13-22 ms instead of 21-36 ms, km1 within
-  // about 3% of the Fast preset's either way.
+  // The partitioner's settings for the small remap hypergraphs (a few hundred screen cells): the
+  // fast preset, with the three knobs below overriding it (0 = the preset's value). Stronger
+  // presets cost many times more for no lower km1 there (docs/remap-model.md).
   hgp::Preset preset = hgp::Preset::Fast;
   int initial_tries = 4;
   int bisection_fm_passes = 1;
   int kway_passes = 2;
-  int lp_passes = 4;                        // K-way label-propagation passes of the hp1 polish (one on every warm start, the rest on the best)
-  int fm_passes = 0;                        // K-way FM passes after them (~0.2 s a pass at K = 24, 450 cells)
-  // hp1 with warm starts: also partition the one-phase hypergraph itself. Off: its result was
-  // never the best of the candidates on the data sets (K = 24, 6 frames: TVoC 33.24 MB without it,
-  // 33.27 with it on the Combustion chamber, 25.56 / 25.55 on Blunt Fin) and it took 45% of t_hp.
-  bool own_partition = false;
-  // runHp1Warm: also start from the jagged solution snapped to the grid (the caller then computes
-  // it). Without it, at K = 24 on the uniform grid, t_hp drops to 19 ms (Combustion) / 17 ms (Blunt
-  // Fin) for +0.4% / +1.0% TVoC with replicas dropped, but +9% / +16% with replicas kept.
+  int lp_passes = 4;  // K-way label-propagation passes of hp1's polish (one on every start, the rest on the best)
+  int fm_passes = 0;  // K-way FM passes after them
+  // hp1's warm starts (runHp1Warm): jagged snapped to the grid, and the two-phase solution, made
+  // with start_initial_tries initial bisections (its own preset's when 0): hp1's result hardly
+  // depends on how good that start is, so it is made cheaply (hp2 as a model keeps initial_tries).
   bool jagged_start = true;
-  // runHp1Warm: also start from the two-phase solution. Off, hp1 needs no multilevel partition at
-  // all (jagged + one polish): at K = 24 on the aligned grid, 12 frames, its TVoC is the same on
-  // the Combustion chamber and +0.6% (replicas dropped) / +2.2% (kept) on Blunt Fin, for t_hp
-  // without hp2's 15-20 ms.
   bool two_phase_start = true;
-  // Initial bisection tries of that two-phase start (its own preset value when 0). hp1's result
-  // hardly depends on how good its start is: at K = 24, 12 frames, replicas kept, aligned grid, 2
-  // tries instead of 4 gave TVoC 14.32 / 14.32 MB (Combustion) and 9.21-9.24 / 9.40 MB (Blunt Fin),
-  // and the start costs 40% less (hp2 as a model of its own keeps initial_tries).
   int start_initial_tries = 2;
-  // runHp1Warm: also start from the holders' vote, every screen cell to the rank holding the most
-  // bytes of the clusters that cover it. Off: it never won (K = 24, Combustion chamber, 6 frames,
-  // replicas kept, aligned grid: hp1 16.466 MB with it, 16.459 without; `remap_simulate hstart=1`).
-  bool holder_start = false;
-  // Simulated-annealing proposals after hp1's polish (hgp::anneal; 0 = none): the experiment
-  // driver's probe of how far the polish's local optimum is from better partitions
-  // (`remap_simulate anneal=N`), seconds per frame at the millions it needs.
+  // Simulated-annealing proposals after hp1's polish (hgp::anneal; 0 = none): a probe of how far
+  // the polish's local optimum is from better partitions (bench/reproduce_thesis.py), not a setting.
   std::int64_t anneal_moves = 0;
-  // Threads of the partitioner's recursive bisection (hgp::Options::threads; the same partition
-  // for any number). pvr --simulate uses the machine's cores, each MPI rank one.
+  // Threads of the partitioner's recursive bisection (the same partition for any number).
   int threads = 1;
   // p of jagged's p × q decomposition, for jagged, hp1's jagged start and the aligned grid (0: the
   // largest divisor of K not above √K, the thesis's). K makes K horizontal bands, which a view
-  // turning about its up axis moves only little (`remap_simulate jp=24`; see the README).
+  // turning about its up axis barely moves.
   Rank jagged_stripes = 0;
   // hp1's jagged start is runBands's bands (bands.h) and the aligned grid takes their cuts: for a
-  // turntable at elevation 0 (`remap_simulate bstart=1`; see the README).
+  // turntable at elevation 0.
   bool band_start = false;
   // The balance bound of those bands (0: epsilon). Looser than epsilon, the cuts can stay where the
   // data is and hp1's rebalancing and polish then meet epsilon cell by cell.

@@ -11,11 +11,7 @@
 
 namespace remap {
 
-RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid& grid, const Clustering& clustering,
-                                     std::span<const Workload> next) {
-  for (const Workload& w : next)
-    if (w.width != workload.width || w.height != workload.height)
-      throw std::invalid_argument("buildRemapHypergraph: a later frame's work load differs in image size");
+RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid& grid, const Clustering& clustering) {
   if (grid.width != workload.width || grid.height != workload.height)
     throw std::invalid_argument("buildRemapHypergraph: grid and work load differ in image size");
   RemapHypergraph rh;
@@ -51,19 +47,15 @@ RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid&
   std::vector<ClusterId> stamp(rh.vertex_cell.size(), kNoCluster);
   for (ClusterId c = 0; c < clustering.numClusters(); ++c) {
     const size_t first = rh.pins.size();
-    auto addPins = [&](std::span<const pvr::PixelSpan> footprint) {
-      for (const pvr::PixelSpan& s : footprint) {
-        const int row = grid.row_of_y[s.y];
-        for (int col = grid.col_of_x[s.x0]; col <= grid.col_of_x[s.x1 - 1]; ++col) {
-          const hgp::VertexId v = rh.cell_vertex[row * grid.cols + col];
-          if (v == hgp::kInvalidVertex || stamp[v] == c) continue;
-          stamp[v] = c;
-          rh.pins.push_back(v);
-        }
+    for (const pvr::PixelSpan& s : workload.footprint(c)) {
+      const int row = grid.row_of_y[s.y];
+      for (int col = grid.col_of_x[s.x0]; col <= grid.col_of_x[s.x1 - 1]; ++col) {
+        const hgp::VertexId v = rh.cell_vertex[row * grid.cols + col];
+        if (v == hgp::kInvalidVertex || stamp[v] == c) continue;
+        stamp[v] = c;
+        rh.pins.push_back(v);
       }
-    };
-    addPins(workload.footprint(c));
-    for (const Workload& w : next) addPins(w.footprint(c));
+    }
     if (rh.pins.size() == first) continue;  // invisible this frame: nobody needs it
     std::sort(rh.pins.begin() + static_cast<std::ptrdiff_t>(first), rh.pins.end());
     rh.net_cluster.push_back(c);

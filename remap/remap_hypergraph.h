@@ -40,10 +40,7 @@ struct RemapHypergraph {
   }
 };
 
-// With `next` (the next frame's work load, same image size), a net's pins are the cells under the
-// cluster's footprint in this frame or the next: the look-ahead model (see models.h).
-RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid& grid, const Clustering& clustering,
-                                     std::span<const Workload> next = {});
+RemapHypergraph buildRemapHypergraph(const Workload& workload, const ScreenGrid& grid, const Clustering& clustering);
 
 // Two-phase hypergraph: the screen vertices only.
 hgp::Hypergraph toHypergraph(const RemapHypergraph& rh);

@@ -4,10 +4,10 @@
 // The remap for K virtual processors in one process, no MPI: the engine behind `pvr --simulate K`.
 // Once: K chunks → clusters → static distribution. Per frame f (camera fitted at azimuth
 // AZ + f·DEG, the given elevation and zoom): optionally one full render counting ray-cell
-// intersections (the true load and the exact scheme's input); then per scheme the work load, the
-// screen grid and the remapping hypergraph; then per model the screen assignment and its metrics.
-// Records carry the per-frame cost of each step: t_wlc (work load), t_hf (grid + hypergraph
-// formation), t_hp (partitioning / stripes + matching).
+// intersections (the true load and the exact scheme's input); then per scheme the work load, and
+// per model the frame planner's decision (frame_plan.h) from what that model's earlier frames
+// left where (one replica window per model), and its metrics. Records carry the per-frame cost of
+// each step: t_wlc (work load), t_hf (grid + hypergraph formation), t_hp (the model).
 #pragma once
 
 #include <array>
@@ -20,6 +20,7 @@
 #include "partitioner/hypergraph.h"
 #include "remap/clusters.h"
 #include "remap/distribution.h"
+#include "remap/frame_plan.h"
 #include "remap/models.h"
 #include "remap/workload.h"
 #include "renderer/camera.h"
@@ -37,32 +38,16 @@ struct SimulationOptions {
   std::optional<pvr::Bounds> camera_bounds;
   std::vector<Model> models{Model::kHp1, Model::kHp2, Model::kJagged};
   std::vector<WorkloadScheme> schemes{WorkloadScheme::kInsideOutside};
-  int target_cells = 450;
-  bool refine_grid = true;
-  bool align_grid = true;  // add jagged's cut lines to the screen grid (models.h remapGrid)
+  // The frame planner's settings (frame_plan.h); its model is each of `models` in turn.
+  PlanOptions plan;
   ClusterOptions clusters;
   Distribution distribution = Distribution::kSca;
-  ModelOptions model;
-  bool true_load = true;   // render each frame for li_true (needed by the exact scheme)
-  bool warm_starts = true;  // hp1 also refines hp2's and the grid-snapped jagged solution (models.h),
-                            // computed even when not requested; its t_hp then includes their time
+  bool true_load = true;      // render each frame for li_true (needed by the exact scheme)
   bool keep_regions = false;  // fill SimulationRecord::pixel_rank (width × height ints per record)
   // Ranks keep the replicas a frame sent them until the next frame, which then moves only what a
-  // rank does not hold (metrics.h nextHolders). (A start of hp1 from the last frame's regions
-  // never won and was dropped.)
+  // rank does not hold; with replica_frames, what the last that many frames sent (replica_window.h).
   bool keep_replicas = true;
-  // With keep_replicas: a rank keeps what the last replica_frames frames sent it (1: the last
-  // frame's only).
   int replica_frames = 1;
-  // hp1 looks ahead this many views of the sequence: a net's pins are the cells of this frame's
-  // grid under the cluster's footprint in this view or any of the next look_ahead ones, so that
-  // km1 counts the copies the regions would need if they stayed put (it is then not the TVoC).
-  // An experiment (`remap_simulate ahead=H`); 0: the thesis's model.
-  int look_ahead = 0;
-  // Every frame's camera gets the widest window of the sequence's fitted ones (Camera::withWindow)
-  // instead of its own fit, which zooms as the bounding box turns. An experiment
-  // (`remap_simulate fixzoom=1`); images and work loads change with it.
-  bool fixed_zoom = false;
   // Called with the one-phase hypergraph hp1 partitions, per frame and scheme, before it does so
   // (fixed processor vertices included), for `pvr --simulate --dump-hypergraph`. Empty: not built.
   std::function<void(int frame, WorkloadScheme scheme, const hgp::Hypergraph& hg)> on_hp1_hypergraph;
@@ -101,8 +86,7 @@ struct SimulationSetup {
 
 // The view-independent part alone (for callers that run many simulations on one clustering).
 SimulationSetup prepareSimulation(const pvr::TetMesh& mesh, const SimulationOptions& options);
-// The cameras of the sequence's frames: frame g at azimuth AZ + g·DEG, each fitted to `bounds`, or
-// with fixed_zoom all given the widest window of those fits.
+// The cameras of the sequence's frames: frame g at azimuth AZ + g·DEG, each fitted to `bounds`.
 std::vector<pvr::Camera> sequenceCameras(const SimulationOptions& options, const pvr::Bounds& bounds);
 std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const SimulationOptions& options,
                                        const SimulationSetup& setup);

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
         const pvr::TransferFunction tf = pvr::TransferFunction::load("default");
         par::PipelineOptions options;
         options.clusters.clusters_per_chunk = 10;
-        options.target_cells = 40;
+        options.plan.target_cells = 40;
         par::RemapPipeline pipeline(session.comm(), session.isRoot() ? &mesh : nullptr, options);
         pipeline.frame({20, 10, 1.0}, 64, 48, tf, pvr::RenderOptions{});
         if (last) throw std::runtime_error("simulated failure reading mesh.vtk");

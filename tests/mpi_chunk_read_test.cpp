@@ -134,7 +134,7 @@ TEST_CASE("The pipeline over PLOT3D chunks read by every rank renders the sequen
     CAPTURE(c.margin);
     par::PipelineOptions options;
     options.clusters.clusters_per_chunk = 8;
-    options.target_cells = 40;
+    options.plan.target_cells = 40;
     options.sharing = c.sharing;
     options.share_margin = c.margin;
     par::RemapPipeline pipeline(MPI_COMM_WORLD, pair, options);
@@ -205,7 +205,7 @@ TEST_CASE("The pipeline over parts of a VTK file of hexes and wedges renders the
   const pvr::TransferFunction tf = pvr::TransferFunction::load("default");
   par::PipelineOptions options;
   options.clusters.clusters_per_chunk = 12;
-  options.target_cells = 60;
+  options.plan.target_cells = 60;
   par::RemapPipeline pipeline(MPI_COMM_WORLD, *parts, options);
   CHECK(pipeline.bounds().lo.y == whole.bounds().lo.y);
   CHECK(pipeline.bounds().hi.z == whole.bounds().hi.z);

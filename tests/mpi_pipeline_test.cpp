@@ -50,7 +50,7 @@ remap::SimulationOptions smallSimulation(int k, bool keep_replicas, std::vector<
   sim.models = std::move(models);
   sim.true_load = false;
   sim.clusters.clusters_per_chunk = 25;
-  sim.target_cells = 80;
+  sim.plan.target_cells = 80;
   return sim;
 }
 
@@ -168,12 +168,12 @@ TEST_CASE("Every model and distribution renders each frame bit for bit, migratin
     CAPTURE(c.keep_replicas);
     par::PipelineOptions options;
     options.keep_replicas = c.keep_replicas;
-    options.model = c.model;
+    options.plan.model = c.model;
     options.distribution = c.distribution;
     options.portfolio = c.portfolio;
     options.adapt_speed = c.adapt_speed;
     options.clusters.clusters_per_chunk = 30;
-    options.target_cells = 60;
+    options.plan.target_cells = 60;
     par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
     for (size_t f = 0; f < views.size(); ++f) {
       CAPTURE(f);
@@ -225,7 +225,7 @@ TEST_CASE("A mesh that folds over itself renders bit for bit when glued from clu
   const int width = 48, height = 48;
   par::PipelineOptions options;
   options.clusters.clusters_per_chunk = 8;
-  options.target_cells = 40;
+  options.plan.target_cells = 40;
   par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
   for (const auto& view : views) {
     CAPTURE(view.azimuth);
@@ -286,19 +286,19 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
     remap::SimulationOptions sim = smallSimulation(
         size, keep, {remap::Model::kHp1, c.bands ? remap::Model::kBands : remap::Model::kJagged});
     sim.replica_frames = c.replica_frames;
-    sim.model.band_start = c.bands;
-    sim.model.band_epsilon = c.bands ? 0.2 : 0.0;
+    sim.plan.partition.band_start = c.bands;
+    sim.plan.partition.band_epsilon = c.bands ? 0.2 : 0.0;
     const remap::SimulationSetup setup = remap::prepareSimulation(mesh, sim);
     const auto records = remap::simulate(mesh, sim, setup);
     for (remap::Model model : sim.models) {
       par::PipelineOptions options;
-      options.model = model;
+      options.plan.model = model;
       options.clusters = sim.clusters;
-      options.target_cells = sim.target_cells;
+      options.plan.target_cells = sim.plan.target_cells;
       options.keep_replicas = keep;
       options.replica_frames = c.replica_frames;
-      options.partition.band_start = sim.model.band_start;
-      options.partition.band_epsilon = sim.model.band_epsilon;
+      options.plan.partition.band_start = sim.plan.partition.band_start;
+      options.plan.partition.band_epsilon = sim.plan.partition.band_epsilon;
       par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
       // Clustered chunk by chunk on the ranks, the clusters are those of the whole-mesh clustering,
       // id for id, and so is the static distribution.
@@ -342,7 +342,7 @@ TEST_CASE("Cells the transfer function makes transparent are neither migrated no
     CAPTURE(drop);
     par::PipelineOptions options;
     options.clusters.clusters_per_chunk = 20;
-    options.target_cells = 60;
+    options.plan.target_cells = 60;
     if (drop) options.visible_under = &tf;
     par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
     if (drop) CHECK(pipeline.visibleCells() < pipeline.totalCells() / 2);
@@ -370,7 +370,7 @@ TEST_CASE("With transparent cells left out, the pipeline migrates what the simul
   const auto records = remap::simulate(part->mesh, sim);
   par::PipelineOptions options;
   options.clusters = sim.clusters;
-  options.target_cells = sim.target_cells;
+  options.plan.target_cells = sim.plan.target_cells;
   options.visible_under = &tf;
   par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
   CHECK(pipeline.visibleCells() == part->mesh.numCells());

@@ -211,7 +211,7 @@ TEST_CASE("Frames whose shared pixels are all drawn by helpers are the sequentia
     CAPTURE(c.history);
     par::PipelineOptions options;
     options.clusters.clusters_per_chunk = 20;
-    options.target_cells = 80;
+    options.plan.target_cells = 80;
     options.sharing = par::PipelineOptions::Sharing::kHelpersOnly;
     options.share_margin = margin;
     options.share_history = c.history;

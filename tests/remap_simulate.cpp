@@ -8,7 +8,7 @@
 //   mesh=default|comb|bluntfin  k=4  frames=12  rotate=30  az=0  el=0  size=800
 //   models=hp1,hp2,jagged,jagged-grid,bands  scheme=inside-outside  cells=450  clusters=100  dist=sca  eps=0.05
 //   truth=1  refine=1  vw=1  ew=FA  preset=default|fast|quality  seed=1  fm=0  lp=4  warm=1
-//   tries=4 kp=2 bfm=1 (partitioner knobs, 0 = preset)  own=0 jstart=1 (hp1: also partition the one-phase hypergraph itself; jagged warm start) keep=0 (ranks keep the last frame's replicas) align=0 (jagged's cuts added to the screen grid) hp2start=1 (hp1 also starts from hp2) stries=2 (initial tries of that start) hstart=0 (hp1 also starts from the holders' vote) anneal=0 (simulated-annealing moves after hp1's polish) bstart=0 (hp1 starts from the bands model, bands.h, and the grid takes their cuts) beps=0 (those bands' bound, 0 = eps) jp=0 (jagged's stripes p, 0 = the largest divisor of K not above sqrt K; K = horizontal bands) ahead=0 (hp1's nets also cover the next H views' footprints) fixzoom=0 (every frame's camera gets the sequence's widest window) threads=1 (of the recursive bisection)
+//   tries=4 kp=2 bfm=1 (partitioner knobs, 0 = preset)  jstart=1 (hp1's jagged warm start) keep=0 (ranks keep the last frame's replicas) align=0 (jagged's cuts added to the screen grid) hp2start=1 (hp1 also starts from hp2) stries=2 (initial tries of that start) anneal=0 (simulated-annealing moves after hp1's polish) bstart=0 (hp1 starts from the bands model, bands.h, and the grid takes their cuts) beps=0 (those bands' bound, 0 = eps) jp=0 (jagged's stripes p, 0 = the largest divisor of K not above sqrt K; K = horizontal bands) threads=1 (of the recursive bisection)
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
                                          {"az", "0"}, {"el", "0"}, {"size", "800"}, {"models", "hp1,hp2,jagged"},
                                          {"scheme", "inside-outside"}, {"cells", "450"}, {"clusters", "100"},
                                          {"dist", "sca"}, {"eps", "0.05"}, {"truth", "1"}, {"refine", "1"},
-                                         {"vw", "1"}, {"ew", "FA"}, {"preset", "fast"}, {"seed", "1"}, {"fm", "0"}, {"lp", "4"}, {"tries", "4"}, {"kp", "2"}, {"bfm", "1"}, {"warm", "1"}, {"own", "0"}, {"jstart", "1"}, {"keep", "0"}, {"align", "0"}, {"hp2start", "1"}, {"stries", "2"}, {"threads", "1"}, {"hstart", "0"}, {"rframes", "1"}, {"jp", "0"}, {"bstart", "0"}, {"beps", "0"}, {"ahead", "0"}, {"fixzoom", "0"}, {"anneal", "0"}};
+                                         {"vw", "1"}, {"ew", "FA"}, {"preset", "fast"}, {"seed", "1"}, {"fm", "0"}, {"lp", "4"}, {"tries", "4"}, {"kp", "2"}, {"bfm", "1"}, {"warm", "1"}, {"jstart", "1"}, {"keep", "0"}, {"align", "0"}, {"hp2start", "1"}, {"stries", "2"}, {"threads", "1"}, {"rframes", "1"}, {"jp", "0"}, {"bstart", "0"}, {"beps", "0"}, {"anneal", "0"}};
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       const auto eq = arg.find('=');
@@ -87,37 +87,33 @@ int main(int argc, char** argv) {
     for (const auto& m : split(a["models"])) o.models.push_back(remap::parseModel(m));
     o.schemes.clear();
     for (const auto& s : split(a["scheme"])) o.schemes.push_back(remap::parseWorkloadScheme(s));
-    o.target_cells = number(a, "cells", asInt);
+    o.plan.target_cells = number(a, "cells", asInt);
     o.clusters.clusters_per_chunk = number(a, "clusters", asInt);
     o.clusters.vertex = remap::parseVertexWeighting(a["vw"]);
     o.clusters.edge = remap::parseEdgeWeighting(a["ew"]);
     o.distribution = remap::parseDistribution(a["dist"]);
-    o.model.epsilon = number(a, "eps", asReal);
+    o.plan.partition.epsilon = number(a, "eps", asReal);
     o.true_load = a["truth"] != "0";
-    o.model.preset = hgp::parsePreset(a["preset"]).value_or(hgp::Preset::Default);
-    o.model.seed = number(a, "seed", asUnsigned);
-    o.model.fm_passes = number(a, "fm", asInt);
-    o.model.lp_passes = number(a, "lp", asInt);
-    o.model.initial_tries = number(a, "tries", asInt);
-    o.model.threads = number(a, "threads", asInt);
-    o.model.start_initial_tries = number(a, "stries", asInt);
-    o.model.kway_passes = number(a, "kp", asInt);
-    o.model.bisection_fm_passes = number(a, "bfm", asInt);
-    o.warm_starts = a["warm"] != "0";
-    o.model.own_partition = a["own"] != "0";
-    o.model.jagged_start = a["jstart"] != "0";
+    o.plan.partition.preset = hgp::parsePreset(a["preset"]).value_or(hgp::Preset::Default);
+    o.plan.partition.seed = number(a, "seed", asUnsigned);
+    o.plan.partition.fm_passes = number(a, "fm", asInt);
+    o.plan.partition.lp_passes = number(a, "lp", asInt);
+    o.plan.partition.initial_tries = number(a, "tries", asInt);
+    o.plan.partition.threads = number(a, "threads", asInt);
+    o.plan.partition.start_initial_tries = number(a, "stries", asInt);
+    o.plan.partition.kway_passes = number(a, "kp", asInt);
+    o.plan.partition.bisection_fm_passes = number(a, "bfm", asInt);
+    o.plan.warm_starts = a["warm"] != "0";
+    o.plan.partition.jagged_start = a["jstart"] != "0";
     o.keep_replicas = a["keep"] != "0";
-    o.align_grid = a["align"] != "0";
-    o.model.two_phase_start = a["hp2start"] != "0";
-    o.model.holder_start = a["hstart"] != "0";
-    o.model.jagged_stripes = number(a, "jp", asInt);
-    o.model.band_start = a["bstart"] != "0";
-    o.model.band_epsilon = number(a, "beps", asReal);
-    o.look_ahead = number(a, "ahead", asInt);
-    o.fixed_zoom = a["fixzoom"] != "0";
-    o.model.anneal_moves = number(a, "anneal", asLong);
+    o.plan.align_grid = a["align"] != "0";
+    o.plan.partition.two_phase_start = a["hp2start"] != "0";
+    o.plan.partition.jagged_stripes = number(a, "jp", asInt);
+    o.plan.partition.band_start = a["bstart"] != "0";
+    o.plan.partition.band_epsilon = number(a, "beps", asReal);
+    o.plan.partition.anneal_moves = number(a, "anneal", asLong);
     o.replica_frames = number(a, "rframes", asInt);
-    o.refine_grid = a["refine"] != "0";
+    o.plan.refine_grid = a["refine"] != "0";
     const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
     std::cerr << "mesh " << mesh.numCells() << " cells (load " << t_load << " s), " << setup.clustering.numClusters()

@@ -81,7 +81,7 @@ SimulationOptions smallSimulation(int frames) {
   o.frames = frames;
   o.rotate_deg = 30.0;
   o.width = o.height = 120;
-  o.target_cells = 150;
+  o.plan.target_cells = 150;
   o.clusters.clusters_per_chunk = 20;
   o.true_load = false;
   return o;
@@ -385,7 +385,7 @@ TEST_CASE("On a grid aligned with jagged's cuts, jagged's regions are unions of 
     o.k = k;
     o.frames = 3;
     o.width = o.height = 160;
-    o.target_cells = 120;
+    o.plan.target_cells = 120;
     o.clusters.clusters_per_chunk = 20;
     o.true_load = false;
     o.models = {Model::kHp1, Model::kJagged};
@@ -620,106 +620,12 @@ TEST_CASE("Bands: K horizontal bands within the bound, cut where they migrate le
   CHECK(std::string(modelName(Model::kBands)) == "bands");
 }
 
-TEST_CASE("A look-ahead net covers the cells under its cluster in this view and the later ones") {
-  const Rank k = 4;
-  const Frame f = makeFrame(scene(), k, WorkloadScheme::kInsideOutside, 160, 10);
-  const pvr::Camera later_camera = pvr::Camera::fitted(scene().bounds(), 160, 160, {60, 20, 1});
-  const Workload later = computeWorkload(scene(), f.clustering, later_camera, WorkloadScheme::kInsideOutside);
-  const std::vector<Workload> laters{later};
-  const RemapHypergraph ahead = buildRemapHypergraph(f.workload, f.grid, f.clustering, laters);
-  CHECK(ahead.vertex_weights == f.rh.vertex_weights);  // vertices and weights: this frame's alone
-  // Expected pins per cluster: loaded cells of this grid under either footprint.
-  auto cellsUnder = [&](std::span<const pvr::PixelSpan> footprint, std::set<hgp::VertexId>& out) {
-    for (const pvr::PixelSpan& s : footprint)
-      for (int x = s.x0; x < s.x1; ++x) {
-        const hgp::VertexId v = f.rh.cell_vertex[f.grid.row_of_y[s.y] * f.grid.cols + f.grid.col_of_x[x]];
-        if (v != hgp::kInvalidVertex) out.insert(v);
-      }
-  };
-  std::map<ClusterId, std::set<hgp::VertexId>> expected;
-  for (ClusterId c = 0; c < f.clustering.numClusters(); ++c) {
-    std::set<hgp::VertexId> pins;
-    cellsUnder(f.workload.footprint(c), pins);
-    cellsUnder(later.footprint(c), pins);
-    if (!pins.empty()) expected[c] = pins;
-  }
-  REQUIRE(static_cast<size_t>(ahead.numNets()) == expected.size());
-  bool grew = false;
-  for (hgp::NetId n = 0; n < ahead.numNets(); ++n) {
-    const auto pins = ahead.netPins(n);
-    CHECK(std::set<hgp::VertexId>(pins.begin(), pins.end()) == expected[ahead.net_cluster[n]]);
-    CHECK(std::is_sorted(pins.begin(), pins.end()));
-  }
-  for (hgp::NetId n = 0; n < f.rh.numNets(); ++n) grew |= expected[f.rh.net_cluster[n]].size() > f.rh.netPins(n).size();
-  CHECK(grew);  // the later view is 30 degrees away: some footprint must reach new cells
-  Workload other = later;
-  other.width = 80;
-  CHECK_THROWS_AS(buildRemapHypergraph(f.workload, f.grid, f.clustering, std::vector<Workload>{other}), std::invalid_argument);
-}
-
-TEST_CASE("With look-ahead hp1's km1 also counts the later views' copies: at least the TVoC, equal to it at the end") {
-  SimulationOptions o = smallSimulation(3);
-  o.look_ahead = 2;
-  o.models = {Model::kHp1};
-  const auto records = simulate(scene(), o);
-  REQUIRE(records.size() == 3);
-  bool above = false;
-  for (const auto& r : records) {
-    CAPTURE(r.frame);
-    CHECK(r.km1 >= r.tvoc_bytes);
-    above |= r.km1 > r.tvoc_bytes;
-  }
-  CHECK(above);
-  CHECK(records.back().km1 == records.back().tvoc_bytes);  // the last view has nothing after it
-}
-
-TEST_CASE("A fixed zoom gives every frame the sequence's widest window") {
-  // All views alike: the widest window is each one's own, so nothing changes.
-  SimulationOptions same = smallSimulation(2);
-  same.rotate_deg = 0.0;
-  same.models = {Model::kHp1, Model::kJagged};
-  SimulationOptions same_fixed = same;
-  same_fixed.fixed_zoom = true;
-  const auto a = simulate(scene(), same), b = simulate(scene(), same_fixed);
-  REQUIRE(a.size() == b.size());
-  for (size_t i = 0; i < a.size(); ++i) CHECK(a[i].tvoc_bytes == b[i].tvoc_bytes);
-  // Turning views of a long box (3 x 1 x 0.5): the fit zooms out as its long side turns across.
-  pvr::BoxMeshOptions long_box;
-  long_box.nx = 6;
-  long_box.ny = 3;
-  long_box.nz = 2;
-  long_box.hi = {3.0, 1.0, 0.5};
-  long_box.scalar = [](const pvr::Vec3& p) { return p.x; };
-  const pvr::TetMesh box = pvr::makeBoxMesh(long_box);
-  SimulationOptions turn = smallSimulation(4);
-  turn.clusters.clusters_per_chunk = 5;
-  turn.models = {Model::kJagged};
-  SimulationOptions turn_fixed = turn;
-  turn_fixed.fixed_zoom = true;
-  const std::vector<pvr::Camera> own = sequenceCameras(turn, box.bounds()), fixed = sequenceCameras(turn_fixed, box.bounds());
-  REQUIRE(own.size() == 4);
-  REQUIRE(fixed.size() == 4);
-  double widest_u = 0.0, widest_v = 0.0;
-  for (const pvr::Camera& cam : own) widest_u = std::max(widest_u, cam.halfWidth()), widest_v = std::max(widest_v, cam.halfHeight());
-  CHECK(std::any_of(own.begin(), own.end(), [&](const pvr::Camera& cam) { return cam.halfWidth() < widest_u; }));
-  for (size_t g = 0; g < fixed.size(); ++g) {
-    CHECK(fixed[g].halfWidth() == widest_u);
-    CHECK(fixed[g].halfHeight() == widest_v);
-    CHECK(fixed[g].direction().x == own[g].direction().x);  // the same views, only the window differs
-  }
-  const auto c = simulate(box, turn), d = simulate(box, turn_fixed);
-  REQUIRE(c.size() == d.size());
-  bool differs = false;
-  for (size_t i = 0; i < c.size(); ++i) differs |= c[i].tvoc_bytes != d[i].tvoc_bytes || c[i].li_est != d[i].li_est;
-  CHECK(differs);
-}
-
 TEST_CASE("The simulation runs on the default scene with every model and the exact scheme") {
   SimulationOptions o;
   o.k = 4;
   o.frames = 2;
   o.width = o.height = 128;
-  o.target_cells = 200;
+  o.plan.target_cells = 200;
   o.clusters.clusters_per_chunk = 20;
   o.schemes = {WorkloadScheme::kInsideOutside, WorkloadScheme::kExact};
   const auto records = simulate(scene(), o);
