@@ -73,7 +73,11 @@ target_link_libraries(partitioner_knobs PRIVATE partitioner pvr_compile_flags)
 if(TARGET remap)
 add_executable(remap_tests
   main.cpp
-  remap_test.cpp
+  clusters_test.cpp
+  workload_test.cpp
+  models_test.cpp
+  frame_plan_test.cpp
+  simulate_test.cpp
 )
 target_link_libraries(remap_tests PRIVATE remap doctest::doctest pvr_compile_flags)
 target_compile_definitions(remap_tests PRIVATE
