@@ -1,3 +1,21 @@
+# Tools behind the benchmarks and the figures in docs/, never installed:
+#   remap_simulate: the experiment driver of the remap (JSON lines): what pvr --simulate runs, with
+#     the knobs a user does not need (weighting schemes, partitioner settings, warm starts);
+#     bench/reproduce_thesis.py runs it.
+#   recast_vs_bruteforce: the renderer against every-cell brute force on one view.
+if(TARGET remap)
+  add_executable(remap_simulate remap_simulate.cpp)
+  target_link_libraries(remap_simulate PRIVATE remap pvr_compile_flags)
+  target_compile_definitions(remap_simulate PRIVATE PVR_SHARED_DIR="${PVR_SHARED_DIR}")
+endif()
+if(TARGET renderer)
+  add_executable(recast_vs_bruteforce recast_vs_bruteforce.cpp)
+  target_link_libraries(recast_vs_bruteforce PRIVATE renderer pvr_compile_flags)
+endif()
+
+if(NOT PVR_BENCH_PEERS)
+  return()
+endif()
 # Peer partitioners for bench/hypergraph_suite.py, configured only with -DPVR_BENCH_PEERS=ON
 # (bench/setup_peers.sh installs what they need and sets it). Nothing here is needed to build or
 # test pvr: a peer whose library is missing is skipped with a warning, never an error.

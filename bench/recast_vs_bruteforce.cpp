@@ -5,9 +5,7 @@
 // cell-by-cell recast where the walk cannot be trusted) against bruteForceSegments composited in
 // sortDepthOrder, exact integrator, one view. Slow (every cell per pixel): keep the image small.
 //
-//   g++ -std=c++20 -O2 -march=x86-64-v3 -I. bench/recast_vs_bruteforce.cpp build/renderer/librenderer.a -lz \
-//       -pthread -o build/recast_vs_bruteforce
-//   build/recast_vs_bruteforce ../shared/datasets/unstructured/can.vtu 200 30,20
+//   build/bench/recast_vs_bruteforce ../shared/datasets/unstructured/can.vtu 200 30,20
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -3,7 +3,7 @@
 # SPDX-License-Identifier: Apache-2.0
 """Reproduce the thesis's chapter-7 experiments with the remap simulation (issue 4).
 
-Runs the remap for K virtual processors with build/tests/remap_simulate (the experiment driver:
+Runs the remap for K virtual processors with build/bench/remap_simulate (the experiment driver:
 `pvr --simulate` with the knobs a user does not need, such as the clustering graph's weighting
 schemes of table 7.4 and the partitioner's; the invocation lives in run_simulation() only) on Blunt Fin (mesh=bluntfin) and Combustion
 chamber (mesh=comb) and prints text tables in the spirit of the thesis's
@@ -37,7 +37,7 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_SIM = os.path.join(HERE, "..", "build", "tests", "remap_simulate")
+DEFAULT_SIM = os.path.join(HERE, "..", "build", "bench", "remap_simulate")
 MESHES = [("bluntfin", "BF", "Blunt Fin"), ("comb", "CC", "Combustion chamber")]
 
 # ---------------------------------------------------------------------------------------------
@@ -120,7 +120,7 @@ def run_simulation(sim, mesh, k, frames, rotate, size, models="hp1,hp2,jagged",
                    scheme="inside-outside", clusters=100, vw="1", ew="FA", dist="sca", extra=None):
     """Runs one simulation; returns (records, info). records: list of the JSON objects the driver
     prints per frame and model; info: wall time and the clustering line of stderr.
-    The driver is build/tests/remap_simulate key=value ... (its header lists the keys)."""
+    The driver is build/bench/remap_simulate key=value ... (its header lists the keys)."""
     args = {"mesh": mesh, "k": k, "frames": frames, "rotate": rotate, "size": size,
             "models": models, "scheme": scheme, "clusters": clusters, "vw": vw, "ew": ew,
             "dist": dist}
@@ -433,7 +433,7 @@ def jaggedStripes(k):
 def main():
     global VERBOSE, REPLAY
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--sim", default=DEFAULT_SIM, help="simulator binary (default build/tests/remap_simulate)")
+    ap.add_argument("--sim", default=DEFAULT_SIM, help="simulator binary (default build/bench/remap_simulate)")
     ap.add_argument("--quick", action="store_true", help="fewer frames and K (a few minutes)")
     ap.add_argument("--frames", type=int, help="frames of the rotation for table 7.6 and the figures")
     ap.add_argument("--tables", default="7.3,7.4,7.5,7.6,fig,supp,oracle,bands",

@@ -84,11 +84,6 @@ target_compile_definitions(remap_tests PRIVATE
   PVR_SHARED_DIR="${PVR_SHARED_DIR}"
   PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(remap_tests)
-# The experiment driver (JSON lines): pvr --simulate plus the knobs a user does not need (weighting
-# schemes, partitioner settings, warm starts); bench/reproduce_thesis.py runs it. Not a test.
-add_executable(remap_simulate remap_simulate.cpp)
-target_link_libraries(remap_simulate PRIVATE remap pvr_compile_flags)
-target_compile_definitions(remap_simulate PRIVATE PVR_SHARED_DIR="${PVR_SHARED_DIR}")
 endif()
 
 # MPI layer, run under mpiexec with several rank counts (oversubscribing the two cores is fine).
