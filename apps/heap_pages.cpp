@@ -55,7 +55,7 @@ void configureHeap() {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, kHeapStep);
 #if defined(MADV_HUGEPAGE)
-  // The switch for measuring what the advice buys (README, "Development").
+  // The switch for measuring what the advice buys (docs/development.md).
   if (const char* off = std::getenv("PVR_PLAIN_HEAP"); off && *off && *off != '0') return;
   void* before = sbrk(0);
   if (before == reinterpret_cast<void*>(-1)) return;

@@ -3,9 +3,8 @@
 //
 // The process heap, set up for frames. A frame allocates tens of megabytes (the image, the pixel
 // mask and entry table, the load image and pixel maps of the remap, the replicas a rank receives),
-// and every 4 KiB page touched for the first time costs a page fault (a 3-frame 1200x1200 run on
-// two ranks took 58,600 of them on small pages, 5,400 with the advice below: README, "Under
-// MPI"). So:
+// and every 4 KiB page touched for the first time costs a page fault (docs/mpi-pipeline.md counts
+// them). So:
 //  - freed memory stays in the heap (no trimming, no mmap for big blocks), and a later frame's
 //    buffers reuse the pages an earlier one touched;
 //  - the heap asks the kernel for transparent huge pages (madvise MADV_HUGEPAGE, which is what

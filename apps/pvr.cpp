@@ -495,7 +495,7 @@ int main(int argc, char** argv) {
     return fail(e.what(), cli::kExitFailure);
   } catch (const std::bad_alloc&) {
     // Most likely a K far beyond the mesh: the K-way tables of the remap hypergraph hold a count per
-    // net and part (--simulate 8192 on the Combustion chamber's 215,040 cells ran out of 12 GB of address space).
+    // net and part, which grow with K whatever the mesh.
     return fail("out of memory; with --simulate or many ranks, try a smaller K, image or --clusters", cli::kExitFailure);
   } catch (const std::exception& e) {
     return fail(std::string("internal error: ") + e.what(), cli::kExitFailure);

@@ -37,8 +37,8 @@ pvr::Image gatherImage(MPI_Comm comm, pvr::Image local, const pvr::PixelSet& min
   MPI_Comm_size(comm, &ranks);
   const bool root = rank == 0;
   // Pack: 3 ints per span, 4 floats per pixel. Rank 0's own pixels are already in place in its
-  // image, which becomes the result: it sends nothing (at 1200x1200 that saved packing and copying
-  // back half the frame, and a fresh 23 MB image).
+  // image, which becomes the result: it sends nothing (no packing and copying back of its half
+  // of the frame, no fresh image).
   std::vector<int>& spans = b.spans;
   std::vector<float>& pixels = b.pixels;
   spans.clear();

@@ -25,8 +25,7 @@ pvr::PixelSet interleavedRows(Rank rank, int ranks, int width, int height);
 // pixel set; rank 0 returns its own image with every other rank's pixels written in (the pixel sets
 // must not overlap), other ranks an empty one.
 // `buffers` (optional) keep their memory from one call to the next, with headroom, since a fresh
-// buffer costs a page fault per 4 KB on first touch. Under mpiexec -n 2 at 1200x1200 on the
-// Combustion chamber that took t_gather from 5-14 ms to 2-4 ms in the frames after the first.
+// buffer costs a page fault per 4 KB on first touch (docs/mpi-pipeline.md has what that saves).
 struct GatherBuffers {
   std::vector<int> spans, all_spans;
   std::vector<float> pixels, all_pixels;

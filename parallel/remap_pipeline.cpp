@@ -40,8 +40,8 @@ std::vector<int> displacements(const std::vector<int>& counts) {
 }
 
 // FNV-1a over the assignment, which ranks compare to prove they computed the same one; in four
-// interleaved lanes, because one chain of dependent multiplies took 3 ms a frame over the 1.44 M
-// pixels of a 1200x1200 image.
+// interleaved lanes, because one chain of dependent multiplies was a visible part of the frame
+// over a million pixels.
 std::uint64_t hashOf(std::span<const remap::Rank> values) {
   constexpr std::uint64_t kPrime = 1099511628211ull;
   std::uint64_t lane[4] = {1469598103934665603ull, 1469598103934665603ull ^ 1, 1469598103934665603ull ^ 2,

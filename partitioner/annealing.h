@@ -26,10 +26,8 @@ struct AnnealStats {
 // vertices, swaps one of similar weight back. μ starts at the free vertices' incident net cost
 // per unit of their weight (of those with nets) and rises a hundredfold over the run; the
 // temperature cools geometrically from one that takes a typical loss with probability
-// `start_acceptance` to a thousandth of it. 0.01: after hp1's polish, 0.01 and 0.001 did best of
-// 0.3 / 0.05 / 0.01 / 0.001 on remapping hypergraphs at K = 24 (2 frames, 2 million moves: TVoC
-// 31.98 / 31.97 against 32.01 MB on the Combustion chamber, 24.94 / 24.94 against 25.04-25.10 MB
-// on Blunt Fin). Leaves phg at the best partition that fitted max_part_weight, or where it
+// `start_acceptance` to a thousandth of it (0.01 did best after hp1's polish on remapping
+// hypergraphs: docs/reproducing-the-thesis.md). Leaves phg at the best partition that fitted max_part_weight, or where it
 // started when none did; so km1 never ends above a start that fitted. Deterministic for a given
 // rng state on one platform (acceptance goes through std::exp, which libraries may round
 // differently).

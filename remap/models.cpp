@@ -105,9 +105,8 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, 
     for (const std::vector<Rank>& cell_rank : warm_starts) candidates.push_back(onePhaseParts(rh, cell_rank, k));
     hgp::Random rng(options.seed);
     // One label-propagation pass on every candidate, the remaining passes on the best of them only:
-    // the passes were most of hp1's time, and at K = 24 over 12 frames (replicas kept, aligned grid)
-    // this gave TVoC 14.32 / 9.23 MB against 14.32 / 9.24 with every pass on every candidate
-    // (Combustion / Blunt Fin) for 10% less t_hp.
+    // the passes were most of hp1's time, and polishing the losers further did not change the
+    // winner's TVoC (docs/reproducing-the-thesis.md).
     const int first_passes = 1;
     std::optional<hgp::PartitionedHypergraph> leader;
     for (auto& parts : candidates) {
@@ -199,8 +198,7 @@ std::vector<Rank> snapToGrid(const ScreenGrid& grid, std::span<const Rank> pixel
   forEachCellRun(grid, [&](int y, int x0, int x1, ScreenCellId cell) {
     const size_t row = static_cast<size_t>(y) * grid.width;
     // A run of one rank's pixels is summed before it is added to the cell's slot: jagged's regions
-    // are rectangles, so a run rarely changes rank (the per-pixel slot update cost 3 ms a frame at
-    // 800x800).
+    // are rectangles, so a run rarely changes rank (a slot update per pixel was most of the cost).
     for (int x = x0; x < x1;) {
       const Rank r = pixel_rank[row + x];
       int end = x + 1;

@@ -119,8 +119,8 @@ ScreenAssignment runJagged(const Workload& workload, const Clustering& clusterin
 // jagged one snapped to the grid (computed by the caller with the same options and holders, as a
 // pixel map or already as cells; either may be left empty when its start is off in `options`),
 // charged their time and the snapping's.
-// (The last frame's regions as a further start, where kept replicas are, never won over 48
-// frames at K = 24 and were dropped.)
+// (The last frame's regions as a further start never won and were dropped:
+// docs/reproducing-the-thesis.md.)
 ScreenAssignment runHp1Warm(const RemapHypergraph& rh, const Workload& workload, const ClusterRanks& holders, Rank k,
                             const ModelOptions& options, const ScreenAssignment& two_phase,
                             const ScreenAssignment& jagged);

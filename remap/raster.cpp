@@ -124,7 +124,7 @@ void mergeSpans(std::vector<pvr::PixelSpan>& spans) {
   // A cluster's footprint is hundreds of overlapping triangles' spans inside a small box: painting
   // them into a bit mask of the box and reading the runs back costs Σ span lengths + box area, in
   // 64-pixel words, where sorting cost a few times more (it was most of the work-load time). A
-  // byte per pixel, as this once had, was slower (README, "Under MPI"). Same result.
+  // byte per pixel, as this once had, was slower (docs/mpi-pipeline.md). Same result.
   int y_lo = INT_MAX, y_hi = INT_MIN, x_lo = INT_MAX, x_hi = INT_MIN;
   std::int64_t painted = 0;
   for (const pvr::PixelSpan& s : spans) {

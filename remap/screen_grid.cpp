@@ -74,8 +74,7 @@ namespace {
 // loaded cells of each grid the search tries costs a few lookups per cell instead of a pass over
 // the pixels. Counts, not loads: exactly "some pixel > 0", as loadedCells decides.
 // The table lives in a buffer each thread keeps from frame to frame (it only grows): a fresh one
-// was a 5.8 MB allocation a frame at 1200x1200, which the heap often had to serve from pages never
-// touched before (a fault per page; on huge pages some 5 ms each on the VM we measured on).
+// per frame is megabytes the heap often serves from pages never touched before, a fault each.
 class LoadedTable {
  public:
   LoadedTable(int width, int height, std::span<const double> pixel_load)

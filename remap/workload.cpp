@@ -66,9 +66,8 @@ double measureCluster(std::span<const std::array<pvr::NodeId, 4>> cells, std::sp
       const pvr::NodeId n0 = cn[pvr::kFaceNodes[f][0]], n1 = cn[pvr::kFaceNodes[f][1]], n2 = cn[pvr::kFaceNodes[f][2]];
       // Front-facing from the face's orientation on the screen, which is the sign of its normal
       // against the view direction for both cameras (pixel rows grow downwards, so a face that
-      // looks at the camera, counter-clockwise seen from outside, is clockwise here). It replaces
-      // a 3D normal against the view direction (t_wlc of pvr --simulate 2 at 1200x1200: 23-27 ->
-      // 19-23 ms), and it is the renderer's test: rays enter faces by the same orientation, read
+      // looks at the camera, counter-clockwise seen from outside, is clockwise here). It is cheaper
+      // than a 3D normal against the view direction, and it is the renderer's test: rays enter faces by the same orientation, read
       // backwards in an inverted cell (workload.h says why that matters).
       const PixelPoint &a = px[n0], &b = px[n1], &d = px[n2];
       const double twice_area = (b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x);

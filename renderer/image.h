@@ -25,8 +25,7 @@ class Image {
   Image(int width, int height) : _width(width), _height(height), _rgba(static_cast<size_t>(width) * height * 4, 0.0f) {}
 
   // Makes this a width x height image of zeros, in the storage it has where that is big enough: a
-  // frame drawn into the last frame's image spares the page faults of a fresh one (23 MB at
-  // 1200x1200; the VM we measured on filled fresh pages at some 0.4 GB/s).
+  // frame drawn into the last frame's image spares the page faults of a fresh one.
   void reset(int width, int height) {
     _width = width;
     _height = height;
