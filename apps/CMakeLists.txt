@@ -8,6 +8,11 @@ target_link_libraries(hgpart PRIVATE partitioner cli pvr_compile_flags)
 target_compile_definitions(hgpart PRIVATE PVR_VERSION="${PROJECT_VERSION}")
 install(TARGETS hgpart RUNTIME DESTINATION bin)
 
+# pvr --error-report: every integrator against the exact reference, as a table, CSV and chart.
+add_library(error_report STATIC error_report.cpp plot.cpp)
+target_include_directories(error_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(error_report PUBLIC renderer PRIVATE pvr_compile_flags)
+
 # The renderer CLI: sequential, --simulate K, and under mpirun.
 add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp frame_names.cpp serial_scene.cpp heap_pages.cpp)
-target_link_libraries(pvr PRIVATE renderer remap parallel cli pvr_compile_flags)
+target_link_libraries(pvr PRIVATE renderer remap parallel cli error_report pvr_compile_flags)

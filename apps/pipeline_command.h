@@ -18,9 +18,9 @@
 #include "parallel/mpi_session.h"
 #include "renderer/camera.h"
 #include "renderer/integrator.h"
-#include "renderer/plot3d_reader.h"
-#include "renderer/vtk_legacy_reader.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/plot3d_reader.h"
+#include "renderer/mesh/vtk_legacy_reader.h"
+#include "renderer/mesh/tet_mesh.h"
 #include "renderer/transfer_function.h"
 
 namespace pipeline_command {

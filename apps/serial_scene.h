@@ -13,7 +13,7 @@
 
 #include "renderer/camera.h"
 #include "renderer/render.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 #include "renderer/transfer_function.h"
 
 namespace pvr_app {

@@ -15,7 +15,7 @@
 #include "remap/models.h"
 #include "remap/workload.h"
 #include "renderer/camera.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 #include "renderer/transfer_function.h"
 
 namespace simulate_command {

@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "renderer/mesh_io.h"
+#include "renderer/mesh/mesh_io.h"
 #include "renderer/recast.h"
 #include "renderer/render.h"
 #include "renderer/traversal.h"

@@ -18,7 +18,7 @@
 
 #include "remap/simulate.h"
 #include "renderer/generators.h"
-#include "renderer/mesh_io.h"
+#include "renderer/mesh/mesh_io.h"
 
 namespace {
 

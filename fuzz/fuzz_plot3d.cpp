@@ -8,9 +8,9 @@
 
 #include "fuzz/fuzz_input.h"
 #include "fuzz/mesh_checks.h"
-#include "renderer/mesh_error.h"
-#include "renderer/mesh_io.h"
-#include "renderer/plot3d_reader.h"
+#include "renderer/mesh/mesh_error.h"
+#include "renderer/mesh/mesh_io.h"
+#include "renderer/mesh/plot3d_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto [xyz_bytes, q_bytes] = fuzz::splitAt(fuzz::bytesOf(data, size), "PLOT3DQ!");

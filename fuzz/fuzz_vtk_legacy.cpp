@@ -8,8 +8,8 @@
 
 #include "fuzz/fuzz_input.h"
 #include "fuzz/mesh_checks.h"
-#include "renderer/mesh_error.h"
-#include "renderer/vtk_legacy_reader.h"
+#include "renderer/mesh/mesh_error.h"
+#include "renderer/mesh/vtk_legacy_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const fuzz::InputFile file(fuzz::bytesOf(data, size), ".vtk");

@@ -5,8 +5,8 @@
 // both header types and byte orders; then a tiny render of what the reader accepts.
 #include "fuzz/fuzz_input.h"
 #include "fuzz/mesh_checks.h"
-#include "renderer/mesh_error.h"
-#include "renderer/vtu_reader.h"
+#include "renderer/mesh/mesh_error.h"
+#include "renderer/mesh/vtu_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const fuzz::InputFile file(fuzz::bytesOf(data, size), ".vtu");

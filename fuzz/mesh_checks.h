@@ -10,7 +10,7 @@
 
 #include "renderer/camera.h"
 #include "renderer/render.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 #include "renderer/transfer_function.h"
 
 namespace fuzz {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "remap/chunks.h"
-#include "renderer/face_adjacency.h"
+#include "renderer/mesh/face_adjacency.h"
 #include "renderer/orientation.h"
 #include "renderer/traversal.h"
 

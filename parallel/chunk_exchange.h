@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "parallel/mpi_session.h"
-#include "renderer/plot3d_reader.h"
-#include "renderer/tet_mesh.h"
-#include "renderer/vtk_legacy_reader.h"
+#include "renderer/mesh/plot3d_reader.h"
+#include "renderer/mesh/tet_mesh.h"
+#include "renderer/mesh/vtk_legacy_reader.h"
 
 namespace par {
 

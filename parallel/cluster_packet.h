@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "remap/clusters.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace par {
 

@@ -23,6 +23,7 @@ add_library(partitioner
   max_flow.cpp
   flow_refiner.cpp
   assignment.cpp
+  refinement.cpp
   partitioner.cpp
 )
 add_library(pvr::partitioner ALIAS partitioner)
@@ -37,8 +38,12 @@ target_link_libraries(partitioner PUBLIC Threads::Threads PRIVATE $<BUILD_INTERF
 # cmake --install: library, headers and a package so that find_package(hgpartitioner) works.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-file(GLOB partitioner_headers "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
-install(FILES ${partitioner_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/partitioner)
+# The public API only (and what its headers include); everything else is internal to this folder.
+set(partitioner_public_headers
+  partitioner.h refinement.h hypergraph.h hypergraph_builder.h types.h objective.h metrics.h hmetis_io.h
+  assignment.h generators.h)
+list(TRANSFORM partitioner_public_headers PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+install(FILES ${partitioner_public_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/partitioner)
 install(TARGETS partitioner EXPORT hgpartitionerTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "remap/types.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace remap {
 

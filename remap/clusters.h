@@ -23,7 +23,7 @@
 
 #include "remap/chunks.h"
 #include "remap/types.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace remap {
 

@@ -11,11 +11,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "partitioner/annealing.h"
-#include "partitioner/kway_refiner.h"
 #include "partitioner/metrics.h"
-#include "partitioner/partitioned_hypergraph.h"
-#include "partitioner/random.h"
+#include "partitioner/refinement.h"
 #include "remap/load_sums.h"
 #include "remap/matching.h"
 #include "remap/metrics.h"
@@ -91,44 +88,33 @@ ScreenAssignment runHp1(const RemapHypergraph& rh, const ClusterRanks& holders, 
   const auto start = std::chrono::steady_clock::now();
   const hgp::Hypergraph hg = toOnePhaseHypergraph(rh, holders, k);
   const hgp::VertexId v0 = rh.numScreenVertices();
+  // Without warm starts the multilevel partitioner partitions the one-phase hypergraph itself.
   const bool own = warm_starts.empty();
   hgp::Result result;
   if (own) result = hgp::partition(hg, partitionerOptions(k, options));
   std::vector<hgp::PartId> best = result.parts;
   hgp::Weight best_km1 = own ? result.km1 : -1;
-  bool best_feasible = own && result.feasible;
   // ---- polish the partitioner's result and every warm start under the one-phase objective ----
   if (options.lp_passes > 0 || options.fm_passes > 0 || options.anneal_moves > 0 || !own) {
-    const hgp::Weight max_weight = hgp::maxPartWeight(hg.totalVertexWeight(), k, options.epsilon);
     std::vector<std::vector<hgp::PartId>> candidates;
     if (own) candidates.push_back(result.parts);
     for (const std::vector<Rank>& cell_rank : warm_starts) candidates.push_back(onePhaseParts(rh, cell_rank, k));
-    hgp::Random rng(options.seed);
+    hgp::RefinementOptions polish;
+    polish.max_part_weight = {hgp::maxPartWeight(hg.totalVertexWeight(), k, options.epsilon)};
+    polish.seed = options.seed;
     // One label-propagation pass on every candidate, the remaining passes on the best of them only:
     // the passes were most of hp1's time, and polishing the losers further did not change the
     // winner's TVoC (docs/reproducing-the-thesis.md).
-    const int first_passes = 1;
-    std::optional<hgp::PartitionedHypergraph> leader;
-    for (auto& parts : candidates) {
-      hgp::PartitionedHypergraph phg(hg, k, std::move(parts));
-      const bool feasible = hgp::rebalance(phg, max_weight);
-      if (options.lp_passes > 0) hgp::kwayRefine(phg, max_weight, std::min(first_passes, options.lp_passes), rng);
-      const hgp::Weight km1 = phg.km1();
-      if (best_km1 < 0 || (feasible && !best_feasible) || (feasible == best_feasible && km1 < best_km1)) {
-        best_km1 = km1;
-        best_feasible = feasible;
-        leader.emplace(std::move(phg));
-      }
-    }
-    if (leader) {
-      if (options.lp_passes > first_passes) hgp::kwayRefine(*leader, max_weight, options.lp_passes - first_passes, rng);
-      if (options.fm_passes > 0) hgp::kwayFm(*leader, max_weight, options.fm_passes, 250, rng);
-      if (options.anneal_moves > 0) {
-        hgp::anneal(*leader, max_weight, options.anneal_moves, rng);
-        if (options.lp_passes > 0) hgp::kwayRefine(*leader, max_weight, 1, rng);
-      }
-      best = leader->parts();
-      best_km1 = leader->km1();
+    polish.start_passes = std::min(1, options.lp_passes);
+    polish.best_passes = options.lp_passes - polish.start_passes;
+    polish.fm_passes = options.fm_passes;
+    polish.anneal_moves = options.anneal_moves;
+    const std::optional<hgp::Incumbent> bar =
+        own ? std::optional<hgp::Incumbent>(hgp::Incumbent{result.km1, result.feasible}) : std::nullopt;
+    hgp::Refinement refined = hgp::refine(hg, k, candidates, polish, bar);
+    if (!refined.parts.empty()) {
+      best = std::move(refined.parts);
+      best_km1 = refined.km1;
     }
   }
   a.t_hp = secondsSince(start);
@@ -446,17 +432,18 @@ ScreenAssignment fitToSpeeds(const RemapHypergraph& rh, const ClusterRanks& hold
   std::vector<hgp::Weight> capacity(k);
   for (Rank p = 0; p < k; ++p)
     capacity[p] = static_cast<hgp::Weight>(std::floor((1.0 + options.epsilon) * total * speeds[p] / sum));
-  hgp::PartitionedHypergraph phg(hg, k, onePhaseParts(rh, a.cell_rank, k));
-  const hgp::PartCapacity bound{std::span<const hgp::Weight>(capacity)};
-  hgp::rebalance(phg, bound);
-  hgp::Random rng(options.seed);
-  hgp::kwayRefine(phg, bound, std::max(1, options.lp_passes), rng);
+  hgp::RefinementOptions fit;
+  fit.max_part_weight = std::move(capacity);
+  fit.seed = options.seed;
+  fit.start_passes = std::max(1, options.lp_passes);
+  const std::vector<std::vector<hgp::PartId>> fitted{onePhaseParts(rh, a.cell_rank, k)};
+  const hgp::Refinement refined = hgp::refine(hg, k, fitted, fit);
   ScreenAssignment out;
   out.model = a.model;
   out.k = k;
-  out.km1 = a.model == Model::kHp1 ? phg.km1() - holderOffset(rh, holders) : -1;
+  out.km1 = a.model == Model::kHp1 ? refined.km1 - holderOffset(rh, holders) : -1;
   out.cell_rank.assign(rh.grid.numCells(), kNoRank);
-  for (hgp::VertexId v = 0; v < v0; ++v) out.cell_rank[rh.vertex_cell[v]] = phg.partOf(v);
+  for (hgp::VertexId v = 0; v < v0; ++v) out.cell_rank[rh.vertex_cell[v]] = refined.parts[v];
   out.pixel_rank = pixelsFromCells(rh.grid, out.cell_rank);
   out.t_hp = a.t_hp + secondsSince(start);
   return out;

@@ -1,8 +1,10 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// The vocabulary of the remap layer: ids of clusters, processors (ranks) and screen cells, kept
-// as named types so that a cluster id is never silently used as a rank, plus their sentinels.
+// The vocabulary of the remap layer: ids of clusters, processors (ranks) and screen cells, and
+// their sentinels. The names say what an integer means in a signature; they are aliases, not
+// distinct types (the ids index arrays everywhere), so the compiler does not keep a cluster id
+// from being passed as a rank.
 #pragma once
 
 #include <cstdint>

@@ -1,18 +1,19 @@
-# The renderer library: mesh layer (types, readers, adjacency, generators) so far. No MPI, no
-# partitioner: chunks of cells come in as TetMesh / SubMesh.
+# The renderer library: mesh input in mesh/ (the tetrahedral mesh, its adjacency, cell splitting,
+# the readers), rendering here (camera, transfer functions, the walk, integrators, images). No MPI,
+# no partitioner: chunks of cells come in as TetMesh / SubMesh.
 find_package(ZLIB REQUIRED)
 
 add_library(renderer
-  tet_mesh.cpp
-  face_adjacency.cpp
-  cell_split.cpp
-  reader_util.cpp
-  plot3d_reader.cpp
-  vtk_legacy_reader.cpp
-  xml_scanner.cpp
-  vtk_binary.cpp
-  vtu_reader.cpp
-  mesh_io.cpp
+  mesh/tet_mesh.cpp
+  mesh/face_adjacency.cpp
+  mesh/cell_split.cpp
+  mesh/reader_util.cpp
+  mesh/plot3d_reader.cpp
+  mesh/vtk_legacy_reader.cpp
+  mesh/xml_scanner.cpp
+  mesh/vtk_binary.cpp
+  mesh/vtu_reader.cpp
+  mesh/mesh_io.cpp
   generators.cpp
   camera.cpp
   transfer_function.cpp
@@ -23,8 +24,6 @@ add_library(renderer
   image.cpp
   recast.cpp
   render.cpp
-  plot.cpp
-  error_report.cpp
   visibility.cpp
 )
 add_library(pvr::renderer ALIAS renderer)

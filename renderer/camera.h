@@ -27,7 +27,7 @@
 
 #include <cmath>
 
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 #include "renderer/vec3.h"
 
 namespace pvr {

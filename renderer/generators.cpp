@@ -8,7 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "renderer/face_adjacency.h"
+#include "renderer/mesh/face_adjacency.h"
 
 namespace pvr {
 namespace {

@@ -10,8 +10,8 @@
 #include <functional>
 #include <string>
 
-#include "renderer/cell_split.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/cell_split.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr {
 

@@ -22,7 +22,7 @@
 #include <utility>
 #include <vector>
 
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr {
 

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "renderer/fma.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr {
 

@@ -36,7 +36,7 @@
 #include "renderer/camera.h"
 #include "renderer/fma.h"
 #include "renderer/predicates.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr {
 

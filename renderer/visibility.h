@@ -11,7 +11,7 @@
 #include <optional>
 #include <vector>
 
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 #include "renderer/transfer_function.h"
 
 namespace pvr {

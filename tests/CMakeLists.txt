@@ -11,6 +11,7 @@ add_executable(partitioner_tests
   partitioner_test.cpp
   objective_test.cpp
   annealing_test.cpp
+  refinement_test.cpp
 )
 target_link_libraries(partitioner_tests PRIVATE partitioner doctest::doctest pvr_compile_flags)
 target_compile_definitions(partitioner_tests PRIVATE
@@ -50,7 +51,7 @@ add_executable(renderer_tests
   renderer_vtk_parts_test.cpp
   renderer_visibility_test.cpp
 )
-target_link_libraries(renderer_tests PRIVATE renderer ZLIB::ZLIB doctest::doctest pvr_compile_flags)
+target_link_libraries(renderer_tests PRIVATE renderer error_report ZLIB::ZLIB doctest::doctest pvr_compile_flags)
 target_compile_definitions(renderer_tests PRIVATE
   PVR_SHARED_DIR="${PVR_SHARED_DIR}"
   PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

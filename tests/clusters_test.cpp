@@ -13,8 +13,8 @@
 #include "remap/clusters.h"
 #include "remap/distribution.h"
 #include "remap/metrics.h"
-#include "renderer/cell_split.h"
-#include "renderer/face_adjacency.h"
+#include "renderer/mesh/cell_split.h"
+#include "renderer/mesh/face_adjacency.h"
 #include "renderer/generators.h"
 #include "remap_test_util.h"
 

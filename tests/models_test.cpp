@@ -25,8 +25,8 @@
 #include "remap/screen_grid.h"
 #include "remap/simulate.h"
 #include "remap/workload.h"
-#include "renderer/cell_split.h"
-#include "renderer/mesh_io.h"
+#include "renderer/mesh/cell_split.h"
+#include "renderer/mesh/mesh_io.h"
 #include "remap_test_util.h"
 
 using namespace remap;

@@ -16,11 +16,11 @@
 
 #include "parallel/chunk_exchange.h"
 #include "parallel/remap_pipeline.h"
-#include "renderer/mesh_io.h"
-#include "renderer/plot3d_reader.h"
+#include "renderer/mesh/mesh_io.h"
+#include "renderer/mesh/plot3d_reader.h"
 #include "renderer/render.h"
 #include "renderer/traversal.h"
-#include "renderer/vtk_legacy_reader.h"
+#include "renderer/mesh/vtk_legacy_reader.h"
 #include "mpi_test_util.h"
 #include "renderer_test_util.h"
 

@@ -15,7 +15,7 @@
 #include "parallel/pixel_sharing.h"
 #include "parallel/remap_pipeline.h"
 #include "renderer/generators.h"
-#include "renderer/plot3d_reader.h"
+#include "renderer/mesh/plot3d_reader.h"
 #include "renderer/render.h"
 #include "renderer/traversal.h"
 #include "mpi_test_util.h"

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <string>
 
-#include "renderer/face_adjacency.h"
+#include "renderer/mesh/face_adjacency.h"
 #include "renderer/generators.h"
 #include "renderer/render.h"
 

@@ -7,8 +7,8 @@
 #include <set>
 #include <random>
 
-#include "renderer/cell_split.h"
-#include "renderer/reader_util.h"
+#include "renderer/mesh/cell_split.h"
+#include "renderer/mesh/reader_util.h"
 #include "renderer_test_util.h"
 
 using namespace pvr;

@@ -3,7 +3,7 @@
 //
 // The error report: its reference has zero error against itself, samples:N gets closer to it as
 // N grows, exact is within the quadrature tolerance, and the CSV and plot come out well formed.
-#include "renderer/error_report.h"
+#include "apps/error_report.h"
 
 #include <algorithm>
 #include <doctest/doctest.h>
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "renderer/generators.h"
-#include "renderer/plot.h"
+#include "apps/plot.h"
 #include "renderer/render.h"
 
 using namespace pvr;

@@ -6,10 +6,10 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "renderer/cell_split.h"
-#include "renderer/face_adjacency.h"
+#include "renderer/mesh/cell_split.h"
+#include "renderer/mesh/face_adjacency.h"
 #include "renderer/generators.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 #include "renderer_test_util.h"
 
 using namespace pvr;

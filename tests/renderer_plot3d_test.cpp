@@ -5,8 +5,8 @@
 // derived scalars against hand computation, and every rejected input.
 #include <cmath>
 
-#include "renderer/mesh_io.h"
-#include "renderer/plot3d_reader.h"
+#include "renderer/mesh/mesh_io.h"
+#include "renderer/mesh/plot3d_reader.h"
 #include "renderer_test_util.h"
 
 using namespace pvr;

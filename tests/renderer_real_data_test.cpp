@@ -7,8 +7,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "renderer/error_report.h"
-#include "renderer/mesh_io.h"
+#include "apps/error_report.h"
+#include "renderer/mesh/mesh_io.h"
 #include "renderer/render.h"
 #include "renderer/traversal.h"
 #include "renderer_test_util.h"

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/face_adjacency.h"
+#include "renderer/mesh/face_adjacency.h"
 #include "renderer/generators.h"
 #include "renderer/recast.h"
 #include "renderer/render.h"

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "renderer/camera.h"
-#include "renderer/face_adjacency.h"
+#include "renderer/mesh/face_adjacency.h"
 #include "renderer/generators.h"
 #include "renderer/image.h"
 #include "renderer/integrator.h"

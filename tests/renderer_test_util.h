@@ -20,8 +20,8 @@
 #include <unistd.h>
 
 #include "renderer/image.h"
-#include "renderer/mesh_error.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/mesh_error.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr::test {
 

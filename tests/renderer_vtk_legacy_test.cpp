@@ -3,8 +3,8 @@
 //
 // Legacy .vtk reader: hand-written ASCII fixtures (tests/data/mesh), BINARY files in the 3.0 and
 // 5.1 layouts written by the test itself, and one fixture per malformed input.
-#include "renderer/mesh_io.h"
-#include "renderer/vtk_legacy_reader.h"
+#include "renderer/mesh/mesh_io.h"
+#include "renderer/mesh/vtk_legacy_reader.h"
 #include "renderer_test_util.h"
 
 using namespace pvr;

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "renderer/generators.h"
-#include "renderer/mesh_error.h"
-#include "renderer/vtk_legacy_reader.h"
+#include "renderer/mesh/mesh_error.h"
+#include "renderer/mesh/vtk_legacy_reader.h"
 #include "renderer_test_util.h"
 
 using namespace pvr;

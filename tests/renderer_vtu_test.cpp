@@ -9,9 +9,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "renderer/mesh_io.h"
-#include "renderer/vtk_binary.h"
-#include "renderer/vtu_reader.h"
+#include "renderer/mesh/mesh_io.h"
+#include "renderer/mesh/vtk_binary.h"
+#include "renderer/mesh/vtu_reader.h"
 #include "renderer_test_util.h"
 
 using namespace pvr;

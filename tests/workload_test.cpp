@@ -17,8 +17,8 @@
 #include "remap/raster.h"
 #include "remap/screen_grid.h"
 #include "remap/workload.h"
-#include "renderer/cell_split.h"
-#include "renderer/face_adjacency.h"
+#include "renderer/mesh/cell_split.h"
+#include "renderer/mesh/face_adjacency.h"
 #include "renderer/traversal.h"
 #include "remap_test_util.h"
 

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <string>
 
-#include "renderer/face_adjacency.h"
-#include "renderer/mesh_error.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/face_adjacency.h"
+#include "renderer/mesh/mesh_error.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr {
 

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Canvas primitives and the log-log scatter plot. Pixel (0, 0) is the top-left corner.
-#include "renderer/plot.h"
+#include "apps/plot.h"
 
 #include <algorithm>
 #include <array>

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <string_view>
 
-#include "renderer/face_adjacency.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/face_adjacency.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr {
 

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // XmlScanner: tags, attributes, entities.
-#include "renderer/xml_scanner.h"
+#include "renderer/mesh/xml_scanner.h"
 
 #include <algorithm>
 #include <cctype>

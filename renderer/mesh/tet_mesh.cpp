@@ -2,14 +2,14 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // TetMesh construction (validation, orientation, bounds, value range) and sub-mesh extraction.
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
-#include "renderer/face_adjacency.h"
+#include "renderer/mesh/face_adjacency.h"
 
 namespace pvr {
 

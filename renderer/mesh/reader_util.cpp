@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Shared reader helpers: file bytes, number parsing, scalar choice, VTK cell assembly.
-#include "renderer/reader_util.h"
+#include "renderer/mesh/reader_util.h"
 
 #include <algorithm>
 #include <cctype>
@@ -15,7 +15,7 @@
 #include <optional>
 #include <sstream>
 
-#include "renderer/cell_split.h"
+#include "renderer/mesh/cell_split.h"
 
 namespace pvr::io {
 

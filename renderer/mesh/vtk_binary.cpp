@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Base64 decoding that tolerates padding between streams, VTK's block header, zlib blocks.
-#include "renderer/vtk_binary.h"
+#include "renderer/mesh/vtk_binary.h"
 
 #include <zlib.h>
 
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "renderer/reader_util.h"
+#include "renderer/mesh/reader_util.h"
 
 namespace pvr::io {
 namespace {

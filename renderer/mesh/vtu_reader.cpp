@@ -3,14 +3,14 @@
 //
 // .vtu reading: scan the XML up to <AppendedData>, describe each DataArray, then decode the few
 // that matter. Assembly into tets is shared with the legacy reader (reader_util).
-#include "renderer/vtu_reader.h"
+#include "renderer/mesh/vtu_reader.h"
 
 #include <cctype>
 #include <stdexcept>
 
-#include "renderer/reader_util.h"
-#include "renderer/vtk_binary.h"
-#include "renderer/xml_scanner.h"
+#include "renderer/mesh/reader_util.h"
+#include "renderer/mesh/vtk_binary.h"
+#include "renderer/mesh/xml_scanner.h"
 
 namespace pvr {
 namespace {

@@ -25,7 +25,7 @@
 #include <string_view>
 #include <vector>
 
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr {
 

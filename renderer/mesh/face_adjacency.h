@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr {
 

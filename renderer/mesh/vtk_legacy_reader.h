@@ -17,8 +17,8 @@
 #include <string_view>
 #include <vector>
 
-#include "renderer/face_adjacency.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/face_adjacency.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr {
 

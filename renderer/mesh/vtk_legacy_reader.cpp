@@ -3,7 +3,7 @@
 //
 // Legacy .vtk parsing: a token scanner that knows lines, typed ASCII/binary arrays, and the
 // keyword loop. Assembly into tets is shared with the .vtu reader (reader_util).
-#include "renderer/vtk_legacy_reader.h"
+#include "renderer/mesh/vtk_legacy_reader.h"
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -17,9 +17,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "renderer/cell_split.h"
-#include "renderer/mesh_error.h"
-#include "renderer/reader_util.h"
+#include "renderer/mesh/cell_split.h"
+#include "renderer/mesh/mesh_error.h"
+#include "renderer/mesh/reader_util.h"
 
 namespace pvr {
 namespace {

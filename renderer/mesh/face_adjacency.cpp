@@ -3,7 +3,7 @@
 //
 // Face matching by bucketed face keys, the conformity diagnostics, the std::map twin and the
 // from-scratch check. See face_adjacency.h for what each counter means.
-#include "renderer/face_adjacency.h"
+#include "renderer/mesh/face_adjacency.h"
 
 #include <algorithm>
 #include <cmath>

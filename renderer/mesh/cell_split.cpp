@@ -3,7 +3,7 @@
 //
 // VTK cell type table, the smallest-id cone split of unstructured cells and the structured-grid
 // patterns. See cell_split.h for why these splits conform.
-#include "renderer/cell_split.h"
+#include "renderer/mesh/cell_split.h"
 
 #include <algorithm>
 #include <limits>

@@ -20,7 +20,7 @@
 #include "renderer/camera.h"
 #include "renderer/image.h"
 #include "renderer/integrator.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/tet_mesh.h"
 #include "renderer/transfer_function.h"
 
 namespace pvr {

@@ -15,9 +15,9 @@
 #include <string_view>
 #include <vector>
 
-#include "renderer/face_adjacency.h"
-#include "renderer/mesh_error.h"
-#include "renderer/tet_mesh.h"
+#include "renderer/mesh/face_adjacency.h"
+#include "renderer/mesh/mesh_error.h"
+#include "renderer/mesh/tet_mesh.h"
 
 namespace pvr::io {
 

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Renders the settings, measures their error, writes table, CSV and plot.
-#include "renderer/error_report.h"
+#include "apps/error_report.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,7 +11,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "renderer/plot.h"
+#include "apps/plot.h"
 #include "renderer/render.h"
 
 namespace pvr {

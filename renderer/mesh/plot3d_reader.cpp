@@ -3,7 +3,7 @@
 //
 // PLOT3D grid + solution reading (whole or by node planes), scalar derivation from Q, and the
 // 5-tet split.
-#include "renderer/plot3d_reader.h"
+#include "renderer/mesh/plot3d_reader.h"
 
 #include <algorithm>
 #include <array>
@@ -12,8 +12,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "renderer/cell_split.h"
-#include "renderer/reader_util.h"
+#include "renderer/mesh/cell_split.h"
+#include "renderer/mesh/reader_util.h"
 
 namespace pvr {
 namespace {

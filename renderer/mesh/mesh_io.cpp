@@ -2,14 +2,14 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Reader dispatch by file name.
-#include "renderer/mesh_io.h"
+#include "renderer/mesh/mesh_io.h"
 
 #include <algorithm>
 #include <cctype>
 
-#include "renderer/plot3d_reader.h"
-#include "renderer/vtk_legacy_reader.h"
-#include "renderer/vtu_reader.h"
+#include "renderer/mesh/plot3d_reader.h"
+#include "renderer/mesh/vtk_legacy_reader.h"
+#include "renderer/mesh/vtu_reader.h"
 
 namespace pvr {
 
