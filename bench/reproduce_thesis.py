@@ -365,7 +365,7 @@ def oracle(cfg):
             base = {"keep": keep, "align": 1}
             runs = [("jagged", "jagged", {}), ("hp1", "hp1", {}),
                     ("hp1 + annealing", "hp1", {"anneal": moves}),
-                    ("annealing from own partition", "hp1", {"anneal": moves, "own": 1, "jstart": 0, "hp2start": 0}),
+                    ("annealing from own partition", "hp1", {"anneal": moves, "jstart": 0, "hp2start": 0}),
                     ("hp1, eps = 1", "hp1", {"eps": 1.0})]
             jp = None
             for label, model, extra in runs:
