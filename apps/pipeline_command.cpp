@@ -69,7 +69,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
         OwnChunks chunks, const std::string& mesh_name, const pvr::TransferFunction& tf,
         const std::function<pvr::TetMesh()>& whole_mesh) {
   // Each rank usually has one core of its own: one partitioner thread unless --threads says more.
-  const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "hp1", 1, session.size());
+  const simulate_command::RemapFlags flags = simulate_command::remapFlags(args, "auto", 1, session.size());
   if (flags.models.size() != 1 || flags.schemes.size() != 1)
     throw cli::UsageError("--model and --scheme: under mpirun give one of each");
   par::PipelineOptions o;
@@ -85,6 +85,11 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.visible_under = &tf;  // the frames below use the same transfer function
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");
+  // Both act on a partition of the hypergraph, which auto's choice need not be.
+  for (const char* flag : {"portfolio", "adapt-speed"})
+    if (args.has(flag) && !remap::partitionsHypergraph(o.plan.model))
+      throw cli::UsageError(std::string("--") + flag + ": needs --model hp1 or hp2 (the model is " +
+                            remap::modelName(o.plan.model) + ")");
   o.keep_replicas = flags.keep_replicas;
   o.replica_frames = flags.replica_frames;
   if (args.has("no-sharing")) o.sharing = par::PipelineOptions::Sharing::kOff;
@@ -167,6 +172,8 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
       j += ", \"screen_cells\": " + std::to_string(f.screen_cells) + ", \"nets\": " + std::to_string(f.nets);
       j += ", \"li_est\": " + cli::jsonNumber(f.li_est) + ", \"li_true\": " + cli::jsonNumber(f.li_true);
       j += ", \"km1\": " + (f.km1 < 0 ? std::string("null") : std::to_string(f.km1));
+      j += ", \"chosen\": " + (f.chosen.empty() ? std::string("null") : cli::jsonString(f.chosen));
+      j += ", \"li_bound\": " + (f.li_bound < 0.0 ? std::string("null") : cli::jsonNumber(f.li_bound));
       j += ", \"tvoc_bytes\": " + std::to_string(f.tvoc_bytes) + ", \"migrated_bytes\": " + std::to_string(f.migrated_bytes);
       j += ", \"missing_cells\": " + std::to_string(f.missing_cells) +
            ", \"held_cells_max\": " + std::to_string(f.held_cells_max);

@@ -203,16 +203,16 @@ Settings settingsFrom(const cli::Args& args) {
   if (!(fov == 0.0 || (fov > 0.0 && fov < 170.0)))
     throw cli::UsageError("--fov: DEG must be in (0, 170), or 0 for orthographic, got " + *args.value("fov"));
   for (pvr::ViewAngles& v : s.views) v.fov = fov;
-  if (!args.has("simulate") && (args.has("frames") || args.has("rotate"))) {
-    // A rotation about the view-up axis from the first view, as --simulate and mpirun run it.
-    if (s.views.size() != 1) throw cli::UsageError("--frames/--rotate: give one --view to start from");
+  if (!args.has("simulate") && (args.has("frames") || args.has("rotate") || args.has("path"))) {
+    // The view path from the first view, as --simulate and mpirun run it (renderer/view_path.h).
+    if (s.views.size() != 1) throw cli::UsageError("--frames/--rotate/--path: give one --view to start from");
     const std::int64_t frames = args.integer("frames", 12);
     if (frames < 1 || frames > 100000) throw cli::UsageError("--frames: F must be in [1, 100000]");
     const double step = args.real("rotate", 30.0);
-    for (std::int64_t f = 1; f < frames; ++f) {
-      pvr::ViewAngles v = s.views.front();
-      v.azimuth += static_cast<double>(f) * step;
-      s.views.push_back(v);
+    try {
+      s.views = pvr::viewSequence(simulate_command::viewPathFlag(args), s.views.front(), static_cast<int>(frames), step);
+    } catch (const std::invalid_argument& e) {
+      throw cli::UsageError(std::string("--path: ") + e.what());
     }
   }
   try {

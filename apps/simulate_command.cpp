@@ -46,8 +46,18 @@ auto parseFlag(const std::string& flag, const std::string& text, F&& parse) {
 void addFlags(cli::Parser& parser) {
   parser.addValue("", "simulate", "K", "run the remap for K virtual processors in one process (no MPI)");
   parser.addValue("", "frames", "F", "frames of the view sequence", "12");
-  parser.addValue("", "rotate", "DEG", "azimuth step per frame about the view-up axis", "30");
-  parser.addValue("", "model", "LIST", "remap models: hp1, hp2, jagged, jagged-grid, bands (--simulate: a list; mpirun: one, default hp1)", "hp1,hp2,jagged");
+  parser.addValue("", "rotate", "DEG", "the view path's step per frame (degrees; zoom: percent)", "30");
+  parser.addValue("", "path", "P",
+                  "view path of the frames: turntable (the azimuth turns by --rotate), orbit (and the elevation swings "
+                  "+-30 deg once a turn), zoom (the zoom grows --rotate percent a frame) or walk[:SEED] (a seeded random "
+                  "walk of azimuth, elevation and zoom steps up to --rotate, as a dragged mouse makes)", "turntable");
+  parser.addValue("", "model", "LIST",
+                  "remap models: auto (the least migration among jagged, hp1 and the last regions within jagged's "
+                  "balance + --li-slack), hp1, hp2, jagged, jagged-grid, bands (--simulate: a list; mpirun: one, "
+                  "default auto)", "auto,hp1,hp2,jagged");
+  parser.addValue("", "li-slack", "S",
+                  "--model auto: how much more estimated load imbalance than jagged's a candidate may have "
+                  "(--simulate, mpirun)", "0.005");
   parser.addValue("", "scheme", "LIST",
                   "work-load schemes: cluster-box, cell-box, inside-outside, exact (--simulate, mpirun)", "inside-outside");
   parser.addValue("", "cells", "N", "target number of loaded screen cells (--simulate, mpirun)", "450");
@@ -92,6 +102,10 @@ void addFlags(cli::Parser& parser) {
 
 bool requested(const cli::Args& args) { return args.has("simulate"); }
 
+pvr::ViewPath viewPathFlag(const cli::Args& args) {
+  return parseFlag("path", args.string("path", "turntable"), pvr::parseViewPath);
+}
+
 RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, int default_threads, remap::Rank k) {
   RemapFlags f;
   for (const auto& m : splitList(args.string("model", default_models)))
@@ -114,6 +128,9 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, 
   if (replica_frames > 1 && !f.keep_replicas) throw cli::UsageError("--replica-frames: not with --drop-replicas");
   f.replica_frames = static_cast<int>(replica_frames);
   f.plan.align_grid = !args.has("uniform-grid");
+  f.plan.auto_li_slack = args.real("li-slack", 0.005);
+  if (!(f.plan.auto_li_slack >= 0.0 && f.plan.auto_li_slack < 10.0))
+    throw cli::UsageError("--li-slack: S must be in [0, 10)");
   f.plan.partition.epsilon = args.real("eps", 0.05);
   if (!(f.plan.partition.epsilon >= 0.0 && f.plan.partition.epsilon < 10.0)) throw cli::UsageError("--eps: E must be in [0, 10)");
   const std::int64_t threads = args.integer("threads", default_threads);
@@ -149,11 +166,12 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   o.frames = static_cast<int>(args.integer("frames", 12));
   if (o.frames < 1) throw cli::UsageError("--frames: F must be at least 1");
   o.rotate_deg = args.real("rotate", 30.0);
+  o.path = viewPathFlag(args);
   o.view = view;
   o.width = width;
   o.height = height;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const RemapFlags flags = remapFlags(args, "hp1,hp2,jagged", cores, o.k);
+  const RemapFlags flags = remapFlags(args, "auto,hp1,hp2,jagged", cores, o.k);
   o.models = flags.models;
   o.schemes = flags.schemes;
   o.clusters = flags.clusters;

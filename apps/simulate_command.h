@@ -15,6 +15,7 @@
 #include "remap/models.h"
 #include "remap/workload.h"
 #include "renderer/camera.h"
+#include "renderer/view_path.h"
 #include "renderer/mesh/tet_mesh.h"
 #include "renderer/transfer_function.h"
 
@@ -37,6 +38,8 @@ struct RemapFlags {
 // processors, which --jagged-stripes must divide.
 RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, int default_threads, remap::Rank k);
 bool requested(const cli::Args& args);
+// --path (turntable by default); throws cli::UsageError naming the flag.
+pvr::ViewPath viewPathFlag(const cli::Args& args);
 // `view` is frame 0 (azimuth, elevation, zoom); frame f looks from azimuth AZ + f·DEG.
 // regions: a PNG name pattern with one integer field for the frame (or empty); each frame and
 // model gets PATTERN(frame) with "_MODEL" before the extension.

@@ -149,14 +149,16 @@ remap::Workload RemapPipeline::gatherWorkload(const pvr::Camera& camera) {
                                  std::move(offsets), std::move(ordered), {}, std::move(_spare_load));
 }
 
-remap::FramePlan RemapPipeline::planAndAgree(const remap::Workload& workload) {
+remap::FramePlan RemapPipeline::planAndAgree(const remap::Workload& workload,
+                                             std::span<const remap::Rank> last_pixel_rank) {
   remap::PlanOptions options = _options.plan;
   const bool hypergraph_model = remap::partitionsHypergraph(options.model);
   const bool portfolio = _options.portfolio && hypergraph_model && _size > 1;
   if (portfolio) options.partition.seed += static_cast<std::uint64_t>(_rank);
   _used_speeds.clear();
   if (_options.adapt_speed && hypergraph_model && _speeds.size() == static_cast<size_t>(_size)) _used_speeds = _speeds;
-  const remap::FrameInputs in{workload, _clustering, _window->holders(), _size, _used_speeds};
+  remap::FrameInputs in{workload, _clustering, _window->holders(), _size, _used_speeds};
+  in.last_pixel_rank = last_pixel_rank;
   remap::FramePlan plan = remap::planFrame(in, options);
   const auto start = Clock::now();
   if (portfolio) {
@@ -390,8 +392,11 @@ void RemapPipeline::remapFrame(const pvr::Camera& camera, RankMaxima& times, std
   // ---- 2. plan ----
   // The last plan's pixel map goes before the new one is made, whose storage can then take its
   // pages: made while it lived, each frame's map grew the heap by its 4 bytes a pixel.
+  std::vector<remap::Rank> last_regions;  // auto's candidates start from them
+  if (_plan) last_regions = std::move(_plan->assignment.pixel_rank);
   _plan.reset();
-  _plan = planAndAgree(workload);
+  _plan = planAndAgree(workload, last_regions);
+  last_regions = std::vector<remap::Rank>();
   const remap::FramePlan& plan = *_plan;
   times.t_hf = plan.t_hf;
   times.t_hp = plan.t_hp;
@@ -578,6 +583,10 @@ void RemapPipeline::report(LocalRender local, RankMaxima times, std::int64_t sen
   const remap::FramePlan& plan = *_plan;
   out.tvoc_bytes = out.remapped ? plan.tvoc_bytes : 0;  // not remapped: nothing moved, the replicas stay
   out.km1 = out.remapped ? plan.assignment.km1 : -1;
+  if (out.remapped && plan.chosen >= 0) {
+    out.chosen = plan.chosenName();
+    out.li_bound = plan.li_bound;
+  }
   out.screen_cells = plan.hypergraph.numScreenVertices();
   out.nets = plan.hypergraph.numNets();
   out.li_est = plan.li_est;

@@ -94,6 +94,8 @@ struct PipelineFrame {
   bool remapped = false;            // steps 1-4 ran
   std::int64_t screen_cells = 0, nets = 0;
   std::int64_t km1 = -1;            // of the winning partition; -1 for jagged or without remap
+  std::string chosen;               // auto: the candidate taken (remap/frame_plan.h)
+  double li_bound = -1.0;           // auto: the frame's balance bound
   double li_est = 0.0;              // on the scheme's load estimate
   double li_true = 0.0;             // on the ray-cell intersections each rank counted
   std::int64_t tvoc_bytes = 0;      // predicted by the plan
@@ -186,7 +188,7 @@ class RemapPipeline {
   remap::Workload gatherWorkload(const pvr::Camera& camera);
   // Step 2: the frame planner on every rank, then the agreement: with the portfolio the lowest
   // TVoC over the ranks' seeds wins, else every rank must have planned the same.
-  remap::FramePlan planAndAgree(const remap::Workload& workload);
+  remap::FramePlan planAndAgree(const remap::Workload& workload, std::span<const remap::Rank> last_pixel_rank);
   // Step 4: sends the plan; with replicas kept drops those `coverage` and the window no longer give this rank.
   void migrate(const remap::ClusterRanks& plan, const remap::ClusterRanks& coverage, std::int64_t* sent_bytes);
   // The volume this rank draws from, glued from `held` (kept when its clusters, `volume_ids`, stay).

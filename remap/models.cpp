@@ -66,7 +66,8 @@ Model parseModel(const std::string& name) {
   if (name == "jagged") return Model::kJagged;
   if (name == "jagged-grid") return Model::kJaggedGrid;
   if (name == "bands") return Model::kBands;
-  throw std::invalid_argument("unknown model '" + name + "' (expected hp1, hp2, jagged, jagged-grid or bands)");
+  if (name == "auto") return Model::kAuto;
+  throw std::invalid_argument("unknown model '" + name + "' (expected auto, hp1, hp2, jagged, jagged-grid or bands)");
 }
 
 const char* modelName(Model m) {
@@ -76,6 +77,7 @@ const char* modelName(Model m) {
     case Model::kJagged: return "jagged";
     case Model::kJaggedGrid: return "jagged-grid";
     case Model::kBands: return "bands";
+    case Model::kAuto: return "auto";
   }
   return "?";
 }

@@ -35,9 +35,11 @@
 
 namespace remap {
 
-enum class Model { kHp1, kHp2, kJagged, kJaggedGrid, kBands };
+// kAuto: the frame planner's choice among candidates (frame_plan.h), not a model of its own.
+enum class Model { kHp1, kHp2, kJagged, kJaggedGrid, kBands, kAuto };
 
-// "hp1", "hp2", "jagged", "jagged-grid", "bands" (bands.h); throws std::invalid_argument.
+// "hp1", "hp2", "jagged", "jagged-grid", "bands" (bands.h), "auto" (frame_plan.h); throws
+// std::invalid_argument.
 Model parseModel(const std::string& name);
 const char* modelName(Model m);
 

@@ -25,6 +25,13 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The candidate names live as long as the program (records outlive their plans).
+const char* internedName(const std::string& name) {
+  for (const char* known : {"jagged", "hp1", "hp1-last", "kept"})
+    if (name == known) return known;
+  return "other";
+}
+
 // A plan's record: what the model saw, the balance it reached (on the estimate, and on the true
 // intersections when measured) and what its regions make each cluster cost.
 SimulationRecord recordOf(const FramePlan& plan, const ClusterRanks& holders, const Clustering& clustering,
@@ -75,11 +82,8 @@ SimulationSetup prepareSimulation(const pvr::TetMesh& mesh, const SimulationOpti
 
 std::vector<pvr::Camera> sequenceCameras(const SimulationOptions& options, const pvr::Bounds& bounds) {
   std::vector<pvr::Camera> cameras;
-  for (int g = 0; g < options.frames; ++g) {
-    pvr::ViewAngles v = options.view;
-    v.azimuth += g * options.rotate_deg;
+  for (const pvr::ViewAngles& v : pvr::viewSequence(options.path, options.view, options.frames, options.rotate_deg))
     cameras.push_back(pvr::Camera::fitted(bounds, options.width, options.height, v));
-  }
   return cameras;
 }
 
@@ -108,6 +112,8 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
   // Each model's frames leave their own replicas: one window per model.
   const ReplicaPolicy policy{options.keep_replicas, options.replica_frames, 0};
   std::vector<ReplicaWindow> windows(options.models.size(), ReplicaWindow(setup.owner, policy));
+  std::vector<std::vector<Rank>> last_regions(options.models.size());  // each model's last pixel map
+  const std::vector<pvr::ViewAngles> views = pvr::viewSequence(options.path, options.view, options.frames, options.rotate_deg);
   const std::vector<pvr::Camera> cameras = sequenceCameras(options, options.camera_bounds.value_or(mesh.bounds()));
 
   for (int f = 0; f < options.frames; ++f) {
@@ -131,18 +137,27 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
             options.on_hp1_hypergraph(f, scheme, toOnePhaseHypergraph(rh, holders, k));
           };
         const ClusterRanks& holders = windows[m].holders();
-        FramePlan plan = planFrame({workload, setup.clustering, holders, k}, plan_options, observe);
+        FrameInputs in{workload, setup.clustering, holders, k};
+        in.last_pixel_rank = last_regions[m];
+        FramePlan plan = planFrame(in, plan_options, observe);
         SimulationRecord r = recordOf(plan, holders, setup.clustering, intersections, k);
         r.model = plan_options.model;
         r.frame = f;
         r.scheme = scheme;
-        r.azimuth = options.view.azimuth + f * options.rotate_deg;
+        r.azimuth = views[f].azimuth;
+        r.elevation = views[f].elevation;
+        r.zoom = views[f].zoom;
+        r.chosen = plan.chosenName() ? internedName(plan.chosenName()) : nullptr;
+        r.li_bound = plan.chosen >= 0 ? plan.li_bound : -1.0;
         r.t_wlc = t_wlc;
         if (options.keep_regions) r.pixel_rank = plan.assignment.pixel_rank;
         records.push_back(std::move(r));
         // With several schemes each is measured from the same holders; the last one's regions are
         // what the next frame holds.
-        if (scheme == options.schemes.back()) windows[m].advance(std::move(plan.coverage));
+        if (scheme == options.schemes.back()) {
+          windows[m].advance(std::move(plan.coverage));
+          last_regions[m] = std::move(plan.assignment.pixel_rank);
+        }
       }
     }
   }
@@ -154,7 +169,7 @@ void printJson(std::ostream& out, const SimulationRecord& r) {
   const auto precision = out.precision();
   out << std::setprecision(6);
   out << "{\"frame\":" << r.frame << ",\"K\":" << r.k << ",\"model\":\"" << modelName(r.model) << "\",\"scheme\":\""
-      << workloadSchemeName(r.scheme) << "\",\"azimuth\":" << r.azimuth << ",\"g\":" << r.g
+      << workloadSchemeName(r.scheme) << "\",\"azimuth\":" << r.azimuth << ",\"elevation\":" << r.elevation << ",\"zoom\":" << r.zoom << ",\"g\":" << r.g
       << ",\"screen_cells\":" << r.screen_cells << ",\"nets\":" << r.nets << ",\"pins\":" << r.pins
       << ",\"li_est\":" << r.li_est << ",\"li_true\":";
   if (r.li_true >= 0.0) out << r.li_true;
@@ -164,6 +179,12 @@ void printJson(std::ostream& out, const SimulationRecord& r) {
   for (size_t i = 0; i < r.visible_bytes_by_regions.size(); ++i) out << (i ? "," : "") << r.visible_bytes_by_regions[i];
   out << "],\"km1\":";
   if (r.km1 >= 0) out << r.km1;
+  else out << "null";
+  out << ",\"chosen\":";
+  if (r.chosen) out << "\"" << r.chosen << "\"";
+  else out << "null";
+  out << ",\"li_bound\":";
+  if (r.li_bound >= 0.0) out << r.li_bound;
   else out << "null";
   out << ",\"t_wlc\":" << r.t_wlc << ",\"t_hf\":" << r.t_hf << ",\"t_hp\":" << r.t_hp << "}\n";
   out.flags(flags);

@@ -24,14 +24,16 @@
 #include "remap/models.h"
 #include "remap/workload.h"
 #include "renderer/camera.h"
+#include "renderer/view_path.h"
 
 namespace remap {
 
 struct SimulationOptions {
   Rank k = 4;
   int frames = 1;
-  double rotate_deg = 30.0;
-  pvr::ViewAngles view;  // frame 0
+  double rotate_deg = 30.0;  // the path's step (renderer/view_path.h)
+  pvr::ViewPath path;        // turntable by default
+  pvr::ViewAngles view;      // frame 0
   int width = 800, height = 800;
   // The box the camera is fitted to; default the mesh's. A caller that simulates only the cells a
   // transfer function can see (renderer/visibility.h) passes the whole mesh's, as the renderer does.
@@ -58,7 +60,7 @@ struct SimulationRecord {
   Rank k = 0;
   Model model = Model::kHp1;
   WorkloadScheme scheme = WorkloadScheme::kInsideOutside;
-  double azimuth = 0.0;
+  double azimuth = 0.0, elevation = 0.0, zoom = 1.0;  // the frame's view
   int g = 0;                       // screen-cell side in pixels
   std::int64_t screen_cells = 0;   // loaded screen cells (hypergraph vertices without processors)
   std::int64_t nets = 0;
@@ -74,6 +76,9 @@ struct SimulationRecord {
   // partition can still change, cluster by cluster, where it moves its region boundaries.
   std::array<std::int64_t, 5> visible_bytes_by_regions{};
   std::int64_t km1 = -1;           // < 0: the model has none (jagged)
+  // auto: the candidate taken and the frame's balance bound (frame_plan.h); else null and < 0.
+  const char* chosen = nullptr;
+  double li_bound = -1.0;
   double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0;
   std::vector<Rank> pixel_rank;    // with keep_regions: who renders each pixel (kNoRank: nobody)
 };
@@ -86,7 +91,8 @@ struct SimulationSetup {
 
 // The view-independent part alone (for callers that run many simulations on one clustering).
 SimulationSetup prepareSimulation(const pvr::TetMesh& mesh, const SimulationOptions& options);
-// The cameras of the sequence's frames: frame g at azimuth AZ + g·DEG, each fitted to `bounds`.
+// The cameras of the sequence's frames (the path from `view` in steps of rotate_deg), each fitted
+// to `bounds`.
 std::vector<pvr::Camera> sequenceCameras(const SimulationOptions& options, const pvr::Bounds& bounds);
 std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const SimulationOptions& options,
                                        const SimulationSetup& setup);

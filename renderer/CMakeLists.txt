@@ -16,6 +16,7 @@ add_library(renderer
   mesh/mesh_io.cpp
   generators.cpp
   camera.cpp
+  view_path.cpp
   transfer_function.cpp
   predicates.cpp
   orientation.cpp

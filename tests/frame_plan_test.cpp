@@ -15,6 +15,7 @@
 #include "remap/metrics.h"
 #include "remap/replica_window.h"
 #include "remap/simulate.h"
+#include "renderer/view_path.h"
 #include "remap_test_util.h"
 
 using namespace remap;
@@ -154,5 +155,51 @@ TEST_CASE("A few frames of every model are what they were") {
     CHECK(r.tvoc_bytes == pins[i].tvoc);
     CHECK(r.km1 == pins[i].km1);
     CHECK(hashOf(r.pixel_rank) == pins[i].regions);
+  }
+}
+
+TEST_CASE("Auto never migrates more than jagged and stays within jagged's balance plus the slack, frame by frame") {
+  const Rank k = 4;
+  ClusterOptions co;
+  co.clusters_per_chunk = 20;
+  const Clustering clustering = buildClusters(scene(), Chunks(scene().numCells(), k), co);
+  const std::vector<Rank> owner = distributeClusters(clustering, k, Distribution::kSca);
+  for (const char* path : {"turntable", "walk:3"}) {
+    CAPTURE(path);
+    ReplicaWindow window(owner, {true, 1, 0});
+    std::vector<Rank> last;
+    const auto views = pvr::viewSequence(pvr::parseViewPath(path), {0, 20, 1}, 5, 5.0);
+    int taken_not_jagged = 0;
+    for (size_t f = 0; f < views.size(); ++f) {
+      CAPTURE(f);
+      const pvr::Camera camera = pvr::Camera::fitted(scene().bounds(), 140, 140, views[f]);
+      const Workload workload = computeWorkload(scene(), clustering, camera, WorkloadScheme::kInsideOutside);
+      FrameInputs in{workload, clustering, window.holders(), k};
+      in.last_pixel_rank = last;
+      PlanOptions options;
+      options.model = Model::kAuto;
+      options.target_cells = 150;
+      const FramePlan plan = planFrame(in, options);
+      REQUIRE(plan.chosen >= 0);
+      REQUIRE(plan.candidates.front().name == "jagged");
+      CHECK(plan.candidates.size() == (f == 0 ? 2u : 4u));
+      // The jagged candidate is jagged, planned alone from the same holders.
+      PlanOptions jagged = options;
+      jagged.model = Model::kJagged;
+      const FramePlan alone = planFrame(in, jagged);
+      CHECK(plan.candidates.front().tvoc_bytes == alone.tvoc_bytes);
+      CHECK(plan.tvoc_bytes <= alone.tvoc_bytes);
+      CHECK(plan.li_est <= alone.li_est + options.auto_li_slack + 1e-12);
+      CHECK(plan.li_bound == doctest::Approx(alone.li_est + options.auto_li_slack));
+      for (const FramePlan::Candidate& c : plan.candidates)
+        if (c.qualifies) CHECK(c.tvoc_bytes >= plan.tvoc_bytes);
+      taken_not_jagged += plan.chosen != 0;
+      // Planned twice, the same plan.
+      const FramePlan again = planFrame(in, options);
+      CHECK(again.assignment.pixel_rank == plan.assignment.pixel_rank);
+      window.advance(plan.coverage);
+      last = plan.assignment.pixel_rank;
+    }
+    CHECK(taken_not_jagged > 0);  // the other candidates win somewhere on these small steps
   }
 }

@@ -267,7 +267,7 @@ TEST_CASE("Chunks completed across ranks know the whole mesh's neighbours") {
   if (size > 1) CHECK(cut_faces > 0);
 }
 
-TEST_CASE("The pipeline's clusters and migration volume are those of the one-process simulation, replicas kept 1 or 3 frames or dropped, hp1 from bands") {
+TEST_CASE("The pipeline's clusters and migration volume are those of the one-process simulation, replicas kept 1 or 3 frames or dropped, hp1 from bands, auto") {
   const pvr::TetMesh mesh = pvr::makeDefaultScene();
   const pvr::TransferFunction tf = pvr::TransferFunction::load("scene");
   int size = 1;
@@ -283,8 +283,9 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
     CAPTURE(keep);
     CAPTURE(c.replica_frames);
     CAPTURE(c.bands);
-    remap::SimulationOptions sim = smallSimulation(
-        size, keep, {remap::Model::kHp1, c.bands ? remap::Model::kBands : remap::Model::kJagged});
+    std::vector<remap::Model> models{remap::Model::kHp1, c.bands ? remap::Model::kBands : remap::Model::kJagged};
+    if (!c.bands && c.replica_frames == 1) models.push_back(remap::Model::kAuto);  // with replicas kept and dropped
+    remap::SimulationOptions sim = smallSimulation(size, keep, models);
     sim.replica_frames = c.replica_frames;
     sim.plan.partition.band_start = c.bands;
     sim.plan.partition.band_epsilon = c.bands ? 0.2 : 0.0;
@@ -323,6 +324,7 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
           CHECK(frame.tvoc_bytes == r.tvoc_bytes);
           CHECK(frame.screen_cells == r.screen_cells);
           CHECK(frame.li_est == doctest::Approx(r.li_est));
+          CHECK(frame.chosen == (r.chosen ? r.chosen : ""));
         }
       }
     }

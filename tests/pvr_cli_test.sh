@@ -77,7 +77,7 @@ same_images() {  # PREFIX-A PREFIX-B FRAMES
   done
 }
 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --out "$work/rs_%02d.pfm" >/dev/null 2>&1 || bad "sequential rotation"
-for model in hp1 jagged; do
+for model in auto hp1 jagged; do
   if timeout 120 "$mpiexec" -n 2 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --model "$model" \
        --out "$work/rp_${model}_%02d.pfm" --regions "$work/map_%02d.png" --json >"$work/rp.json" 2>"$work/rp.err" &&
      check_frames "$work/rp.json" 3 && same_images "$work/rs_%02d.pfm" "$work/rp_${model}_%02d.pfm" 3 &&
@@ -110,6 +110,38 @@ else
   bad "mpiexec -n 2 --no-sharing: no pixel shared"
 fi
 usage_error "--no-sharing without mpirun" --no-sharing
+# auto (the default under mpirun) says which candidate it took; the portfolio and speed fitting
+# need a partition of the hypergraph and refuse it.
+if python3 -c "
+import json, sys
+records = [json.loads(l) for l in open(sys.argv[1]) if l.startswith('{')]
+assert len(records) == 3 and all(r['model'] == 'auto' and r['chosen'] in ('jagged', 'hp1', 'hp1-last', 'kept') for r in records)
+assert all(r['li_est'] <= r['li_bound'] + 1e-12 for r in records)
+" "$work/rn.json"; then
+  ok "mpiexec -n 2 (auto): each frame names the candidate taken, within its balance bound"
+else
+  bad "mpiexec -n 2 (auto): each frame names the candidate taken, within its balance bound"
+fi
+for flag in --portfolio --adapt-speed; do
+  timeout 60 "$mpiexec" -n 2 "$pvr" --size 64x48 --frames 2 "$flag" >/dev/null 2>"$work/auto_flag.err"
+  rc=$?
+  if [ "$rc" -eq 2 ] && grep -q "needs --model hp1 or hp2" "$work/auto_flag.err"; then ok "mpiexec $flag with auto exits 2 naming the model"
+  else bad "mpiexec $flag with auto exits $rc"; fi
+done
+# View paths: a seeded walk renders the same frames under mpiexec as without it.
+"$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --path walk:2 --out "$work/ws_%02d.pfm" >/dev/null 2>&1 ||
+  bad "sequential --path walk:2"
+if timeout 120 "$mpiexec" -n 2 "$pvr" --size 160x120 --view 30,20 --frames 3 --rotate 50 --path walk:2 \
+     --out "$work/wp_%02d.pfm" --json >"$work/wp.json" 2>"$work/wp.err" &&
+   check_frames "$work/wp.json" 3 && same_images "$work/ws_%02d.pfm" "$work/wp_%02d.pfm" 3 &&
+   ! same_images "$work/rs_%02d.pfm" "$work/ws_%02d.pfm" 3; then
+  ok "mpiexec -n 2 --path walk:2: 3 frames bit for bit, not the turntable's"
+else
+  bad "mpiexec -n 2 --path walk:2: 3 frames bit for bit, not the turntable's"
+  cat "$work/wp.err"
+fi
+usage_error "--path spiral" --frames 2 --path spiral
+usage_error "--path walk: without a seed" --simulate 2 --path walk: --size 50x50
 same_rotation rh --share-history 3
 # --serial-baseline: every rank times the sequential render of each frame; its image is the
 # pipeline's bit for bit, and a time per rank comes with each record.
@@ -253,15 +285,18 @@ usage_error "an --out pattern with two fields" --out "$work/x_%d_%d.png" --frame
 
 "$pvr" --simulate 3 --frames 2 --size 200x200 --json >"$work/sim" 2>"$work/sim.err"
 lines=$(grep -c '"model"' "$work/sim")
-if [ "$lines" -eq 6 ]; then ok "--simulate prints one record per frame and model"; else bad "--simulate printed $lines records, expected 6"; fi
+if [ "$lines" -eq 8 ]; then ok "--simulate prints one record per frame and model (auto, hp1, hp2, jagged)"; else bad "--simulate printed $lines records, expected 8"; fi
 if command -v python3 >/dev/null; then
   if python3 - "$work/sim" <<'PY'
 import json, sys
 records = [json.loads(line) for line in open(sys.argv[1])]
 hp1 = [r for r in records if r["model"] == "hp1"]
 assert hp1 and all(r["km1"] == r["tvoc_bytes"] for r in hp1), hp1
+auto = [r for r in records if r["model"] == "auto"]
+assert auto and all(r["chosen"] and r["li_est"] <= r["li_bound"] + 1e-12 for r in auto), auto
+assert all(r["chosen"] is None and r["li_bound"] is None for r in records if r["model"] != "auto")
 PY
-  then ok "--simulate: one-phase km1 equals TVoC"; else bad "--simulate: one-phase km1 equals TVoC"; fi
+  then ok "--simulate: one-phase km1 equals TVoC, auto names its choice within its bound"; else bad "--simulate: one-phase km1 equals TVoC, auto's choice"; fi
 fi
 
 # --drop-replicas and --uniform-grid reach the simulation: kept replicas move less after the first
