@@ -100,15 +100,24 @@ void chooseCandidate(FramePlan& plan, const FrameInputs& in, const PlanOptions& 
     kept.pixel_rank.assign(in.last_pixel_rank.begin(), in.last_pixel_rank.end());
     add("kept", std::move(kept));
   }
-  int best = 0;  // jagged qualifies by construction
-  for (size_t c = 0; c < evaluated.size(); ++c) {
+  // The best of the others within the bound; it replaces jagged only when it saves the margin.
+  plan.candidates.front().qualifies = true;
+  int best = -1;
+  for (size_t c = 1; c < evaluated.size(); ++c) {
     FramePlan::Candidate& candidate = plan.candidates[c];
-    candidate.qualifies = c == 0 || candidate.li_est <= plan.li_bound;
+    candidate.qualifies = candidate.li_est <= plan.li_bound;
     if (!candidate.qualifies) continue;
-    const FramePlan::Candidate& b = plan.candidates[best];
-    if (candidate.tvoc_bytes < b.tvoc_bytes || (candidate.tvoc_bytes == b.tvoc_bytes && candidate.li_est < b.li_est))
+    if (best < 0 || candidate.tvoc_bytes < plan.candidates[best].tvoc_bytes ||
+        (candidate.tvoc_bytes == plan.candidates[best].tvoc_bytes && candidate.li_est < plan.candidates[best].li_est))
       best = static_cast<int>(c);
   }
+  const FramePlan::Candidate& jagged = plan.candidates.front();
+  if (best >= 0) {
+    const double cost = static_cast<double>(plan.candidates[best].tvoc_bytes) * (1.0 + options.auto_switch_margin);
+    const double jagged_cost = static_cast<double>(jagged.tvoc_bytes);
+    if (cost > jagged_cost || (cost == jagged_cost && plan.candidates[best].li_est >= jagged.li_est)) best = -1;
+  }
+  if (best < 0) best = 0;
   plan.chosen = best;
   take(plan, std::move(evaluated[best]));
   plan.assignment.model = Model::kAuto;

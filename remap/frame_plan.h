@@ -20,9 +20,9 @@
 // are jagged; hp1 polished from the two-phase solution and jagged; hp1 polished from the last
 // remap's regions snapped to the new grid; and the last remap's regions as they are. hp1's
 // balance bound is the frame's, jagged's estimated imbalance plus `auto_li_slack`; of the
-// candidates within that bound (jagged always is) the least TVoC wins, ties to the better
-// balanced. So the migration is never more than jagged's and the estimated imbalance never more
-// than jagged's plus the slack, in every frame.
+// candidates within that bound the least TVoC wins (ties to the better balanced), and it replaces
+// jagged when it migrates less by `auto_switch_margin`. So the migration is never more than
+// jagged's and the estimated imbalance never more than jagged's plus the slack, in every frame.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +45,10 @@ struct PlanOptions {
   bool warm_starts = true;  // hp1 polishes the two-phase and jagged solutions (runHp1Warm), else partitions alone
   // auto: how much more estimated load imbalance than jagged's a candidate may have.
   double auto_li_slack = 0.005;
+  // auto: another candidate replaces jagged only when jagged would migrate this much more: jagged's
+  // regions move little from frame to frame, so its replicas keep fitting, which a choice made
+  // frame by frame does not see (docs/remap-model.md).
+  double auto_switch_margin = 0.02;
   ModelOptions partition;
 };
 

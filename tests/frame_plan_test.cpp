@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "remap/frame_plan.h"
@@ -164,7 +165,7 @@ TEST_CASE("Auto never migrates more than jagged and stays within jagged's balanc
   co.clusters_per_chunk = 20;
   const Clustering clustering = buildClusters(scene(), Chunks(scene().numCells(), k), co);
   const std::vector<Rank> owner = distributeClusters(clustering, k, Distribution::kSca);
-  for (const char* path : {"turntable", "walk:3"}) {
+  for (const std::string path : {"turntable", "walk:3"}) {
     CAPTURE(path);
     ReplicaWindow window(owner, {true, 1, 0});
     std::vector<Rank> last;
@@ -179,6 +180,11 @@ TEST_CASE("Auto never migrates more than jagged and stays within jagged's balanc
       PlanOptions options;
       options.model = Model::kAuto;
       options.target_cells = 150;
+      // With the default margin a candidate replaces jagged only when it saves that much.
+      const FramePlan with_margin = planFrame(in, options);
+      if (with_margin.chosen != 0)
+        CHECK(with_margin.tvoc_bytes * (1.0 + options.auto_switch_margin) <= with_margin.candidates.front().tvoc_bytes);
+      options.auto_switch_margin = 0.0;
       const FramePlan plan = planFrame(in, options);
       REQUIRE(plan.chosen >= 0);
       REQUIRE(plan.candidates.front().name == "jagged");
