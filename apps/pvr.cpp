@@ -73,8 +73,13 @@ cli::Parser makeParser() {
                   "the built-in non-convex scene");
   parser.addValue("", "q", "QFILE", "PLOT3D solution file for a PLOT3D --mesh");
   parser.addValue("", "scalar", "NAME", "point array (or PLOT3D quantity) to render", "the reader's default");
-  parser.addValue("", "tf", "FILE|PRESET", "transfer function: a preset (default, scene) or a file of 't r g b sigma' lines",
-                  "default with --mesh, scene for the built-in scene");
+  parser.addValue("", "tf", "FILE|PRESET",
+                  "transfer function: a preset (default, scene, or ParaView's 'Cool to Warm', 'Viridis (matplotlib)', "
+                  "Grayscale, Jet), a ParaView colour map file (.json as the Color Map Editor exports it, or .xml), or a "
+                  "file of 't r g b sigma' lines", "default with --mesh, scene for the built-in scene");
+  parser.addValue("", "opacity-unit-distance", "D",
+                  "for ParaView colour maps: the thickness (world units) whose opacity the map gives, ParaView's Scalar "
+                  "Opacity Unit Distance; sigma = -ln(1 - opacity) / D", "1");
   parser.addValue("", "size", "WxH", "image size in pixels", "800x800");
   parser.addValue("", "view", "AZ,EL[,ZOOM]", "azimuth, elevation in degrees and zoom; ';' separates frames", "0,0,1");
   parser.addValue("", "fov", "DEG", "perspective camera with this vertical field of view in (0, 170); 0 = orthographic", "0");
@@ -123,6 +128,7 @@ cli::Parser makeParser() {
 struct Settings {
   std::optional<pvr::MeshSource> mesh;
   std::string tf = "default";
+  double opacity_unit_distance = 1.0;
   int width = 800, height = 800;
   std::vector<pvr::ViewAngles> views;
   pvr::IntegratorSpec integrator;
@@ -181,6 +187,9 @@ Settings settingsFrom(const cli::Args& args) {
   }
   // The built-in scene is one unit across: it gets the denser "scene" ramp unless told otherwise.
   s.tf = args.string("tf", s.mesh ? "default" : "scene");
+  s.opacity_unit_distance = args.real("opacity-unit-distance", 1.0);
+  if (!(s.opacity_unit_distance > 0.0 && s.opacity_unit_distance < 1e30))
+    throw cli::UsageError("--opacity-unit-distance: D must be a positive number");
   const std::string size = args.string("size", "800x800");
   const auto wh = split(size, 'x');
   if (wh.size() != 2) throw cli::UsageError("--size: expected WxH, got '" + size + "'");
@@ -328,7 +337,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   if (args.has("dump-hypergraph") && !simulate_command::requested(args))
     throw cli::UsageError("--dump-hypergraph needs --simulate K");
   const auto read_start = std::chrono::steady_clock::now();
-  const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf);
+  const pvr::TransferFunction tf = pvr::TransferFunction::load(s.tf, s.opacity_unit_distance);
   // --serial-baseline: every rank reads the whole mesh too (what pvr without mpirun renders).
   const auto whole_mesh = [&s] { return s.mesh ? pvr::readMesh(*s.mesh) : pvr::makeDefaultScene(); };
   pvr::TetMesh mesh;

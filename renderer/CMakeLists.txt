@@ -2,6 +2,8 @@
 # the readers), rendering here (camera, transfer functions, the walk, integrators, images). No MPI,
 # no partitioner: chunks of cells come in as TetMesh / SubMesh.
 find_package(ZLIB REQUIRED)
+# ParaView's colour maps are JSON (paraview_transfer.h): nlohmann-json, header only.
+find_package(nlohmann_json REQUIRED)
 
 add_library(renderer
   mesh/tet_mesh.cpp
@@ -18,6 +20,7 @@ add_library(renderer
   camera.cpp
   view_path.cpp
   transfer_function.cpp
+  paraview_transfer.cpp
   predicates.cpp
   orientation.cpp
   traversal.cpp
@@ -30,6 +33,6 @@ add_library(renderer
 add_library(pvr::renderer ALIAS renderer)
 target_include_directories(renderer PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_compile_features(renderer PUBLIC cxx_std_20)
-target_link_libraries(renderer PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:pvr_compile_flags>)
+target_link_libraries(renderer PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json $<BUILD_INTERFACE:pvr_compile_flags>)
 # stb_image_write for PNG: Debian's libstb ships the compiled implementation.
 target_link_libraries(renderer PRIVATE stb)

@@ -4,6 +4,8 @@
 // Transfer function evaluation, presets and the text reader.
 #include "renderer/transfer_function.h"
 
+#include "renderer/paraview_transfer.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -99,13 +101,23 @@ TransferFunction TransferFunction::preset(const std::string& name) {
   throw TransferFunctionError("unknown transfer function preset '" + name + "' (known: default, scene)");
 }
 
-TransferFunction TransferFunction::load(const std::string& preset_or_path) {
+TransferFunction TransferFunction::load(const std::string& preset_or_path, double opacity_unit_distance) {
   const auto names = presetNames();
   if (std::find(names.begin(), names.end(), preset_or_path) != names.end()) return preset(preset_or_path);
+  if (const ParaViewColorMap* map = paraViewPreset(preset_or_path))
+    return fromParaView(*map, opacity_unit_distance, "preset '" + preset_or_path + "'");
   std::error_code ec;
   if (!std::filesystem::exists(preset_or_path, ec)) {
-    throw TransferFunctionError(preset_or_path + ": neither a transfer function preset (default, scene) nor an existing file");
+    std::string known;
+    for (const std::string& n : names) known += n + ", ";
+    for (const std::string& n : paraViewPresetNames()) known += "'" + n + "', ";
+    throw TransferFunctionError(preset_or_path + ": neither a transfer function preset (" + known.substr(0, known.size() - 2) +
+                                ") nor an existing file");
   }
+  std::string extension = std::filesystem::path(preset_or_path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".json") return fromParaView(readParaViewJson(preset_or_path), opacity_unit_distance, preset_or_path);
+  if (extension == ".xml") return fromParaView(readParaViewXml(preset_or_path), opacity_unit_distance, preset_or_path);
   return readFile(preset_or_path);
 }
 

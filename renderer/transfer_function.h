@@ -55,8 +55,10 @@ class TransferFunction {
 
   static TransferFunction preset(const std::string& name);  // throws TransferFunctionError on an unknown name
   static TransferFunction readFile(const std::filesystem::path& path);
-  // A preset name, or else a file path.
-  static TransferFunction load(const std::string& preset_or_path);
+  // A preset name (pvr's or ParaView's, paraview_transfer.h), or else a file: ParaView's colour
+  // map JSON (.json) or XML (.xml), whose opacities are those of a slab opacity_unit_distance thick,
+  // or pvr's text format.
+  static TransferFunction load(const std::string& preset_or_path, double opacity_unit_distance = 1.0);
   static std::vector<std::string> presetNames();
 
   // The largest extinction accepted: optical depths of any mesh stay far from overflow, and no

@@ -49,6 +49,7 @@ add_executable(renderer_tests
   renderer_adaptive_test.cpp
   renderer_recast_test.cpp
   renderer_view_path_test.cpp
+  renderer_paraview_test.cpp
   renderer_vtk_parts_test.cpp
   renderer_visibility_test.cpp
 )
