@@ -83,6 +83,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   if (o.plan.partition.threads > 1 && !session.threadsAllowed())
     throw cli::UsageError("--threads: this MPI library does not support threads beside MPI (MPI_THREAD_FUNNELED)");
   o.visible_under = &tf;  // the frames below use the same transfer function
+  o.range = s.range;
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");
   // Both act on a partition of the hypergraph, which auto's choice need not be.
@@ -118,7 +119,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   std::optional<pvr_app::SerialScene> serial;
   if (args.has("serial-baseline")) {
     whole.emplace(whole_mesh());
-    serial.emplace(*whole, tf);
+    serial.emplace(*whole, tf, s.range);
   }
   const bool progress = root && s.views.size() > 1 && isatty(fileno(stderr)) && !isatty(fileno(stdout));
   if (root && !s.json) printHeader(s, pipeline, mesh_name, session.size(), o);

@@ -33,6 +33,7 @@ struct Frames {
   double ert = 1.0;
   std::optional<std::string> out, regions;  // name patterns (frame_names.h)
   bool json = false;
+  std::optional<pvr::ValueRange> range;  // --range; default the data's
 };
 
 // A file every rank reads its own chunk of: a PLOT3D pair or a binary legacy VTK file (one set).

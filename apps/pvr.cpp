@@ -77,6 +77,9 @@ cli::Parser makeParser() {
                   "transfer function: a preset (default, scene, or ParaView's 'Cool to Warm', 'Viridis (matplotlib)', "
                   "Grayscale, Jet), a ParaView colour map file (.json as the Color Map Editor exports it, or .xml), or a "
                   "file of 't r g b sigma' lines", "default with --mesh, scene for the built-in scene");
+  parser.addValue("", "range", "MIN,MAX",
+                  "the scalar range the transfer function spans, absolute, so that frames and data sets share a "
+                  "colour scale (default: the data's range)");
   parser.addValue("", "opacity-unit-distance", "D",
                   "for ParaView colour maps: the thickness (world units) whose opacity the map gives, ParaView's Scalar "
                   "Opacity Unit Distance; sigma = -ln(1 - opacity) / D", "1");
@@ -129,6 +132,7 @@ struct Settings {
   std::optional<pvr::MeshSource> mesh;
   std::string tf = "default";
   double opacity_unit_distance = 1.0;
+  std::optional<pvr::ValueRange> range;
   int width = 800, height = 800;
   std::vector<pvr::ViewAngles> views;
   pvr::IntegratorSpec integrator;
@@ -187,6 +191,16 @@ Settings settingsFrom(const cli::Args& args) {
   }
   // The built-in scene is one unit across: it gets the denser "scene" ramp unless told otherwise.
   s.tf = args.string("tf", s.mesh ? "default" : "scene");
+  if (args.has("range")) {
+    const std::string text = args.string("range", "");
+    const size_t comma = text.find(',');
+    if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+      throw cli::UsageError("--range: expected MIN,MAX, got '" + text + "'");
+    const double lo = parseNumber(text.substr(0, comma), "--range"), hi = parseNumber(text.substr(comma + 1), "--range");
+    if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi))
+      throw cli::UsageError("--range: MIN must be below MAX, both finite, got '" + text + "'");
+    s.range = pvr::ValueRange{lo, hi};
+  }
   s.opacity_unit_distance = args.real("opacity-unit-distance", 1.0);
   if (!(s.opacity_unit_distance > 0.0 && s.opacity_unit_distance < 1e30))
     throw cli::UsageError("--opacity-unit-distance: D must be a positive number");
@@ -279,7 +293,7 @@ Settings settingsFrom(const cli::Args& args) {
 
 
 pipeline_command::Frames pipelineRun(const Settings& s) {
-  return {s.views, s.width, s.height, s.integrator, s.ert, s.out, s.regions, s.json};
+  return {s.views, s.width, s.height, s.integrator, s.ert, s.out, s.regions, s.json, s.range};
 }
 
 // "N cells", or "V of N cells visible" when the transfer function hides some.
@@ -295,7 +309,7 @@ int errorReport(const Settings& s, const pvr::TetMesh& mesh, const pvr::TetMesh&
   const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), s.width, s.height, s.views.front());
   const auto settings = pvr::defaultErrorSettings(s.report_ert);
   const pvr::ErrorReport report =
-      pvr::runErrorReport(volume, camera, tf, settings, s.report_repeats, convex, mesh.valueRange());
+      pvr::runErrorReport(volume, camera, tf, settings, s.report_repeats, convex, s.range.value_or(mesh.valueRange()));
   std::filesystem::path plot = s.report_csv;
   plot.replace_extension(".png");
   const std::string tmp = s.report_csv.string() + ".tmp";
@@ -386,13 +400,14 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - read_start).count();
 
   if (simulate_command::requested(args))
-    return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""), &tf);
+    return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""), &tf,
+                                 s.range);
 
   if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, {}, mesh_name, tf, whole_mesh);
 
   // Cells the transfer function makes fully transparent are left out (renderer/visibility.h); the
   // camera keeps the whole mesh's bounds and the transfer function its value range.
-  const pvr_app::SerialScene scene(mesh, tf);
+  const pvr_app::SerialScene scene(mesh, tf, s.range);
   const pvr::TetMesh* volume = &scene.volume();
   if (s.error_report) return errorReport(s, mesh, *volume, mesh_name, tf, scene.convex());
   // Rendering threads: the machine's cores unless --threads says otherwise (the image is the same).
@@ -432,6 +447,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
       o += "\"frame\": " + std::to_string(frame) + ", \"K\": " + std::to_string(session.size());
       o += ", \"mesh\": " + cli::jsonString(mesh_name);
       o += ", \"scalar\": " + cli::jsonString(mesh.scalarName());
+      o += ", \"range\": [" + cli::jsonNumber(scene.range().min) + ", " + cli::jsonNumber(scene.range().max) + "]";
       o += ", \"width\": " + std::to_string(s.width) + ", \"height\": " + std::to_string(s.height);
       o += ", \"view\": [" + cli::jsonNumber(s.views[frame].azimuth) + ", " + cli::jsonNumber(s.views[frame].elevation) + ", " +
            cli::jsonNumber(s.views[frame].zoom) + "]";

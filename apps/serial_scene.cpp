@@ -7,8 +7,8 @@
 
 namespace pvr_app {
 
-SerialScene::SerialScene(const pvr::TetMesh& mesh, const pvr::TransferFunction& tf)
-    : _mesh(&mesh), _tf(&tf), _bounds(mesh.bounds()), _range(mesh.valueRange()) {
+SerialScene::SerialScene(const pvr::TetMesh& mesh, const pvr::TransferFunction& tf, std::optional<pvr::ValueRange> range)
+    : _mesh(&mesh), _tf(&tf), _bounds(mesh.bounds()), _range(range.value_or(mesh.valueRange())) {
   _visible = pvr::visiblePart(mesh, tf, _range);
   // Properties of the volume, not of the view: decided once, outside the timed render calls.
   _convex = pvr::boundaryIsConvex(volume());

@@ -21,11 +21,13 @@ namespace pvr_app {
 class SerialScene {
  public:
   // `mesh` must outlive the scene.
-  SerialScene(const pvr::TetMesh& mesh, const pvr::TransferFunction& tf);
+  // range: the transfer function's scalar range (default the mesh's value range).
+  SerialScene(const pvr::TetMesh& mesh, const pvr::TransferFunction& tf, std::optional<pvr::ValueRange> range = {});
   SerialScene(const SerialScene&) = delete;
   SerialScene& operator=(const SerialScene&) = delete;
 
   const pvr::TetMesh& mesh() const { return *_mesh; }
+  const pvr::ValueRange& range() const { return _range; }  // what the transfer function spans
   const pvr::TetMesh& volume() const { return _visible ? _visible->mesh : *_mesh; }  // the cells rendered
   bool convex() const { return _convex; }
   pvr::Camera camera(const pvr::ViewAngles& view, int width, int height) const {

@@ -158,7 +158,7 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, 
 }
 
 int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles& view, int width, int height,
-        bool json, const std::string& regions, const pvr::TransferFunction* tf) {
+        bool json, const std::string& regions, const pvr::TransferFunction* tf, std::optional<pvr::ValueRange> range) {
   remap::SimulationOptions o;
   const std::int64_t k = args.integer("simulate", 0);
   if (k < 1 || k > 1 << 20) throw cli::UsageError("--simulate: K must be in [1, 1048576], got " + std::to_string(k));
@@ -204,7 +204,7 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   // As under mpirun, the cells the transfer function makes fully transparent are not simulated
   // (no rank would render or migrate them); the camera keeps the whole mesh's box.
   std::optional<pvr::SubMesh> visible_part;
-  if (tf) visible_part = pvr::visiblePart(whole, *tf, whole.valueRange(), static_cast<size_t>(o.k));
+  if (tf) visible_part = pvr::visiblePart(whole, *tf, range.value_or(whole.valueRange()), static_cast<size_t>(o.k));
   if (visible_part) o.camera_bounds = whole.bounds();
   const pvr::TetMesh* volume = visible_part ? &visible_part->mesh : &whole;
   const pvr::TetMesh& mesh = *volume;

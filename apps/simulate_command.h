@@ -6,6 +6,7 @@
 // table). The flags live here so that pvr.cpp only registers and dispatches them.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "apps/cli.h"
@@ -45,6 +46,7 @@ pvr::ViewPath viewPathFlag(const cli::Args& args);
 // model gets PATTERN(frame) with "_MODEL" before the extension.
 // tf: the cells it makes fully transparent are left out, as the renderer leaves them (null: none).
 int run(const cli::Args& args, const pvr::TetMesh& mesh, const pvr::ViewAngles& view, int width, int height,
-        bool json, const std::string& regions = {}, const pvr::TransferFunction* tf = nullptr);
+        bool json, const std::string& regions = {}, const pvr::TransferFunction* tf = nullptr,
+        std::optional<pvr::ValueRange> range = {});
 
 }  // namespace simulate_command

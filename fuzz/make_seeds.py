@@ -128,6 +128,13 @@ put("fuzz_part_files", "part.bin", bytes([3, 2]) + b"0\n1\n1\n")
 put("fuzz_cli", "hgpart.bin", b"\0".join([b"-h", b"ibm01.hgr", b"-k", b"8", b"-e", b"0.03", b"--seed=3", b"-w", b"1", b"--json"]))
 put("fuzz_cli", "pvr.bin", b"\0".join([b"--size", b"800x600", b"--write-partition-file=false", b"--", b"-k"]))
 put("fuzz_transfer_function", "ramp.tf", "# t r g b sigma\n0 0 0 1 0\n0.5 0 1 0 0.1\n1 1 0 0 0.6\n")
+# ParaView colour maps: the first byte picks JSON (even) or XML (odd).
+put("fuzz_paraview_colormap", "cool.json", b"\0" + b'[{"Name": "c", "ColorSpace": "Diverging", "NanColor": [1, 1, 0], '
+    b'"RGBPoints": [0, 0.23, 0.3, 0.75, 0.5, 0.86, 0.86, 0.86, 1, 0.7, 0.02, 0.15], '
+    b'"Points": [0, 0, 0.5, 0, 0.6, 0.4, 0.3, 0.5, 1, 1, 0.5, 0]}]')
+put("fuzz_paraview_colormap", "step.json", b"\0" + b'{"ColorSpace": "Step", "RGBPoints": [-1, 1, 0, 0, 0, 0, 1, 0, 2, 0, 0, 1]}')
+put("fuzz_paraview_colormap", "lab.xml", b"\1" + b'<ColorMaps><ColorMap name="l" space="Lab">\n<Point x="0" o="0" r="0" g="0" b="0"/>\n'
+    b'<Point x="1" o="1" r="1" g="1" b="1"/>\n</ColorMap></ColorMaps>')
 
 data = root / "tests" / "data"
 for f in sorted(data.glob("*.hgr")):

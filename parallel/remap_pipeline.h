@@ -83,6 +83,8 @@ struct PipelineOptions {
   // before clustering: they are neither rendered nor migrated. The frames must use the same
   // transfer function (the caller keeps it alive); the image does not change. Null: keep all.
   const pvr::TransferFunction* visible_under = nullptr;
+  // The transfer function's scalar range; default the data's (over every rank's part).
+  std::optional<pvr::ValueRange> range;
   // Rank 0 returns each frame's pixel owners (PipelineFrame::pixel_rank, for region maps): an
   // image-sized copy, left out when nobody draws the map.
   bool pixel_owners = true;

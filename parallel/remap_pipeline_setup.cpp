@@ -66,7 +66,7 @@ RemapPipeline::RemapPipeline(MPI_Comm comm, const pvr::TetMesh* mesh, const Pipe
   MPI_Bcast(header, 8, MPI_DOUBLE, 0, comm);
   _bounds.lo = {header[0], header[1], header[2]};
   _bounds.hi = {header[3], header[4], header[5]};
-  _value_range = {header[6], header[7]};
+  _value_range = _options.range.value_or(pvr::ValueRange{header[6], header[7]});
 
   // Transparent cells leave before the chunks do, so that the chunks are those `pvr --simulate`
   // makes of the visible cells (the same clusters, the same TVoC).
@@ -120,7 +120,7 @@ void RemapPipeline::setUpRead(LocalChunk chunk, const pvr::Bounds& bounds, const
   MPI_Allreduce(MPI_IN_PLACE, hi, 4, MPI_DOUBLE, MPI_MAX, _comm);
   _bounds.lo = {lo[0], lo[1], lo[2]};
   _bounds.hi = {hi[0], hi[1], hi[2]};
-  _value_range = {lo[3], hi[3]};
+  _value_range = _options.range.value_or(pvr::ValueRange{lo[3], hi[3]});
   setUp(std::move(chunk), std::move(cuts));
 }
 

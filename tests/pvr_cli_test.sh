@@ -140,6 +140,41 @@ else
   bad "mpiexec -n 2 --path walk:2: 3 frames bit for bit, not the turntable's"
   cat "$work/wp.err"
 fi
+# --range: the data's own range gives the image without it; another range another image, the
+# same under mpiexec as without it; ParaView's colour maps by preset name and as a JSON file.
+"$pvr" --size 120x90 --view 30,20 --json --out "$work/range_none.pfm" >"$work/range.json" 2>/dev/null
+data_range=$(python3 -c "import json,sys; r=json.loads(open(sys.argv[1]).readline())['range']; print('%r,%r' % (r[0], r[1]))" "$work/range.json")
+"$pvr" --size 120x90 --view 30,20 --range "$data_range" --out "$work/range_same.pfm" >/dev/null 2>&1
+"$pvr" --size 120x90 --view 30,20 --range 0.2,0.5 --out "$work/range_other.pfm" >/dev/null 2>&1
+timeout 120 "$mpiexec" -n 2 "$pvr" --size 120x90 --view 30,20 --range 0.2,0.5 --out "$work/range_mpi.pfm" >/dev/null 2>&1
+if cmp -s "$work/range_none.pfm" "$work/range_same.pfm" && ! cmp -s "$work/range_none.pfm" "$work/range_other.pfm" &&
+   cmp -s "$work/range_other.pfm" "$work/range_mpi.pfm"; then
+  ok "--range: the data's range changes nothing, another changes the image, mpiexec -n 2 the same"
+else
+  bad "--range: the data's range changes nothing, another changes the image, mpiexec -n 2 the same"
+fi
+usage_error "--range 3,1" --range 3,1
+usage_error "--range without a comma" --range 3
+cat >"$work/cool.json" <<'JSON'
+[{"Name": "Cool to Warm", "ColorSpace": "Diverging",
+  "RGBPoints": [0, 0.231373, 0.298039, 0.752941, 0.5, 0.865003, 0.865003, 0.865003, 1, 0.705882, 0.0156863, 0.14902]}]
+JSON
+"$pvr" --size 120x90 --view 30,20 --tf "Cool to Warm" --opacity-unit-distance 2 --out "$work/cool_preset.pfm" >/dev/null 2>&1
+"$pvr" --size 120x90 --view 30,20 --tf "$work/cool.json" --opacity-unit-distance 2 --out "$work/cool_json.pfm" >/dev/null 2>&1
+timeout 120 "$mpiexec" -n 2 "$pvr" --size 120x90 --view 30,20 --tf "$work/cool.json" --opacity-unit-distance 2 \
+  --out "$work/cool_mpi.pfm" >/dev/null 2>&1
+if [ -s "$work/cool_preset.pfm" ] && cmp -s "$work/cool_preset.pfm" "$work/cool_json.pfm" &&
+   cmp -s "$work/cool_json.pfm" "$work/cool_mpi.pfm"; then
+  ok "--tf 'Cool to Warm' and its ParaView JSON give one image, under mpiexec -n 2 too"
+else
+  bad "--tf 'Cool to Warm' and its ParaView JSON give one image, under mpiexec -n 2 too"
+fi
+printf '[{"RGBPoints": [0, 0, 0, 0,\n 1, 1, 1]}]' >"$work/short.json"
+"$pvr" --size 20x20 --tf "$work/short.json" >/dev/null 2>"$work/short.err"
+rc=$?
+if [ "$rc" -eq 1 ] && grep -q "short.json.*quadruples" "$work/short.err"; then ok "a bad ParaView JSON exits 1 naming the file"
+else bad "a bad ParaView JSON exits $rc: $(cat "$work/short.err")"; fi
+usage_error "--opacity-unit-distance 0" --opacity-unit-distance 0
 usage_error "--path spiral" --frames 2 --path spiral
 usage_error "--path walk: without a seed" --simulate 2 --path walk: --size 50x50
 same_rotation rh --share-history 3
