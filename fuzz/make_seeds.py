@@ -146,5 +146,8 @@ for f in sorted((data / "mesh").glob("*")):
 for f in sorted((data / "tf").glob("*")):
     shutil.copy(f, out / "fuzz_transfer_function" / f.name)
 for f in sorted((data / "regressions").glob("*")):
+    if f.suffix in (".json", ".xml"):  # the colour map harness reads a format byte first
+        put("fuzz_paraview_colormap", f.name, (b"\0" if f.suffix == ".json" else b"\1") + f.read_bytes())
+        continue
     harness = {".vtk": "fuzz_vtk_legacy", ".vtu": "fuzz_vtu", ".hgr": "fuzz_hgr", ".txt": "fuzz_transfer_function"}[f.suffix]
     shutil.copy(f, out / harness / f.name)

@@ -244,6 +244,8 @@ ParaViewColorMap readParaViewJson(const std::filesystem::path& path) {
     std::string what = e.what();
     if (const size_t colon = what.rfind(": "); colon != std::string::npos) what = what.substr(colon + 2);
     throw TransferFunctionError(where + ":" + std::to_string(line) + ": not JSON (" + what + ")");
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number beyond double's range
+    throw TransferFunctionError(where + ": not a colour map (" + std::string(e.what()) + ")");
   }
   if (doc.is_array()) {
     if (doc.empty()) throw TransferFunctionError(where + ": an empty list of colour maps");

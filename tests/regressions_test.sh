@@ -53,6 +53,9 @@ for f in "$data"/*.vtk "$data"/*.vtu; do
 done
 expect "tf_sigma_too_large.txt" 1 "tf_sigma_too_large.txt:2: sigma must be in" "$data/tf_sigma_too_large.txt" "$base_pvr" \
   "$pvr" --tf "$data/tf_sigma_too_large.txt" --size 8x8 --out "$work/out.png"
+expect "tf_paraview_number_overflow.json" 1 "tf_paraview_number_overflow.json: not a colour map" \
+  "$data/tf_paraview_number_overflow.json" "$base_pvr" \
+  "$pvr" --tf "$data/tf_paraview_number_overflow.json" --size 8x8 --out "$work/out.png"
 expect "hgr_isolated_vertices_beyond_memory.hgr" 2 "out of memory" "$data/hgr_isolated_vertices_beyond_memory.hgr" "$base_hgpart" \
   "$hgpart" -h "$data/hgr_isolated_vertices_beyond_memory.hgr" -k 2
 
