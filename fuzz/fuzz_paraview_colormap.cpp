@@ -3,7 +3,8 @@
 //
 // ParaView colour maps (renderer/paraview_transfer.h): the first byte picks the format (even: JSON,
 // odd: XML), the rest is the file. Oracle: a map either fails with TransferFunctionError or gives a
-// transfer function whose colours lie in [0, 1] and extinctions in [0, kMaxSigma] everywhere, and
+// transfer function whose colours lie in [0, 1] and extinctions in [0, kMaxSigma] everywhere (up to
+// rounding), and
 // reading it twice gives the same control points.
 #include <cmath>
 #include <cstdio>
@@ -38,7 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const pvr::TfSample s = tf.atNormalized(t);
       for (double c : {s.r, s.g, s.b})
         if (!(c >= -1e-12 && c <= 1.0 + 1e-12)) fail("colour", c, t);
-      if (!(s.sigma >= 0.0 && s.sigma <= pvr::TransferFunction::kMaxSigma)) fail("sigma", s.sigma, t);
+      // Interpolation between control points may round a few ulps past them, never more.
+      if (!(s.sigma >= 0.0 && s.sigma <= pvr::TransferFunction::kMaxSigma * (1.0 + 1e-12))) fail("sigma", s.sigma, t);
     }
   } catch (const pvr::TransferFunctionError&) {
   }
