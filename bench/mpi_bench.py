@@ -36,6 +36,7 @@ import json
 import math
 import os
 import re
+import shutil
 import statistics
 import struct
 import subprocess
@@ -150,7 +151,8 @@ def probe_cores(a):
 def main():
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--pvr", default=os.path.join(REPO, "build", "apps", "pvr"))
-    p.add_argument("--mpiexec", default="mpiexec")
+    # MPICH's launcher by name where it is installed (another MPI may own the mpiexec alternative).
+    p.add_argument("--mpiexec", default="mpiexec.mpich" if shutil.which("mpiexec.mpich") else "mpiexec")
     p.add_argument("--shared", default=os.path.normpath(os.path.join(REPO, "..", "shared")))
     p.add_argument("--ranks", default="1,1@0,1@1,2,2s,2a")
     p.add_argument("--sizes", default="800,1200")

@@ -12,6 +12,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
 "$root/scripts/setup.sh" "$build"
 mkdir -p "$root/out"
-mpiexec -n 2 "$build/apps/pvr" --view 0,20 --frames 12 --rotate 30 --out "$root/out/default_scene_%02d.png" \
+# MPICH's launcher by name where it is installed (another MPI may own the mpiexec alternative).
+mpiexec=mpiexec
+command -v mpiexec.mpich >/dev/null && mpiexec=mpiexec.mpich
+"$mpiexec" -n 2 "$build/apps/pvr" --view 0,20 --frames 12 --rotate 30 --out "$root/out/default_scene_%02d.png" \
   --regions "$root/out/regions_%02d.png" "$@"
 "$build/apps/hgpart" --demo
