@@ -36,8 +36,9 @@
 //      - exact (the series or the quadrature), its own error 4e-10 or 1e-8 times |c1 - c0|.
 //    Opacities being exact, the transmittance in front of each segment is exact, so the pixel's
 //    error is at most the sum over segments of transmittance times segment error: front to back,
-//    each segment takes the first rule whose error keeps that sum within T. Segments that cross
-//    a breakpoint take exact. Early ray termination adds what it leaves out, 1 - A.
+//    each segment takes the first rule whose error keeps that sum within T. A segment that crosses
+//    a breakpoint is cut there into linear pieces, each choosing its rule the same way with the
+//    transmittance in front of it. Early ray termination adds what it leaves out, 1 - A.
 //    RayColor::bound is the per-pixel result. (samples:N would cost N exponentials for midpoint's
 //    error / N^2; the corrected rule costs a few multiplications for a fourth-order one.)
 #pragma once
@@ -109,9 +110,8 @@ class Integrator {
   // composite themselves).
   // carry: the previous segment's exit along the same walk, or null.
   RayColor exactSegment(const Segment& segment, ExactCarry* carry = nullptr) const;
-  // The general case of exactSegment: breakpoints inside the segment (out of line). `error`,
-  // when given, receives a bound on the result's error (each channel).
-  RayColor exactSegmentSplit(const Segment& segment, const TfSample& entry, double* error = nullptr) const;
+  // The general case of exactSegment: breakpoints inside the segment (out of line).
+  RayColor exactSegmentSplit(const Segment& segment, const TfSample& entry) const;
 
  private:
   void compositePiece(double r, double g, double b, double alpha, RayColor& ray) const;
@@ -119,6 +119,19 @@ class Integrator {
   bool addSamples(const Segment& segment, RayColor& ray) const;
   bool addExact(const Segment& segment, RayColor& ray, ExactCarry* carry = nullptr) const;
   bool addAdaptive(const Segment& segment, RayColor& ray, ExactCarry& carry) const;
+  // adaptive: the tail of one linear piece (extinction sigma0 to sigma1 over `length`, colour
+  // change dc, exact opacity `opacity`) by the cheapest rule whose error bound, weighted by the
+  // transmittance `front` before the piece, keeps ray.bound within the tolerance: midpoint, the
+  // corrected trapezoid, or exact. Adds that bound to ray.bound; returns the tail and the rule
+  // (0 midpoint, 1 corrected, 2 exact).
+  struct PieceRule {
+    double tail;
+    int rule;
+  };
+  PieceRule adaptivePiece(double sigma0, double sigma1, double length, double dc, double opacity, double front,
+                          RayColor& ray) const;
+  // adaptive across breakpoints: each linear piece by adaptivePiece, composited inside the segment.
+  RayColor adaptiveSegmentSplit(const Segment& segment, const TfSample& entry, double front, RayColor& ray) const;
   // Composites a segment's own colour and opacity `c` behind `ray`.
   static void compositeSegment(const RayColor& c, RayColor& ray);
 
@@ -224,35 +237,17 @@ inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* 
     const TfSample& c0 = in.c;
     const TfSample& c1 = exit.c;
     if (c0.sigma > 0.0 || c1.sigma > 0.0) {
-      // With a = sigma0 L and d = (sigma1 - sigma0) L, the colour is c0 alpha + (c1 - c0) tail.
-      const double a = c0.sigma * length, d = (c1.sigma - c0.sigma) * length;
-      const double opacity = detail::opacityOf(a + 0.5 * d);
+      const double opacity = detail::opacityOf(c0.sigma * length + 0.5 * ((c1.sigma - c0.sigma) * length));
       const double dc = std::max(std::max(std::abs(c1.r - c0.r), std::abs(c1.g - c0.g)), std::abs(c1.b - c0.b));
-      const double thick = std::max(a, a + d);  // max sigma L
-      const double thick2 = thick * thick, spread = std::abs(d);
-      const double midpoint_error = dc * (spread + thick2) * (1.0 / 12.0);
-      double tail, corrected_error;
-      if (ray.bound + front * midpoint_error <= _spec.tolerance) [[likely]] {
-        tail = 0.5 * opacity;  // c0 alpha + (c1 - c0) alpha / 2 = c_mid alpha
-        ray.bound += front * midpoint_error;
-      } else if (corrected_error = dc * (thick2 * (thick2 + 6.0 * spread) + 3.0 * d * d) * (1.0 / 720.0);
-                 ray.bound + front * corrected_error <= _spec.tolerance) {
-        tail = mulAdd((a + d) * (1.0 - opacity) - a, 1.0 / 12.0, 0.5 * opacity);
-        ray.bound += front * corrected_error;
-        ++ray.corrected_segments;
-      } else {
-        tail = detail::pieceOptics(c0.sigma, c1.sigma, length, false).tail;
-        ray.bound += front * dc * detail::pieceOpticsError(c0.sigma, c1.sigma, length);
-        ++ray.exact_segments;
-      }
+      const PieceRule piece = adaptivePiece(c0.sigma, c1.sigma, length, dc, opacity, front, ray);
+      ray.corrected_segments += piece.rule == 1;
+      ray.exact_segments += piece.rule == 2;
+      const double tail = piece.tail;
       c = {mulAdd(c0.r, opacity, (c1.r - c0.r) * tail), mulAdd(c0.g, opacity, (c1.g - c0.g) * tail),
            mulAdd(c0.b, opacity, (c1.b - c0.b) * tail), opacity};
     }
   } else {
-    double error = 0.0;
-    c = exactSegmentSplit(seg, in.c, &error);
-    ray.bound += front * error;
-    ++ray.exact_segments;
+    c = adaptiveSegmentSplit(seg, in.c, front, ray);
   }
   compositeSegment(c, ray);
   if (_ert_on && ray.a >= _ert) {
@@ -260,6 +255,27 @@ inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* 
     return false;
   }
   return true;
+}
+
+[[gnu::always_inline]] inline Integrator::PieceRule Integrator::adaptivePiece(double sigma0, double sigma1,
+                                                                             double length, double dc, double opacity,
+                                                                             double front, RayColor& ray) const {
+  // With a = sigma0 L and d = (sigma1 - sigma0) L, the colour is c0 alpha + (c1 - c0) tail.
+  const double a = sigma0 * length, d = (sigma1 - sigma0) * length;
+  const double thick = std::max(a, a + d);  // max sigma L
+  const double thick2 = thick * thick, spread = std::abs(d);
+  const double midpoint_error = dc * (spread + thick2) * (1.0 / 12.0);
+  if (ray.bound + front * midpoint_error <= _spec.tolerance) [[likely]] {
+    ray.bound += front * midpoint_error;
+    return {0.5 * opacity, 0};  // c0 alpha + (c1 - c0) alpha / 2 = c_mid alpha
+  }
+  const double corrected_error = dc * (thick2 * (thick2 + 6.0 * spread) + 3.0 * d * d) * (1.0 / 720.0);
+  if (ray.bound + front * corrected_error <= _spec.tolerance) {
+    ray.bound += front * corrected_error;
+    return {mulAdd((a + d) * (1.0 - opacity) - a, 1.0 / 12.0, 0.5 * opacity), 1};
+  }
+  ray.bound += front * dc * detail::pieceOpticsError(sigma0, sigma1, length);
+  return {detail::pieceOptics(sigma0, sigma1, length, false).tail, 2};
 }
 
 }  // namespace pvr
