@@ -94,7 +94,7 @@ cli::Parser makeParser() {
                   "with --integrator adaptive: the bound on every pixel's error, per premultiplied colour channel, in (0, 1]",
                   "1e-4");
   parser.addValue("", "ert", "T", "early ray termination opacity threshold in (0, 1]; 1 = off", "1");
-  parser.addValue("", "out", "IMG", "write the image (.png or .pfm); with several frames a pattern with one integer "
+  parser.addValue("", "out", "IMG", "write the image (.png, .pfm, or .vti: VTK image data ParaView opens, RGBA); with several frames a pattern with one integer "
                   "field (out/frame_%04d.pfm), else IMG.<frame>.png", "no image");
   parser.addValue("", "regions", "PATTERN.png",
                   "under mpirun or --simulate: write each frame's screen regions, a colour per rank (--simulate adds "
@@ -255,8 +255,8 @@ Settings settingsFrom(const cli::Args& args) {
   if (args.has("out")) {
     s.out = args.string("out", "");
     const std::string ext = std::filesystem::path(*s.out).extension().string();
-    if (ext != ".png" && ext != ".pfm")
-      throw cli::UsageError("--out: expected a .png or .pfm name, got '" + *s.out + "'");
+    if (ext != ".png" && ext != ".pfm" && ext != ".vti")
+      throw cli::UsageError("--out: expected a .png, .pfm or .vti name, got '" + *s.out + "'");
     frame_names::checkPattern(*s.out, "--out");
   }
   if (args.has("regions")) {

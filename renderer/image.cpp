@@ -95,12 +95,74 @@ bool sameBits(const Image& a, const Image& b) {
          std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
 }
 
+namespace {
+
+// Base64 (RFC 4648, with padding), as VTK's inline binary arrays take it.
+std::string base64(const std::vector<unsigned char>& bytes) {
+  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const size_t n = std::min<size_t>(3, bytes.size() - i);
+    std::uint32_t v = static_cast<std::uint32_t>(bytes[i]) << 16;
+    if (n > 1) v |= static_cast<std::uint32_t>(bytes[i + 1]) << 8;
+    if (n > 2) v |= bytes[i + 2];
+    out += kDigits[(v >> 18) & 63];
+    out += kDigits[(v >> 12) & 63];
+    out += n > 1 ? kDigits[(v >> 6) & 63] : '=';
+    out += n > 2 ? kDigits[v & 63] : '=';
+  }
+  return out;
+}
+
+}  // namespace
+
+void Image::writeVti(const std::filesystem::path& path) const {
+  if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
+  // The block: a UInt64 byte count, then the floats little-endian, bottom row first.
+  const std::uint64_t count = static_cast<std::uint64_t>(_rgba.size()) * sizeof(float);
+  std::vector<unsigned char> block(sizeof(count) + count);
+  for (int b = 0; b < 8; ++b) block[b] = static_cast<unsigned char>(count >> (8 * b));
+  size_t at = sizeof(count);
+  for (int y = _height - 1; y >= 0; --y) {
+    for (int x = 0; x < _width; ++x) {
+      for (int c = 0; c < 4; ++c) {
+        const std::uint32_t u = std::bit_cast<std::uint32_t>(pixel(x, y)[c]);
+        for (int b = 0; b < 4; ++b) block[at++] = static_cast<unsigned char>(u >> (8 * b));
+      }
+    }
+  }
+  const std::string extent = "0 " + std::to_string(_width - 1) + " 0 " + std::to_string(_height - 1) + " 0 0";
+  const std::filesystem::path tmp = temporaryName(path);
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw ImageError(path.string() + ": cannot open for writing");
+    out << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+        << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+        << "    <Piece Extent=\"" << extent << "\">\n"
+        << "      <PointData Scalars=\"RGBA\">\n"
+        << "        <DataArray type=\"Float32\" Name=\"RGBA\" NumberOfComponents=\"4\" format=\"binary\">\n"
+        << base64(block) << "\n"
+        << "        </DataArray>\n      </PointData>\n    </Piece>\n  </ImageData>\n</VTKFile>\n";
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw ImageError(path.string() + ": write failed");
+    }
+  }
+  commit(tmp, path);
+}
+
 void Image::write(const std::filesystem::path& path) const {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".png") return writePng(path);
   if (ext == ".pfm") return writePfm(path);
-  throw ImageError(path.string() + ": unknown image format '" + ext + "' (expected .png or .pfm)");
+  if (ext == ".vti") return writeVti(path);
+  throw ImageError(path.string() + ": unknown image format '" + ext + "' (expected .png, .pfm or .vti)");
 }
 
 double maxDifference(const Image& a, const Image& b) {

@@ -40,7 +40,10 @@ class Image {
 
   void writePng(const std::filesystem::path& path) const;
   void writePfm(const std::filesystem::path& path) const;
-  // By extension: .png or .pfm (else ImageError).
+  // VTK XML image data that ParaView opens: one point per pixel (y up, as VTK counts rows), the
+  // premultiplied colour as the Float32 array "RGBA" (4 components), inline base64.
+  void writeVti(const std::filesystem::path& path) const;
+  // By extension: .png, .pfm or .vti (else ImageError).
   void write(const std::filesystem::path& path) const;
 
  private:

@@ -175,6 +175,30 @@ rc=$?
 if [ "$rc" -eq 1 ] && grep -q "short.json.*quadruples" "$work/short.err"; then ok "a bad ParaView JSON exits 1 naming the file"
 else bad "a bad ParaView JSON exits $rc: $(cat "$work/short.err")"; fi
 usage_error "--opacity-unit-distance 0" --opacity-unit-distance 0
+# --out IMG.vti: VTK XML image data (ParaView opens it; python3-vtk9 would bring OpenMPI, so the
+# file is read back here by its format's rules): a UInt64 byte count, then RGBA floats bottom row
+# first, the PFM's colours exactly.
+"$pvr" --size 48x36 --view 30,20 --out "$work/img.vti" >/dev/null 2>&1
+"$pvr" --size 48x36 --view 30,20 --out "$work/img.pfm" >/dev/null 2>&1
+if python3 - "$work/img.vti" "$work/img.pfm" <<'PY'
+import base64, re, struct, sys
+text = open(sys.argv[1]).read()
+assert 'type="ImageData"' in text and 'header_type="UInt64"' in text and 'byte_order="LittleEndian"' in text
+assert re.search(r'WholeExtent="0 47 0 35 0 0"', text)
+payload = re.search(r'format="binary">\s*([A-Za-z0-9+/=]+)\s*</DataArray>', text).group(1)
+raw = base64.b64decode(payload)
+count = struct.unpack("<Q", raw[:8])[0]
+assert count == 48 * 36 * 4 * 4 == len(raw) - 8, (count, len(raw))
+rgba = struct.unpack("<%df" % (48 * 36 * 4), raw[8:])
+pfm = open(sys.argv[2], "rb").read()
+header_end = pfm.index(b"-1.0\n") + 5
+rgb = struct.unpack("<%df" % (48 * 36 * 3), pfm[header_end:])
+# Both store the bottom row first.
+assert all(rgba[4 * i + c] == rgb[3 * i + c] for i in range(48 * 36) for c in range(3))
+assert all(0.0 <= rgba[4 * i + 3] <= 1.0 for i in range(48 * 36)) and max(rgba[3::4]) > 0.0
+PY
+then ok "--out .vti: VTK image data with the PFM's colours and an alpha channel"; else bad "--out .vti"; fi
+usage_error "--out .jpg" --out "$work/x.jpg"
 usage_error "--path spiral" --frames 2 --path spiral
 usage_error "--path walk: without a seed" --simulate 2 --path walk: --size 50x50
 same_rotation rh --share-history 3
