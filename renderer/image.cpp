@@ -35,6 +35,26 @@ void commit(const std::filesystem::path& tmp, const std::filesystem::path& path)
   }
 }
 
+// Writes `path` through a temporary file that `fill` writes to, renamed into place when every
+// byte is out (a reader never sees half an image).
+template <typename Fill>
+void writeStream(const std::filesystem::path& path, Fill fill) {
+  const std::filesystem::path tmp = temporaryName(path);
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw ImageError(path.string() + ": cannot open for writing");
+    fill(out);
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw ImageError(path.string() + ": write failed");
+    }
+  }
+  commit(tmp, path);
+}
+
 std::uint8_t toByte(float v) {
   if (!(v > 0.0f)) return 0;
   if (v >= 1.0f) return 255;
@@ -60,10 +80,7 @@ void Image::writePng(const std::filesystem::path& path) const {
 
 void Image::writePfm(const std::filesystem::path& path) const {
   if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
-  const std::filesystem::path tmp = temporaryName(path);
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw ImageError(path.string() + ": cannot open for writing");
+  writeStream(path, [&](std::ofstream& out) {
     // Negative scale = little-endian samples.
     out << "PF\n" << _width << " " << _height << "\n-1.0\n";
     std::vector<float> row(static_cast<size_t>(_width) * 3);
@@ -79,15 +96,7 @@ void Image::writePfm(const std::filesystem::path& path) const {
       }
       out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(float)));
     }
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw ImageError(path.string() + ": write failed");
-    }
-  }
-  commit(tmp, path);
+  });
 }
 
 bool sameBits(const Image& a, const Image& b) {
@@ -133,10 +142,7 @@ void Image::writeVti(const std::filesystem::path& path) const {
     }
   }
   const std::string extent = "0 " + std::to_string(_width - 1) + " 0 " + std::to_string(_height - 1) + " 0 0";
-  const std::filesystem::path tmp = temporaryName(path);
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw ImageError(path.string() + ": cannot open for writing");
+  writeStream(path, [&](std::ofstream& out) {
     out << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
         << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
@@ -145,15 +151,7 @@ void Image::writeVti(const std::filesystem::path& path) const {
         << "        <DataArray type=\"Float32\" Name=\"RGBA\" NumberOfComponents=\"4\" format=\"binary\">\n"
         << base64(block) << "\n"
         << "        </DataArray>\n      </PointData>\n    </Piece>\n  </ImageData>\n</VTKFile>\n";
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw ImageError(path.string() + ": write failed");
-    }
-  }
-  commit(tmp, path);
+  });
 }
 
 void Image::write(const std::filesystem::path& path) const {

@@ -129,14 +129,18 @@ Integrator::Integrator(const ScalarTransfer& transfer, IntegratorSpec spec, doub
     throw std::invalid_argument("adaptive integration needs a tolerance in (0, 1]");
 }
 
-RayColor Integrator::exactSegmentSplit(const Segment& seg, const TfSample& entry) const {
-  RayColor out;
+namespace {
+
+// The linear pieces of a segment that crosses breakpoints: the breakpoints strictly inside
+// (s_in, s_out) in ray order cut it; `visit(c0, c1, length, transmitted)` gets each piece with
+// some extinction and returns its opacity, and the pieces composite front to back inside the
+// segment (`out` gets their colour through visit, its opacity here).
+template <typename Visit>
+void forEachPiece(const ScalarTransfer& transfer, const Segment& seg, const TfSample& entry, RayColor& out, Visit visit) {
   const double length = seg.t_out - seg.t_in;
   TfSample c0 = entry;
-  // Step 3, otherwise: the breakpoints strictly inside (s_in, s_out), visited in ray order; each
-  // piece in closed form / series / quadrature, composited front to back inside the segment.
   const double ds = seg.s_out - seg.s_in;
-  const auto breaks = _transfer->breakpoints();
+  const auto breaks = transfer.breakpoints();
   std::ptrdiff_t first = 0, count = 0;
   if (ds != 0.0) {
     const double lo = std::min(seg.s_in, seg.s_out), hi = std::max(seg.s_in, seg.s_out);
@@ -152,61 +156,48 @@ RayColor Integrator::exactSegmentSplit(const Segment& seg, const TfSample& entry
       x1 = std::clamp((s1 - seg.s_in) / ds * length, x0, length);
     }
     const double piece = x1 - x0;
-    const TfSample c1 = _transfer->at(s1);
-    if (piece > 0.0 && (c0.sigma > 0.0 || c1.sigma > 0.0)) {
-      const auto [opacity, tail] = pieceOptics(c0.sigma, c1.sigma, piece, _spec.reference);  // tail = I / L - T(L)
-      const double t_end = 1.0 - opacity;
-      out.r += transmitted * (c0.r * opacity + (c1.r - c0.r) * tail);
-      out.g += transmitted * (c0.g * opacity + (c1.g - c0.g) * tail);
-      out.b += transmitted * (c0.b * opacity + (c1.b - c0.b) * tail);
-      transmitted *= t_end;
-    }
+    const TfSample c1 = transfer.at(s1);
+    if (piece > 0.0 && (c0.sigma > 0.0 || c1.sigma > 0.0)) transmitted *= 1.0 - visit(c0, c1, piece, transmitted);
     c0 = c1;
     x0 = x1;
   }
   out.a = 1.0 - transmitted;
+}
+
+// One piece's colour, c0 alpha + (c1 - c0) tail, behind what the segment's earlier pieces let through.
+void addPiece(const TfSample& c0, const TfSample& c1, double opacity, double tail, double transmitted, RayColor& out) {
+  out.r += transmitted * (c0.r * opacity + (c1.r - c0.r) * tail);
+  out.g += transmitted * (c0.g * opacity + (c1.g - c0.g) * tail);
+  out.b += transmitted * (c0.b * opacity + (c1.b - c0.b) * tail);
+}
+
+}  // namespace
+
+RayColor Integrator::exactSegmentSplit(const Segment& seg, const TfSample& entry) const {
+  // Step 3, otherwise: each piece in closed form / series / quadrature.
+  RayColor out;
+  forEachPiece(*_transfer, seg, entry, out, [&](const TfSample& c0, const TfSample& c1, double piece, double transmitted) {
+    const auto [opacity, tail] = pieceOptics(c0.sigma, c1.sigma, piece, _spec.reference);  // tail = I / L - T(L)
+    addPiece(c0, c1, opacity, tail, transmitted, out);
+    return opacity;
+  });
   return out;
 }
 
 RayColor Integrator::adaptiveSegmentSplit(const Segment& seg, const TfSample& entry, double front, RayColor& ray) const {
   RayColor out;
-  const double length = seg.t_out - seg.t_in;
-  TfSample c0 = entry;
-  const double ds = seg.s_out - seg.s_in;
-  const auto breaks = _transfer->breakpoints();
-  std::ptrdiff_t first = 0, count = 0;
-  if (ds != 0.0) {
-    const double lo = std::min(seg.s_in, seg.s_out), hi = std::max(seg.s_in, seg.s_out);
-    first = std::upper_bound(breaks.begin(), breaks.end(), lo) - breaks.begin();
-    count = std::max<std::ptrdiff_t>(0, (std::lower_bound(breaks.begin(), breaks.end(), hi) - breaks.begin()) - first);
-  }
-  double transmitted = 1.0;  // inside the segment, before the piece (exact: every rule's opacity is)
-  double x0 = 0.0;
-  int worst = 0;             // the costliest rule a piece took
-  for (std::ptrdiff_t i = 0; i <= count; ++i) {
-    double x1 = length, s1 = seg.s_out;
-    if (i < count) {
-      s1 = breaks[ds > 0.0 ? first + i : first + count - 1 - i];
-      x1 = std::clamp((s1 - seg.s_in) / ds * length, x0, length);
-    }
-    const double piece = x1 - x0;
-    const TfSample c1 = _transfer->at(s1);
-    if (piece > 0.0 && (c0.sigma > 0.0 || c1.sigma > 0.0)) {
-      const double opacity = detail::opacityOf(c0.sigma * piece + 0.5 * ((c1.sigma - c0.sigma) * piece));
-      const double dc = std::max({std::abs(c1.r - c0.r), std::abs(c1.g - c0.g), std::abs(c1.b - c0.b)});
-      const PieceRule rule = adaptivePiece(c0.sigma, c1.sigma, piece, dc, opacity, front * transmitted, ray);
-      worst = std::max(worst, rule.rule);
-      out.r += transmitted * (c0.r * opacity + (c1.r - c0.r) * rule.tail);
-      out.g += transmitted * (c0.g * opacity + (c1.g - c0.g) * rule.tail);
-      out.b += transmitted * (c0.b * opacity + (c1.b - c0.b) * rule.tail);
-      transmitted *= 1.0 - opacity;
-    }
-    c0 = c1;
-    x0 = x1;
-  }
+  int worst = 0;  // the costliest rule a piece took
+  forEachPiece(*_transfer, seg, entry, out, [&](const TfSample& c0, const TfSample& c1, double piece, double transmitted) {
+    // Every rule's opacity is exact, so the transmittance in front of the piece is too.
+    const double opacity = detail::opacityOf(c0.sigma * piece + 0.5 * ((c1.sigma - c0.sigma) * piece));
+    const double dc = std::max({std::abs(c1.r - c0.r), std::abs(c1.g - c0.g), std::abs(c1.b - c0.b)});
+    const PieceRule rule = adaptivePiece(c0.sigma, c1.sigma, piece, dc, opacity, front * transmitted, ray);
+    worst = std::max(worst, rule.rule);
+    addPiece(c0, c1, opacity, rule.tail, transmitted, out);
+    return opacity;
+  });
   ray.corrected_segments += worst == 1;
   ray.exact_segments += worst == 2;
-  out.a = 1.0 - transmitted;
   return out;
 }
 
