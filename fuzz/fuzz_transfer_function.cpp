@@ -5,21 +5,10 @@
 // must be a colour in [0, 1] and an extinction between 0 and the largest control point's, up to
 // rounding, whichever lookup answers.
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "fuzz/fuzz_input.h"
+#include "fuzz/transfer_oracle.h"
 #include "renderer/transfer_function.h"
-
-namespace {
-
-[[noreturn]] void fail(const char* what, double value, double t) {
-  std::fprintf(stderr, "transfer function: %s %.17g at t = %.17g\n", what, value, t);
-  std::abort();
-}
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const fuzz::InputFile file(fuzz::bytesOf(data, size), ".txt");
@@ -30,12 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const pvr::TfPoint& p : tf.points()) most = std::max(most, p.sigma);
     for (int i = 0; i <= 64; ++i) {
       const double t = i / 64.0;
-      for (const pvr::TfSample s : {tf.atNormalized(t), transfer.at(-2.0 + 5.0 * t)}) {
-        // Interpolation may round a few ulps past its ends, never more.
-        for (double c : {s.r, s.g, s.b})
-          if (!(c >= -1e-12 && c <= 1.0 + 1e-12)) fail("colour", c, t);
-        if (!(s.sigma >= -1e-12 * most && s.sigma <= most * (1.0 + 1e-12))) fail("sigma", s.sigma, t);
-      }
+      for (const pvr::TfSample s : {tf.atNormalized(t), transfer.at(-2.0 + 5.0 * t)})
+        fuzz::checkTransferSample("transfer function", s, most, t);
     }
   } catch (const pvr::TransferFunctionError&) {
   }

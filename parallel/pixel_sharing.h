@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Sharing a frame's rendering between ranks while it runs. The partition balances the estimated
-// load, but ranks do not run at the same speed (the two cores of the machines we measure on
-// differ by up to 1.4x from minute to minute), and the rank that finishes first would wait at the
+// load, but ranks do not run at the same speed (shared cores drift apart from minute to minute:
+// docs/mpi-pipeline.md), and the rank that finishes first would wait at the
 // image gather. Many pixels can be drawn by more than one rank: a pixel whose every covering
 // cluster (work-load footprint) is in rank h's volume too gives the same colour there bit for bit,
 // as a pixel is a function of the cells its ray crosses. So each rank's pixels that another rank

@@ -198,6 +198,7 @@ remap::FramePlan RemapPipeline::planAndAgree(const remap::Workload& workload,
 void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::ClusterRanks& coverage,
                             std::int64_t* sent_bytes) {
   const remap::ClusterId n = numClusters();
+  const std::vector<remap::Rank>& owner = _window->owners();
   std::vector<std::int32_t> own_index(n, -1);
   for (size_t i = 0; i < _own.size(); ++i) own_index[_own[i].id] = static_cast<std::int32_t>(i);
   std::vector<std::vector<remap::ClusterId>> outgoing(_size);
@@ -206,11 +207,11 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
   for (remap::ClusterId c = 0; c < n; ++c) {
     const std::int64_t wire = kPacketHeaderBytes + _clustering.clusters[c].bytes;
     for (remap::Rank r : plan.of(c)) {
-      if (_owner[c] == _rank) {
+      if (owner[c] == _rank) {
         outgoing[r].push_back(c);
         send_bytes[r] += wire;
       } else if (r == _rank) {
-        recv_bytes[_owner[c]] += wire;
+        recv_bytes[owner[c]] += wire;
         ++incoming;
       }
     }
@@ -255,7 +256,7 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
   arrived.reserve(static_cast<size_t>(incoming));
   for (size_t offset = 0; offset < received.size();) {
     PackedCluster p = readPacket(received, offset);
-    if (p.id >= n || _owner[p.id] == _rank || held[p.id])
+    if (p.id >= n || owner[p.id] == _rank || held[p.id])
       throw std::runtime_error("cluster migration: received an unexpected cluster");
     held[p.id] = 2;  // a fresh copy replaces one the models did not know of
     arrived.push_back(std::move(p));

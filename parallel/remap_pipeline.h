@@ -140,7 +140,7 @@ class RemapPipeline {
   remap::ClusterId numClusters() const { return _clustering.numClusters(); }
   // Every cluster's sizes (cells lists empty) and static owner, the same on every rank.
   const remap::Clustering& clusterSizes() const { return _clustering; }
-  const std::vector<remap::Rank>& owners() const { return _owner; }
+  const std::vector<remap::Rank>& owners() const { return _window->owners(); }
   std::int64_t ownedCells() const;  // this rank's
   double setupSeconds() const { return _t_setup; }
   const pvr::Bounds& bounds() const { return _bounds; }
@@ -218,7 +218,6 @@ class RemapPipeline {
   int _rank = 0, _size = 1;
   PipelineOptions _options;
   remap::Clustering _clustering;  // sizes only: the cells lists stay empty off rank 0's setup
-  std::vector<remap::Rank> _owner;
   std::optional<remap::ReplicaWindow> _window;  // who holds what as a frame starts; the last remaps' coverages
   std::vector<PackedCluster> _own;       // the clusters this rank owns (static)
   std::vector<std::vector<std::uint8_t>> _own_folds;  // their fold-face flags (PackedCluster::foldFaces)

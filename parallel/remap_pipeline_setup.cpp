@@ -205,17 +205,18 @@ void RemapPipeline::setUp(LocalChunk chunk, std::vector<CutFace> cuts) {
     ++seen;
   }
   if (seen != n) throw std::runtime_error("clustering: " + std::to_string(seen) + " cluster sizes for " + std::to_string(n) + " clusters");
-  _owner = remap::distributeClusters(_clustering, _size, _options.distribution);
-  _window.emplace(_owner, remap::ReplicaPolicy{_options.keep_replicas, _options.replica_frames,
-                                               sharing() ? std::max(0, _options.share_history) : 0});
+  const remap::ReplicaPolicy policy{_options.keep_replicas, _options.replica_frames,
+                                    sharing() ? std::max(0, _options.share_history) : 0};
+  _window.emplace(remap::distributeClusters(_clustering, _size, _options.distribution), policy);
+  const std::vector<remap::Rank>& owner = _window->owners();  // each cluster's static owner
 
   // ---- each cluster to its owner, once ----
   std::vector<std::vector<std::byte>> moving(_size);
   for (PackedCluster& p : packets) {
-    if (_owner[p.id] == _rank) {
+    if (owner[p.id] == _rank) {
       _own.push_back(std::move(p));
     } else {
-      appendPacket(moving[_owner[p.id]], p);
+      appendPacket(moving[owner[p.id]], p);
     }
   }
   const std::vector<std::byte> arrived = exchangeAll(_comm, moving);
@@ -228,7 +229,7 @@ void RemapPipeline::setUp(LocalChunk chunk, std::vector<CutFace> cuts) {
     _own_inverted.push_back(p.invertedFlags());
   }
   remap::ClusterId expected = 0;
-  for (remap::ClusterId c = 0; c < n; ++c) expected += _owner[c] == _rank;
+  for (remap::ClusterId c = 0; c < n; ++c) expected += owner[c] == _rank;
   if (static_cast<remap::ClusterId>(_own.size()) != expected)
     throw std::runtime_error("cluster distribution: rank " + std::to_string(_rank) + " holds " +
                              std::to_string(_own.size()) + " clusters, expected " + std::to_string(expected));

@@ -111,15 +111,15 @@ void chooseCandidate(FramePlan& plan, const FrameInputs& in, const PlanOptions& 
         (candidate.tvoc_bytes == plan.candidates[best].tvoc_bytes && candidate.li_est < plan.candidates[best].li_est))
       best = static_cast<int>(c);
   }
-  const FramePlan::Candidate& jagged = plan.candidates.front();
-  if (best >= 0) {
-    const double cost = static_cast<double>(plan.candidates[best].tvoc_bytes) * (1.0 + options.auto_switch_margin);
+  bool switches = false;
+  if (best > 0) {
+    const FramePlan::Candidate &other = plan.candidates[best], &jagged = plan.candidates.front();
+    const double cost = static_cast<double>(other.tvoc_bytes) * (1.0 + options.auto_switch_margin);
     const double jagged_cost = static_cast<double>(jagged.tvoc_bytes);
-    if (cost > jagged_cost || (cost == jagged_cost && plan.candidates[best].li_est >= jagged.li_est)) best = -1;
+    switches = cost < jagged_cost || (cost == jagged_cost && other.li_est < jagged.li_est);
   }
-  if (best < 0) best = 0;
-  plan.chosen = best;
-  take(plan, std::move(evaluated[best]));
+  plan.chosen = switches ? best : 0;
+  take(plan, std::move(evaluated[plan.chosen]));
   plan.assignment.model = Model::kAuto;
   if (plan.assignment.cell_rank.empty()) plan.assignment.km1 = -1;
 }

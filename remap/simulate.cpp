@@ -25,13 +25,6 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The candidate names live as long as the program (records outlive their plans).
-const char* internedName(const std::string& name) {
-  for (const char* known : {"jagged", "hp1", "hp1-last", "kept"})
-    if (name == known) return known;
-  return "other";
-}
-
 // A plan's record: what the model saw, the balance it reached (on the estimate, and on the true
 // intersections when measured) and what its regions make each cluster cost.
 SimulationRecord recordOf(const FramePlan& plan, const ClusterRanks& holders, const Clustering& clustering,
@@ -147,7 +140,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         r.azimuth = views[f].azimuth;
         r.elevation = views[f].elevation;
         r.zoom = views[f].zoom;
-        r.chosen = plan.chosenName() ? internedName(plan.chosenName()) : nullptr;
+        if (plan.chosen >= 0) r.chosen = plan.candidates[plan.chosen].name;
         r.li_bound = plan.chosen >= 0 ? plan.li_bound : -1.0;
         r.t_wlc = t_wlc;
         if (options.keep_regions) r.pixel_rank = plan.assignment.pixel_rank;
@@ -181,7 +174,7 @@ void printJson(std::ostream& out, const SimulationRecord& r) {
   if (r.km1 >= 0) out << r.km1;
   else out << "null";
   out << ",\"chosen\":";
-  if (r.chosen) out << "\"" << r.chosen << "\"";
+  if (!r.chosen.empty()) out << "\"" << r.chosen << "\"";
   else out << "null";
   out << ",\"li_bound\":";
   if (r.li_bound >= 0.0) out << r.li_bound;

@@ -15,6 +15,7 @@
 #include <functional>
 #include <ostream>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "partitioner/hypergraph.h"
@@ -77,7 +78,7 @@ struct SimulationRecord {
   std::array<std::int64_t, 5> visible_bytes_by_regions{};
   std::int64_t km1 = -1;           // < 0: the model has none (jagged)
   // auto: the candidate taken and the frame's balance bound (frame_plan.h); else null and < 0.
-  const char* chosen = nullptr;
+  std::string chosen;
   double li_bound = -1.0;
   double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0;
   std::vector<Rank> pixel_rank;    // with keep_regions: who renders each pixel (kNoRank: nobody)

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "renderer/mesh/reader_util.h"
+
 namespace pvr {
 namespace {
 
@@ -218,14 +220,8 @@ std::string attribute(const std::string& element, const std::string& name) {
 
 double xmlNumber(const std::string& element, const char* name, const std::string& where, int line) {
   const std::string text = attribute(element, name);
-  size_t used = 0;
   double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(v))
+  if (!io::parseDouble(text, v) || !std::isfinite(v))
     throw TransferFunctionError(where + ":" + std::to_string(line) + ": Point attribute " + name + " is '" + text +
                                 "', not a number");
   return v;
@@ -362,10 +358,9 @@ TransferFunction fromParaView(const ParaViewColorMap& map, double unit_distance,
   for (size_t i = 0; i + 1 < knots.size(); ++i) {
     const double a = knots[i], b = knots[i + 1];
     add(a);
-    const bool curved = curved_color || opacityAt(opacity, a) != opacityAt(opacity, b) ||
-                        std::any_of(opacity.begin(), opacity.end(), [&](const OpacityPoint& p) {
-                          return p.t <= a && (p.midpoint != 0.5 || p.sharpness != 0.0);
-                        });
+    // Within an interval the opacity curve is monotone (ParaView's curve stays between its ends),
+    // so equal ends mean a constant extinction; otherwise sigma = -ln(1 - opacity) / D bends.
+    const bool curved = curved_color || opacityAt(opacity, a) != opacityAt(opacity, b);
     if (curved)
       for (int k = 1; k < kPiecesPerInterval; ++k) add(a + (b - a) * k / kPiecesPerInterval);
     // A step holds the left colour up to just before the next point.

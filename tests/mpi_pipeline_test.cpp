@@ -324,7 +324,7 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
           CHECK(frame.tvoc_bytes == r.tvoc_bytes);
           CHECK(frame.screen_cells == r.screen_cells);
           CHECK(frame.li_est == doctest::Approx(r.li_est));
-          CHECK(frame.chosen == (r.chosen ? r.chosen : ""));
+          CHECK(frame.chosen == r.chosen);
         }
       }
     }
