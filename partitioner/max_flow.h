@@ -1,12 +1,14 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// Dinic's maximum flow on a directed graph with 64-bit capacities: BFS levels from the source,
-// then blocking flows by DFS along level-increasing arcs. Arcs are added as pairs (arc, reverse);
-// the first solve() lays them out per tail node (CSR, each arc knowing its partner), since the
-// phases scan every arc again and again and a linked list of arcs would jump through memory.
-// Each node's arcs keep the order newest first, so the flow found does not depend on the layout.
-// Used by the flow refiner on networks of up to a few hundred thousand nodes.
+// Maximum flow on a directed graph with 64-bit capacities by Boykov and Kolmogorov's algorithm:
+// a search tree grows from s and one from t, a path is augmented where they touch, and nodes
+// cut off by saturated arcs are re-attached within their tree. The trees persist from one
+// augmentation to the next, so unlike Dinic's phases no step rescans the whole network; on the
+// flow refiner's networks (thin regions along a cut, many augmenting paths of similar length)
+// this is what keeps large regions affordable. Arcs are added as pairs (arc, reverse); the first
+// solve() lays them out per tail node (CSR, each arc knowing its partner). Each node's arcs keep
+// the order newest first, so the flow found does not depend on the layout.
 #pragma once
 
 #include <cstdint>
@@ -50,15 +52,21 @@ class MaxFlow {
     Weight residual;
   };
   void layOut();
-  bool buildLevels(Node s, Node t);
-  Weight push(Node v, Node t, Weight limit);
+  // The search trees of solve().
+  enum Tree : std::uint8_t { kFree = 0, kSourceTree = 1, kSinkTree = 2 };
+  static constexpr std::int32_t kRoot = -2, kOrphan = -1;
+  bool residualToward(std::int32_t arc, Tree tree) const;
+  Weight augment(std::int32_t middle, std::vector<Node>& orphans);
+  void adopt(Node v, std::vector<Node>& orphans, std::vector<Node>& active);
+  std::vector<std::uint8_t> _tree;
+  std::vector<std::int32_t> _parent;  // arc from v to its parent, kRoot or kOrphan
+  std::vector<std::int32_t> _distance, _stamp;
+  std::vector<std::uint8_t> _is_active;
+  std::int32_t _time = 0;
   Node _nodes = 0;
   std::vector<AddedArc> _added;           // until layOut()
   std::vector<std::int32_t> _first_arc;   // node v's arcs are _arcs[_first_arc[v] .. _first_arc[v + 1])
   std::vector<Arc> _arcs;
-  std::vector<std::int32_t> _level;
-  std::vector<std::int32_t> _next_arc;
-  std::vector<Node> _queue;
 };
 
 }  // namespace hgp

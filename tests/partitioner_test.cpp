@@ -467,6 +467,70 @@ TEST_CASE("Max flow equals the minimum cut found by brute force on small random 
   }
 }
 
+namespace {
+
+// The slow twin of MaxFlow: Edmonds-Karp on an adjacency matrix (shortest augmenting paths).
+Weight edmondsKarp(int nodes, const std::vector<std::array<Weight, 3>>& arcs, int s, int t) {
+  std::vector<std::vector<Weight>> residual(nodes, std::vector<Weight>(nodes, 0));
+  for (const auto& a : arcs) residual[a[0]][a[1]] += a[2];
+  Weight flow = 0;
+  while (true) {
+    std::vector<int> parent(nodes, -1);
+    parent[s] = s;
+    std::vector<int> queue{s};
+    for (std::size_t head = 0; head < queue.size() && parent[t] < 0; ++head)
+      for (int v = 0; v < nodes; ++v)
+        if (parent[v] < 0 && residual[queue[head]][v] > 0) {
+          parent[v] = queue[head];
+          queue.push_back(v);
+        }
+    if (parent[t] < 0) return flow;
+    Weight bottleneck = kMaxWeight;
+    for (int v = t; v != s; v = parent[v]) bottleneck = std::min(bottleneck, residual[parent[v]][v]);
+    for (int v = t; v != s; v = parent[v]) {
+      residual[parent[v]][v] -= bottleneck;
+      residual[v][parent[v]] += bottleneck;
+    }
+    flow += bottleneck;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Max flow agrees with Edmonds-Karp on random networks, and its residual sides are minimum cuts") {
+  Random rng(23);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int nodes = 20 + static_cast<int>(rng.below(60));
+    const int arcs_wanted = nodes * (2 + static_cast<int>(rng.below(6)));
+    std::vector<std::array<Weight, 3>> arcs;
+    MaxFlow flow(nodes);
+    for (int a = 0; a < arcs_wanted; ++a) {
+      const int u = static_cast<int>(rng.below(nodes)), v = static_cast<int>(rng.below(nodes));
+      if (u == v) continue;
+      // Unit, small and (as in the Lawler networks) infinite capacities.
+      const std::uint64_t kind = rng.below(10);
+      const Weight c = kind < 5 ? 1 : kind < 9 ? static_cast<Weight>(1 + rng.below(1000)) : MaxFlow::kInfinity;
+      arcs.push_back({u, v, c});
+      flow.addArc(u, v, c);
+    }
+    const Weight expected = edmondsKarp(nodes, arcs, 0, 1);
+    if (expected >= MaxFlow::kInfinity) continue;  // no finite cut
+    INFO("trial " << trial);
+    REQUIRE(flow.solve(0, 1) == expected);
+    const auto source_side = flow.reachableFromSource(0);
+    const auto sink_side = flow.reachingSink(1);
+    Weight source_cut = 0, sink_cut = 0;
+    for (const auto& a : arcs) {
+      if (source_side[a[0]] && !source_side[a[1]]) source_cut += a[2];
+      if (!sink_side[a[0]] && sink_side[a[1]]) sink_cut += a[2];
+    }
+    CHECK(source_cut == expected);
+    CHECK(sink_cut == expected);
+    CHECK_FALSE(source_side[1]);
+    CHECK_FALSE(sink_side[0]);
+  }
+}
+
 TEST_CASE("Flow refinement never worsens a bisection, keeps the bounds and the fixed vertices") {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     Hypergraph hg = randomHypergraph(3000, 4500, 4, seed);
