@@ -53,8 +53,9 @@ struct Options {
   int flow_rounds = 0;            // max-flow refinement rounds per level of each bisection
   int kway_flow_rounds = 0;       // max-flow rounds per pair of parts after recursive bisection
   int relabel_start = 0;          // > 0: with fixed vertices, also try a free partition relabelled to them
-  // Threads for the recursive bisection (not a preset knob: 1 unless set). The two halves of a
-  // bisection run at once; the partition is the same for any number of threads.
+  // Threads for the recursive bisection (not a preset knob: 1 unless set). The runs of a
+  // bisection, and then its two halves, run at once; the partition is the same for any number
+  // of threads.
   int threads = 1;
 
   // Fills the knobs above from `preset`; called by partition() for every knob left at 0.

@@ -5,16 +5,17 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <exception>
-#include <thread>
 
 #include "partitioner/fm_refiner.h"
 #include "partitioner/multilevel.h"
+#include "partitioner/parallel_tasks.h"
 
 namespace hgp {
 
 namespace {
 const std::vector<PartId> kNoCommunities;
+// A thread costs tens of microseconds to start: only for work that is worth it.
+constexpr std::int64_t kPinsWorthAThread = 2000;
 }  // namespace
 
 BisectionBounds bisectionBounds(Weight weight, PartId k, PartId first_part, const RecursionTargets& targets) {
@@ -87,23 +88,30 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
   // The halves' generators are split before the runs, so that a preset with more runs repeats
   // the runs of one with fewer (same knobs otherwise) and can only find a better bisection.
   Random sub_rng[2] = {rng.split(), rng.split()};
-  std::vector<Side> side;
-  BisectionQuality best;
-  for (int run = 0; run < std::max(1, options.bisection_runs); ++run) {
-    Random run_rng = rng.split();
+  // The runs are independent too (a generator each, split in run order), so they run on the
+  // threads at hand; the best is taken in run order, the same for any number of threads.
+  const int runs = std::max(1, options.bisection_runs);
+  std::vector<Random> run_rng;
+  for (int run = 0; run < runs; ++run) run_rng.push_back(rng.split());
+  std::vector<std::vector<Side>> candidates(static_cast<std::size_t>(runs));
+  std::vector<BisectionQuality> quality(static_cast<std::size_t>(runs));
+  const int run_threads = hg.numPins() >= kPinsWorthAThread ? options.threads : 1;
+  runTasks(runs, run_threads, [&](int run) {
     // With communities = 2 the runs alternate: even runs coarsen freely, odd runs inside the
     // communities (each wins on other classes of hypergraphs); with 1 every run does.
     const bool inside_communities = options.communities == 1 || run % 2 == 1;
-    std::vector<Side> candidate =
-        multilevelBisection(hg, bounds, target0, inside_communities ? communities : kNoCommunities, options, run_rng);
+    std::vector<Side>& candidate = candidates[run];
+    candidate = multilevelBisection(hg, bounds, target0, inside_communities ? communities : kNoCommunities, options,
+                                    run_rng[run]);
     Weight weight[2];
     sideWeights(hg, candidate, weight);
-    const BisectionQuality q = bisectionQuality(bisectionCut(hg, candidate), weight, bounds);
-    if (side.empty() || q < best) {
-      best = q;
-      side = std::move(candidate);
-    }
-  }
+    quality[run] = bisectionQuality(bisectionCut(hg, candidate), weight, bounds);
+  });
+  int best_run = 0;
+  for (int run = 1; run < runs; ++run)
+    if (quality[run] < quality[best_run]) best_run = run;
+  const std::vector<Side> side = std::move(candidates[best_run]);
+  candidates.clear();
 
   // The two halves are independent: each has its own generator (sub_rng, split in side order
   // above) and writes disjoint entries of `parts`. So with options.threads > 1 side 0 runs on a
@@ -119,32 +127,13 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
     recursiveBisection(sub, to_parent, sub_communities, s == 0 ? first_part : first_part + k0, s == 0 ? k0 : k - k0,
                        targets, half_options, sub_rng[s], parts);
   };
-  // A thread costs tens of microseconds to start: only for halves that still have work in them.
-  constexpr std::int64_t kPinsWorthAThread = 2000;
-  if (options.threads > 1 && k0 > 1 && hg.numPins() >= kPinsWorthAThread) {
-    Options first = options, second = options;
-    first.threads = options.threads / 2;
-    second.threads = options.threads - first.threads;
-    std::exception_ptr failure;
-    std::thread worker([&] {
-      try {
-        half(0, first);
-      } catch (...) {
-        failure = std::current_exception();
-      }
-    });
-    try {
-      half(1, second);
-    } catch (...) {
-      worker.join();
-      throw;
-    }
-    worker.join();
-    if (failure) std::rethrow_exception(failure);
-    return;
+  const bool in_parallel = options.threads > 1 && k0 > 1 && hg.numPins() >= kPinsWorthAThread;
+  Options half_options[2] = {options, options};
+  if (in_parallel) {
+    half_options[0].threads = options.threads / 2;
+    half_options[1].threads = options.threads - half_options[0].threads;
   }
-  half(0, options);
-  half(1, options);
+  runTasks(2, in_parallel ? 2 : 1, [&](int s) { half(static_cast<Side>(s), half_options[s]); });
 }
 
 }  // namespace hgp
