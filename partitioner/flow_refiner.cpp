@@ -289,8 +289,13 @@ Weight flowRefine(const Hypergraph& hg, const BisectionBounds& bounds, std::vect
                             std::max(pins_on_side[0], pins_on_side[1]) <= options.max_region_pins;
     std::vector<std::uint8_t> covered;
     if (!one_region) covered.assign(static_cast<std::size_t>(hg.numVertices()), 0);
+    // Pieces overlap little, so together they hold about the boundary and as much again of
+    // thickening; stopping beyond three times that keeps a round linear in the boundary even
+    // where heavy-degree vertices make pieces small and many.
+    const std::int64_t piece_budget = 3 * (pins_on_side[0] + pins_on_side[1]);
+    std::int64_t spent = 0;
     Weight round_gain = 0;
-    for (std::size_t next = 0; next < seeds.size(); ++next) {
+    for (std::size_t next = 0; next < seeds.size() && spent <= piece_budget; ++next) {
       if (!one_region && covered[seeds[next]]) continue;
       // Beyond what the other side can absorb, a region may take `region_scale` times the
       // slack of the bounds; cuts that then break a bound are rejected.
@@ -304,8 +309,11 @@ Weight flowRefine(const Hypergraph& hg, const BisectionBounds& bounds, std::vect
           one_region ? seeds : regions.stretchOfCut(hg, side, seeds[next], limits, options.large_net);
       for (Side s = 0; s < 2; ++s) regions.grow(hg, side, s, limits, options.large_net, stretch);
       if (!one_region) {
-        covered[seeds[next]] = 1;
-        for (VertexId v : regions.region()) covered[v] = 1;
+        for (VertexId v : stretch) covered[v] = 1;
+        for (VertexId v : regions.region()) {
+          covered[v] = 1;
+          spent += static_cast<std::int64_t>(hg.nets(v).size());
+        }
       }
       if (!regions.region().empty()) round_gain += improveRegion(hg, bounds, side, regions, weight, cut);
       regions.clearRegion();

@@ -34,6 +34,56 @@ void MaxFlow::layOut() {
   _added = {};
 }
 
+bool MaxFlow::buildLevels(Node s, Node t) {
+  std::fill(_level.begin(), _level.end(), -1);
+  _queue.clear();
+  _queue.push_back(s);
+  _level[s] = 0;
+  for (std::size_t head = 0; head < _queue.size(); ++head) {
+    const Node v = _queue[head];
+    if (_level[t] >= 0 && _level[v] >= _level[t]) break;  // deeper nodes cannot be on a shortest path
+    for (std::int32_t a = _first_arc[v]; a < _first_arc[v + 1]; ++a)
+      if (_arcs[a].residual > 0 && _level[_arcs[a].to] < 0) {
+        _level[_arcs[a].to] = _level[v] + 1;
+        _queue.push_back(_arcs[a].to);
+      }
+  }
+  return _level[t] >= 0;
+}
+
+// Pushes up to `limit` along level-increasing arcs, many paths per call (a blocking flow from
+// the source in one descent). Recursion depth is the BFS distance of t, a few hundred at most
+// for region networks. A node that cannot pass anything on is cut off for the rest of the phase.
+Weight MaxFlow::push(Node v, Node t, Weight limit) {
+  if (v == t) return limit;
+  Weight total = 0;
+  for (std::int32_t& a = _next_arc[v]; a < _first_arc[v + 1]; ++a) {
+    Arc& arc = _arcs[a];
+    if (arc.residual <= 0 || _level[arc.to] != _level[v] + 1) continue;
+    const Weight pushed = push(arc.to, t, std::min(limit - total, arc.residual));
+    if (pushed > 0) {
+      arc.residual -= pushed;
+      _arcs[arc.partner].residual += pushed;
+      total += pushed;
+      if (total == limit) return total;  // this arc may still carry more: keep it current
+    }
+  }
+  _level[v] = -1;
+  return total;
+}
+
+// Dinic's phases from the current flow (any feasible flow is a valid start).
+Weight MaxFlow::solveByPhases(Node s, Node t, Weight limit) {
+  _level.assign(_nodes, 0);
+  _next_arc.assign(_nodes, 0);
+  Weight flow = 0;
+  while (flow < limit && buildLevels(s, t)) {
+    std::copy(_first_arc.begin(), _first_arc.end() - 1, _next_arc.begin());
+    flow += push(s, t, kInfinity);
+  }
+  return flow;
+}
+
 std::vector<std::uint8_t> MaxFlow::reachableFromSource(Node s) const {
   std::vector<std::uint8_t> seen(nodes(), 0);
   std::vector<Node> stack{s};
@@ -166,6 +216,7 @@ Weight MaxFlow::augment(std::int32_t middle, std::vector<Node>& orphans) {
 void MaxFlow::adopt(Node v, std::vector<Node>& orphans, std::vector<Node>& active) {
   const Tree tree = static_cast<Tree>(_tree[v]);
   std::int32_t best_arc = kOrphan, best_distance = std::numeric_limits<std::int32_t>::max();
+  _work += 2 * (_first_arc[v + 1] - _first_arc[v]);
   for (std::int32_t a = _first_arc[v]; a < _first_arc[v + 1]; ++a) {
     const Node u = _arcs[a].to;
     // u must be able to pass flow to v (source tree) or take it from v (sink tree).
@@ -190,6 +241,7 @@ void MaxFlow::adopt(Node v, std::vector<Node>& orphans, std::vector<Node>& activ
         break;
       }
       ++d;
+      ++_work;
       j = _arcs[_parent[j]].to;
     }
     if (!rooted) continue;
@@ -229,8 +281,8 @@ void MaxFlow::adopt(Node v, std::vector<Node>& orphans, std::vector<Node>& activ
 // Boykov and Kolmogorov's algorithm: a search tree grows from s and one from t; where they
 // touch, the path is augmented; nodes cut off by saturated arcs look for a new parent in their
 // tree. The trees persist between augmentations, so no phase rescans the whole network.
-Weight MaxFlow::solve(Node s, Node t, Weight limit) {
-  if (_first_arc.empty()) layOut();
+Weight MaxFlow::solveByTrees(Node s, Node t, Weight limit, bool& finished) {
+  finished = false;
   _tree.assign(_nodes, kFree);
   _parent.assign(_nodes, kOrphan);
   _distance.assign(_nodes, 0);
@@ -245,6 +297,7 @@ Weight MaxFlow::solve(Node s, Node t, Weight limit) {
   std::size_t head = 0;
   Weight flow = 0;
   while (head < active.size() && flow < limit) {
+    if (_work > _work_budget) return flow;
     const Node p = active[head];
     if (_tree[p] == kFree) {
       _is_active[p] = 0;
@@ -253,6 +306,7 @@ Weight MaxFlow::solve(Node s, Node t, Weight limit) {
     }
     const Tree tree = static_cast<Tree>(_tree[p]);
     std::int32_t middle = -1;
+    _work += _first_arc[p + 1] - _first_arc[p];
     for (std::int32_t a = _first_arc[p]; a < _first_arc[p + 1]; ++a) {
       if (!residualToward(a, tree)) continue;
       const Node q = _arcs[a].to;
@@ -291,6 +345,17 @@ Weight MaxFlow::solve(Node s, Node t, Weight limit) {
     }
     // p stays at the head: it may touch the other tree through another arc.
   }
+  finished = true;
+  return flow;
+}
+
+Weight MaxFlow::solve(Node s, Node t, Weight limit) {
+  if (_first_arc.empty()) layOut();
+  _work = 0;
+  _work_budget = _tree_work_per_arc * static_cast<std::int64_t>(_arcs.size());
+  bool finished = false;
+  Weight flow = solveByTrees(s, t, limit, finished);
+  if (!finished && flow < limit) flow += solveByPhases(s, t, limit - flow);
   return flow;
 }
 

@@ -6,7 +6,8 @@
 // cut off by saturated arcs are re-attached within their tree. The trees persist from one
 // augmentation to the next, so unlike Dinic's phases no step rescans the whole network; on the
 // flow refiner's networks (thin regions along a cut, many augmenting paths of similar length)
-// this is what keeps large regions affordable. Arcs are added as pairs (arc, reverse); the first
+// this is what keeps large regions affordable. Where the trees stall (nodes of very high degree)
+// Dinic's phases finish the flow. Arcs are added as pairs (arc, reverse); the first
 // solve() lays them out per tail node (CSR, each arc knowing its partner). Each node's arcs keep
 // the order newest first, so the flow found does not depend on the layout.
 #pragma once
@@ -23,7 +24,13 @@ class MaxFlow {
   using Node = std::int32_t;
   static constexpr Weight kInfinity = kMaxWeight / 4;
 
-  explicit MaxFlow(Node nodes) : _nodes(nodes) {}
+  // Arc scans per arc after which the trees give way to Dinic's phases, which go on from the
+  // flow found so far. On networks of small degrees the trees need a few tens; where nets of
+  // thousands of pins make nodes of that degree, re-attaching orphans rescans them again and
+  // again (the algorithm's known quadratic case) and phases are faster.
+  static constexpr std::int64_t kTreeWorkPerArc = 50;
+  explicit MaxFlow(Node nodes, std::int64_t tree_work_per_arc = kTreeWorkPerArc)
+      : _nodes(nodes), _tree_work_per_arc(tree_work_per_arc) {}
   // Nodes and arcs are added before the first solve().
   Node addNode() { return _nodes++; }
   Node nodes() const { return _nodes; }
@@ -52,7 +59,15 @@ class MaxFlow {
     Weight residual;
   };
   void layOut();
-  // The search trees of solve().
+  Weight solveByTrees(Node s, Node t, Weight limit, bool& finished);
+  Weight solveByPhases(Node s, Node t, Weight limit);
+  bool buildLevels(Node s, Node t);
+  Weight push(Node v, Node t, Weight limit);
+  std::int64_t _tree_work_per_arc;
+  std::int64_t _work = 0, _work_budget = 0;
+  std::vector<std::int32_t> _level, _next_arc;
+  std::vector<Node> _queue;
+  // The search trees of solveByTrees().
   enum Tree : std::uint8_t { kFree = 0, kSourceTree = 1, kSinkTree = 2 };
   static constexpr std::int32_t kRoot = -2, kOrphan = -1;
   bool residualToward(std::int32_t arc, Tree tree) const;

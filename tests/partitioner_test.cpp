@@ -498,36 +498,40 @@ Weight edmondsKarp(int nodes, const std::vector<std::array<Weight, 3>>& arcs, in
 }  // namespace
 
 TEST_CASE("Max flow agrees with Edmonds-Karp on random networks, and its residual sides are minimum cuts") {
-  Random rng(23);
-  for (int trial = 0; trial < 60; ++trial) {
-    const int nodes = 20 + static_cast<int>(rng.below(60));
-    const int arcs_wanted = nodes * (2 + static_cast<int>(rng.below(6)));
-    std::vector<std::array<Weight, 3>> arcs;
-    MaxFlow flow(nodes);
-    for (int a = 0; a < arcs_wanted; ++a) {
-      const int u = static_cast<int>(rng.below(nodes)), v = static_cast<int>(rng.below(nodes));
-      if (u == v) continue;
-      // Unit, small and (as in the Lawler networks) infinite capacities.
-      const std::uint64_t kind = rng.below(10);
-      const Weight c = kind < 5 ? 1 : kind < 9 ? static_cast<Weight>(1 + rng.below(1000)) : MaxFlow::kInfinity;
-      arcs.push_back({u, v, c});
-      flow.addArc(u, v, c);
+  // Trees only, phases only (no tree work allowed) and trees giving way to phases part way.
+  for (const std::int64_t tree_work : {MaxFlow::kTreeWorkPerArc, std::int64_t{0}, std::int64_t{1}}) {
+    INFO("tree work per arc " << tree_work);
+    Random rng(23);
+    for (int trial = 0; trial < 60; ++trial) {
+      const int nodes = 20 + static_cast<int>(rng.below(60));
+      const int arcs_wanted = nodes * (2 + static_cast<int>(rng.below(6)));
+      std::vector<std::array<Weight, 3>> arcs;
+      MaxFlow flow(nodes, tree_work);
+      for (int a = 0; a < arcs_wanted; ++a) {
+        const int u = static_cast<int>(rng.below(nodes)), v = static_cast<int>(rng.below(nodes));
+        if (u == v) continue;
+        // Unit, small and (as in the Lawler networks) infinite capacities.
+        const std::uint64_t kind = rng.below(10);
+        const Weight c = kind < 5 ? 1 : kind < 9 ? static_cast<Weight>(1 + rng.below(1000)) : MaxFlow::kInfinity;
+        arcs.push_back({u, v, c});
+        flow.addArc(u, v, c);
+      }
+      const Weight expected = edmondsKarp(nodes, arcs, 0, 1);
+      if (expected >= MaxFlow::kInfinity) continue;  // no finite cut
+      INFO("trial " << trial);
+      REQUIRE(flow.solve(0, 1) == expected);
+      const auto source_side = flow.reachableFromSource(0);
+      const auto sink_side = flow.reachingSink(1);
+      Weight source_cut = 0, sink_cut = 0;
+      for (const auto& a : arcs) {
+        if (source_side[a[0]] && !source_side[a[1]]) source_cut += a[2];
+        if (!sink_side[a[0]] && sink_side[a[1]]) sink_cut += a[2];
+      }
+      CHECK(source_cut == expected);
+      CHECK(sink_cut == expected);
+      CHECK_FALSE(source_side[1]);
+      CHECK_FALSE(sink_side[0]);
     }
-    const Weight expected = edmondsKarp(nodes, arcs, 0, 1);
-    if (expected >= MaxFlow::kInfinity) continue;  // no finite cut
-    INFO("trial " << trial);
-    REQUIRE(flow.solve(0, 1) == expected);
-    const auto source_side = flow.reachableFromSource(0);
-    const auto sink_side = flow.reachingSink(1);
-    Weight source_cut = 0, sink_cut = 0;
-    for (const auto& a : arcs) {
-      if (source_side[a[0]] && !source_side[a[1]]) source_cut += a[2];
-      if (!sink_side[a[0]] && sink_side[a[1]]) sink_cut += a[2];
-    }
-    CHECK(source_cut == expected);
-    CHECK(sink_cut == expected);
-    CHECK_FALSE(source_side[1]);
-    CHECK_FALSE(sink_side[0]);
   }
 }
 
@@ -580,27 +584,33 @@ TEST_CASE("Community detection labels every vertex and keeps cliques joined by o
   CHECK(community[0] != community[6]);
 }
 
-TEST_CASE("Flow refinement straightens a jagged cut through a grid") {
-  // A 60 x 60 grid graph; the initial cut zig-zags around x = 30 in steps of 4 columns.
+TEST_CASE("Flow refinement straightens a jagged cut through a grid, in one region or in pieces along the cut") {
+  // A 60 x 60 grid graph; the initial cut zig-zags around x = 30 in steps of 4 columns. With
+  // regions of at most 40 vertices a side the boundary (about 130 vertices a side) needs pieces.
   const VertexId w = 60;
   const Hypergraph hg = gridGraph(w);
-  std::vector<Side> side(hg.numVertices());
-  for (VertexId y = 0; y < w; ++y)
-    for (VertexId x = 0; x < w; ++x) side[y * w + x] = x < 30 + ((y / 5) % 2 == 0 ? 2 : -2) ? 0 : 1;
-  BisectionBounds bounds;
-  bounds.max_weight[0] = bounds.max_weight[1] = 1854;  // 3% over 1800
-  const Weight before = bisectionCut(hg, side);
-  Random rng(1);
-  FlowOptions options;
-  options.rounds = 4;
-  const Weight gain = flowRefine(hg, bounds, side, options, rng);
-  Weight weight[2];
-  sideWeights(hg, side, weight);
-  CHECK(gain > 0);
-  CHECK(bisectionCut(hg, side) == before - gain);
-  CHECK(bisectionCut(hg, side) >= 60);  // no bisection of the grid cuts fewer edges
-  CHECK(weight[0] <= 1854);
-  CHECK(weight[1] <= 1854);
+  for (const bool pieces : {false, true}) {
+    INFO("pieces " << pieces);
+    std::vector<Side> side(hg.numVertices());
+    for (VertexId y = 0; y < w; ++y)
+      for (VertexId x = 0; x < w; ++x) side[y * w + x] = x < 30 + ((y / 5) % 2 == 0 ? 2 : -2) ? 0 : 1;
+    BisectionBounds bounds;
+    bounds.max_weight[0] = bounds.max_weight[1] = 1854;  // 3% over 1800
+    const Weight before = bisectionCut(hg, side);
+    Random rng(1);
+    FlowOptions options;
+    options.rounds = 4;
+    if (pieces) options.max_region = 40;
+    const Weight gain = flowRefine(hg, bounds, side, options, rng);
+    Weight weight[2];
+    sideWeights(hg, side, weight);
+    CHECK(gain > 0);
+    CHECK(bisectionCut(hg, side) == before - gain);
+    CHECK(bisectionCut(hg, side) >= 60);  // no bisection of the grid cuts fewer edges
+    if (pieces) CHECK(gain >= (before - 60) / 2);  // the pieces together undo most of the zig-zag
+    CHECK(weight[0] <= 1854);
+    CHECK(weight[1] <= 1854);
+  }
 }
 
 TEST_CASE("Pairwise K-way flows reduce km1 by exactly the reported gain and keep balance and fixed vertices") {
