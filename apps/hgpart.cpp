@@ -56,7 +56,7 @@ cli::Parser makeParser() {
   parser.addAlias("fixed", "fix");
   parser.addAlias("fixed", "fixed-vertices");
   parser.addValue("", "seed", "S", "random seed; the same seed gives the same partition", "1");
-  parser.addValue("t", "threads", "N", "threads of the recursive bisection (the partition is the same for any N)", "1");
+  parser.addValue("t", "threads", "N", "threads for the runs and halves of each bisection (the partition is the same for any N)", "1");
   parser.addValue("", "preset-type", "P", "fast, default or quality", "default");
   parser.addAlias("preset-type", "preset");
   parser.addBoolean("w", "write-partition",
