@@ -10,8 +10,8 @@
 // cut puts where, both sides stay within their bounds.
 //
 // Max flow costs more than linear time in the network's size, so a region is bounded in pins as
-// well as vertices. When the boundary is larger than one region, the round covers it with
-// pieces: each grows along the cut from a boundary vertex not yet covered (through boundary
+// well as vertices. When the boundary has more vertices than one region, the round covers it
+// with pieces: each grows along the cut from a boundary vertex not yet covered (through boundary
 // vertices only, up to half a region per side), then thickens into its sides; each piece is a
 // compact stretch of the cut that a flow can reshape, and the cost grows linearly with the cut.
 #include "partitioner/flow_refiner.h"
@@ -284,9 +284,10 @@ Weight flowRefine(const Hypergraph& hg, const BisectionBounds& bounds, std::vect
       ++on_side[side[v]];
       pins_on_side[side[v]] += static_cast<std::int64_t>(hg.nets(v).size());
     }
-    // The whole boundary in one region when it fits, else pieces along the cut.
-    const bool one_region = std::max(on_side[0], on_side[1]) <= options.max_region &&
-                            std::max(pins_on_side[0], pins_on_side[1]) <= options.max_region_pins;
+    // One region grown from the whole boundary when its vertices fit (the incidence bound then
+    // only stops it early, as on the coarse levels of a mesh, where vertices have many nets, or
+    // around variables of thousands of clauses: one network, not many), else pieces along the cut.
+    const bool one_region = std::max(on_side[0], on_side[1]) <= options.max_region;
     std::vector<std::uint8_t> covered;
     if (!one_region) covered.assign(static_cast<std::size_t>(hg.numVertices()), 0);
     // Pieces overlap little, so together they hold about the boundary and as much again of
