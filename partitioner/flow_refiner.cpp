@@ -63,7 +63,6 @@ class FlowRegions {
   }
   bool isBoundary(VertexId v) const { return _boundary[v] == _boundary_stamp; }
 
-  // Along the cut from `start`: boundary vertices in BFS order, at most `per_side` per side.
   // Along the cut from `start`: boundary vertices in BFS order, up to half the limits per side.
   std::vector<VertexId> stretchOfCut(const Hypergraph& hg, const std::vector<Side>& side, VertexId start,
                                      const RegionLimits& limits, VertexId large_net) {

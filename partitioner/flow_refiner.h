@@ -6,8 +6,9 @@
 // without breaking its weight bound; the rest of each side is contracted into the source or the
 // sink. In the Lawler network of that sub-hypergraph a minimum s-t cut is a bisection of least
 // cut among all that only reassign region vertices. Of all minimum cuts the most balanced
-// feasible one is taken. A cut too long for one region is covered by several along it. FM finds local moves; flows find the best global reshaping of
-// the cut within the region.
+// feasible one is taken. A cut with more boundary vertices than one region holds is covered by
+// several regions along it. FM finds local moves; flows find the best global reshaping of the
+// cut within a region.
 #pragma once
 
 #include <vector>

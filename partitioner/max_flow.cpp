@@ -171,11 +171,16 @@ std::vector<std::int32_t> MaxFlow::residualComponents() const {
   return component;
 }
 
-
 // Whether `arc` (from a node of `tree` to a neighbour) can carry flow in the tree's direction:
 // away from the source in the source tree, toward the sink in the sink tree.
 bool MaxFlow::residualToward(std::int32_t arc, Tree tree) const {
   return tree == kSourceTree ? _arcs[arc].residual > 0 : _arcs[_arcs[arc].partner].residual > 0;
+}
+
+// Whether the neighbour at the end of `arc` (an arc of v) may be v's parent in `tree`: it can pass
+// flow to v in the source tree, take flow from v in the sink tree.
+bool MaxFlow::residualFromNeighbour(std::int32_t arc, Tree tree) const {
+  return tree == kSourceTree ? _arcs[_arcs[arc].partner].residual > 0 : _arcs[arc].residual > 0;
 }
 
 Weight MaxFlow::augment(std::int32_t middle, std::vector<Node>& orphans) {
@@ -219,9 +224,7 @@ void MaxFlow::adopt(Node v, std::vector<Node>& orphans, std::vector<Node>& activ
   _work += 2 * (_first_arc[v + 1] - _first_arc[v]);
   for (std::int32_t a = _first_arc[v]; a < _first_arc[v + 1]; ++a) {
     const Node u = _arcs[a].to;
-    // u must be able to pass flow to v (source tree) or take it from v (sink tree).
-    const bool usable = tree == kSourceTree ? _arcs[_arcs[a].partner].residual > 0 : _arcs[a].residual > 0;
-    if (_tree[u] != tree || !usable) continue;
+    if (_tree[u] != tree || !residualFromNeighbour(a, tree)) continue;
     // Is u still rooted? Walk up until a node stamped in this round, the root or an orphan.
     std::int32_t d = 0;
     Node j = u;
@@ -265,8 +268,7 @@ void MaxFlow::adopt(Node v, std::vector<Node>& orphans, std::vector<Node>& activ
   for (std::int32_t a = _first_arc[v]; a < _first_arc[v + 1]; ++a) {
     const Node u = _arcs[a].to;
     if (_tree[u] != tree) continue;
-    const bool usable = tree == kSourceTree ? _arcs[_arcs[a].partner].residual > 0 : _arcs[a].residual > 0;
-    if (usable && !_is_active[u]) {
+    if (residualFromNeighbour(a, tree) && !_is_active[u]) {
       _is_active[u] = 1;
       active.push_back(u);
     }
@@ -337,7 +339,10 @@ Weight MaxFlow::solveByTrees(Node s, Node t, Weight limit, bool& finished) {
     ++_time;
     const Weight sent = augment(middle, orphans);
     flow += sent;
-    if (sent >= kInfinity) return std::max(flow, kInfinity);  // an infinite path: no finite cut
+    if (sent >= kInfinity) {  // an infinite path: no finite cut, nothing left to find
+      finished = true;
+      return std::max(flow, kInfinity);
+    }
     while (!orphans.empty()) {
       const Node v = orphans.back();
       orphans.pop_back();

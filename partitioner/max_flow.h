@@ -25,12 +25,13 @@ class MaxFlow {
   static constexpr Weight kInfinity = kMaxWeight / 4;
 
   // Arc scans per arc after which the trees give way to Dinic's phases, which go on from the
-  // flow found so far. On networks of small degrees the trees need a few tens; where nets of
-  // thousands of pins make nodes of that degree, re-attaching orphans rescans them again and
-  // again (the algorithm's known quadratic case) and phases are faster.
+  // flow found so far (0: phases only). On networks of small degrees the trees need a few scans
+  // per arc, at most a few tens; where nets of thousands of pins make nodes of that degree,
+  // re-attaching orphans rescans them again and again (the algorithm's known quadratic case)
+  // and phases are faster.
   static constexpr std::int64_t kTreeWorkPerArc = 50;
   explicit MaxFlow(Node nodes, std::int64_t tree_work_per_arc = kTreeWorkPerArc)
-      : _nodes(nodes), _tree_work_per_arc(tree_work_per_arc) {}
+      : _tree_work_per_arc(tree_work_per_arc), _nodes(nodes) {}
   // Nodes and arcs are added before the first solve().
   Node addNode() { return _nodes++; }
   Node nodes() const { return _nodes; }
@@ -71,6 +72,7 @@ class MaxFlow {
   enum Tree : std::uint8_t { kFree = 0, kSourceTree = 1, kSinkTree = 2 };
   static constexpr std::int32_t kRoot = -2, kOrphan = -1;
   bool residualToward(std::int32_t arc, Tree tree) const;
+  bool residualFromNeighbour(std::int32_t arc, Tree tree) const;
   Weight augment(std::int32_t middle, std::vector<Node>& orphans);
   void adopt(Node v, std::vector<Node>& orphans, std::vector<Node>& active);
   std::vector<std::uint8_t> _tree;

@@ -114,9 +114,8 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
   candidates.clear();
 
   // The two halves are independent: each has its own generator (sub_rng, split in side order
-  // above) and writes disjoint entries of `parts`. So with options.threads > 1 side 0 runs on a
-  // thread of its own (and splits the threads further), and the partition is the same for any
-  // number of threads.
+  // above) and writes disjoint entries of `parts`. So with options.threads > 1 they run at once,
+  // each with half the threads, and the partition is the same for any number of threads.
   auto half = [&](Side s, const Options& half_options) {
     std::vector<VertexId> to_parent;
     const Hypergraph sub = extractSide(hg, side, s, options.objective, to_parent);
