@@ -3,6 +3,7 @@
 #     the knobs a user does not need (weighting schemes, partitioner settings, warm starts);
 #     bench/reproduce_thesis.py runs it.
 #   recast_vs_bruteforce: the renderer against every-cell brute force on one view.
+#   refine_mesh: refined copies of the shared meshes for bench/big_mesh_bench.py.
 if(TARGET remap)
   add_executable(remap_simulate remap_simulate.cpp)
   target_link_libraries(remap_simulate PRIVATE remap pvr_compile_flags)
@@ -11,6 +12,8 @@ endif()
 if(TARGET renderer)
   add_executable(recast_vs_bruteforce recast_vs_bruteforce.cpp)
   target_link_libraries(recast_vs_bruteforce PRIVATE renderer pvr_compile_flags)
+  add_executable(refine_mesh refine_mesh.cpp)
+  target_link_libraries(refine_mesh PRIVATE renderer pvr_compile_flags)
 endif()
 
 if(NOT PVR_BENCH_PEERS)

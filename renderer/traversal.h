@@ -290,7 +290,7 @@ inline bool CellWalker::next(Segment& segment) {
   const std::int32_t link = cell.links[exit];
   _t = t_out;
   _s = s_out;
-  if (link == WalkCell::kNoLink) {
+  if (link < 0) {  // the boundary, or a fold face
     _exit = {_cell, static_cast<FaceId>(exit)};
     _done = true;
   } else {

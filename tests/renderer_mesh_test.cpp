@@ -60,8 +60,10 @@ TEST_CASE("The bucketed face matching agrees with the std::map twin") {
   buildFaceAdjacencySimple(b);
   REQUIRE(a.numCells() == b.numCells());
   for (CellId c = 0; c < a.numCells(); ++c) {
-    REQUIRE(a.neighbors()[c] == b.neighbors()[c]);
-    REQUIRE(a.neighborFaces()[c] == b.neighborFaces()[c]);
+    for (int f = 0; f < 4; ++f) {
+      REQUIRE(a.neighbor(c, f) == b.neighbor(c, f));
+      REQUIRE(a.neighborFace(c, f) == b.neighborFace(c, f));
+    }
   }
   CHECK(std::equal(a.boundaryFaces().begin(), a.boundaryFaces().end(), b.boundaryFaces().begin(), b.boundaryFaces().end()));
 }
@@ -220,7 +222,10 @@ TEST_CASE("A sub-mesh keeps its cells' geometry and maps back to global ids") {
                std::vector<std::array<NodeId, 4>>(whole.cells().begin(), whole.cells().end()),
                std::vector<double>(whole.values().begin(), whole.values().end()), "s");
   const SubMesh rebuilt = extractSubMesh(bare, pick);
-  for (CellId c = 0; c < sub.mesh.numCells(); ++c) CHECK(rebuilt.mesh.neighbors()[c] == sub.mesh.neighbors()[c]);
+  int differ = 0;
+  for (CellId c = 0; c < sub.mesh.numCells(); ++c)
+    for (int f = 0; f < 4; ++f) differ += rebuilt.mesh.neighbor(c, f) != sub.mesh.neighbor(c, f);
+  CHECK(differ == 0);
 }
 
 TEST_CASE("extractSubMesh rejects repeated and out-of-range cell ids") {

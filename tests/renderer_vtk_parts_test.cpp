@@ -119,7 +119,8 @@ TEST_CASE("A binary legacy file read in parts gives the mesh the whole-file read
   for (const bool classic : {false, true}) {
     CAPTURE(classic);
     const auto file =
-        writeBinaryVtk(box.positions(), box.cells(), box.values(), classic ? "pvr_parts_v3.vtk" : "pvr_parts_v51.vtk", classic);
+        writeBinaryVtk(box.positions(), std::vector<std::array<NodeId, 4>>(box.cells().begin(), box.cells().end()), box.values(),
+                       classic ? "pvr_parts_v3.vtk" : "pvr_parts_v51.vtk", classic);
     for (const int k : {1, 2, 3, 7}) checkAgainstWhole(file, "", k);
     std::filesystem::remove(file);
   }

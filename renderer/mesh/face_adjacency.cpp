@@ -42,8 +42,8 @@ void insertionSort(FaceEntry* begin, FaceEntry* end) {
 
 // A cell is flat when |det| is tiny against its longest edge cubed (scale-free, so it flags the
 // Blunt Fin's collapsed cells whatever the units).
-std::vector<char> flatCells(const TetMesh& mesh) {
-  std::vector<char> flat(static_cast<size_t>(mesh.numCells()), 0);
+CellId countFlatCells(const TetMesh& mesh) {
+  CellId flat = 0;
   for (CellId c = 0; c < mesh.numCells(); ++c) {
     const auto& n = mesh.cellNodes(c);
     const Vec3 p[4] = {mesh.position(n[0]), mesh.position(n[1]), mesh.position(n[2]), mesh.position(n[3])};
@@ -52,7 +52,7 @@ std::vector<char> flatCells(const TetMesh& mesh) {
       for (int j = i + 1; j < 4; ++j) longest2 = std::max(longest2, dot(p[i] - p[j], p[i] - p[j]));
     }
     const double det = orient3d(p[0], p[1], p[2], p[3]);
-    flat[c] = std::abs(det) <= 1e-12 * longest2 * std::sqrt(longest2);
+    flat += std::abs(det) <= 1e-12 * longest2 * std::sqrt(longest2);
   }
   return flat;
 }
@@ -115,31 +115,36 @@ MeshReport buildFaceAdjacency(TetMesh& mesh) {
   report.flipped_cells = mesh.flippedCells();
   const auto cells = mesh.cells();
 
-  // Step 1: counting sort of the 4 * cells faces by their smallest node id.
+  // Step 1: counting sort of the 4 * cells faces by their smallest node id; only 4 * cell + face
+  // is stored (4 bytes a face), the rest of the key is read back from the cell per bucket.
   std::vector<std::int32_t> bucket_start(static_cast<size_t>(num_nodes) + 1, 0);
   for (const auto& nodes : cells) {
     for (int f = 0; f < 4; ++f) ++bucket_start[sortedFace(nodes, f)[0] + 1];
   }
   for (NodeId n = 0; n < num_nodes; ++n) bucket_start[n + 1] += bucket_start[n];
-  std::vector<FaceEntry> entries(4 * static_cast<size_t>(num_cells));
+  std::vector<std::int32_t> bucketed(4 * static_cast<size_t>(num_cells));
   {
     std::vector<std::int32_t> cursor(bucket_start.begin(), bucket_start.end() - 1);
     for (CellId c = 0; c < num_cells; ++c) {
-      for (int f = 0; f < 4; ++f) {
-        const auto k = sortedFace(cells[c], f);
-        entries[cursor[k[0]]++] = {(static_cast<std::uint64_t>(k[1]) << 32) | static_cast<std::uint32_t>(k[2]), 4 * c + f};
-      }
+      for (int f = 0; f < 4; ++f) bucketed[cursor[sortedFace(cells[c], f)[0]]++] = 4 * c + f;
     }
   }
 
-  // Step 2: sort each bucket (a node is the smallest of ~20 faces) and pair equal keys.
-  const std::vector<char> flat = flatCells(mesh);
-  for (char f : flat) report.zero_volume_cells += f;
+  // Step 2: sort each bucket (a node is the smallest of ~20 faces) by the other two node ids and
+  // pair equal keys.
+  report.zero_volume_cells = countFlatCells(mesh);
   std::vector<std::array<CellId, 4>> neighbors(static_cast<size_t>(num_cells), {kNoCell, kNoCell, kNoCell, kNoCell});
   std::vector<std::array<FaceId, 4>> neighbor_faces(static_cast<size_t>(num_cells), {kNoFace, kNoFace, kNoFace, kNoFace});
+  std::vector<FaceEntry> bucket;
   for (NodeId n = 0; n < num_nodes; ++n) {
-    FaceEntry* begin = entries.data() + bucket_start[n];
-    FaceEntry* end = entries.data() + bucket_start[n + 1];
+    bucket.clear();
+    for (std::int32_t i = bucket_start[n]; i < bucket_start[n + 1]; ++i) {
+      const std::int32_t cell_face = bucketed[i];
+      const auto k = sortedFace(cells[cell_face >> 2], cell_face & 3);
+      bucket.push_back({(static_cast<std::uint64_t>(k[1]) << 32) | static_cast<std::uint32_t>(k[2]), cell_face});
+    }
+    FaceEntry* begin = bucket.data();
+    FaceEntry* end = begin + bucket.size();
     if (end - begin <= 32) {
       insertionSort(begin, end);
     } else {
@@ -167,6 +172,8 @@ MeshReport buildFaceAdjacency(TetMesh& mesh) {
       run = stop;
     }
   }
+  bucketed = {};
+  bucket_start = {};
   report.duplicate_cells /= 4;
 
   // Step 3: boundary list in cell order, then the surface checks.

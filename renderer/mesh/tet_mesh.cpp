@@ -20,11 +20,12 @@ void Bounds::extend(const Vec3& p) {
 
 TetMesh::TetMesh(CheckedCells, std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>> cells,
                  std::vector<double> values, std::string scalar_name)
-    : _positions(std::move(positions)), _cells(std::move(cells)) {
+    : _positions(std::move(positions)) {
   if (_positions.size() > static_cast<size_t>(std::numeric_limits<NodeId>::max()) ||
-      _cells.size() > static_cast<size_t>(std::numeric_limits<CellId>::max())) {
+      cells.size() > static_cast<size_t>(std::numeric_limits<CellId>::max())) {
     throw std::invalid_argument("TetMesh: more nodes or cells than 32-bit ids can hold");
   }
+  setCells(std::move(cells));
   for (size_t n = 0; n < _positions.size(); ++n) {
     if (!isMeshPosition(_positions[n]))
       throw std::invalid_argument("TetMesh: position of node " + std::to_string(n) + " is not finite or beyond +-1e50");
@@ -38,8 +39,8 @@ TetMesh::TetMesh(std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>>
     : TetMesh(CheckedCells{}, std::move(positions), std::move(cells), std::move(values), std::move(scalar_name)) {
   // The cell pass the checked constructor leaves out.
   const NodeId num_nodes = numNodes();
-  for (size_t c = 0; c < _cells.size(); ++c) {
-    auto& nodes = _cells[c];
+  for (size_t c = 0; c < _walk_cells.size(); ++c) {
+    auto& nodes = _walk_cells[c].nodes;
     for (int i = 0; i < 4; ++i) {
       if (nodes[i] < 0 || nodes[i] >= num_nodes) {
         throw std::invalid_argument("TetMesh: cell " + std::to_string(c) + " has node id " + std::to_string(nodes[i]) +
@@ -59,8 +60,16 @@ TetMesh::TetMesh(std::vector<Vec3> positions, std::vector<std::array<NodeId, 4>>
   }
 }
 
+void TetMesh::setCells(std::vector<std::array<NodeId, 4>> cells) {
+  _walk_cells.resize(cells.size());
+  for (size_t c = 0; c < cells.size(); ++c) {
+    _walk_cells[c].nodes = cells[c];
+    _walk_cells[c].links = {WalkCell::kNoLink, WalkCell::kNoLink, WalkCell::kNoLink, WalkCell::kNoLink};
+  }
+}
+
 double TetMesh::signedVolume(CellId c) const {
-  const auto& n = _cells[c];
+  const auto& n = _walk_cells[c].nodes;
   return orient3d(_positions[n[0]], _positions[n[1]], _positions[n[2]], _positions[n[3]]) / 6.0;
 }
 
@@ -94,10 +103,10 @@ int planeSide(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
 }  // namespace
 
 std::vector<std::uint8_t> TetMesh::foldFaceFlags() const {
-  std::vector<std::uint8_t> flags(_fold_faces.empty() ? 0 : _cells.size() * 4, 0);
+  std::vector<std::uint8_t> flags(_fold_faces.empty() ? 0 : _walk_cells.size() * 4, 0);
   for (const CellFace& face : _fold_faces) {
     flags[static_cast<size_t>(face.cell) * 4 + face.face] = 1;
-    flags[static_cast<size_t>(_neighbors[face.cell][face.face]) * 4 + _neighbor_faces[face.cell][face.face]] = 1;
+    flags[static_cast<size_t>(neighbor(face.cell, face.face)) * 4 + neighborFace(face.cell, face.face)] = 1;
   }
   return flags;
 }
@@ -109,17 +118,17 @@ bool foldsAt(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& apex, cons
 
 void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                            std::vector<CellFace> boundary_faces) {
-  if (neighbors.size() != _cells.size() || neighbor_faces.size() != _cells.size()) {
+  if (neighbors.size() != _walk_cells.size() || neighbor_faces.size() != _walk_cells.size()) {
     throw std::invalid_argument("TetMesh::setAdjacency: tables do not match the cell count");
   }
   std::vector<CellFace> folds;
-  for (size_t c = 0; c < _cells.size(); ++c) {
+  for (size_t c = 0; c < _walk_cells.size(); ++c) {
     for (int f = 0; f < 4; ++f) {
       const CellId d = neighbors[c][f];
       if (d == kNoCell || d <= static_cast<CellId>(c)) continue;
       const auto face = faceNodes(static_cast<CellId>(c), f);
-      if (foldsAt(_positions[face[0]], _positions[face[1]], _positions[face[2]], _positions[_cells[c][f]],
-                  _positions[_cells[d][neighbor_faces[c][f]]]))
+      if (foldsAt(_positions[face[0]], _positions[face[1]], _positions[face[2]], _positions[cellNodes(static_cast<CellId>(c))[f]],
+                  _positions[cellNodes(d)[neighbor_faces[c][f]]]))
         folds.push_back({static_cast<CellId>(c), static_cast<FaceId>(f)});
     }
   }
@@ -128,35 +137,34 @@ void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::ve
 
 void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                            std::vector<CellFace> boundary_faces, std::vector<CellFace> fold_faces) {
-  if (neighbors.size() != _cells.size() || neighbor_faces.size() != _cells.size()) {
+  if (neighbors.size() != _walk_cells.size() || neighbor_faces.size() != _walk_cells.size()) {
     throw std::invalid_argument("TetMesh::setAdjacency: tables do not match the cell count");
   }
-  _neighbors = std::move(neighbors);
-  _neighbor_faces = std::move(neighbor_faces);
-  _boundary_faces = std::move(boundary_faces);
-  if (_cells.size() > static_cast<size_t>(std::numeric_limits<std::int32_t>::max() >> 2)) {
+  if (_walk_cells.size() > static_cast<size_t>(std::numeric_limits<std::int32_t>::max() >> 2)) {
     throw std::invalid_argument("TetMesh::setAdjacency: too many cells to pack neighbour links in 32 bits");
   }
-  _fold_faces = std::move(fold_faces);
-  _walk_cells.resize(_cells.size());
-  for (size_t c = 0; c < _cells.size(); ++c) {
+  for (size_t c = 0; c < _walk_cells.size(); ++c) {
     WalkCell& w = _walk_cells[c];
-    w.nodes = _cells[c];
     for (int f = 0; f < 4; ++f) {
-      const CellId d = _neighbors[c][f];
-      w.links[f] = d == kNoCell ? WalkCell::kNoLink : d * 4 + _neighbor_faces[c][f];
+      const CellId d = neighbors[c][f];
+      w.links[f] = d == kNoCell ? WalkCell::kNoLink : WalkCell::link(d, neighbor_faces[c][f]);
     }
   }
-  for (const CellFace& face : _fold_faces) {
+  for (const CellFace& face : fold_faces) {
     if (face.cell < 0 || face.cell >= numCells() || face.face < 0 || face.face > 3 ||
-        _neighbors[face.cell][face.face] == kNoCell)
+        neighbors[face.cell][face.face] == kNoCell)
       throw std::invalid_argument("TetMesh::setAdjacency: a fold face that is not an interior face");
   }
   // The walk stops at a fold face, from either side.
-  for (const CellFace& face : _fold_faces) {
-    _walk_cells[face.cell].links[face.face] = WalkCell::kNoLink;
-    _walk_cells[_neighbors[face.cell][face.face]].links[_neighbor_faces[face.cell][face.face]] = WalkCell::kNoLink;
+  for (const CellFace& face : fold_faces) {
+    const CellId d = neighbors[face.cell][face.face];
+    const int g = neighbor_faces[face.cell][face.face];
+    _walk_cells[face.cell].links[face.face] = WalkCell::foldLink(d, g);
+    _walk_cells[d].links[g] = WalkCell::foldLink(face.cell, face.face);
   }
+  _boundary_faces = std::move(boundary_faces);
+  _fold_faces = std::move(fold_faces);
+  _has_adjacency = !_walk_cells.empty();
 }
 
 SubMesh extractSubMesh(const TetMesh& mesh, std::span<const CellId> cells) {

@@ -15,6 +15,9 @@
 //  * neighbor(c, f) is the cell across face f, kNoCell on the boundary; neighborFace(c, f) is the
 //    index of the same triangle inside that neighbour, so neighbor(neighbor(c,f), neighborFace(c,f)) == c.
 //
+// Memory: per cell the 32-byte WalkCell (nodes and face links, nothing else), per node its
+// position (24 bytes) and value (8); boundary and fold faces 8 bytes each.
+//
 // A renderer of one chunk never needs the whole mesh: extractSubMesh copies a list of cells with
 // local ids plus the maps back to the global ids and the global neighbours across cut faces.
 #pragma once
@@ -22,6 +25,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <ranges>
 #include <span>
 #include <string>
 #include <vector>
@@ -48,13 +52,20 @@ struct CellFace {
   friend bool operator==(const CellFace&, const CellFace&) = default;
 };
 
-// What the cell walk (traversal.h) reads of a cell, in one 32-byte record (half a cache line) instead of three
-// arrays: its nodes and, per face, the neighbour and the face's index in it packed as
-// neighbour * 4 + face (kNoLink on the boundary).
+// A cell as the mesh stores it, in one 32-byte record (half a cache line), which is all the cell
+// walk (traversal.h) reads of it: its nodes and, per face, a link to the neighbour across it,
+// packed as neighbour * 4 + face-in-the-neighbour. Negative links end the walk: kNoLink on the
+// boundary (and before the adjacency is built), foldLink() on a fold face (TetMesh::foldFaces),
+// which keeps the neighbour for the mesh's own queries.
 struct WalkCell {
   static constexpr std::int32_t kNoLink = -1;
   std::array<NodeId, 4> nodes;
   std::array<std::int32_t, 4> links;
+
+  static constexpr std::int32_t link(std::int32_t cell, int face) { return cell * 4 + face; }
+  static constexpr std::int32_t foldLink(std::int32_t cell, int face) { return -2 - link(cell, face); }
+  // The neighbour (cell * 4 + face) a link names, crossed or not; kNoLink on the boundary.
+  static constexpr std::int32_t across(std::int32_t link) { return link >= -1 ? link : -2 - link; }
 };
 static_assert(sizeof(WalkCell) == 32);
 
@@ -93,14 +104,18 @@ class TetMesh {
           std::vector<double> values, std::string scalar_name);
 
   NodeId numNodes() const { return static_cast<NodeId>(_positions.size()); }
-  CellId numCells() const { return static_cast<CellId>(_cells.size()); }
+  CellId numCells() const { return static_cast<CellId>(_walk_cells.size()); }
 
   const Vec3& position(NodeId n) const { return _positions[n]; }
   std::span<const Vec3> positions() const { return _positions; }
-  const std::array<NodeId, 4>& cellNodes(CellId c) const { return _cells[c]; }
-  std::span<const std::array<NodeId, 4>> cells() const { return _cells; }
+  const std::array<NodeId, 4>& cellNodes(CellId c) const { return _walk_cells[c].nodes; }
+  // The four node ids of every cell, in cell order (a view of the cell records).
+  auto cells() const {
+    return std::views::transform(std::span<const WalkCell>(_walk_cells),
+                                 [](const WalkCell& w) -> const std::array<NodeId, 4>& { return w.nodes; });
+  }
   std::array<NodeId, 3> faceNodes(CellId c, int f) const {
-    const auto& n = _cells[c];
+    const auto& n = _walk_cells[c].nodes;
     return {n[kFaceNodes[f][0]], n[kFaceNodes[f][1]], n[kFaceNodes[f][2]]};
   }
   // det/6 of the cell's four positions; >= 0 after construction (0 for flat cells).
@@ -117,14 +132,18 @@ class TetMesh {
   const Bounds& bounds() const { return _bounds; }
 
   // ---- face connectivity (filled by buildFaceAdjacency or extractSubMesh) ----
-  bool hasAdjacency() const { return _neighbors.size() == _cells.size() && !_cells.empty(); }
-  CellId neighbor(CellId c, int f) const { return _neighbors[c][f]; }
-  FaceId neighborFace(CellId c, int f) const { return _neighbor_faces[c][f]; }
-  std::span<const std::array<CellId, 4>> neighbors() const { return _neighbors; }
-  std::span<const std::array<FaceId, 4>> neighborFaces() const { return _neighbor_faces; }
+  bool hasAdjacency() const { return _has_adjacency; }
+  CellId neighbor(CellId c, int f) const {
+    const std::int32_t link = WalkCell::across(_walk_cells[c].links[f]);
+    return link < 0 ? kNoCell : link >> 2;
+  }
+  FaceId neighborFace(CellId c, int f) const {
+    const std::int32_t link = WalkCell::across(_walk_cells[c].links[f]);
+    return link < 0 ? kNoFace : static_cast<FaceId>(link & 3);
+  }
   std::span<const CellFace> boundaryFaces() const { return _boundary_faces; }
-  // Nodes and packed neighbour links per cell, built with the adjacency: the same for every view,
-  // so a frame does not copy it. A fold face has no link here (see foldFaces).
+  // Nodes and packed neighbour links per cell: the same for every view, so a frame does not copy
+  // it. A fold face's link is negative (WalkCell::foldLink), so the walk stops there.
   std::span<const WalkCell> walkCells() const { return _walk_cells; }
   // Interior faces whose two cells lie on the same side of them (each once, by its lower cell): the
   // mesh folds over itself there, as where a node was pushed through the cells in front of it
@@ -142,18 +161,18 @@ class TetMesh {
                     std::vector<CellFace> boundary_faces, std::vector<CellFace> fold_faces);
 
  private:
+  void setCells(std::vector<std::array<NodeId, 4>> cells);
+
   std::vector<Vec3> _positions;
-  std::vector<std::array<NodeId, 4>> _cells;
+  std::vector<WalkCell> _walk_cells;  // nodes and face links per cell
   std::vector<double> _values;
   std::string _scalar_name;
   ValueRange _value_range;
   Bounds _bounds;
   CellId _flipped_cells = 0;
 
-  std::vector<std::array<CellId, 4>> _neighbors;
-  std::vector<std::array<FaceId, 4>> _neighbor_faces;
+  bool _has_adjacency = false;
   std::vector<CellFace> _boundary_faces;
-  std::vector<WalkCell> _walk_cells;
   std::vector<CellFace> _fold_faces;
 };
 
