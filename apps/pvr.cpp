@@ -40,6 +40,7 @@
 #include "apps/error_report.h"
 #include "renderer/generators.h"
 #include "renderer/image.h"
+#include "renderer/mesh/cell_order.h"
 #include "renderer/mesh/mesh_io.h"
 #include "renderer/render.h"
 #include "renderer/transfer_function.h"
@@ -396,7 +397,11 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   } else {
     mesh = pvr::makeDefaultScene();
   }
-  // Reading the transfer function and the mesh, splitting cells, building the adjacency.
+  // One process renders the mesh it read: cells and nodes in the walk's memory order (the image
+  // does not change). --simulate and mpirun keep the file's order, whose cell ranges are the
+  // chunks a parallel simulation leaves and which every rank reads alike.
+  if (!parallel && !simulate_command::requested(args)) pvr::orderAlongCurve(mesh);
+  // Reading the transfer function and the mesh, splitting cells, building the adjacency, ordering.
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - read_start).count();
 
   if (simulate_command::requested(args))

@@ -41,22 +41,27 @@ class SharedRecast {
   std::optional<RecastGrid> _grid;
 };
 
-// Blocks of rows handed out to the rendering threads in turn.
-class RowQueue final : public PixelSource {
+// Square tiles of pixels handed out to the rendering threads in turn, row of tiles by row of
+// tiles. Neighbouring rays cross mostly the same cells, so a tile's rays find in cache what the
+// ray before brought in: where a ray crosses hundreds of cells, a whole row of rays would need
+// more of them than the cache holds before the next row comes back to them.
+class TileQueue final : public PixelSource {
  public:
-  RowQueue(int width, int height) : _width(width), _height(height) {}
+  TileQueue(int width, int height) : _width(width), _height(height), _tiles_x((width + kTile - 1) / kTile) {}
   bool next(std::int64_t, std::vector<PixelSpan>& batch) override {
-    const int y0 = _next.fetch_add(kBlock, std::memory_order_relaxed);
-    const int y1 = std::min(_height, y0 + kBlock);
+    const std::int64_t tile = _next.fetch_add(1, std::memory_order_relaxed);
+    const int y0 = static_cast<int>(tile / _tiles_x) * kTile, x0 = static_cast<int>(tile % _tiles_x) * kTile;
     batch.clear();
-    for (int y = y0; y < y1; ++y) batch.push_back({y, 0, _width});
-    return y0 < _height;
+    if (y0 >= _height) return false;
+    for (int y = y0; y < std::min(_height, y0 + kTile); ++y) batch.push_back({y, x0, std::min(_width, x0 + kTile)});
+    return true;
   }
 
  private:
-  static constexpr int kBlock = 4;
+  static constexpr int kTile = 16;
   const int _width, _height;
-  std::atomic<int> _next{0};
+  const std::int64_t _tiles_x;
+  std::atomic<std::int64_t> _next{0};
 };
 
 // What the per-pixel loops share.
@@ -106,8 +111,8 @@ void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& 
   out[3] = static_cast<float>(colour.a);
 }
 
-// One ray at a time, each of its walks to the end, in scanline order so that consecutive rays
-// reuse the cells the previous one brought into cache. (Interleaving several rays to overlap
+// One ray at a time, each of its walks to the end, in the source's order (tiles: consecutive rays
+// reuse the cells the previous one brought into cache). (Interleaving several rays to overlap
 // their dependent loads was tried and was slower: the meshes fit in cache and the walker's
 // state then lives in memory instead of registers.)
 template <IntegratorSpec::Kind kKind, bool kPerspective>
@@ -281,8 +286,8 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
                            fold_pixels,
                            recast};
   const bool perspective = camera.perspective();
-  RowQueue rows(width, height);
-  PixelSource& source = options.source ? *options.source : rows;
+  TileQueue tiles(width, height);
+  PixelSource& source = options.source ? *options.source : tiles;
   auto walk = [&](ThreadTally& tally) {
     switch (integrator.kind()) {
       case IntegratorSpec::Kind::kMidpoint:

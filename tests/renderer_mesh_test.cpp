@@ -4,8 +4,10 @@
 // TetMesh, face adjacency and its diagnostics, sub-meshes, and the generated meshes.
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <stdexcept>
 
+#include "renderer/mesh/cell_order.h"
 #include "renderer/mesh/cell_split.h"
 #include "renderer/mesh/face_adjacency.h"
 #include "renderer/generators.h"
@@ -66,6 +68,70 @@ TEST_CASE("The bucketed face matching agrees with the std::map twin") {
     }
   }
   CHECK(std::equal(a.boundaryFaces().begin(), a.boundaryFaces().end(), b.boundaryFaces().begin(), b.boundaryFaces().end()));
+}
+
+TEST_CASE("The Morton index interleaves the coordinates' bits, x highest") {
+  CHECK(mortonIndex(0, 0, 0) == 0);
+  CHECK(mortonIndex(0, 0, 1) == 1);
+  CHECK(mortonIndex(0, 1, 0) == 2);
+  CHECK(mortonIndex(1, 0, 0) == 4);
+  CHECK(mortonIndex(3, 3, 3) == 63);
+  CHECK(mortonIndex(2, 0, 0) == 32);
+  const std::uint32_t top = (1u << 21) - 1;
+  CHECK(mortonIndex(top, top, top) == (std::uint64_t{1} << 63) - 1);
+  CHECK(mortonIndex(top, 0, 0) == 0x4924924924924924ull);
+}
+
+TEST_CASE("Renumbering cells and nodes keeps every cell, face, neighbour, boundary and fold face") {
+  TetMesh original = makeDefaultScene({1.0, 3});
+  TetMesh mesh = original;
+  const std::vector<CellId> new_cell = orderAlongCurve(mesh);
+  REQUIRE(mesh.numCells() == original.numCells());
+  REQUIRE(mesh.numNodes() == original.numNodes());
+  CHECK(checkFaceAdjacency(mesh).empty());
+  CHECK(mesh.boundaryFaces().size() == original.boundaryFaces().size());
+  CHECK(mesh.foldFaces().size() == original.foldFaces().size());
+  int differ = 0;
+  for (CellId c = 0; c < original.numCells(); ++c) {
+    const CellId d = new_cell[c];
+    for (int k = 0; k < 4; ++k) {
+      differ += !(mesh.position(mesh.cellNodes(d)[k]) == original.position(original.cellNodes(c)[k]));
+      differ += mesh.value(mesh.cellNodes(d)[k]) != original.value(original.cellNodes(c)[k]);
+      const CellId across = original.neighbor(c, k);
+      differ += (across == kNoCell ? kNoCell : new_cell[across]) != mesh.neighbor(d, k);
+      differ += original.neighborFace(c, k) != mesh.neighborFace(d, k);
+    }
+  }
+  CHECK(differ == 0);
+  // Cells that follow each other lie close: a shuffled numbering is put back in spatial order.
+  auto meanStep = [](const TetMesh& m) {
+    double sum = 0.0;
+    auto centre = [&m](CellId c) {
+      const auto& n = m.cellNodes(c);
+      return 0.25 * (m.position(n[0]) + m.position(n[1]) + m.position(n[2]) + m.position(n[3]));
+    };
+    for (CellId c = 1; c < m.numCells(); ++c) sum += length(centre(c) - centre(c - 1));
+    return sum / (m.numCells() - 1);
+  };
+  BoxMeshOptions box;
+  box.nx = box.ny = box.nz = 16;
+  TetMesh shuffled = makeBoxMesh(box);
+  buildFaceAdjacency(shuffled);
+  std::vector<CellId> shuffle(static_cast<size_t>(shuffled.numCells()));
+  std::vector<NodeId> same_nodes(static_cast<size_t>(shuffled.numNodes()));
+  for (size_t c = 0; c < shuffle.size(); ++c) shuffle[c] = static_cast<CellId>((c * 7919) % shuffle.size());
+  for (size_t n = 0; n < same_nodes.size(); ++n) same_nodes[n] = static_cast<NodeId>(n);
+  REQUIRE(std::gcd(std::size_t{7919}, shuffle.size()) == 1);
+  shuffled.renumber(shuffle, same_nodes);
+  CHECK(checkFaceAdjacency(shuffled).empty());
+  const double before = meanStep(shuffled);
+  orderAlongCurve(shuffled);
+  CHECK(meanStep(shuffled) < 0.25 * before);
+  std::vector<CellId> twice(new_cell.begin(), new_cell.end());
+  twice[0] = twice[1];
+  std::vector<NodeId> nodes(static_cast<size_t>(mesh.numNodes()));
+  for (size_t n = 0; n < nodes.size(); ++n) nodes[n] = static_cast<NodeId>(n);
+  CHECK_THROWS_AS(mesh.renumber(twice, nodes), std::invalid_argument);
 }
 
 TEST_CASE("Face f is opposite node f and its nodes turn counter-clockwise seen from outside") {

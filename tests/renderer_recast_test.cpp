@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/mesh/cell_order.h"
 #include "renderer/mesh/face_adjacency.h"
 #include "renderer/generators.h"
 #include "renderer/recast.h"
@@ -99,6 +100,30 @@ TEST_CASE("A mesh folded over itself renders as every cell it holds, composited 
       const RenderResult r = renderWith(mesh, camera, denseTf(), kind);
       CHECK(r.stats.recast_rays > 0);
       CHECK(maxAbsDifference(r.image, bruteForceImage(mesh, camera, denseTf(), kind)) < 1e-6);
+    }
+  }
+}
+
+TEST_CASE("Cells and nodes renumbered along the curve give the same image bit for bit, folded meshes and recast rays too") {
+  const TetMesh folded = movedBox([](Vec3& p) {
+    if (std::fabs(p.x - 0.5) < 1e-9 && std::fabs(p.y - 0.5) < 1e-9 && std::fabs(p.z - 0.5) < 1e-9) p.z = 0.9;
+  });
+  for (const TetMesh& mesh : {folded, makeDefaultScene()}) {
+    TetMesh ordered = mesh;
+    const std::vector<CellId> new_cell = orderAlongCurve(ordered);
+    int moved = 0;
+    for (CellId c = 0; c < mesh.numCells(); ++c) moved += new_cell[c] != c;
+    CHECK(moved > mesh.numCells() / 2);  // the curve's order is not the generator's
+    for (const ViewAngles view : {ViewAngles{10, 5, 1}, ViewAngles{30, 20, 1}, ViewAngles{200, -50, 1.5, 40}}) {
+      CAPTURE(view.azimuth);
+      const Camera camera = Camera::fitted(mesh.bounds(), 40, 36, view);
+      for (const std::string kind : {"midpoint", "exact"}) {
+        CAPTURE(kind);
+        const RenderResult a = renderWith(mesh, camera, denseTf(), kind), b = renderWith(ordered, camera, denseTf(), kind);
+        CHECK(a.image.data() == b.image.data());
+        CHECK(a.stats.steps == b.stats.steps);
+        CHECK(a.stats.recast_rays == b.stats.recast_rays);
+      }
     }
   }
 }

@@ -167,6 +167,60 @@ void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::ve
   _has_adjacency = !_walk_cells.empty();
 }
 
+namespace {
+
+template <class Id>
+void requirePermutation(std::span<const Id> map, const char* what) {
+  std::vector<char> seen(map.size(), 0);
+  for (Id v : map) {
+    if (v < 0 || static_cast<size_t>(v) >= map.size() || seen[v])
+      throw std::invalid_argument(std::string("TetMesh::renumber: the ") + what + " map is not a permutation");
+    seen[v] = 1;
+  }
+}
+
+}  // namespace
+
+void TetMesh::renumber(std::span<const CellId> new_cell, std::span<const NodeId> new_node) {
+  if (new_cell.size() != _walk_cells.size() || new_node.size() != _positions.size())
+    throw std::invalid_argument("TetMesh::renumber: maps do not match the cell and node counts");
+  requirePermutation<CellId>(new_cell, "cell");
+  requirePermutation(new_node, "node");
+  // Fold faces as (new cell, face) from both sides, the lower new cell keeping it.
+  for (CellFace& face : _fold_faces) {
+    const CellId d = neighbor(face.cell, face.face);
+    const FaceId g = neighborFace(face.cell, face.face);
+    face = new_cell[face.cell] < new_cell[d] ? CellFace{new_cell[face.cell], face.face} : CellFace{new_cell[d], g};
+  }
+  std::sort(_fold_faces.begin(), _fold_faces.end(),
+            [](const CellFace& a, const CellFace& b) { return a.cell != b.cell ? a.cell < b.cell : a.face < b.face; });
+  for (WalkCell& w : _walk_cells) {
+    for (NodeId& n : w.nodes) n = new_node[n];
+    for (std::int32_t& link : w.links) {
+      if (link == WalkCell::kNoLink) continue;
+      const std::int32_t to = WalkCell::across(link);
+      const std::int32_t moved = WalkCell::link(new_cell[to >> 2], to & 3);
+      link = link >= 0 ? moved : -2 - moved;
+    }
+  }
+  std::vector<WalkCell> walk_cells(_walk_cells.size());
+  for (size_t c = 0; c < _walk_cells.size(); ++c) walk_cells[new_cell[c]] = _walk_cells[c];
+  _walk_cells = std::move(walk_cells);
+  std::vector<Vec3> positions(_positions.size());
+  std::vector<double> values(_values.size());
+  for (size_t n = 0; n < new_node.size(); ++n) {
+    positions[new_node[n]] = _positions[n];
+    values[new_node[n]] = _values[n];
+  }
+  _positions = std::move(positions);
+  _values = std::move(values);
+  if (!_has_adjacency) return;
+  _boundary_faces.clear();
+  for (size_t c = 0; c < _walk_cells.size(); ++c)
+    for (int f = 0; f < 4; ++f)
+      if (_walk_cells[c].links[f] == WalkCell::kNoLink) _boundary_faces.push_back({static_cast<CellId>(c), static_cast<FaceId>(f)});
+}
+
 SubMesh extractSubMesh(const TetMesh& mesh, std::span<const CellId> cells) {
   // Step 1: global -> local cell map; rejects repeats and out-of-range ids.
   std::vector<CellId> local_cell(static_cast<size_t>(mesh.numCells()), kNoCell);

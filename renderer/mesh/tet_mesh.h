@@ -160,6 +160,11 @@ class TetMesh {
   void setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                     std::vector<CellFace> boundary_faces, std::vector<CellFace> fold_faces);
 
+  // Renumbers in place: old cell c becomes new_cell[c], old node n becomes new_node[n] (both
+  // permutations; else std::invalid_argument). Every cell keeps its node order, so orientation
+  // and faces stay; links, boundary and fold faces are renumbered and listed in the new order.
+  void renumber(std::span<const CellId> new_cell, std::span<const NodeId> new_node);
+
  private:
   void setCells(std::vector<std::array<NodeId, 4>> cells);
 
