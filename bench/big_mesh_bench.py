@@ -3,7 +3,7 @@
 bytes per tetrahedron, the walk's steps per second on one core for midpoint and exact, and with
 --mpi the frame time under `mpiexec -n 2` against `-n 1` and the share of the cells each rank holds.
 
-  python3 bench/big_mesh_bench.py [--build build] [--scratch /tmp/pvr_big] [--factors 1,2,4]
+  python3 bench/big_mesh_bench.py [--build build] [--pvr A --pvr B] [--scratch /tmp/pvr_big] [--factors 1,2,4]
                                   [--tet-levels 1,2] [--runs 3] [--size 1200x1200] [--mpi]
                                   [--markdown FILE]
 
@@ -25,6 +25,7 @@ import sys
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("--build", default="build")
+ap.add_argument("--pvr", action="append", help="pvr binaries to compare, run interleaved (default: BUILD/apps/pvr)")
 ap.add_argument("--scratch", default="/tmp/pvr_big")
 ap.add_argument("--shared", default=str(pathlib.Path(__file__).resolve().parent.parent.parent / "shared"))
 ap.add_argument("--factors", default="1,2,4", help="PLOT3D refinement factors per axis (1: the shared pair)")
@@ -38,7 +39,7 @@ ap.add_argument("--markdown", help="write the table to this file too")
 args = ap.parse_args()
 
 build = pathlib.Path(args.build)
-pvr = str(build / "apps" / "pvr")
+binaries = args.pvr or [str(build / "apps" / "pvr")]
 refine = str(build / "bench" / "refine_mesh")
 scratch = pathlib.Path(args.scratch)
 scratch.mkdir(parents=True, exist_ok=True)
@@ -88,37 +89,41 @@ def median(values):
 
 rows = []
 for label, flags in meshes():
-    base = [pvr, *flags, "--size", args.size, "--view", "30,20", "--threads", "1", "--json"]
-    read, peak, rates, cells, nodes = [], [], {}, 0, 0
+    samples = {b: {"read": [], "peak": [], "rates": {}} for b in binaries}
+    cells = nodes = 0
     for integrator in args.integrators.split(","):
         for _ in range(args.runs):
-            lines, mb = peak_mb(base + ["--integrator", integrator])
-            frame = lines[0]
-            cells, nodes = frame["cells"], frame["nodes"]
-            read.append(frame["read_s"])
-            peak.append(mb)
-            rates.setdefault(integrator, []).append(frame["steps"] / frame["walk_s"] / 1e6)
-    row = {"mesh": label, "tets": cells, "nodes": nodes, "read_s": median(read), "peak_mb": max(peak),
-           "bytes_per_tet": max(peak) * 2 ** 20 / cells}
-    for integrator, r in rates.items():
-        row[f"{integrator}_msteps"] = median(r)
-    if args.mpi:
-        mpi = [*flags, "--size", args.size, "--view", "30,20", "--threads", "1", "--json", "--frames", str(args.frames),
-               "--rotate", "20"]
-        times, held, mpi_peak = {}, [], {}
-        for _ in range(args.runs):
-            for k in (1, 2):
-                lines, mb = peak_mb(["mpiexec", "-n", str(k), pvr, *mpi])
-                # From the second frame on: the first one distributes the mesh.
-                times.setdefault(k, []).append(sum(f["t_frame"] for f in lines[1:]))
-                mpi_peak[k] = max(mpi_peak.get(k, 0), mb)
-                if k == 2:
-                    held.append(max(max(f["rank_cells"]) for f in lines[1:]) / cells)
-        row["n2_over_n1"] = median(times[2]) / median(times[1])
-        row["held_share"] = max(held)
-        row["rank_peak_mb"] = mpi_peak[2]
-    rows.append(row)
-    print(json.dumps(row), flush=True)
+            for pvr in binaries:  # interleaved, so that every binary sees the same machine load
+                lines, mb = peak_mb([pvr, *flags, "--size", args.size, "--view", "30,20", "--threads", "1", "--json",
+                                     "--integrator", integrator])
+                frame = lines[0]
+                cells, nodes = frame["cells"], frame["nodes"]
+                samples[pvr]["read"].append(frame["read_s"])
+                samples[pvr]["peak"].append(mb)
+                samples[pvr]["rates"].setdefault(integrator, []).append(frame["steps"] / frame["walk_s"] / 1e6)
+    for pvr in binaries:
+        got = samples[pvr]
+        row = {"mesh": label + (f" ({pvr})" if len(binaries) > 1 else ""), "tets": cells, "nodes": nodes,
+               "read_s": median(got["read"]), "peak_mb": max(got["peak"]), "bytes_per_tet": max(got["peak"]) * 2 ** 20 / cells}
+        for integrator, r in got["rates"].items():
+            row[f"{integrator}_msteps"] = median(r)
+        if args.mpi:
+            mpi = [*flags, "--size", args.size, "--view", "30,20", "--threads", "1", "--json", "--frames", str(args.frames),
+                   "--rotate", "20"]
+            times, held, mpi_peak = {}, [], {}
+            for _ in range(args.runs):
+                for k in (1, 2):
+                    lines, mb = peak_mb(["mpiexec", "-n", str(k), pvr, *mpi])
+                    # From the second frame on: the first one distributes the mesh.
+                    times.setdefault(k, []).append(sum(f["t_frame"] for f in lines[1:]))
+                    mpi_peak[k] = max(mpi_peak.get(k, 0), mb)
+                    if k == 2:
+                        held.append(max(max(f["rank_cells"]) for f in lines[1:]) / cells)
+            row["n2_over_n1"] = median(times[2]) / median(times[1])
+            row["held_share"] = max(held)
+            row["rank_peak_mb"] = mpi_peak[2]
+        rows.append(row)
+        print(json.dumps(row), flush=True)
 
 header = ["mesh", "tets", "nodes", "read+build [s]", "peak [MB]", "B/tet"] + \
          [f"{i} [Msteps/s]" for i in args.integrators.split(",")]

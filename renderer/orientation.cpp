@@ -10,10 +10,15 @@ namespace pvr {
 bool orientationInDoubt(const TetMesh& mesh, CellId c) {
   // Only (nearly) flat cells can be misoriented; a solid cell's volume sign is reliable.
   const auto& n = mesh.cellNodes(c);
-  double longest = 0.0;
+  // sqrt is monotone and correctly rounded: the root of the largest square is the longest length.
+  double longest2 = 0.0;
   for (int i = 0; i < 4; ++i) {
-    for (int j = i + 1; j < 4; ++j) longest = std::max(longest, length(mesh.position(n[i]) - mesh.position(n[j])));
+    for (int j = i + 1; j < 4; ++j) {
+      const Vec3 e = mesh.position(n[i]) - mesh.position(n[j]);
+      longest2 = std::max(longest2, dot(e, e));
+    }
   }
+  const double longest = std::sqrt(longest2);
   return 6.0 * std::abs(mesh.signedVolume(c)) <= 1e-9 * longest * longest * longest;
 }
 

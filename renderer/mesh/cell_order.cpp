@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 
+#include "renderer/mesh/thread_ranges.h"
+
 namespace pvr {
 
 namespace {
@@ -42,12 +44,14 @@ std::vector<CellId> orderAlongCurve(TetMesh& mesh) {
     return static_cast<std::uint32_t>(std::clamp(std::floor(v * scale), 0.0, static_cast<double>((1 << kBits) - 1)));
   };
   std::vector<std::uint64_t> keys(static_cast<size_t>(cells));
-  for (CellId c = 0; c < cells; ++c) {
-    const auto& n = mesh.cellNodes(c);
-    const Vec3 centre = 0.25 * (mesh.position(n[0]) + mesh.position(n[1]) + mesh.position(n[2]) + mesh.position(n[3]));
-    const Vec3 at = centre - box.lo;
-    keys[c] = (mortonIndex(grid(at.x), grid(at.y), grid(at.z)) << 31) | static_cast<std::uint64_t>(c);
-  }
+  runRanges(evenRanges(cells, threadsFor(cells)), [&](int, std::int64_t begin, std::int64_t end) {
+    for (auto c = static_cast<CellId>(begin); c < end; ++c) {
+      const auto& n = mesh.cellNodes(c);
+      const Vec3 centre = 0.25 * (mesh.position(n[0]) + mesh.position(n[1]) + mesh.position(n[2]) + mesh.position(n[3]));
+      const Vec3 at = centre - box.lo;
+      keys[c] = (mortonIndex(grid(at.x), grid(at.y), grid(at.z)) << 31) | static_cast<std::uint64_t>(c);
+    }
+  });
   // Least-significant-digit radix sort on the curve index only: stable, so equal indices stay in
   // cell order (which the low 31 bits carry along).
   std::vector<std::uint64_t> buffer(keys.size());

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "renderer/mesh/thread_ranges.h"
+
 namespace pvr {
 namespace {
 
@@ -133,53 +135,71 @@ MeshReport buildFaceAdjacency(TetMesh& mesh) {
   // Step 2: sort each bucket (a node is the smallest of ~20 faces) by the other two node ids and
   // pair equal keys.
   report.zero_volume_cells = countFlatCells(mesh);
-  std::vector<std::array<CellId, 4>> neighbors(static_cast<size_t>(num_cells), {kNoCell, kNoCell, kNoCell, kNoCell});
-  std::vector<std::array<FaceId, 4>> neighbor_faces(static_cast<size_t>(num_cells), {kNoFace, kNoFace, kNoFace, kNoFace});
-  std::vector<FaceEntry> bucket;
-  for (NodeId n = 0; n < num_nodes; ++n) {
-    bucket.clear();
-    for (std::int32_t i = bucket_start[n]; i < bucket_start[n + 1]; ++i) {
-      const std::int32_t cell_face = bucketed[i];
-      const auto k = sortedFace(cells[cell_face >> 2], cell_face & 3);
-      bucket.push_back({(static_cast<std::uint64_t>(k[1]) << 32) | static_cast<std::uint32_t>(k[2]), cell_face});
-    }
-    FaceEntry* begin = bucket.data();
-    FaceEntry* end = begin + bucket.size();
-    if (end - begin <= 32) {
-      insertionSort(begin, end);
-    } else {
-      std::sort(begin, end, [](const FaceEntry& a, const FaceEntry& b) { return a.key < b.key; });
-    }
-    for (FaceEntry* run = begin; run < end;) {
-      FaceEntry* stop = run + 1;
-      while (stop < end && stop->key == run->key) ++stop;
-      if (stop - run == 2) {
-        const CellId c = run[0].cell_face >> 2;
-        const int f = run[0].cell_face & 3;
-        const CellId d = run[1].cell_face >> 2;
-        const int g = run[1].cell_face & 3;
-        neighbors[c][f] = d;
-        neighbor_faces[c][f] = static_cast<FaceId>(g);
-        neighbors[d][g] = c;
-        neighbor_faces[d][g] = static_cast<FaceId>(f);
-        ++report.interior_faces;
-        // (Cells on the same side of the shared triangle are the mesh's fold faces, which
-        // setAdjacency finds below.)
-        if (cells[c][f] == cells[d][g]) ++report.duplicate_cells;  // counted per shared face, divided by 4 below
-      } else if (stop - run > 2) {
-        ++report.non_manifold_faces;
+  mesh.clearLinks();
+  // Every face is in the bucket of its smallest node and both faces of a pair in the same one, so
+  // threads that take node ranges write disjoint links. Ranges of about equal face counts.
+  const int threads = threadsFor(4 * static_cast<std::int64_t>(num_cells));
+  std::vector<std::int64_t> node_bounds(static_cast<size_t>(threads) + 1, num_nodes);
+  node_bounds[0] = 0;
+  for (int t = 1, n = 0; t < threads; ++t) {
+    const std::int64_t faces = 4 * static_cast<std::int64_t>(num_cells) * t / threads;
+    while (n < num_nodes && bucket_start[n] < faces) ++n;
+    node_bounds[t] = n;
+  }
+  struct Counts {
+    std::int64_t interior = 0, non_manifold = 0, duplicate = 0;
+  };
+  std::vector<Counts> counts(static_cast<size_t>(threads));
+  runRanges(node_bounds, [&](int t, std::int64_t first_node, std::int64_t end_node) {
+    Counts& count = counts[t];
+    std::vector<FaceEntry> bucket;
+    for (auto n = static_cast<NodeId>(first_node); n < end_node; ++n) {
+      bucket.clear();
+      for (std::int32_t i = bucket_start[n]; i < bucket_start[n + 1]; ++i) {
+        const std::int32_t cell_face = bucketed[i];
+        const auto k = sortedFace(cells[cell_face >> 2], cell_face & 3);
+        bucket.push_back({(static_cast<std::uint64_t>(k[1]) << 32) | static_cast<std::uint32_t>(k[2]), cell_face});
       }
-      run = stop;
+      FaceEntry* begin = bucket.data();
+      FaceEntry* end = begin + bucket.size();
+      if (end - begin <= 32) {
+        insertionSort(begin, end);
+      } else {
+        std::sort(begin, end, [](const FaceEntry& a, const FaceEntry& b) { return a.key < b.key; });
+      }
+      for (FaceEntry* run = begin; run < end;) {
+        FaceEntry* stop = run + 1;
+        while (stop < end && stop->key == run->key) ++stop;
+        if (stop - run == 2) {
+          const CellId c = run[0].cell_face >> 2;
+          const int f = run[0].cell_face & 3;
+          const CellId d = run[1].cell_face >> 2;
+          const int g = run[1].cell_face & 3;
+          mesh.setLink(c, f, d, g);
+          mesh.setLink(d, g, c, f);
+          ++count.interior;
+          // (Cells on the same side of the shared triangle are the mesh's fold faces, which
+          // finishLinks finds below.)
+          if (cells[c][f] == cells[d][g]) ++count.duplicate;  // counted per shared face, divided by 4 below
+        } else if (stop - run > 2) {
+          ++count.non_manifold;
+        }
+        run = stop;
+      }
     }
+  });
+  for (const Counts& count : counts) {
+    report.interior_faces += count.interior;
+    report.non_manifold_faces += count.non_manifold;
+    report.duplicate_cells += count.duplicate;
   }
   bucketed = {};
   bucket_start = {};
   report.duplicate_cells /= 4;
 
-  // Step 3: boundary list in cell order, then the surface checks.
-  std::vector<CellFace> boundary = collectBoundary(neighbors);
-  report.boundary_faces = static_cast<std::int64_t>(boundary.size());
-  mesh.setAdjacency(std::move(neighbors), std::move(neighbor_faces), std::move(boundary));
+  // Step 3: boundary list in cell order and the fold faces, then the surface checks.
+  mesh.finishLinks();
+  report.boundary_faces = static_cast<std::int64_t>(mesh.boundaryFaces().size());
   report.overlapping_faces = static_cast<std::int64_t>(mesh.foldFaces().size());
   checkBoundarySurface(mesh, report);
 #ifdef PVR_HEAVY_ASSERTIONS

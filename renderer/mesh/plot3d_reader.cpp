@@ -116,47 +116,49 @@ Plot3dPair::Cells Plot3dPair::readCells(CellId begin, CellId end) const {
   const std::int64_t k0 = (begin / 5) / plane_hexes, k1 = ((end - 1) / 5) / plane_hexes;
   const std::int64_t first = k0 * plane_nodes, count = (k1 + 2 - k0) * plane_nodes;
 
-  // ---- positions and the scalar of those nodes ----
-  const io::FileRange xyz(_xyz), q(_q);
-  std::array<std::string, 3> axes;
-  for (int a = 0; a < 3; ++a) axes[a] = xyz.read(12 + 4 * static_cast<std::uint64_t>(a * n + first), 4 * static_cast<std::uint64_t>(count));
-  std::array<std::string, 5> vars;
-  for (int v = 0; v < 5; ++v) vars[v] = q.read(28 + 4 * static_cast<std::uint64_t>(v * n + first), 4 * static_cast<std::uint64_t>(count));
-  const bool big = _big_endian;
-  auto load = [big](const std::string& bytes, std::int64_t at) { return io::loadBytes<float>(bytes.data() + 4 * at, big); };
+  // ---- positions and the scalar of those nodes (the file's bytes freed as soon as they are read) ----
   std::vector<Vec3> plane_positions(static_cast<size_t>(count));
   std::vector<double> plane_values(static_cast<size_t>(count));
   Cells out;
-  for (std::int64_t at = 0; at < count; ++at) {
-    const std::int64_t p = first + at;
-    plane_positions[at] = {load(axes[0], at), load(axes[1], at), load(axes[2], at)};
-    if (!isFinite(plane_positions[at])) {
-      const std::int64_t i = p % _ni, j = (p / _ni) % _nj, k = p / (_ni * _nj);
-      throw MeshError(_xyz, 0, "XYZ data",
-                      "node (i,j,k) = (" + std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(k) + ") is not finite");
+  {
+    const io::FileRange xyz(_xyz), q(_q);
+    std::array<std::string, 3> axes;
+    for (int a = 0; a < 3; ++a) axes[a] = xyz.read(12 + 4 * static_cast<std::uint64_t>(a * n + first), 4 * static_cast<std::uint64_t>(count));
+    std::array<std::string, 5> vars;
+    for (int v = 0; v < 5; ++v) vars[v] = q.read(28 + 4 * static_cast<std::uint64_t>(v * n + first), 4 * static_cast<std::uint64_t>(count));
+    const bool big = _big_endian;
+    auto load = [big](const std::string& bytes, std::int64_t at) { return io::loadBytes<float>(bytes.data() + 4 * at, big); };
+    for (std::int64_t at = 0; at < count; ++at) {
+      const std::int64_t p = first + at;
+      plane_positions[at] = {load(axes[0], at), load(axes[1], at), load(axes[2], at)};
+      if (!isFinite(plane_positions[at])) {
+        const std::int64_t i = p % _ni, j = (p / _ni) % _nj, k = p / (_ni * _nj);
+        throw MeshError(_xyz, 0, "XYZ data",
+                        "node (i,j,k) = (" + std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(k) + ") is not finite");
+      }
+      const double rho = load(vars[0], at);
+      const Vec3 m{load(vars[1], at), load(vars[2], at), load(vars[3], at)};
+      const double e = load(vars[4], at);
+      out.energy_seen = out.energy_seen || e != 0.0;
+      if (_which >= 5 && !(rho > 0.0)) {
+        throw MeshError(_q, 0, "Q density", "'" + _scalar + "' divides by the density, which is " + std::to_string(rho) + " at node " + std::to_string(p));
+      }
+      const double pressure = (kGamma - 1.0) * (e - 0.5 * dot(m, m) / rho);
+      double v = 0.0;
+      switch (_which) {
+        case 0: v = rho; break;
+        case 1: v = m.x; break;
+        case 2: v = m.y; break;
+        case 3: v = m.z; break;
+        case 4: v = length(m); break;
+        case 5: v = length(m) / rho; break;
+        case 6: v = e; break;
+        case 7: v = pressure; break;
+        default: v = pressure > 0.0 ? (length(m) / rho) / std::sqrt(kGamma * pressure / rho) : 0.0; break;
+      }
+      if (!std::isfinite(v)) throw MeshError(_q, 0, "Q data", "'" + _scalar + "' is not finite at node " + std::to_string(p));
+      plane_values[at] = v;
     }
-    const double rho = load(vars[0], at);
-    const Vec3 m{load(vars[1], at), load(vars[2], at), load(vars[3], at)};
-    const double e = load(vars[4], at);
-    out.energy_seen = out.energy_seen || e != 0.0;
-    if (_which >= 5 && !(rho > 0.0)) {
-      throw MeshError(_q, 0, "Q density", "'" + _scalar + "' divides by the density, which is " + std::to_string(rho) + " at node " + std::to_string(p));
-    }
-    const double pressure = (kGamma - 1.0) * (e - 0.5 * dot(m, m) / rho);
-    double v = 0.0;
-    switch (_which) {
-      case 0: v = rho; break;
-      case 1: v = m.x; break;
-      case 2: v = m.y; break;
-      case 3: v = m.z; break;
-      case 4: v = length(m); break;
-      case 5: v = length(m) / rho; break;
-      case 6: v = e; break;
-      case 7: v = pressure; break;
-      default: v = pressure > 0.0 ? (length(m) / rho) / std::sqrt(kGamma * pressure / rho) : 0.0; break;
-    }
-    if (!std::isfinite(v)) throw MeshError(_q, 0, "Q data", "'" + _scalar + "' is not finite at node " + std::to_string(p));
-    plane_values[at] = v;
   }
 
   // ---- 5 tets per hexahedron of those planes, then the requested range ----
@@ -170,19 +172,39 @@ Plot3dPair::Cells Plot3dPair::readCells(CellId begin, CellId end) const {
 
   // ---- only the nodes those cells use, numbered in increasing global order ----
   std::vector<NodeId> local(static_cast<size_t>(count), -1);
+  std::int64_t used = 0;
   for (const auto& t : tets)
-    for (NodeId g : t) local[g - first] = 0;
+    for (NodeId g : t) {
+      used += local[g - first] < 0;
+      local[g - first] = 0;
+    }
   std::vector<Vec3> positions;
   std::vector<double> values;
-  for (std::int64_t at = 0; at < count; ++at) {
-    if (local[at] < 0) continue;
-    local[at] = static_cast<NodeId>(out.global_nodes.size());
-    out.global_nodes.push_back(static_cast<NodeId>(first + at));
-    positions.push_back(plane_positions[at]);
-    values.push_back(plane_values[at]);
+  if (used == count) {  // every node of the planes (a whole grid): the arrays as they are
+    out.global_nodes.resize(static_cast<size_t>(count));
+    for (std::int64_t at = 0; at < count; ++at) out.global_nodes[at] = static_cast<NodeId>(first + at);
+    positions = std::move(plane_positions);
+    values = std::move(plane_values);
+    if (first != 0)
+      for (auto& t : tets)
+        for (NodeId& g : t) g -= static_cast<NodeId>(first);
+  } else {
+    positions.reserve(static_cast<size_t>(used));
+    values.reserve(static_cast<size_t>(used));
+    out.global_nodes.reserve(static_cast<size_t>(used));
+    for (std::int64_t at = 0; at < count; ++at) {
+      if (local[at] < 0) continue;
+      local[at] = static_cast<NodeId>(out.global_nodes.size());
+      out.global_nodes.push_back(static_cast<NodeId>(first + at));
+      positions.push_back(plane_positions[at]);
+      values.push_back(plane_values[at]);
+    }
+    for (auto& t : tets)
+      for (NodeId& g : t) g = local[g - first];
   }
-  for (auto& t : tets)
-    for (NodeId& g : t) g = local[g - first];
+  local = {};
+  plane_positions = {};
+  plane_values = {};
   out.mesh = TetMesh(std::move(positions), std::move(tets), std::move(values), _scalar);
   return out;
 }

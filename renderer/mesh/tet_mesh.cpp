@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "renderer/mesh/face_adjacency.h"
+#include "renderer/mesh/thread_ranges.h"
 
 namespace pvr {
 
@@ -116,55 +117,82 @@ bool foldsAt(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& apex, cons
   return own != 0 && own == planeSide(a, b, c, other_apex);
 }
 
-void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
-                           std::vector<CellFace> boundary_faces) {
+void TetMesh::clearLinks() {
+  if (_walk_cells.size() > static_cast<size_t>(std::numeric_limits<std::int32_t>::max() >> 2)) {
+    throw std::invalid_argument("TetMesh: too many cells to pack neighbour links in 32 bits");
+  }
+  for (WalkCell& w : _walk_cells) w.links = {WalkCell::kNoLink, WalkCell::kNoLink, WalkCell::kNoLink, WalkCell::kNoLink};
+  _boundary_faces.clear();
+  _fold_faces.clear();
+  _has_adjacency = false;
+}
+
+std::vector<CellFace> TetMesh::findFoldFaces() const {
+  // By cell ranges on the machine's cores, concatenated in cell order.
+  const std::vector<std::int64_t> bounds = evenRanges(numCells(), threadsFor(numCells()));
+  std::vector<std::vector<CellFace>> found(bounds.size() - 1);
+  runRanges(bounds, [&](int t, std::int64_t begin, std::int64_t end) {
+    for (auto c = static_cast<CellId>(begin); c < end; ++c) {
+      for (int f = 0; f < 4; ++f) {
+        const std::int32_t link = _walk_cells[c].links[f];
+        if (link < 0 || (link >> 2) <= c) continue;
+        const CellId d = link >> 2;
+        const auto face = faceNodes(c, f);
+        if (foldsAt(_positions[face[0]], _positions[face[1]], _positions[face[2]], _positions[cellNodes(c)[f]],
+                    _positions[cellNodes(d)[link & 3]]))
+          found[t].push_back({c, static_cast<FaceId>(f)});
+      }
+    }
+  });
+  std::vector<CellFace> folds;
+  for (const auto& part : found) folds.insert(folds.end(), part.begin(), part.end());
+  return folds;
+}
+
+void TetMesh::finishLinks(std::optional<std::vector<CellFace>> boundary_faces, std::optional<std::vector<CellFace>> fold_faces) {
+  if (boundary_faces) {
+    _boundary_faces = std::move(*boundary_faces);
+  } else {
+    _boundary_faces.clear();
+    for (CellId c = 0; c < numCells(); ++c)
+      for (int f = 0; f < 4; ++f)
+        if (_walk_cells[c].links[f] == WalkCell::kNoLink) _boundary_faces.push_back({c, static_cast<FaceId>(f)});
+  }
+  _fold_faces = fold_faces ? std::move(*fold_faces) : findFoldFaces();
+  for (const CellFace& face : _fold_faces) {
+    if (face.cell < 0 || face.cell >= numCells() || face.face < 0 || face.face > 3 || _walk_cells[face.cell].links[face.face] < 0)
+      throw std::invalid_argument("TetMesh::setAdjacency: a fold face that is not an interior face");
+  }
+  // The walk stops at a fold face, from either side.
+  for (const CellFace& face : _fold_faces) {
+    const std::int32_t link = _walk_cells[face.cell].links[face.face];
+    _walk_cells[face.cell].links[face.face] = WalkCell::foldLink(link >> 2, link & 3);
+    _walk_cells[link >> 2].links[link & 3] = WalkCell::foldLink(face.cell, face.face);
+  }
+  _has_adjacency = !_walk_cells.empty();
+}
+
+void TetMesh::linkFromTables(const std::vector<std::array<CellId, 4>>& neighbors,
+                             const std::vector<std::array<FaceId, 4>>& neighbor_faces) {
   if (neighbors.size() != _walk_cells.size() || neighbor_faces.size() != _walk_cells.size()) {
     throw std::invalid_argument("TetMesh::setAdjacency: tables do not match the cell count");
   }
-  std::vector<CellFace> folds;
-  for (size_t c = 0; c < _walk_cells.size(); ++c) {
-    for (int f = 0; f < 4; ++f) {
-      const CellId d = neighbors[c][f];
-      if (d == kNoCell || d <= static_cast<CellId>(c)) continue;
-      const auto face = faceNodes(static_cast<CellId>(c), f);
-      if (foldsAt(_positions[face[0]], _positions[face[1]], _positions[face[2]], _positions[cellNodes(static_cast<CellId>(c))[f]],
-                  _positions[cellNodes(d)[neighbor_faces[c][f]]]))
-        folds.push_back({static_cast<CellId>(c), static_cast<FaceId>(f)});
-    }
-  }
-  setAdjacency(std::move(neighbors), std::move(neighbor_faces), std::move(boundary_faces), std::move(folds));
+  clearLinks();
+  for (size_t c = 0; c < _walk_cells.size(); ++c)
+    for (int f = 0; f < 4; ++f)
+      if (neighbors[c][f] != kNoCell) setLink(static_cast<CellId>(c), f, neighbors[c][f], neighbor_faces[c][f]);
+}
+
+void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
+                           std::vector<CellFace> boundary_faces) {
+  linkFromTables(neighbors, neighbor_faces);
+  finishLinks(std::move(boundary_faces), std::nullopt);
 }
 
 void TetMesh::setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                            std::vector<CellFace> boundary_faces, std::vector<CellFace> fold_faces) {
-  if (neighbors.size() != _walk_cells.size() || neighbor_faces.size() != _walk_cells.size()) {
-    throw std::invalid_argument("TetMesh::setAdjacency: tables do not match the cell count");
-  }
-  if (_walk_cells.size() > static_cast<size_t>(std::numeric_limits<std::int32_t>::max() >> 2)) {
-    throw std::invalid_argument("TetMesh::setAdjacency: too many cells to pack neighbour links in 32 bits");
-  }
-  for (size_t c = 0; c < _walk_cells.size(); ++c) {
-    WalkCell& w = _walk_cells[c];
-    for (int f = 0; f < 4; ++f) {
-      const CellId d = neighbors[c][f];
-      w.links[f] = d == kNoCell ? WalkCell::kNoLink : WalkCell::link(d, neighbor_faces[c][f]);
-    }
-  }
-  for (const CellFace& face : fold_faces) {
-    if (face.cell < 0 || face.cell >= numCells() || face.face < 0 || face.face > 3 ||
-        neighbors[face.cell][face.face] == kNoCell)
-      throw std::invalid_argument("TetMesh::setAdjacency: a fold face that is not an interior face");
-  }
-  // The walk stops at a fold face, from either side.
-  for (const CellFace& face : fold_faces) {
-    const CellId d = neighbors[face.cell][face.face];
-    const int g = neighbor_faces[face.cell][face.face];
-    _walk_cells[face.cell].links[face.face] = WalkCell::foldLink(d, g);
-    _walk_cells[d].links[g] = WalkCell::foldLink(face.cell, face.face);
-  }
-  _boundary_faces = std::move(boundary_faces);
-  _fold_faces = std::move(fold_faces);
-  _has_adjacency = !_walk_cells.empty();
+  linkFromTables(neighbors, neighbor_faces);
+  finishLinks(std::move(boundary_faces), std::move(fold_faces));
 }
 
 namespace {

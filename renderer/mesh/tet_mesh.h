@@ -25,6 +25,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <ranges>
 #include <span>
 #include <string>
@@ -160,6 +161,14 @@ class TetMesh {
   void setAdjacency(std::vector<std::array<CellId, 4>> neighbors, std::vector<std::array<FaceId, 4>> neighbor_faces,
                     std::vector<CellFace> boundary_faces, std::vector<CellFace> fold_faces);
 
+  // The adjacency link by link, for a builder that finds faces itself (buildFaceAdjacency) and
+  // need not hold a neighbour table beside the mesh: clearLinks, then setLink on both sides of
+  // every interior face, then finishLinks, which lists the boundary faces (the faces left
+  // unlinked, by cell and face) and finds the fold faces.
+  void clearLinks();
+  void setLink(CellId c, int f, CellId d, int g) { _walk_cells[c].links[f] = WalkCell::link(d, g); }
+  void finishLinks() { finishLinks(std::nullopt, std::nullopt); }
+
   // Renumbers in place: old cell c becomes new_cell[c], old node n becomes new_node[n] (both
   // permutations; else std::invalid_argument). Every cell keeps its node order, so orientation
   // and faces stay; links, boundary and fold faces are renumbered and listed in the new order.
@@ -167,6 +176,10 @@ class TetMesh {
 
  private:
   void setCells(std::vector<std::array<NodeId, 4>> cells);
+  void linkFromTables(const std::vector<std::array<CellId, 4>>& neighbors, const std::vector<std::array<FaceId, 4>>& neighbor_faces);
+  // Given lists are taken as they are; absent ones are derived from the links.
+  void finishLinks(std::optional<std::vector<CellFace>> boundary_faces, std::optional<std::vector<CellFace>> fold_faces);
+  std::vector<CellFace> findFoldFaces() const;
 
   std::vector<Vec3> _positions;
   std::vector<WalkCell> _walk_cells;  // nodes and face links per cell
