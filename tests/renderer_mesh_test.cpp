@@ -10,6 +10,7 @@
 #include "renderer/mesh/cell_order.h"
 #include "renderer/mesh/cell_split.h"
 #include "renderer/mesh/face_adjacency.h"
+#include "renderer/mesh/thread_ranges.h"
 #include "renderer/generators.h"
 #include "renderer/mesh/tet_mesh.h"
 #include "renderer_test_util.h"
@@ -132,6 +133,23 @@ TEST_CASE("Renumbering cells and nodes keeps every cell, face, neighbour, bounda
   std::vector<NodeId> nodes(static_cast<size_t>(mesh.numNodes()));
   for (size_t n = 0; n < nodes.size(); ++n) nodes[n] = static_cast<NodeId>(n);
   CHECK_THROWS_AS(mesh.renumber(twice, nodes), std::invalid_argument);
+}
+
+TEST_CASE("Face matching on the machine's cores (a mesh big enough to split) agrees with the std::map twin") {
+  BoxMeshOptions box;
+  box.nx = box.ny = box.nz = 32;
+  TetMesh a = makeBoxMesh(box);
+  REQUIRE(4 * static_cast<std::int64_t>(a.numCells()) >= 2 * kMinItemsPerThread);
+  TetMesh b = a;
+  const MeshReport report = buildFaceAdjacency(a);
+  buildFaceAdjacencySimple(b);
+  int differ = 0;
+  for (CellId c = 0; c < a.numCells(); ++c)
+    for (int f = 0; f < 4; ++f) differ += a.neighbor(c, f) != b.neighbor(c, f) || a.neighborFace(c, f) != b.neighborFace(c, f);
+  CHECK(differ == 0);
+  CHECK(std::equal(a.boundaryFaces().begin(), a.boundaryFaces().end(), b.boundaryFaces().begin(), b.boundaryFaces().end()));
+  CHECK(report.interior_faces == (4 * static_cast<std::int64_t>(a.numCells()) - report.boundary_faces) / 2);
+  CHECK(report.conforming());
 }
 
 TEST_CASE("Face f is opposite node f and its nodes turn counter-clockwise seen from outside") {
