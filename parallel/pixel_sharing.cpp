@@ -169,9 +169,12 @@ SharePlan planWith(const remap::Workload& workload, std::span<const remap::Rank>
       }
     }
   }
+  // Drawn tile by tile, as the render draws a frame of its own (pvr::kTilePixels).
+  plan.exclusive = pvr::inTileOrder(plan.exclusive);
   for (size_t l = 0; l < lists.size(); ++l) {
     for (const OpenUnit& u : lists[l]) {
-      plan.spans.insert(plan.spans.end(), u.spans.begin(), u.spans.end());
+      const std::vector<pvr::PixelSpan> tiled = pvr::inTileOrder(u.spans);
+      plan.spans.insert(plan.spans.end(), tiled.begin(), tiled.end());
       plan.unit_first.push_back(static_cast<std::int64_t>(plan.spans.size()));
     }
     plan.list_first[l + 1] = plan.list_first[l] + static_cast<std::int64_t>(lists[l].size());
@@ -253,11 +256,11 @@ void SharingSource::hand(std::span<const pvr::PixelSpan> spans, remap::Rank owne
   _last_owner = owner;
 }
 
-bool SharingSource::handRow(std::vector<pvr::PixelSpan>& batch) {
+bool SharingSource::handTile(std::vector<pvr::PixelSpan>& batch) {
   if (_pending.empty()) return false;
   size_t end = 1;
-  while (end < _pending.size() && _pending[end].y == _pending[0].y) ++end;
-  // Between rows MPI may serve the other ranks' claims on this rank's counters.
+  while (end < _pending.size() && pvr::sameTile(_pending[end], _pending[0])) ++end;
+  // Between tiles MPI may serve the other ranks' claims on this rank's counters.
   if (_plan.ranks > 1) {
     int flag = 0;
     MPI_Iprobe(MPI_ANY_SOURCE, kProgressTag, _comm, &flag, MPI_STATUS_IGNORE);
@@ -272,15 +275,15 @@ bool SharingSource::next(std::int64_t samples, std::vector<pvr::PixelSpan>& batc
   _last_samples = samples;
   _last_owner = -1;
   const remap::Rank k = _plan.ranks, me = _plan.me;
-  // Everything goes out a row at a time (a claimed unit too), so that a rank claiming from this
-  // one's lists waits at most about a row, not a unit.
-  if (handRow(batch)) return true;
+  // Everything goes out a tile at a time (a claimed unit too), so that a rank claiming from this
+  // one's lists waits at most about a tile, not a unit.
+  if (handTile(batch)) return true;
   if (_phase == Phase::kExclusive) {
     _phase = _owner_claims ? Phase::kOwnUnits : Phase::kHelp;
     _step = 1;
     _pending = _plan.exclusive;
     _pending_owner = me;
-    if (handRow(batch)) return true;
+    if (handTile(batch)) return true;
   }
   // The owner's own lists from the front, then the lists it may help with from the back; the
   // list being worked is that of rank me + _step.
@@ -291,7 +294,7 @@ bool SharingSource::next(std::int64_t samples, std::vector<pvr::PixelSpan>& batc
       if (u >= 0) {
         _pending = _plan.unit(_plan.firstUnit(owner, helper) + u);
         _pending_owner = owner;
-        if (handRow(batch)) return true;
+        if (handTile(batch)) return true;
       }
     }
     _step = 1;

@@ -15,7 +15,7 @@
 // only who draws a shared pixel depends on timing.
 //
 // MPI's passive-target atomics need the target to enter the library now and then; every rank does
-// (MPI_Iprobe) after every row it draws, so a claim waits at most about one row.
+// (MPI_Iprobe) after every tile it draws, so a claim waits at most about one tile.
 #pragma once
 
 #include <mpi.h>
@@ -32,9 +32,9 @@ namespace par {
 
 struct SharePlan {
   remap::Rank ranks = 0, me = 0;
-  std::vector<pvr::PixelSpan> exclusive;  // me's pixels no other rank can draw, in row order
+  std::vector<pvr::PixelSpan> exclusive;  // me's pixels no other rank can draw, in tile order (pvr::inTileOrder)
   // Units of the list (owner, helper): [list_first[owner * ranks + helper], list_first[... + 1]);
-  // unit u is the spans [unit_first[u], unit_first[u + 1]).
+  // unit u is the spans [unit_first[u], unit_first[u + 1]), in tile order.
   std::vector<std::int64_t> list_first{0}, unit_first{0};
   std::vector<pvr::PixelSpan> spans;
   std::int64_t assigned_pixels = 0;  // pixels of the partition with an owner (any rank's)
@@ -103,8 +103,8 @@ class SharingSource final : public pvr::PixelSource {
 
  private:
   void hand(std::span<const pvr::PixelSpan> spans, remap::Rank owner, std::vector<pvr::PixelSpan>& batch);
-  // Hands out the first row of _pending; false when nothing is pending.
-  bool handRow(std::vector<pvr::PixelSpan>& batch);
+  // Hands out the spans of _pending's first tile; false when nothing is pending.
+  bool handTile(std::vector<pvr::PixelSpan>& batch);
 
   const SharePlan& _plan;
   ShareCounters& _counters;

@@ -41,10 +41,7 @@ class SharedRecast {
   std::optional<RecastGrid> _grid;
 };
 
-// Square tiles of pixels handed out to the rendering threads in turn, row of tiles by row of
-// tiles. Neighbouring rays cross mostly the same cells, so a tile's rays find in cache what the
-// ray before brought in: where a ray crosses hundreds of cells, a whole row of rays would need
-// more of them than the cache holds before the next row comes back to them.
+// Tiles of kTilePixels handed out to the rendering threads in turn.
 class TileQueue final : public PixelSource {
  public:
   TileQueue(int width, int height) : _width(width), _height(height), _tiles_x((width + kTile - 1) / kTile) {}
@@ -58,7 +55,7 @@ class TileQueue final : public PixelSource {
   }
 
  private:
-  static constexpr int kTile = 16;
+  static constexpr int kTile = kTilePixels;
   const int _width, _height;
   const std::int64_t _tiles_x;
   std::atomic<std::int64_t> _next{0};
@@ -200,6 +197,26 @@ void walkOneByOne(const FrameContext& frame, PixelSource& source, RenderResult& 
 }
 
 }  // namespace
+
+std::vector<PixelSpan> inTileOrder(std::span<const PixelSpan> spans) {
+  std::vector<PixelSpan> pieces;
+  pieces.reserve(spans.size());
+  for (const PixelSpan& s : spans) {
+    for (int x = s.x0; x < s.x1;) {
+      const int end = std::min(s.x1, (x / kTilePixels + 1) * kTilePixels);
+      pieces.push_back({s.y, x, end});
+      x = end;
+    }
+  }
+  std::stable_sort(pieces.begin(), pieces.end(), [](const PixelSpan& a, const PixelSpan& b) {
+    const int ta = a.y / kTilePixels, tb = b.y / kTilePixels;
+    if (ta != tb) return ta < tb;
+    const int ca = a.x0 / kTilePixels, cb = b.x0 / kTilePixels;
+    if (ca != cb) return ca < cb;
+    return a.y != b.y ? a.y < b.y : a.x0 < b.x0;
+  });
+  return pieces;
+}
 
 PixelSet PixelSet::rectangle(int x0, int y0, int x1, int y1) {
   std::vector<PixelSpan> spans;

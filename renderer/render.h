@@ -32,6 +32,19 @@ struct PixelSpan {
   int y = 0, x0 = 0, x1 = 0;
 };
 
+// The render walks the image in square tiles of this many pixels a side, row of tiles by row of
+// tiles: neighbouring rays cross mostly the same cells, so each ray finds in cache what the ray
+// before it brought in. (In rows, on a mesh of millions of cells, a row of rays needs more cells
+// than the cache holds before the next row comes back to them.)
+inline constexpr int kTilePixels = 16;
+// The same pixels cut at the tiles' column boundaries and ordered tile by tile, in the render's
+// order (rows inside a tile top to bottom), for a PixelSource that hands out spans.
+std::vector<PixelSpan> inTileOrder(std::span<const PixelSpan> spans);
+// Whether two spans of a list in tile order lie in the same tile.
+inline bool sameTile(const PixelSpan& a, const PixelSpan& b) {
+  return a.y / kTilePixels == b.y / kTilePixels && a.x0 / kTilePixels == b.x0 / kTilePixels;
+}
+
 class PixelSet {
  public:
   static PixelSet fullFrame(int width, int height) { return rectangle(0, 0, width, height); }

@@ -32,7 +32,7 @@ std::int64_t unitsOf(int owner, int helper) { return owner == helper ? 0 : (owne
 // The plan as SharePlanner::plan defines it, pixel by pixel: a pixel is shareable with the ranks
 // that hold every cluster whose footprint comes within `margin` pixels (Chebyshev), if it has
 // load; its helper is the first such rank after its owner; units fill in row order while below
-// unit_load.
+// unit_load; the exclusive pixels and each unit's are then listed tile by tile (pvr::inTileOrder).
 par::SharePlan referencePlan(const remap::Workload& w, const std::vector<remap::Rank>& pixel_rank,
                              const remap::ClusterRanks& holders, int k, int me, int margin, int units_per_rank) {
   const int width = w.width, height = w.height;
@@ -77,10 +77,12 @@ par::SharePlan referencePlan(const remap::Workload& w, const std::vector<remap::
       append(list.back().first, x, y);
       list.back().second += w.pixel_load[p];
     }
+  plan.exclusive = pvr::inTileOrder(plan.exclusive);
   plan.list_first.assign(static_cast<size_t>(k) * k + 1, 0);
   for (size_t l = 0; l < lists.size(); ++l) {
     for (const auto& unit : lists[l]) {
-      plan.spans.insert(plan.spans.end(), unit.first.begin(), unit.first.end());
+      const std::vector<pvr::PixelSpan> tiled = pvr::inTileOrder(unit.first);
+      plan.spans.insert(plan.spans.end(), tiled.begin(), tiled.end());
       plan.unit_first.push_back(static_cast<std::int64_t>(plan.spans.size()));
     }
     plan.list_first[l + 1] = plan.list_first[l] + static_cast<std::int64_t>(lists[l].size());

@@ -7,6 +7,8 @@
 #include "renderer/render.h"
 
 #include <algorithm>
+#include <set>
+#include <tuple>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -80,6 +82,29 @@ bool allFinite(const Image& image) {
 }
 
 }  // namespace
+
+TEST_CASE("Spans in tile order: the same pixels, cut at tile columns, tile by tile and row by row inside a tile") {
+  const int t = kTilePixels;
+  const std::vector<PixelSpan> spans = {{0, 0, 3 * t + 5}, {1, t - 2, t + 2}, {t + 1, 5, 6}, {2, 2 * t, 2 * t + 1}};
+  const std::vector<PixelSpan> tiled = inTileOrder(spans);
+  std::set<std::pair<int, int>> before, after;
+  for (const PixelSpan& s : spans)
+    for (int x = s.x0; x < s.x1; ++x) before.insert({s.y, x});
+  for (const PixelSpan& s : tiled) {
+    CHECK(s.x0 / t == (s.x1 - 1) / t);  // within one tile column
+    for (int x = s.x0; x < s.x1; ++x) CHECK(after.insert({s.y, x}).second);
+  }
+  CHECK(before == after);
+  for (size_t i = 1; i < tiled.size(); ++i) {
+    const auto key = [t](const PixelSpan& s) { return std::tuple(s.y / t, s.x0 / t, s.y, s.x0); };
+    CHECK(key(tiled[i - 1]) < key(tiled[i]));
+  }
+  CHECK(sameTile(tiled[0], tiled[1]));  // rows 0 and 1 of the first tile
+  CHECK(tiled[0].y == 0);
+  CHECK(tiled[1].y == 1);
+  CHECK(tiled[1].x0 == t - 2);
+  CHECK(tiled[1].x1 == t);
+}
 
 TEST_CASE("The exact orientation predicate is antisymmetric and breaks ties consistently") {
   double det;
