@@ -93,6 +93,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
                             remap::modelName(o.plan.model) + ")");
   o.keep_replicas = flags.keep_replicas;
   o.replica_frames = flags.replica_frames;
+  o.release_owned = flags.release_owned;
   if (args.has("no-sharing")) o.sharing = par::PipelineOptions::Sharing::kOff;
   const std::int64_t history = args.integer("share-history", 1);
   if (history < 0 || history > 64) throw cli::UsageError("--share-history: N must be in 0..64, got " + std::to_string(history));

@@ -71,6 +71,10 @@ void addFlags(cli::Parser& parser) {
   parser.addValue("", "replica-frames", "N",
                   "a rank keeps what the last N frames sent it and the models count it as held: less migration, "
                   "more memory (--simulate, mpirun)", "1");
+  parser.addSwitch("", "release-owned",
+                   "a rank passes a cluster it owns to a rank whose region needs it when its own region no longer "
+                   "does, so what each rank holds follows its regions, not its first chunk: less memory a rank, "
+                   "more migration when a region comes back (--simulate, mpirun; not with --drop-replicas)");
   parser.addSwitch("", "uniform-grid",
                    "screen cells of g x g pixels only (the thesis's grid; default: jagged's cut lines are added, so "
                    "that hp1 can start from jagged itself) (--simulate, mpirun)");
@@ -127,6 +131,8 @@ RemapFlags remapFlags(const cli::Args& args, const std::string& default_models, 
     throw cli::UsageError("--replica-frames: N must be in 1..64, got " + std::to_string(replica_frames));
   if (replica_frames > 1 && !f.keep_replicas) throw cli::UsageError("--replica-frames: not with --drop-replicas");
   f.replica_frames = static_cast<int>(replica_frames);
+  f.release_owned = args.has("release-owned");
+  if (f.release_owned && !f.keep_replicas) throw cli::UsageError("--release-owned: not with --drop-replicas");
   f.plan.align_grid = !args.has("uniform-grid");
   f.plan.auto_li_slack = args.real("li-slack", 0.005);
   if (!(f.plan.auto_li_slack >= 0.0 && f.plan.auto_li_slack < 10.0))
@@ -201,6 +207,7 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   o.keep_regions = !regions.empty();
   o.keep_replicas = flags.keep_replicas;
   o.replica_frames = flags.replica_frames;
+  o.release_owned = flags.release_owned;
   // As under mpirun, the cells the transfer function makes fully transparent are not simulated
   // (no rank would render or migrate them); the camera keeps the whole mesh's box.
   std::optional<pvr::SubMesh> visible_part;

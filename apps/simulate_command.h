@@ -34,6 +34,7 @@ struct RemapFlags {
   remap::Distribution distribution = remap::Distribution::kSca;
   bool keep_replicas = true;  // --drop-replicas turns it off
   int replica_frames = 1;     // --replica-frames
+  bool release_owned = false; // --release-owned
 };
 // default_threads: of the partitioner (--threads), when the flag is absent; k: the number of
 // processors, which --jagged-stripes must divide.

@@ -276,6 +276,30 @@ void RemapPipeline::migrate(const remap::ClusterRanks& plan, const remap::Cluste
   for (PackedCluster& p : pool)
     if (held[p.id] != 2) keep(std::move(p));
   for (PackedCluster& p : arrived) keep(std::move(p));
+  // Ownership after the remap (remap::ReplicaWindow::ownersAfter): a cluster this rank's region no
+  // longer needs is kept only as a copy would be; one it now owns comes from its replicas, where
+  // the coverage put it.
+  const std::vector<remap::Rank> next_owner = _window->ownersAfter(coverage);
+  if (next_owner == owner) return;
+  std::vector<PackedCluster> own;
+  for (PackedCluster& p : _own) {
+    if (next_owner[p.id] == _rank) own.push_back(std::move(p));
+    else keep(std::move(p));
+  }
+  std::vector<PackedCluster> replicas;
+  for (PackedCluster& p : _replicas) {
+    if (next_owner[p.id] == _rank) own.push_back(std::move(p));
+    else replicas.push_back(std::move(p));
+  }
+  std::sort(own.begin(), own.end(), [](const PackedCluster& a, const PackedCluster& b) { return a.id < b.id; });
+  _own = std::move(own);
+  _replicas = std::move(replicas);
+  _own_folds.clear();
+  _own_inverted.clear();
+  for (const PackedCluster& p : _own) {
+    _own_folds.push_back(p.foldFaces());
+    _own_inverted.push_back(p.invertedFlags());
+  }
 }
 
 std::int64_t RemapPipeline::settleShared(const pvr::Camera& camera, const pvr::TransferFunction& tf,

@@ -71,6 +71,9 @@ struct PipelineOptions {
   // Off: the thesis's model, every frame sends each needed cluster from its static owner again.
   bool keep_replicas = true;
   int replica_frames = 1;
+  // With keep_replicas: a cluster passes from its owner to a rank whose region needs it when the
+  // owner's no longer does (remap/replica_window.h), so what a rank holds follows its regions.
+  bool release_owned = false;
   // Ranks that finish their pixels early draw other ranks' pixels whose clusters they hold too
   // (pixel_sharing.h); the image, partition and migration do not change. kHelpersOnly leaves
   // every shared pixel to a helper (tests). Not with more than kMaxSharingRanks ranks.
@@ -219,7 +222,7 @@ class RemapPipeline {
   PipelineOptions _options;
   remap::Clustering _clustering;  // sizes only: the cells lists stay empty off rank 0's setup
   std::optional<remap::ReplicaWindow> _window;  // who holds what as a frame starts; the last remaps' coverages
-  std::vector<PackedCluster> _own;       // the clusters this rank owns (static)
+  std::vector<PackedCluster> _own;       // the clusters this rank owns (by id; static unless release_owned)
   std::vector<std::vector<std::uint8_t>> _own_folds;  // their fold-face flags (PackedCluster::foldFaces)
   std::vector<std::vector<std::uint8_t>> _own_inverted;  // their inverted-cell flags (PackedCluster::invertedFlags)
   std::vector<PackedCluster> _replicas;  // copies of other ranks' clusters this frame needs

@@ -206,7 +206,7 @@ void RemapPipeline::setUp(LocalChunk chunk, std::vector<CutFace> cuts) {
   }
   if (seen != n) throw std::runtime_error("clustering: " + std::to_string(seen) + " cluster sizes for " + std::to_string(n) + " clusters");
   const remap::ReplicaPolicy policy{_options.keep_replicas, _options.replica_frames,
-                                    sharing() ? std::max(0, _options.share_history) : 0};
+                                    sharing() ? std::max(0, _options.share_history) : 0, _options.release_owned};
   _window.emplace(remap::distributeClusters(_clustering, _size, _options.distribution), policy);
   const std::vector<remap::Rank>& owner = _window->owners();  // each cluster's static owner
 

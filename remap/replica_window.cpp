@@ -10,12 +10,26 @@ namespace remap {
 ReplicaWindow::ReplicaWindow(std::vector<Rank> owners, ReplicaPolicy policy)
     : _owners(std::move(owners)),
       _keep(policy.keep_replicas),
+      _release(policy.keep_replicas && policy.release_owned),
       _kept(policy.keep_replicas ? std::max(1, policy.kept_frames) : 1),
       _helping(std::max(0, policy.helping_frames)),
       _holders(holdersFromOwners(_owners)) {}
 
+std::vector<Rank> ReplicaWindow::ownersAfter(const ClusterRanks& coverage) const {
+  if (coverage.offsets.size() != _owners.size() + 1)
+    throw std::invalid_argument("replica window: a coverage of " + std::to_string(coverage.offsets.size() - 1) +
+                                " clusters for " + std::to_string(_owners.size()));
+  std::vector<Rank> owners = _owners;
+  if (!_release) return owners;
+  for (ClusterId c = 0; c < static_cast<ClusterId>(owners.size()); ++c) {
+    const auto covers = coverage.of(c);  // sorted
+    if (!covers.empty() && !std::binary_search(covers.begin(), covers.end(), owners[c])) owners[c] = covers.front();
+  }
+  return owners;
+}
+
 ClusterRanks ReplicaWindow::holdersWith(const ClusterRanks& coverage, int frames_back) const {
-  ClusterRanks out = nextHolders(_owners, coverage);
+  ClusterRanks out = nextHolders(ownersAfter(coverage), coverage);
   for (int i = 0; i < frames_back && i < static_cast<int>(_history.size()); ++i) out = mergeRanks(out, _history[i]);
   return out;
 }
@@ -37,6 +51,7 @@ void ReplicaWindow::advance(ClusterRanks coverage) {
     throw std::invalid_argument("replica window: a coverage of " + std::to_string(coverage.offsets.size() - 1) +
                                 " clusters for " + std::to_string(_owners.size()));
   if (_keep) _holders = holdersWith(coverage, _kept - 1);
+  _owners = ownersAfter(coverage);
   _history.push_front(std::move(coverage));
   while (static_cast<int>(_history.size()) > _kept + _helping) _history.pop_back();
 }

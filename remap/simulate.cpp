@@ -103,7 +103,7 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
     truth_options.inverted = std::span<const std::uint8_t>(inverted);
   }
   // Each model's frames leave their own replicas: one window per model.
-  const ReplicaPolicy policy{options.keep_replicas, options.replica_frames, 0};
+  const ReplicaPolicy policy{options.keep_replicas, options.replica_frames, 0, options.release_owned};
   std::vector<ReplicaWindow> windows(options.models.size(), ReplicaWindow(setup.owner, policy));
   std::vector<std::vector<Rank>> last_regions(options.models.size());  // each model's last pixel map
   const std::vector<pvr::ViewAngles> views = pvr::viewSequence(options.path, options.view, options.frames, options.rotate_deg);

@@ -51,6 +51,7 @@ struct SimulationOptions {
   // rank does not hold; with replica_frames, what the last that many frames sent (replica_window.h).
   bool keep_replicas = true;
   int replica_frames = 1;
+  bool release_owned = false;  // owners pass on clusters their regions no longer need (replica_window.h)
   // Called with the one-phase hypergraph hp1 partitions, per frame and scheme, before it does so
   // (fixed processor vertices included), for `pvr --simulate --dump-hypergraph`. Empty: not built.
   std::function<void(int frame, WorkloadScheme scheme, const hgp::Hypergraph& hg)> on_hp1_hypergraph;

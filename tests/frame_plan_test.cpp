@@ -118,6 +118,34 @@ TEST_CASE("The replica window counts the last kept remaps as held and keeps the 
   CHECK_THROWS_AS(dropping.advance(ClusterRanks{}), std::invalid_argument);
 }
 
+TEST_CASE("Released owners pass a cluster to the lowest rank whose region needs it; the old owner keeps it only in the window") {
+  const std::vector<Rank> owners{0, 0, 1};
+  ClusterRanks coverage;  // cluster 0: ranks 1 and 2; cluster 1: its owner and 2; cluster 2: nobody
+  coverage.offsets = {0, 2, 4, 4};
+  coverage.ranks = {1, 2, 0, 2};
+  ReplicaWindow window(owners, {true, 1, 0, true});
+  CHECK(window.ownersAfter(coverage) == std::vector<Rank>{1, 0, 1});
+  const ClusterRanks volumes = window.volumesAfter(coverage);
+  CHECK(std::vector<Rank>(volumes.of(0).begin(), volumes.of(0).end()) == std::vector<Rank>{1, 2});
+  window.advance(coverage);
+  CHECK(window.owners() == std::vector<Rank>{1, 0, 1});
+  CHECK(std::vector<Rank>(window.holders().of(0).begin(), window.holders().of(0).end()) == std::vector<Rank>{1, 2});
+  CHECK(std::vector<Rank>(window.holders().of(2).begin(), window.holders().of(2).end()) == std::vector<Rank>{1});
+  // With two frames kept, the old owner's copy counts as held while its region needed it then:
+  // rank 0 needed cluster 1 in the first remap, not in the second.
+  ReplicaWindow kept(owners, {true, 2, 0, true});
+  kept.advance(coverage);
+  ClusterRanks second;
+  second.offsets = {0, 1, 2, 2};
+  second.ranks = {2, 2};
+  CHECK(kept.ownersAfter(second) == std::vector<Rank>{2, 2, 1});
+  kept.advance(second);
+  CHECK(std::vector<Rank>(kept.holders().of(1).begin(), kept.holders().of(1).end()) == std::vector<Rank>{0, 2});
+  // Without kept replicas nothing is released: the owner is the only holder.
+  ReplicaWindow dropping(owners, {false, 1, 0, true});
+  CHECK(dropping.ownersAfter(coverage) == owners);
+}
+
 // The decision pinned bit for bit (TVoC, km1 and a hash of each pixel map), as the planner gave it
 // when it replaced the simulation's and the pipeline's own copies of the decision, whose outputs
 // it matched on 18 configurations of pvr --simulate and mpiexec. A change here changes what every

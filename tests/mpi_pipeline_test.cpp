@@ -267,7 +267,7 @@ TEST_CASE("Chunks completed across ranks know the whole mesh's neighbours") {
   if (size > 1) CHECK(cut_faces > 0);
 }
 
-TEST_CASE("The pipeline's clusters and migration volume are those of the one-process simulation, replicas kept 1 or 3 frames or dropped, hp1 from bands, auto") {
+TEST_CASE("The pipeline's clusters and migration volume are those of the one-process simulation, replicas kept 1 or 3 frames or dropped, owners released, hp1 from bands, auto") {
   const pvr::TetMesh mesh = pvr::makeDefaultScene();
   const pvr::TransferFunction tf = pvr::TransferFunction::load("scene");
   int size = 1;
@@ -277,16 +277,20 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
     bool keep;
     int replica_frames;
     bool bands;  // hp1 starts from the bands model (band_start), which runs as a model too
+    bool release = false;
   };
-  for (const Case c : {Case{true, 1, false}, Case{false, 1, false}, Case{true, 3, false}, Case{true, 1, true}}) {
+  for (const Case c : {Case{true, 1, false}, Case{false, 1, false}, Case{true, 3, false}, Case{true, 1, true},
+                       Case{true, 1, false, true}, Case{true, 2, false, true}}) {
     const bool keep = c.keep;
     CAPTURE(keep);
     CAPTURE(c.replica_frames);
     CAPTURE(c.bands);
+    CAPTURE(c.release);
     std::vector<remap::Model> models{remap::Model::kHp1, c.bands ? remap::Model::kBands : remap::Model::kJagged};
     if (!c.bands && c.replica_frames == 1) models.push_back(remap::Model::kAuto);  // with replicas kept and dropped
     remap::SimulationOptions sim = smallSimulation(size, keep, models);
     sim.replica_frames = c.replica_frames;
+    sim.release_owned = c.release;
     sim.plan.partition.band_start = c.bands;
     sim.plan.partition.band_epsilon = c.bands ? 0.2 : 0.0;
     const remap::SimulationSetup setup = remap::prepareSimulation(mesh, sim);
@@ -298,6 +302,7 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
       options.plan.target_cells = sim.plan.target_cells;
       options.keep_replicas = keep;
       options.replica_frames = c.replica_frames;
+      options.release_owned = c.release;
       options.plan.partition.band_start = sim.plan.partition.band_start;
       options.plan.partition.band_epsilon = sim.plan.partition.band_epsilon;
       par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
@@ -327,6 +332,11 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
           CHECK(frame.chosen == r.chosen);
         }
       }
+      // Released owners: clusters changed hands, the same on every rank.
+      int moved = 0;
+      for (remap::ClusterId cl = 0; cl < sizes.numClusters(); ++cl) moved += pipeline.owners()[cl] != setup.owner[cl];
+      if (c.release) CHECK(moved > 0);
+      else CHECK(moved == 0);
     }
   }
 }
