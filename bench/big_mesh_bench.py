@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Meshes a hundred times larger than the shared ones: per size, read+build time, peak memory and
 bytes per tetrahedron, the walk's steps per second on one core for midpoint and exact, and with
---mpi the frame time under `mpiexec -n 2` against `-n 1` and the share of the cells each rank holds.
+--mpi the frame time under `mpiexec -n 2` against `-n 1` (from the second frame on; -n 1 is the
+sequential renderer) and the largest share of the cells a rank holds.
 
   python3 bench/big_mesh_bench.py [--build build] [--pvr A --pvr B] [--scratch /tmp/pvr_big] [--factors 1,2,4]
                                   [--tet-levels 1,2] [--runs 3] [--size 1200x1200] [--mpi]
@@ -35,6 +36,7 @@ ap.add_argument("--size", default="1200x1200")
 ap.add_argument("--integrators", default="midpoint,exact")
 ap.add_argument("--mpi", action="store_true", help="also time mpiexec -n 1 and -n 2 (3 frames of 20 deg)")
 ap.add_argument("--frames", type=int, default=3)
+ap.add_argument("--mpi-flags", default="", help="more pvr flags for the mpiexec runs, e.g. '--release-owned --clusters 2000'")
 ap.add_argument("--markdown", help="write the table to this file too")
 args = ap.parse_args()
 
@@ -109,7 +111,7 @@ for label, flags in meshes():
             row[f"{integrator}_msteps"] = median(r)
         if args.mpi:
             mpi = [*flags, "--size", args.size, "--view", "30,20", "--threads", "1", "--json", "--frames", str(args.frames),
-                   "--rotate", "20"]
+                   "--rotate", "20", *args.mpi_flags.split()]
             times, held, mpi_peak = {}, [], {}
             for _ in range(args.runs):
                 for k in (1, 2):
