@@ -102,5 +102,43 @@ else
   bad "hypergraph_suite.py: $(tail -5 "$work/suite.err") $(tail -5 "$work/suite.out")"
 fi
 
+# The big-mesh generator and benchmark: a PLOT3D pair refined by 1 is the input byte for byte;
+# tets split into 8 give 8 times the cells and one node per edge more; the benchmark prints its
+# table on the shared pair.
+refine=$(dirname "$pvr")/../bench/refine_mesh
+if [ -x "$refine" ] && [ -f "$shared/datasets/plot3d/combxyz.bin" ]; then
+  p3d=$shared/datasets/plot3d
+  if "$refine" plot3d "$p3d/combxyz.bin" "$p3d/combq.bin" 1 "$work/same" >/dev/null &&
+     cmp -s "$p3d/combxyz.bin" "$work/samexyz.bin" && cmp -s "$p3d/combq.bin" "$work/sameq.bin"; then
+    ok "refine_mesh plot3d with factor 1 writes the input pair byte for byte"
+  else
+    bad "refine_mesh plot3d with factor 1 writes the input pair byte for byte"
+  fi
+  "$refine" plot3d "$p3d/combxyz.bin" "$p3d/combq.bin" 2 "$work/two" >/dev/null
+  if [ "$("$pvr" --mesh "$work/twoxyz.bin" --q "$work/twoq.bin" --size 8x8 --json 2>/dev/null | grep -o '"cells": [0-9]*')" = '"cells": 1720320' ]; then
+    ok "refine_mesh plot3d with factor 2 gives 8 times the hexahedra"
+  else
+    bad "refine_mesh plot3d with factor 2 gives 8 times the hexahedra"
+  fi
+  printf '# vtk DataFile Version 3.0\ntwo tets\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 5 float\n0 0 0 1 0 0 0 1 0 0 0 1 1 1 1\nCELLS 2 10\n4 0 1 2 3\n4 1 2 3 4\nCELL_TYPES 2\n10 10\nPOINT_DATA 5\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1 2 3 4\n' >"$work/two.vtk"
+  # 2 tets, 5 nodes and 9 edges: 16 tets and 14 nodes, conforming (no warning).
+  if "$refine" tets "$work/two.vtk" 1 "$work/split.vtk" >/dev/null &&
+     out=$("$pvr" --mesh "$work/split.vtk" --size 8x8 --json 2>"$work/split.err") &&
+     echo "$out" | grep -q '"cells": 16' && echo "$out" | grep -q '"nodes": 14' && [ ! -s "$work/split.err" ]; then
+    ok "refine_mesh tets splits each tet into 8 conforming tets with one node per edge"
+  else
+    bad "refine_mesh tets splits each tet into 8 conforming tets with one node per edge: $(cat "$work/split.err")"
+  fi
+  if "$python" "$bench/big_mesh_bench.py" --pvr "$pvr" --build "$(dirname "$pvr")/.." --shared "$shared" \
+       --scratch "$work/big" --factors 1 --tet-levels "" --runs 1 --size 40x40 >"$work/big.out" 2>&1 &&
+     grep -q "^| Combustion PLOT3D | 215,040 | 47,025 |" "$work/big.out"; then
+    ok "big_mesh_bench.py prints its table"
+  else
+    bad "big_mesh_bench.py prints its table: $(tail -3 "$work/big.out")"
+  fi
+else
+  echo "skip  refine_mesh and big_mesh_bench.py: $refine or $shared/datasets not found"
+fi
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -23,10 +23,12 @@
 #pragma once
 
 #include <array>
+#include <compare>
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <optional>
-#include <ranges>
 #include <span>
 #include <string>
 #include <vector>
@@ -70,6 +72,48 @@ struct WalkCell {
 };
 static_assert(sizeof(WalkCell) == 32);
 
+// The node ids of a span of cell records, as a random-access range of std::array<NodeId, 4>
+// (range-for, indexing, and the iterator pair a std::vector is built from).
+class CellNodesView {
+ public:
+  class Iterator {
+   public:
+    using iterator_category = std::random_access_iterator_tag;
+    using value_type = std::array<NodeId, 4>;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const value_type*;
+    using reference = const value_type&;
+    Iterator() = default;
+    explicit Iterator(const WalkCell* at) : _at(at) {}
+    reference operator*() const { return _at->nodes; }
+    pointer operator->() const { return &_at->nodes; }
+    reference operator[](difference_type n) const { return _at[n].nodes; }
+    Iterator& operator++() { ++_at; return *this; }
+    Iterator operator++(int) { Iterator old = *this; ++_at; return old; }
+    Iterator& operator--() { --_at; return *this; }
+    Iterator operator--(int) { Iterator old = *this; --_at; return old; }
+    Iterator& operator+=(difference_type n) { _at += n; return *this; }
+    Iterator& operator-=(difference_type n) { _at -= n; return *this; }
+    friend Iterator operator+(Iterator i, difference_type n) { return i += n; }
+    friend Iterator operator+(difference_type n, Iterator i) { return i += n; }
+    friend Iterator operator-(Iterator i, difference_type n) { return i -= n; }
+    friend difference_type operator-(const Iterator& a, const Iterator& b) { return a._at - b._at; }
+    friend bool operator==(const Iterator& a, const Iterator& b) { return a._at == b._at; }
+    friend auto operator<=>(const Iterator& a, const Iterator& b) { return a._at <=> b._at; }
+
+   private:
+    const WalkCell* _at = nullptr;
+  };
+  explicit CellNodesView(std::span<const WalkCell> cells) : _cells(cells) {}
+  Iterator begin() const { return Iterator(_cells.data()); }
+  Iterator end() const { return Iterator(_cells.data() + _cells.size()); }
+  size_t size() const { return _cells.size(); }
+  const std::array<NodeId, 4>& operator[](size_t c) const { return _cells[c].nodes; }
+
+ private:
+  std::span<const WalkCell> _cells;
+};
+
 struct Bounds {
   Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
           std::numeric_limits<double>::infinity()};
@@ -111,10 +155,7 @@ class TetMesh {
   std::span<const Vec3> positions() const { return _positions; }
   const std::array<NodeId, 4>& cellNodes(CellId c) const { return _walk_cells[c].nodes; }
   // The four node ids of every cell, in cell order (a view of the cell records).
-  auto cells() const {
-    return std::views::transform(std::span<const WalkCell>(_walk_cells),
-                                 [](const WalkCell& w) -> const std::array<NodeId, 4>& { return w.nodes; });
-  }
+  CellNodesView cells() const { return CellNodesView(_walk_cells); }
   std::array<NodeId, 3> faceNodes(CellId c, int f) const {
     const auto& n = _walk_cells[c].nodes;
     return {n[kFaceNodes[f][0]], n[kFaceNodes[f][1]], n[kFaceNodes[f][2]]};
