@@ -152,6 +152,15 @@ TEST_CASE("Face matching on the machine's cores (a mesh big enough to split) agr
   CHECK(report.conforming());
 }
 
+TEST_CASE("Nodes that no face starts from (an unused node 0, the largest ids) leave their buckets empty") {
+  // Fuzzing found the empty first bucket: its storage was still null when the sort was called.
+  TetMesh m = meshOf({{9, 9, 9}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}}, {{1, 2, 3, 4}, {2, 3, 4, 5}});
+  const MeshReport report = buildFaceAdjacency(m);
+  CHECK(report.interior_faces == 1);
+  CHECK(report.boundary_faces == 6);
+  CHECK(checkFaceAdjacency(m).empty());
+}
+
 TEST_CASE("Face f is opposite node f and its nodes turn counter-clockwise seen from outside") {
   TetMesh m = meshOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2, 3}});
   for (int f = 0; f < 4; ++f) {

@@ -160,6 +160,7 @@ MeshReport buildFaceAdjacency(TetMesh& mesh) {
         const auto k = sortedFace(cells[cell_face >> 2], cell_face & 3);
         bucket.push_back({(static_cast<std::uint64_t>(k[1]) << 32) | static_cast<std::uint32_t>(k[2]), cell_face});
       }
+      if (bucket.size() < 2) continue;  // no face to pair (and an empty bucket's data() may be null)
       FaceEntry* begin = bucket.data();
       FaceEntry* end = begin + bucket.size();
       if (end - begin <= 32) {
