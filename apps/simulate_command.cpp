@@ -233,13 +233,17 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   if (volume != &whole) std::cout << mesh.numCells() << " of " << whole.numCells() << " cells visible, ";
   std::cout << setup.clustering.numClusters() << " clusters ("
             << setup.t_cluster << " s), " << o.frames << " frames of " << o.rotate_deg << " deg\n";
-  std::cout << "frame  model        scheme          cells   nets  li_est  li_true  tvoc_MB   t_wlc    t_hf    t_hp\n";
+  // held: the mean over ranks of the share of the mesh's cluster bytes a rank holds after the remap.
+  std::cout << "frame  model        scheme          cells   nets  li_est  li_true  tvoc_MB   held   t_wlc    t_hf    t_hp\n";
   for (const auto& r : records) {
+    double held = 0.0;
+    for (std::int64_t b : r.held_bytes) held += static_cast<double>(b);
+    held = r.mesh_bytes > 0 && !r.held_bytes.empty() ? held / static_cast<double>(r.held_bytes.size()) / r.mesh_bytes : 0.0;
     char line[256];
-    std::snprintf(line, sizeof line, "%5d  %-11s  %-14s %6lld %6lld  %6.3f  %7.3f  %7.2f  %6.3f  %6.3f  %6.3f\n",
+    std::snprintf(line, sizeof line, "%5d  %-11s  %-14s %6lld %6lld  %6.3f  %7.3f  %7.2f  %5.3f  %6.3f  %6.3f  %6.3f\n",
                   r.frame, remap::modelName(r.model), remap::workloadSchemeName(r.scheme),
                   static_cast<long long>(r.screen_cells), static_cast<long long>(r.nets), r.li_est, r.li_true,
-                  r.tvoc_bytes / 1e6, r.t_wlc, r.t_hf, r.t_hp);
+                  r.tvoc_bytes / 1e6, held, r.t_wlc, r.t_hf, r.t_hp);
     std::cout << line;
   }
   return cli::kExitOk;

@@ -143,6 +143,12 @@ std::vector<SimulationRecord> simulate(const pvr::TetMesh& mesh, const Simulatio
         if (plan.chosen >= 0) r.chosen = plan.candidates[plan.chosen].name;
         r.li_bound = plan.chosen >= 0 ? plan.li_bound : -1.0;
         r.t_wlc = t_wlc;
+        const ClusterRanks after = windows[m].volumesAfter(plan.coverage);
+        r.held_bytes.assign(static_cast<size_t>(k), 0);
+        for (ClusterId c = 0; c < setup.clustering.numClusters(); ++c) {
+          r.mesh_bytes += setup.clustering.clusters[c].bytes;
+          for (Rank h : after.of(c)) r.held_bytes[h] += setup.clustering.clusters[c].bytes;
+        }
         if (options.keep_regions) r.pixel_rank = plan.assignment.pixel_rank;
         records.push_back(std::move(r));
         // With several schemes each is measured from the same holders; the last one's regions are
@@ -176,6 +182,9 @@ void printJson(std::ostream& out, const SimulationRecord& r) {
   out << ",\"chosen\":";
   if (!r.chosen.empty()) out << "\"" << r.chosen << "\"";
   else out << "null";
+  out << ",\"mesh_bytes\":" << r.mesh_bytes << ",\"held_bytes\":[";
+  for (size_t i = 0; i < r.held_bytes.size(); ++i) out << (i ? "," : "") << r.held_bytes[i];
+  out << "]";
   out << ",\"li_bound\":";
   if (r.li_bound >= 0.0) out << r.li_bound;
   else out << "null";

@@ -82,6 +82,10 @@ struct SimulationRecord {
   std::string chosen;
   double li_bound = -1.0;
   double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0;
+  // Per rank, the bytes of the clusters it holds once the frame's remap is done (its volume as
+  // the models count it: ReplicaWindow::volumesAfter), and the bytes of all clusters.
+  std::vector<std::int64_t> held_bytes;
+  std::int64_t mesh_bytes = 0;
   std::vector<Rank> pixel_rank;    // with keep_regions: who renders each pixel (kNoRank: nobody)
 };
 

@@ -93,3 +93,42 @@ TEST_CASE("The simulation runs on the default scene with every model and the exa
   CHECK(text.find("\"li_true\":null") == std::string::npos);
   CHECK(std::count(text.begin(), text.end(), '\n') == 12);
 }
+
+TEST_CASE("Held bytes are each rank's owned clusters and the copies its regions needed; released owners hold less") {
+  SimulationOptions o = smallSimulation(4);
+  o.keep_regions = true;
+  o.models = {Model::kHp1};
+  const pvr::TetMesh& mesh = scene();
+  const SimulationSetup setup = prepareSimulation(mesh, o);
+  const auto kept = simulate(mesh, o, setup);
+  o.release_owned = true;
+  const auto released = simulate(mesh, o, setup);
+  REQUIRE(kept.size() == released.size());
+  std::int64_t mesh_bytes = 0;
+  for (const Cluster& c : setup.clustering.clusters) mesh_bytes += c.bytes;
+  // Frame 0 from the static owners, replicas kept one frame: a rank holds its own clusters and
+  // those its frame-0 region covers.
+  pvr::ViewAngles view = o.view;
+  const Workload w = computeWorkload(mesh, setup.clustering, pvr::Camera::fitted(mesh.bounds(), 120, 120, view),
+                                     WorkloadScheme::kInsideOutside);
+  const ClusterRanks cover = clusterCoverage(w, kept[0].pixel_rank, o.k);
+  std::vector<std::int64_t> expected(static_cast<size_t>(o.k), 0);
+  for (ClusterId c = 0; c < setup.clustering.numClusters(); ++c)
+    for (Rank p = 0; p < o.k; ++p) {
+      const auto covers = cover.of(c);
+      if (p == setup.owner[c] || std::find(covers.begin(), covers.end(), p) != covers.end())
+        expected[p] += setup.clustering.clusters[c].bytes;
+    }
+  CHECK(kept[0].mesh_bytes == mesh_bytes);
+  CHECK(kept[0].held_bytes == expected);
+  std::int64_t sum_kept = 0, sum_released = 0;
+  for (size_t i = 0; i < kept.size(); ++i) {
+    const std::int64_t a = std::accumulate(kept[i].held_bytes.begin(), kept[i].held_bytes.end(), std::int64_t{0});
+    const std::int64_t b = std::accumulate(released[i].held_bytes.begin(), released[i].held_bytes.end(), std::int64_t{0});
+    CHECK(a >= mesh_bytes);  // every cluster is held somewhere
+    CHECK(b >= mesh_bytes);
+    sum_kept += a;
+    sum_released += b;
+  }
+  CHECK(sum_released < sum_kept);
+}
