@@ -187,7 +187,8 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
         return text + "]";
       };
       j += ", \"rank_samples\": " + list(f.rank_samples) + ", \"rank_segments\": " + list(f.rank_segments);
-      j += ", \"rank_cells\": " + list(f.rank_cells) + ", \"rank_t_lr\": " + list(f.rank_t_lr);
+      j += ", \"rank_cells\": " + list(f.rank_cells) + ", \"rank_held_bytes\": " + list(f.rank_held_bytes) +
+           ", \"rank_t_lr\": " + list(f.rank_t_lr);
       j += ", \"rank_t_setup\": " + list(f.rank_t_setup);
       j += ", \"speeds\": " + list(f.speeds);
       j += ", \"lost_rays\": " + std::to_string(st.lost_rays) + ", \"recast_rays\": " + std::to_string(st.recast_rays);

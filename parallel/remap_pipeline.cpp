@@ -559,8 +559,11 @@ void RemapPipeline::report(LocalRender local, RankMaxima times, std::int64_t sen
   if (local.shared)
     MPI_Reduce(local.samples_for.data(), owner_samples.data(), _size, MPI_INT64_T, MPI_SUM, 0, _comm);
   // Per rank, for the dissection (and the speeds): samples, segments, cells held, render time.
+  double held_bytes = 0.0;
+  for (const auto* packets : {&_own, &_replicas, &_stale})
+    for (const PackedCluster& p : *packets) held_bytes += static_cast<double>(p.payloadBytes());
   const RankRow row{static_cast<double>(st.samples), static_cast<double>(st.segments),
-                    static_cast<double>(_volume->mesh.numCells()), times.t_lr, st.setup_s};
+                    static_cast<double>(_volume->mesh.numCells()), times.t_lr, st.setup_s, held_bytes};
   constexpr int kRow = sizeof(RankRow) / sizeof(double);
   static_assert(sizeof(RankRow) == kRow * sizeof(double));
   std::vector<RankRow> rows(_size);
@@ -573,6 +576,7 @@ void RemapPipeline::report(LocalRender local, RankMaxima times, std::int64_t sen
       out.rank_samples.push_back(static_cast<std::int64_t>(rows[r].samples));
       out.rank_segments.push_back(static_cast<std::int64_t>(rows[r].segments));
       out.rank_cells.push_back(static_cast<std::int64_t>(rows[r].cells));
+      out.rank_held_bytes.push_back(static_cast<std::int64_t>(rows[r].held_bytes));
       out.rank_t_lr.push_back(rows[r].t_lr);
       out.rank_t_setup.push_back(rows[r].t_setup);
     }

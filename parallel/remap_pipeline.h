@@ -111,6 +111,7 @@ struct PipelineFrame {
   double t_wlc = 0.0, t_hf = 0.0, t_hp = 0.0, t_cm = 0.0, t_lr = 0.0, t_idle = 0.0, t_gather = 0.0, t_frame = 0.0;
   pvr::RenderStats totals;          // summed over ranks
   std::vector<std::int64_t> rank_samples, rank_segments, rank_cells;  // per rank: the load it rendered, cells held
+  std::vector<std::int64_t> rank_held_bytes;  // per rank: the payload bytes of the cluster packets it keeps
   std::vector<double> rank_t_lr;     // per rank: the local render
   std::vector<double> rank_t_setup;  // per rank: of t_lr, the render's set-up (RenderStats::setup_s)
   std::vector<double> speeds;       // the relative speeds the frame's split used (adapt_speed), else empty
@@ -167,6 +168,7 @@ class RemapPipeline {
   // One rank's row of the per-rank table every rank receives.
   struct RankRow {
     double samples = 0.0, segments = 0.0, cells = 0.0, t_lr = 0.0, t_setup = 0.0;
+    double held_bytes = 0.0;  // the packets it keeps: own, replicas and stale copies (payload bytes)
   };
   // This rank's render of its region (step 5), settled with the helpers.
   struct LocalRender {

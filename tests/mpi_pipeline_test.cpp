@@ -323,9 +323,20 @@ TEST_CASE("The pipeline's clusters and migration volume are those of the one-pro
         const par::PipelineFrame frame = pipeline.frame(view, sim.width, sim.height, tf, pvr::RenderOptions{});
         if (worldRank() != 0) continue;
         pvr::test::checkMatchesSequential(frame, sequentialImage(mesh, view, sim.width, sim.height, tf));
+        // Every cluster is kept somewhere, and a rank keeps at least what the models say it holds.
+        std::int64_t all_bytes = 0, kept_bytes = 0;
+        for (const remap::Cluster& cl : sizes.clusters) all_bytes += cl.bytes;
+        for (std::int64_t b : frame.rank_held_bytes) kept_bytes += b;
+        CHECK(static_cast<int>(frame.rank_held_bytes.size()) == size);
+        CHECK(kept_bytes >= all_bytes);
         for (const auto& r : records) {
           if (r.frame != f || r.model != model) continue;
           CAPTURE(remap::modelName(model));
+          if (c.keep) {
+            int less = 0;
+            for (int rank = 0; rank < size; ++rank) less += frame.rank_held_bytes[rank] < r.held_bytes[rank];
+            CHECK(less == 0);
+          }
           CHECK(frame.tvoc_bytes == r.tvoc_bytes);
           CHECK(frame.screen_cells == r.screen_cells);
           CHECK(frame.li_est == doctest::Approx(r.li_est));
