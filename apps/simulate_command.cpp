@@ -61,7 +61,9 @@ void addFlags(cli::Parser& parser) {
   parser.addValue("", "scheme", "LIST",
                   "work-load schemes: cluster-box, cell-box, inside-outside, exact (--simulate, mpirun)", "inside-outside");
   parser.addValue("", "cells", "N", "target number of loaded screen cells (--simulate, mpirun)", "450");
-  parser.addValue("", "clusters", "C", "clusters per processor (--simulate, mpirun)", "100");
+  parser.addValue("", "clusters", "C",
+                  "clusters per processor, or one per 4096 cells of its chunk where that is more (--simulate, mpirun)",
+                  "100");
   parser.addValue("", "distribution", "nca|sca", "static cluster distribution (--simulate, mpirun)", "sca");
   parser.addValue("", "eps", "E", "allowed load imbalance of the partition (--simulate, mpirun)", "0.05");
   parser.addSwitch("", "drop-replicas",

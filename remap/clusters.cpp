@@ -45,7 +45,9 @@ std::vector<idx_t> scaleWeights(const std::vector<double>& w) {
 std::vector<idx_t> partitionChunk(const pvr::TetMesh& mesh, pvr::CellId begin, pvr::CellId end,
                                   const ClusterOptions& options) {
   const idx_t n = end - begin;
-  idx_t nparts = std::min<idx_t>(options.clusters_per_chunk, n);
+  idx_t nparts = options.clusters_per_chunk;
+  if (options.max_cluster_cells > 0) nparts = std::max<idx_t>(nparts, (n + options.max_cluster_cells - 1) / options.max_cluster_cells);
+  nparts = std::min<idx_t>(nparts, n);
   std::vector<idx_t> part(n, 0);
   if (nparts <= 1) return part;
   if (nparts == n) {  // a cluster per cell; METIS, asked for as many parts as vertices, fails noisily

@@ -38,6 +38,11 @@ enum class EdgeWeighting { kUnit, kFaceArea };
 
 struct ClusterOptions {
   int clusters_per_chunk = 100;  // C; a chunk with fewer cells gets one cluster per cell
+  // A chunk of more than C · max_cluster_cells cells gets ceil(cells / max_cluster_cells) clusters
+  // instead of C, so that the cluster count follows the mesh size: a cluster is what a rank holds
+  // or not as a whole, and clusters of millions of cells would make every rank hold most of a big
+  // mesh. 0: always C. (4096 cells are about 250 KB to migrate.)
+  int max_cluster_cells = 4096;
   VertexWeighting vertex = VertexWeighting::kUnit;
   EdgeWeighting edge = EdgeWeighting::kFaceArea;
   bool recursive = false;        // METIS_PartGraphRecursive instead of METIS_PartGraphKway

@@ -96,6 +96,33 @@ TEST_CASE("A chunk of about two cells a cluster still gets about the clusters as
   for (ClusterId c = 0; c < cl.numClusters(); c += 7) CHECK(componentCount(mesh, cl, c) == 1);
 }
 
+TEST_CASE("A chunk of more than C clusters of max_cluster_cells gets one cluster per max_cluster_cells cells") {
+  // The cluster count follows the mesh size: 3 clusters asked for, at most 100 cells each.
+  const pvr::TetMesh& mesh = scene();
+  ClusterOptions options;
+  options.clusters_per_chunk = 3;
+  options.max_cluster_cells = 100;
+  const Rank k = 2;
+  const Clustering cl = buildClusters(mesh, Chunks(mesh.numCells(), k), options);
+  std::vector<int> per_chunk(k, 0);
+  std::size_t largest = 0;
+  for (const Cluster& c : cl.clusters) {
+    ++per_chunk[c.chunk];
+    largest = std::max(largest, c.cells.size());
+  }
+  const Chunks chunks(mesh.numCells(), k);
+  for (Rank p = 0; p < k; ++p) {
+    CAPTURE(p);
+    const int wanted = (chunks.end(p) - chunks.begin(p) + 99) / 100;
+    CHECK(per_chunk[p] >= wanted);
+    CHECK(per_chunk[p] <= wanted + wanted / 5 + 2);
+  }
+  CHECK(largest <= 130);  // METIS balances within a few per cent; split-off components are small
+  options.max_cluster_cells = 0;  // off: C clusters whatever the size
+  const Clustering three = buildClusters(mesh, Chunks(mesh.numCells(), k), options);
+  CHECK(three.numClusters() <= 2 * 3 + 2);
+}
+
 TEST_CASE("Disconnected clusters are split and their smaller components gathered into one cluster per chunk") {
   pvr::BoxMeshOptions bo;
   bo.nx = 8;
