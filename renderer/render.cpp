@@ -8,15 +8,14 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "renderer/recast.h"
+#include "renderer/thread_ranges.h"
 #include "renderer/traversal.h"
 
 namespace pvr {
@@ -44,18 +43,17 @@ class SharedRecast {
 // Tiles of kTilePixels handed out to the rendering threads in turn.
 class TileQueue final : public PixelSource {
  public:
-  TileQueue(int width, int height) : _width(width), _height(height), _tiles_x((width + kTile - 1) / kTile) {}
+  TileQueue(int width, int height) : _width(width), _height(height), _tiles_x((width + kTilePixels - 1) / kTilePixels) {}
   bool next(std::int64_t, std::vector<PixelSpan>& batch) override {
     const std::int64_t tile = _next.fetch_add(1, std::memory_order_relaxed);
-    const int y0 = static_cast<int>(tile / _tiles_x) * kTile, x0 = static_cast<int>(tile % _tiles_x) * kTile;
+    const int y0 = static_cast<int>(tile / _tiles_x) * kTilePixels, x0 = static_cast<int>(tile % _tiles_x) * kTilePixels;
     batch.clear();
     if (y0 >= _height) return false;
-    for (int y = y0; y < std::min(_height, y0 + kTile); ++y) batch.push_back({y, x0, std::min(_width, x0 + kTile)});
+    for (int y = y0; y < std::min(_height, y0 + kTilePixels); ++y) batch.push_back({y, x0, std::min(_width, x0 + kTilePixels)});
     return true;
   }
 
  private:
-  static constexpr int kTile = kTilePixels;
   const int _width, _height;
   const std::int64_t _tiles_x;
   std::atomic<std::int64_t> _next{0};
@@ -327,29 +325,7 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
   };
   const int threads = options.source ? 1 : std::clamp(options.threads, 1, std::max(1, height));
   std::vector<ThreadTally> tallies(static_cast<size_t>(threads));
-  if (threads == 1) {
-    walk(tallies[0]);
-  } else {
-    std::vector<std::exception_ptr> failures(static_cast<size_t>(threads));
-    {
-      std::vector<std::jthread> helpers;
-      for (int t = 1; t < threads; ++t)
-        helpers.emplace_back([&, t] {
-          try {
-            walk(tallies[t]);
-          } catch (...) {
-            failures[t] = std::current_exception();
-          }
-        });
-      try {
-        walk(tallies[0]);
-      } catch (...) {
-        failures[0] = std::current_exception();
-      }
-    }  // joined
-    for (const std::exception_ptr& f : failures)
-      if (f) std::rethrow_exception(f);
-  }
+  runOnThreads(threads, [&](int t) { walk(tallies[t]); });
   for (const ThreadTally& t : tallies) {
     stats.addRays(t.stats);
     result.cut_crossings.insert(result.cut_crossings.end(), t.cut_crossings.begin(), t.cut_crossings.end());

@@ -10,7 +10,7 @@
 #include "renderer/mesh/cell_order.h"
 #include "renderer/mesh/cell_split.h"
 #include "renderer/mesh/face_adjacency.h"
-#include "renderer/mesh/thread_ranges.h"
+#include "renderer/thread_ranges.h"
 #include "renderer/generators.h"
 #include "renderer/mesh/tet_mesh.h"
 #include "renderer_test_util.h"

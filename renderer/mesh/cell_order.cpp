@@ -8,7 +8,7 @@
 #include <array>
 #include <cmath>
 
-#include "renderer/mesh/thread_ranges.h"
+#include "renderer/thread_ranges.h"
 
 namespace pvr {
 

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "renderer/mesh/thread_ranges.h"
+#include "renderer/thread_ranges.h"
 
 namespace pvr {
 namespace {

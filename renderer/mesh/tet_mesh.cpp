@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "renderer/mesh/face_adjacency.h"
-#include "renderer/mesh/thread_ranges.h"
+#include "renderer/thread_ranges.h"
 
 namespace pvr {
 
@@ -65,7 +65,7 @@ void TetMesh::setCells(std::vector<std::array<NodeId, 4>> cells) {
   _walk_cells.resize(cells.size());
   for (size_t c = 0; c < cells.size(); ++c) {
     _walk_cells[c].nodes = cells[c];
-    _walk_cells[c].links = {WalkCell::kNoLink, WalkCell::kNoLink, WalkCell::kNoLink, WalkCell::kNoLink};
+    _walk_cells[c].links = WalkCell::kUnlinked;
   }
 }
 
@@ -121,7 +121,7 @@ void TetMesh::clearLinks() {
   if (_walk_cells.size() > static_cast<size_t>(std::numeric_limits<std::int32_t>::max() >> 2)) {
     throw std::invalid_argument("TetMesh: too many cells to pack neighbour links in 32 bits");
   }
-  for (WalkCell& w : _walk_cells) w.links = {WalkCell::kNoLink, WalkCell::kNoLink, WalkCell::kNoLink, WalkCell::kNoLink};
+  for (WalkCell& w : _walk_cells) w.links = WalkCell::kUnlinked;
   _boundary_faces.clear();
   _fold_faces.clear();
   _has_adjacency = false;
@@ -150,14 +150,8 @@ std::vector<CellFace> TetMesh::findFoldFaces() const {
 }
 
 void TetMesh::finishLinks(std::optional<std::vector<CellFace>> boundary_faces, std::optional<std::vector<CellFace>> fold_faces) {
-  if (boundary_faces) {
-    _boundary_faces = std::move(*boundary_faces);
-  } else {
-    _boundary_faces.clear();
-    for (CellId c = 0; c < numCells(); ++c)
-      for (int f = 0; f < 4; ++f)
-        if (_walk_cells[c].links[f] == WalkCell::kNoLink) _boundary_faces.push_back({c, static_cast<FaceId>(f)});
-  }
+  if (boundary_faces) _boundary_faces = std::move(*boundary_faces);
+  else listBoundaryFaces();
   _fold_faces = fold_faces ? std::move(*fold_faces) : findFoldFaces();
   for (const CellFace& face : _fold_faces) {
     if (face.cell < 0 || face.cell >= numCells() || face.face < 0 || face.face > 3 || _walk_cells[face.cell].links[face.face] < 0)
@@ -170,6 +164,13 @@ void TetMesh::finishLinks(std::optional<std::vector<CellFace>> boundary_faces, s
     _walk_cells[link >> 2].links[link & 3] = WalkCell::foldLink(face.cell, face.face);
   }
   _has_adjacency = !_walk_cells.empty();
+}
+
+void TetMesh::listBoundaryFaces() {
+  _boundary_faces.clear();
+  for (CellId c = 0; c < numCells(); ++c)
+    for (int f = 0; f < 4; ++f)
+      if (_walk_cells[c].links[f] == WalkCell::kNoLink) _boundary_faces.push_back({c, static_cast<FaceId>(f)});
 }
 
 void TetMesh::linkFromTables(const std::vector<std::array<CellId, 4>>& neighbors,
@@ -227,8 +228,7 @@ void TetMesh::renumber(std::span<const CellId> new_cell, std::span<const NodeId>
     for (std::int32_t& link : w.links) {
       if (link == WalkCell::kNoLink) continue;
       const std::int32_t to = WalkCell::across(link);
-      const std::int32_t moved = WalkCell::link(new_cell[to >> 2], to & 3);
-      link = link >= 0 ? moved : -2 - moved;
+      link = link >= 0 ? WalkCell::link(new_cell[to >> 2], to & 3) : WalkCell::foldLink(new_cell[to >> 2], to & 3);
     }
   }
   std::vector<WalkCell> walk_cells(_walk_cells.size());
@@ -242,11 +242,7 @@ void TetMesh::renumber(std::span<const CellId> new_cell, std::span<const NodeId>
   }
   _positions = std::move(positions);
   _values = std::move(values);
-  if (!_has_adjacency) return;
-  _boundary_faces.clear();
-  for (size_t c = 0; c < _walk_cells.size(); ++c)
-    for (int f = 0; f < 4; ++f)
-      if (_walk_cells[c].links[f] == WalkCell::kNoLink) _boundary_faces.push_back({static_cast<CellId>(c), static_cast<FaceId>(f)});
+  if (_has_adjacency) listBoundaryFaces();
 }
 
 SubMesh extractSubMesh(const TetMesh& mesh, std::span<const CellId> cells) {

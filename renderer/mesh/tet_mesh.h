@@ -62,6 +62,7 @@ struct CellFace {
 // which keeps the neighbour for the mesh's own queries.
 struct WalkCell {
   static constexpr std::int32_t kNoLink = -1;
+  static constexpr std::array<std::int32_t, 4> kUnlinked = {kNoLink, kNoLink, kNoLink, kNoLink};
   std::array<NodeId, 4> nodes;
   std::array<std::int32_t, 4> links;
 
@@ -221,6 +222,7 @@ class TetMesh {
   // Given lists are taken as they are; absent ones are derived from the links.
   void finishLinks(std::optional<std::vector<CellFace>> boundary_faces, std::optional<std::vector<CellFace>> fold_faces);
   std::vector<CellFace> findFoldFaces() const;
+  void listBoundaryFaces();  // the unlinked faces, by cell and face
 
   std::vector<Vec3> _positions;
   std::vector<WalkCell> _walk_cells;  // nodes and face links per cell
