@@ -4,7 +4,7 @@ target_link_libraries(cli PRIVATE pvr_compile_flags)
 
 add_executable(hgpart hgpart.cpp)
 target_link_libraries(hgpart PRIVATE partitioner cli pvr_compile_flags)
-# `hgpart --version` prints the project's VERSION.
+# `hgpart --version` and `pvr --version` print the project's VERSION.
 target_compile_definitions(hgpart PRIVATE PVR_VERSION="${PROJECT_VERSION}")
 install(TARGETS hgpart RUNTIME DESTINATION bin)
 
@@ -16,3 +16,4 @@ target_link_libraries(error_report PUBLIC renderer PRIVATE pvr_compile_flags)
 # The renderer CLI: sequential, --simulate K, and under mpirun.
 add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp frame_names.cpp serial_scene.cpp heap_pages.cpp)
 target_link_libraries(pvr PRIVATE renderer remap parallel cli error_report pvr_compile_flags)
+target_compile_definitions(pvr PRIVATE PVR_VERSION="${PROJECT_VERSION}")

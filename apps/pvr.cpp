@@ -61,7 +61,8 @@ double meanBound(const pvr::RenderResult& result) {
 cli::Parser makeParser() {
   cli::Parser parser(
       "pvr",
-      {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--tf FILE|PRESET] [--size WxH] [--view AZ,EL[,ZOOM]] [--fov DEG]",
+      {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--cell-data constant|to-points] [--tf FILE|PRESET] [--size WxH]",
+       "    [--view AZ,EL[,ZOOM]] [--fov DEG]",
        "    [--integrator midpoint|samples:N|exact|adaptive [--tolerance T]] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
        "--error-report [--report-csv FILE.csv] [--report-repeats N] [--report-ert T] (same mesh/view/size flags)",
        "--simulate K [--frames F] [--rotate DEG] [--model LIST] [--scheme LIST] [--cells N] [--clusters C]",
@@ -69,11 +70,14 @@ cli::Parser makeParser() {
        "[--frames F] [--rotate DEG]: F views, frame f at azimuth AZ + f*DEG (--out takes a pattern: out/f_%04d.png)",
        "... under mpirun -np K: per frame work load, remap (--model hp1|hp2|jagged [--portfolio]), cluster",
        "    migration and rendering of each rank's region; [--distribution nca|sca] [--scheme S] [--regions PATTERN.png]",
-       "--help"});
+       "--help | --version"});
   parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, or a PLOT3D grid with --q",
                   "the built-in non-convex scene");
   parser.addValue("", "q", "QFILE", "PLOT3D solution file for a PLOT3D --mesh");
-  parser.addValue("", "scalar", "NAME", "point array (or PLOT3D quantity) to render", "the reader's default");
+  parser.addValue("", "scalar", "NAME", "point or cell array (or PLOT3D quantity) to render", "the reader's default");
+  parser.addValue("", "cell-data", "constant|to-points",
+                  "how a cell array is rendered: constant over each cell, or averaged to the points as ParaView's "
+                  "Cell Data to Point Data does", "constant");
   parser.addValue("", "tf", "FILE|PRESET",
                   "transfer function: a preset (default, scene, or ParaView's 'Cool to Warm', 'Viridis (matplotlib)', "
                   "Grayscale, Jet), a ParaView colour map file (.json as the Color Map Editor exports it, or .xml), or a "
@@ -126,6 +130,7 @@ cli::Parser makeParser() {
   parser.addValue("", "report-ert", "T", "the early-termination threshold --error-report compares with ert 1", "0.99");
   simulate_command::addFlags(parser);
   parser.addSwitch("h", "help", "print this help and exit");
+  parser.addSwitch("", "version", "print the version and exit");
   return parser;
 }
 
@@ -186,8 +191,12 @@ Settings settingsFrom(const cli::Args& args) {
   if (!args.positional().empty()) throw cli::UsageError("unexpected argument '" + args.positional()[0] + "'");
   if (args.has("mesh")) {
     s.mesh = pvr::MeshSource{args.string("mesh", ""), args.string("q", ""), args.string("scalar", "")};
-  } else if (args.has("q") || args.has("scalar")) {
-    throw cli::UsageError(std::string(args.has("q") ? "--q" : "--scalar") +
+    const std::string cell_data = args.string("cell-data", "constant");
+    const std::optional<pvr::CellData> mode = pvr::parseCellData(cell_data);
+    if (!mode) throw cli::UsageError("--cell-data: expected constant or to-points, got '" + cell_data + "'");
+    s.mesh->cell_data = *mode;
+  } else if (args.has("q") || args.has("scalar") || args.has("cell-data")) {
+    throw cli::UsageError(std::string(args.has("q") ? "--q" : args.has("scalar") ? "--scalar" : "--cell-data") +
                           " needs --mesh (the built-in scene has one scalar)");
   }
   // The built-in scene is one unit across: it gets the denser "scene" ramp unless told otherwise.
@@ -335,6 +344,10 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     if (session.isRoot()) std::cout << parser.usage();
     return cli::kExitOk;
   }
+  if (args.has("version")) {
+    if (session.isRoot()) std::cout << "pvr " << PVR_VERSION << "\n";
+    return cli::kExitOk;
+  }
   const Settings s = settingsFrom(args);
   const bool parallel = session.size() > 1;
   checkFrameMemory(s.width, s.height, session.size());
@@ -452,6 +465,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
       o += "\"frame\": " + std::to_string(frame) + ", \"K\": " + std::to_string(session.size());
       o += ", \"mesh\": " + cli::jsonString(mesh_name);
       o += ", \"scalar\": " + cli::jsonString(mesh.scalarName());
+      o += std::string(", \"constant_per_cell\": ") + (mesh.cellValues().empty() ? "false" : "true");
       o += ", \"range\": [" + cli::jsonNumber(scene.range().min) + ", " + cli::jsonNumber(scene.range().max) + "]";
       o += ", \"width\": " + std::to_string(s.width) + ", \"height\": " + std::to_string(s.height);
       o += ", \"view\": [" + cli::jsonNumber(s.views[frame].azimuth) + ", " + cli::jsonNumber(s.views[frame].elevation) + ", " +

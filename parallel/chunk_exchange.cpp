@@ -16,7 +16,7 @@ namespace par {
 namespace {
 
 // One chunk on the wire: counts, then global node ids, positions, values, cells (local node ids),
-// inverted flags.
+// inverted flags, and cell values where the mesh has them.
 std::vector<std::byte> packChunk(const pvr::TetMesh& mesh, const std::vector<std::uint8_t>& inverted,
                                  pvr::CellId begin, pvr::CellId end) {
   std::vector<pvr::NodeId> nodes;
@@ -24,7 +24,8 @@ std::vector<std::byte> packChunk(const pvr::TetMesh& mesh, const std::vector<std
     for (pvr::NodeId n : mesh.cellNodes(c)) nodes.push_back(n);
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  const std::int64_t header[3] = {begin, static_cast<std::int64_t>(nodes.size()), end - begin};
+  const bool cell_values = !mesh.cellValues().empty();
+  const std::int64_t header[4] = {begin, static_cast<std::int64_t>(nodes.size()), end - begin, cell_values ? 1 : 0};
   std::vector<std::byte> out;
   auto put = [&out](const void* data, size_t bytes) {
     const size_t at = out.size();
@@ -48,6 +49,7 @@ std::vector<std::byte> packChunk(const pvr::TetMesh& mesh, const std::vector<std
     const std::uint8_t flag = inverted.empty() ? 0 : inverted[c];
     put(&flag, 1);
   }
+  if (cell_values) put(mesh.cellValues().data() + begin, static_cast<size_t>(end - begin) * sizeof(double));
   return out;
 }
 
@@ -58,9 +60,9 @@ LocalChunk unpackChunk(const std::vector<std::byte>& in, const std::string& scal
     if (bytes) std::memcpy(data, in.data() + at, bytes);
     at += bytes;
   };
-  std::int64_t header[3];
+  std::int64_t header[4];
   get(header, sizeof header);
-  if (header[1] < 0 || header[2] < 0 || header[1] > INT32_MAX || header[2] > INT32_MAX)
+  if (header[1] < 0 || header[2] < 0 || header[1] > INT32_MAX || header[2] > INT32_MAX || (header[3] != 0 && header[3] != 1))
     throw std::runtime_error("chunk distribution: bad sizes");
   LocalChunk chunk;
   chunk.first_cell = static_cast<pvr::CellId>(header[0]);
@@ -78,6 +80,11 @@ LocalChunk unpackChunk(const std::vector<std::byte>& in, const std::string& scal
   if (std::any_of(inverted.begin(), inverted.end(), [](std::uint8_t f) { return f != 0; }))
     chunk.inverted = std::move(inverted);
   chunk.mesh = pvr::TetMesh(std::move(positions), std::move(cell_nodes), std::move(values), scalar_name);
+  if (header[3] != 0) {
+    std::vector<double> cell_values(cells);
+    get(cell_values.data(), cells * sizeof(double));
+    chunk.mesh.setCellValues(std::move(cell_values));
+  }
   if (cells > 0) pvr::buildFaceAdjacency(chunk.mesh);  // the faces inside the chunk
   return chunk;
 }

@@ -3,7 +3,8 @@
 //
 // Packing walks each cluster once with a scratch global-node -> local-node table (reset after the
 // cluster, so the cost is the cluster's size, not the mesh's). The wire layout is the arrays one
-// after the other (positions, values, cells, neighbour indices, clusters, faces): memcpy both ways.
+// after the other (positions, values, cells, neighbour indices, clusters, faces, cell values):
+// memcpy both ways.
 #include "parallel/cluster_packet.h"
 
 #include <algorithm>
@@ -53,6 +54,10 @@ std::vector<PackedCluster> packAll(const pvr::TetMesh& mesh, const remap::Cluste
       p.values[i] = mesh.value(nodes[i]);
     }
     p.cells.resize(cells.size());
+    if (!mesh.cellValues().empty()) {
+      p.cell_values.resize(cells.size());
+      for (std::size_t i = 0; i < cells.size(); ++i) p.cell_values[i] = mesh.cellValues()[cells[i]];
+    }
     p.neighbor_index.resize(cells.size());
     p.neighbor_cluster.resize(cells.size());
     p.neighbor_face.resize(cells.size());
@@ -148,7 +153,9 @@ static_assert(4 * sizeof(std::int32_t) * 3 + 4 == remap::kCellBytes);
 
 std::int64_t appendPacket(std::vector<std::byte>& buffer, const PackedCluster& p) {
   const std::size_t start = buffer.size();
-  const std::int32_t header[3] = {p.id, static_cast<std::int32_t>(p.numNodes()), static_cast<std::int32_t>(p.numCells())};
+  const std::int32_t header[4] = {p.id, static_cast<std::int32_t>(p.numNodes()), static_cast<std::int32_t>(p.numCells()),
+                                  static_cast<std::int32_t>(p.cell_values.size())};
+  static_assert(sizeof header == kPacketHeaderBytes);
   buffer.resize(start + sizeof header);
   std::memcpy(buffer.data() + start, header, sizeof header);
   appendArray(buffer, p.positions);
@@ -157,16 +164,19 @@ std::int64_t appendPacket(std::vector<std::byte>& buffer, const PackedCluster& p
   appendArray(buffer, p.neighbor_index);
   appendArray(buffer, p.neighbor_cluster);
   appendArray(buffer, p.neighbor_face);
+  appendArray(buffer, p.cell_values);
   return static_cast<std::int64_t>(buffer.size() - start);
 }
 
 PackedCluster readPacket(std::span<const std::byte> buffer, std::size_t& offset) {
-  std::int32_t header[3];
+  std::int32_t header[4];
   if (offset + sizeof header > buffer.size()) throw std::runtime_error("cluster packet: message ends inside a header");
   std::memcpy(header, buffer.data() + offset, sizeof header);
   offset += sizeof header;
   if (header[0] < 0 || header[1] < 0 || header[2] < 0)
     throw std::runtime_error("cluster packet: negative id or size in a header");
+  if (header[3] != 0 && header[3] != header[2])
+    throw std::runtime_error("cluster packet: " + std::to_string(header[3]) + " cell values for " + std::to_string(header[2]) + " cells");
   PackedCluster p;
   p.id = header[0];
   const auto nodes = static_cast<std::size_t>(header[1]), cells = static_cast<std::size_t>(header[2]);
@@ -176,6 +186,7 @@ PackedCluster readPacket(std::span<const std::byte> buffer, std::size_t& offset)
   readArray(buffer, offset, cells, p.neighbor_index);
   readArray(buffer, offset, cells, p.neighbor_cluster);
   readArray(buffer, offset, cells, p.neighbor_face);
+  readArray(buffer, offset, static_cast<std::size_t>(header[3]), p.cell_values);
   for (const auto& cell : p.cells) {
     for (pvr::NodeId n : cell) {
       if (n < 0 || static_cast<std::size_t>(n) >= nodes)

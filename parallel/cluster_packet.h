@@ -28,7 +28,7 @@
 
 namespace par {
 
-inline constexpr std::int64_t kPacketHeaderBytes = 12;
+inline constexpr std::int64_t kPacketHeaderBytes = 16;
 inline constexpr std::uint8_t kFaceIndexMask = 0x03;
 inline constexpr std::uint8_t kFoldKnown = 0x20;
 inline constexpr std::uint8_t kFoldFlag = 0x40;
@@ -42,11 +42,12 @@ struct PackedCluster {
   std::vector<std::array<std::int32_t, 4>> neighbor_index;      // cell index inside the neighbour cluster, -1 on the mesh boundary
   std::vector<std::array<remap::ClusterId, 4>> neighbor_cluster;  // kNoCluster on the mesh boundary; `id` inside
   std::vector<std::array<std::uint8_t, 4>> neighbor_face;
+  std::vector<double> cell_values;  // one per cell for cell data rendered constant; else empty
 
   std::int64_t numNodes() const { return static_cast<std::int64_t>(positions.size()); }
   std::int64_t numCells() const { return static_cast<std::int64_t>(cells.size()); }
-  // The data bytes of one copy on the wire: remap::migrationBytes(nodes, cells).
-  std::int64_t payloadBytes() const { return remap::migrationBytes(numNodes(), numCells()); }
+  // The data bytes of one copy on the wire: remap::migrationBytes(nodes, cells, cell values).
+  std::int64_t payloadBytes() const { return remap::migrationBytes(numNodes(), numCells(), !cell_values.empty()); }
   bool inverted(std::size_t cell) const { return (neighbor_face[cell][0] & kInvertedFlag) != 0; }
   // 4 per cell, non-zero at the fold faces inside the cluster; empty when it has none
   // (remap::clusterWorkload's fold_faces).

@@ -32,6 +32,10 @@ LocalVolume assembleVolume(std::vector<const PackedCluster*> held, remap::Cluste
   positions.reserve(static_cast<std::size_t>(first_node.back()));
   values.reserve(positions.capacity());
   std::vector<std::array<pvr::NodeId, 4>> cells(cells_total);
+  // Cell data rendered constant: every packet of the mesh carries its cells' values.
+  const bool cell_data = !held.empty() && !held.front()->cell_values.empty();
+  std::vector<double> cell_values;
+  if (cell_data) cell_values.reserve(cells_total);
   std::vector<std::array<pvr::CellId, 4>> neighbors(cells_total);
   std::vector<std::array<pvr::FaceId, 4>> neighbor_faces(cells_total);
   std::vector<pvr::CellFace> boundary;
@@ -54,6 +58,10 @@ LocalVolume assembleVolume(std::vector<const PackedCluster*> held, remap::Cluste
     const PackedCluster& p = *held[i];
     positions.insert(positions.end(), p.positions.begin(), p.positions.end());
     values.insert(values.end(), p.values.begin(), p.values.end());
+    if (p.cell_values.empty() == cell_data)
+      throw std::invalid_argument("assembleVolume: cluster " + std::to_string(p.id) + (cell_data ? " lacks" : " has") +
+                                  " cell values");
+    cell_values.insert(cell_values.end(), p.cell_values.begin(), p.cell_values.end());
     const std::array<pvr::NodeId, 4>* p_cells = p.cells.data();
     const std::array<remap::ClusterId, 4>* p_cluster = p.neighbor_cluster.data();
     const std::array<std::int32_t, 4>* p_index = p.neighbor_index.data();
@@ -106,6 +114,7 @@ LocalVolume assembleVolume(std::vector<const PackedCluster*> held, remap::Cluste
   // ids; the renumbering above keeps both.
   volume.mesh = pvr::TetMesh(pvr::TetMesh::CheckedCells{}, std::move(positions), std::move(cells), std::move(values),
                              scalar_name);
+  if (cell_data) volume.mesh.setCellValues(std::move(cell_values));
   if (cells_total > 0)
     volume.mesh.setAdjacency(std::move(neighbors), std::move(neighbor_faces), std::move(boundary), std::move(folds));
   volume.held = std::move(held);

@@ -22,7 +22,7 @@ struct ClusterData {
   std::vector<std::array<ClusterId, 4>> neighbor_cluster;  // per local cell, per face
 
   std::int64_t bytes() const {
-    return migrationBytes(cells.mesh.numNodes(), cells.mesh.numCells());
+    return migrationBytes(cells.mesh.numNodes(), cells.mesh.numCells(), !cells.mesh.cellValues().empty());
   }
 };
 

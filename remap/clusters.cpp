@@ -278,7 +278,7 @@ Clustering finishClustering(const pvr::TetMesh& mesh, const Chunks& chunks, std:
       for (pvr::NodeId v : mesh.cellNodes(c)) nodes.push_back(v);
     std::sort(nodes.begin(), nodes.end());
     cl.nodes = std::unique(nodes.begin(), nodes.end()) - nodes.begin();
-    cl.bytes = migrationBytes(cl.nodes, static_cast<std::int64_t>(cl.cells.size()));
+    cl.bytes = migrationBytes(cl.nodes, static_cast<std::int64_t>(cl.cells.size()), !mesh.cellValues().empty());
   }
   result.cluster_of_cell = std::move(cluster_of_cell);
   return result;
@@ -337,7 +337,7 @@ std::string checkClustering(const pvr::TetMesh& mesh, const Chunks& chunks, cons
     if (distinct != cl.nodes)
       return "cluster " + std::to_string(k) + " has " + std::to_string(distinct) + " nodes, recorded " +
              std::to_string(cl.nodes);
-    if (cl.bytes != migrationBytes(cl.nodes, static_cast<std::int64_t>(cl.cells.size())))
+    if (cl.bytes != migrationBytes(cl.nodes, static_cast<std::int64_t>(cl.cells.size()), !mesh.cellValues().empty()))
       return "cluster " + std::to_string(k) + " bytes mismatch";
   }
   for (pvr::CellId c = 0; c < mesh.numCells(); ++c)

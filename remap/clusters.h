@@ -29,8 +29,9 @@ namespace remap {
 
 inline constexpr std::int64_t kNodeBytes = 32;
 inline constexpr std::int64_t kCellBytes = 52;
-inline std::int64_t migrationBytes(std::int64_t nodes, std::int64_t cells) {
-  return kNodeBytes * nodes + kCellBytes * cells;
+inline constexpr std::int64_t kCellValueBytes = 8;  // cell data rendered constant (TetMesh::cellValues)
+inline std::int64_t migrationBytes(std::int64_t nodes, std::int64_t cells, bool cell_values) {
+  return kNodeBytes * nodes + (kCellBytes + (cell_values ? kCellValueBytes : 0)) * cells;
 }
 
 enum class VertexWeighting { kUnit, kCellArea, kCellVolume };
@@ -61,7 +62,7 @@ struct Cluster {
   std::vector<pvr::CellId> cells;    // global cell ids, increasing
   std::int64_t nodes = 0;            // distinct nodes of those cells
   double face_area_sum = 0.0;        // Σ over cells of the four face areas (world units), for SCA
-  std::int64_t bytes = 0;            // migrationBytes(nodes, cells)
+  std::int64_t bytes = 0;            // migrationBytes(nodes, cells, whether the mesh has cell values)
 };
 
 struct Clustering {

@@ -9,6 +9,7 @@ add_library(renderer
   mesh/tet_mesh.cpp
   mesh/face_adjacency.cpp
   mesh/cell_order.cpp
+  mesh/cell_data.cpp
   mesh/cell_split.cpp
   mesh/reader_util.cpp
   mesh/plot3d_reader.cpp

@@ -70,6 +70,13 @@ struct FrameContext {
   const std::uint8_t* cut_faces;  // nullptr: the volume is the whole mesh
   const std::vector<std::uint8_t>& fold_pixels;  // foldPixels (recast.h); empty when the mesh does not fold
   SharedRecast& recast;
+  const double* cell_values;  // cell data rendered constant (TetMesh::cellValues); nullptr: per node
+
+  // A segment's scalar as the integrator takes it: the cell's own value for cell data, else the
+  // node values interpolated at both ends (as the walk found them).
+  void takeCellValue(Segment& segment) const {
+    if (cell_values) segment.s_in = segment.s_out = cell_values[segment.cell];
+  }
 
   // A straight line crosses each convex cell at most once.
   std::int64_t maxSteps() const { return static_cast<std::int64_t>(projected.mesh().numCells()) + 1; }
@@ -150,6 +157,7 @@ void walkOneByOne(const FrameContext& frame, PixelSource& source, RenderResult& 
           while (walker.next(segment)) {
             ++crossed;
             if constexpr (kPerspective) perspectiveSegment(segment, length_scale);
+            frame.takeCellValue(segment);
             if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
               going = false;
               ++stats.terminated_rays;
@@ -180,6 +188,7 @@ void walkOneByOne(const FrameContext& frame, PixelSource& source, RenderResult& 
           for (Segment segment : recast_segments) {
             ++crossed;
             if constexpr (kPerspective) perspectiveSegment(segment, length_scale);
+            frame.takeCellValue(segment);
             ExactCarry carry;  // segments may overlap: none continues another
             if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
               ++stats.terminated_rays;
@@ -299,7 +308,8 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
                            options.count_intersections,
                            options.cut_faces.empty() ? nullptr : options.cut_faces.data(),
                            fold_pixels,
-                           recast};
+                           recast,
+                           mesh.cellValues().empty() ? nullptr : mesh.cellValues().data()};
   const bool perspective = camera.perspective();
   TileQueue tiles(width, height);
   PixelSource& source = options.source ? *options.source : tiles;

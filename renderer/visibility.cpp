@@ -26,11 +26,16 @@ std::vector<CellId> visibleCells(const TetMesh& mesh, const TransferFunction& tf
   };
   std::vector<CellId> visible;
   visible.reserve(static_cast<size_t>(mesh.numCells()));
+  const std::span<const double> cell_values = mesh.cellValues();
   for (CellId c = 0; c < mesh.numCells(); ++c) {
     double lo = INFINITY, hi = -INFINITY;
-    for (NodeId n : mesh.cellNodes(c)) {
-      lo = std::min(lo, mesh.value(n));
-      hi = std::max(hi, mesh.value(n));
+    if (!cell_values.empty()) {
+      lo = hi = cell_values[c];
+    } else {
+      for (NodeId n : mesh.cellNodes(c)) {
+        lo = std::min(lo, mesh.value(n));
+        hi = std::max(hi, mesh.value(n));
+      }
     }
     if (!transparentOver(tf, normalized(lo), normalized(hi))) visible.push_back(c);
   }

@@ -40,6 +40,9 @@ for np in 2 3; do
     bad "adaptive integration under mpiexec -n $np gives the sequential image bit for bit"
   fi
 done
+version=$("$pvr" --version 2>&1)
+if [ $? -eq 0 ] && grep -qE '^pvr [0-9]+\.[0-9]+(\.[0-9]+)?$' <<<"$version"; then ok "--version prints 'pvr X.Y.Z' and exits 0"
+else bad "--version prints 'pvr X.Y.Z' and exits 0 (got: $version)"; fi
 usage_error "--tolerance without --integrator adaptive" --tolerance 1e-3
 usage_error "--tolerance 0" --integrator adaptive --tolerance 0
 
@@ -249,6 +252,36 @@ if [ -n "$shared" ] && [ -f "$shared/datasets/plot3d/combxyz.bin" ]; then
 else
   echo "skip  real-data pipeline runs: no datasets under PVR_SHARED_DIR='$shared'"
 fi
+# Cell data (can.vtu's EQPS): constant per cell and averaged to the points, under mpiexec as in
+# one process; the clusters carry their cells' values when they migrate (migrated = TVoC).
+if [ -n "$shared" ] && [ -f "$shared/datasets/unstructured/can.vtu" ]; then
+  for mode in constant to-points; do
+    "$pvr" --mesh "$shared/datasets/unstructured/can.vtu" --scalar EQPS --cell-data "$mode" --size 160x160 --view 30,20 \
+      --frames 2 --rotate 40 --out "$work/cell_s_%d.pfm" --json >"$work/cell_s.json" 2>/dev/null
+    if timeout 200 "$mpiexec" -n 2 "$pvr" --mesh "$shared/datasets/unstructured/can.vtu" --scalar EQPS --cell-data "$mode" \
+         --size 160x160 --view 30,20 --frames 2 --rotate 40 --out "$work/cell_p_%d.pfm" --json >"$work/cell.json" 2>"$work/cell.err" &&
+       check_frames "$work/cell.json" 2 && same_images "$work/cell_s_%d.pfm" "$work/cell_p_%d.pfm" 2 &&
+       python3 -c "import json,sys; r=json.loads(open(sys.argv[1]).readline()); assert r['constant_per_cell'] == (sys.argv[2] == 'constant'), r" \
+         "$work/cell_s.json" "$mode"; then
+      ok "cell data --cell-data $mode: mpiexec -n 2 matches the sequential frames, migrated = TVoC"
+    else
+      bad "cell data --cell-data $mode: mpiexec -n 2 matches the sequential frames, migrated = TVoC"
+      cat "$work/cell.err"
+    fi
+  done
+  # (cell_s_0.pfm is the last mode's, to-points; without --cell-data the cells are constant.)
+  "$pvr" --mesh "$shared/datasets/unstructured/can.vtu" --scalar EQPS --size 160x160 --view 30,20 \
+    --out "$work/cell_c.pfm" >/dev/null 2>&1
+  if [ -s "$work/cell_c.pfm" ] && ! cmp -s "$work/cell_s_0.pfm" "$work/cell_c.pfm"; then
+    ok "constant and to-points cell data give different images"
+  else
+    bad "constant and to-points cell data give different images"
+  fi
+else
+  echo "skip  cell-data runs: no can.vtu under PVR_SHARED_DIR='$shared'"
+fi
+usage_error "--cell-data bogus" --mesh "$work/x.vtu" --cell-data bogus
+usage_error "--cell-data without --mesh" --cell-data constant
 # PLOT3D under mpiexec: every rank reads its own chunk. A NaN in the last rank's part is reported
 # by that rank and ends every rank; a truncated Q file is reported once, by rank 0.
 if [ -n "$shared" ] && [ -f "$shared/datasets/plot3d/combxyz.bin" ]; then

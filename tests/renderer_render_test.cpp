@@ -237,6 +237,71 @@ TEST_CASE("Exact integration of a linear field in one tetrahedron matches the cl
   }
 }
 
+TEST_CASE("Cell data rendered constant: each cell's own value along its whole chord, the node values unused") {
+  // The corner tet with s = z at the nodes but the cell value c: along a chord of length L,
+  // alpha = 1 - exp(-k c L) and the colour (c, 1 - c, 1/2) alpha, for every integrator.
+  TetMesh mesh = cornerTet();
+  const double c = 0.3, k = 4.0;
+  mesh.setCellValues({c});
+  CHECK(mesh.valueRange().min == c);
+  CHECK(mesh.valueRange().max == c);
+  const Camera camera = cameraFromBelow(24);
+  RenderOptions options;
+  options.range = ValueRange{0.0, 1.0};  // the transfer function's span, not the single value
+  for (const char* integrator : {"exact", "midpoint", "adaptive:1e-6", "samples:3"}) {
+    CAPTURE(integrator);
+    options.integrator = IntegratorSpec::parse(integrator);
+    const RenderResult result = render(mesh, camera, linearTf(k), options, PixelSet::fullFrame(24, 24));
+    CHECK(result.stats.lost_rays == 0);
+    double worst = 0.0;
+    for (int y = 0; y < 24; ++y) {
+      for (int x = 0; x < 24; ++x) {
+        const Ray ray = camera.ray(x, y);
+        const double chord = std::max(0.0, 1.0 - ray.origin.x - ray.origin.y);
+        const double alpha = 1.0 - std::exp(-k * c * chord);
+        const float* got = result.image.pixel(x, y);
+        worst = std::max({worst, std::abs(got[0] - c * alpha), std::abs(got[1] - (1.0 - c) * alpha),
+                          std::abs(got[2] - 0.5 * alpha), std::abs(got[3] - alpha)});
+      }
+    }
+    CHECK(worst < 1e-6);
+  }
+  // Setting the node scalar again drops the cell values: the field is interpolated once more.
+  mesh.setScalar({0.0, 0.0, 0.0, 1.0}, "z");
+  CHECK(mesh.cellValues().empty());
+  CHECK(mesh.valueRange().max == 1.0);
+  CHECK_THROWS_AS(mesh.setCellValues({0.1, 0.2}), std::invalid_argument);
+  CHECK_THROWS_AS(mesh.setCellValues({NAN}), std::invalid_argument);
+}
+
+TEST_CASE("Cell values follow the cells through renumbering and sub-meshes") {
+  TetMesh mesh = makeDefaultScene();
+  std::vector<double> values(static_cast<size_t>(mesh.numCells()));
+  for (CellId c = 0; c < mesh.numCells(); ++c) values[c] = 0.25 + 0.5 * ((c * 7) % 11) / 10.0;
+  mesh.setCellValues(values);
+  const Camera camera = Camera::fitted(mesh.bounds(), 40, 40, {30, 20, 1.0});
+  const TransferFunction tf = TransferFunction::load("scene");
+  const RenderResult before = renderAll(mesh, camera, tf, "exact");
+  // Reversed cell order: every value moves with its cell, so the image stays bit for bit.
+  std::vector<CellId> new_cell(values.size());
+  std::vector<NodeId> new_node(static_cast<size_t>(mesh.numNodes()));
+  for (size_t c = 0; c < new_cell.size(); ++c) new_cell[c] = static_cast<CellId>(new_cell.size() - 1 - c);
+  for (size_t n = 0; n < new_node.size(); ++n) new_node[n] = static_cast<NodeId>(n);
+  TetMesh renumbered = mesh;
+  renumbered.renumber(new_cell, new_node);
+  for (size_t c = 0; c < values.size(); ++c) CHECK(renumbered.cellValues()[new_cell[c]] == values[c]);
+  const RenderResult after = renderAll(renumbered, camera, tf, "exact");
+  CHECK(after.image.data() == before.image.data());
+  // A sub-mesh keeps its cells' values.
+  const std::vector<CellId> some = {5, 2, 9};
+  const SubMesh sub = extractSubMesh(mesh, some);
+  REQUIRE(sub.mesh.cellValues().size() == 3);
+  for (size_t i = 0; i < some.size(); ++i) CHECK(sub.mesh.cellValues()[i] == values[some[i]]);
+  // And the image differs from the interpolated node field: the cells show.
+  TetMesh nodes_only = makeDefaultScene();
+  CHECK(renderAll(nodes_only, camera, tf, "exact").image.data() != before.image.data());
+}
+
 TEST_CASE("samples:N converges toward the exact result and samples:1 is midpoint") {
   const TetMesh mesh = cornerTet();
   const Camera camera = cameraFromBelow(16);

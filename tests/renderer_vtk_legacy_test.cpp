@@ -204,6 +204,50 @@ TEST_CASE("Each malformed legacy file gives a MeshError naming the file and line
   }
 }
 
+TEST_CASE("A cell array is the scalar: constant over each of its tetrahedra, or averaged to the points") {
+  const auto path = fixture("two_tets_v3_ascii.vtk");
+  const TetMesh constant = readVtkLegacy(path, "id");
+  REQUIRE(constant.cellValues().size() == 2);
+  CHECK(constant.cellValues()[0] == 0.0);
+  CHECK(constant.cellValues()[1] == 1.0);
+  CHECK(constant.valueRange().min == 0.0);
+  CHECK(constant.valueRange().max == 1.0);
+  CHECK(constant.scalarName() == "id");
+  // ParaView's Cell Data to Point Data: each point the mean over every cell that lists it, the
+  // skipped triangle (id 2) and vertex (id 3) included.
+  const TetMesh averaged = readVtkLegacy(path, "id", nullptr, CellData::kToPoints);
+  CHECK(averaged.cellValues().empty());
+  const double want[5] = {1.0, 1.0, 1.0, 0.0, 2.0};
+  for (NodeId n = 0; n < 5; ++n) {
+    CHECK(averaged.value(n) == want[n]);
+    CHECK(constant.value(n) == want[n]);  // the nodes carry the same average in constant mode
+  }
+  CHECK(averaged.valueRange().max == 2.0);
+  // A point array stays the default, and is taken as it is whatever the mode.
+  CHECK(readVtkLegacy(path).cellValues().empty());
+  CHECK(readVtkLegacy(path, "temperature", nullptr, CellData::kToPoints).value(4) == 14.0);
+}
+
+TEST_CASE("A cell array of the wrong length or with a non-finite value is an error naming it") {
+  test::TempDir dir;
+  const std::string head =
+      "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\n"
+      "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n";
+  test::writeFile(dir.file("short.vtk"), head + "CELL_DATA 2\nSCALARS p float 1\nLOOKUP_TABLE default\n1 2\n");
+  const MeshError a = meshErrorOf([&] { readVtkLegacy(dir.file("short.vtk"), "p"); });
+  CHECK(a.field() == "CELL_DATA");
+  CHECK(std::string(a.what()).find("'p' has 2 tuples, but the file has 1 cells") != std::string::npos);
+  test::writeFile(dir.file("nan.vtk"), head + "CELL_DATA 1\nSCALARS p float 1\nLOOKUP_TABLE default\nnan\n");
+  const MeshError b = meshErrorOf([&] { readVtkLegacy(dir.file("nan.vtk"), "p"); });
+  CHECK(b.field() == "cell data");
+  CHECK(std::string(b.what()).find("not finite at cell 0") != std::string::npos);
+  // Without point data, the cell array is the default.
+  test::writeFile(dir.file("only.vtk"), head + "CELL_DATA 1\nSCALARS p float 1\nLOOKUP_TABLE default\n7\n");
+  const TetMesh only = readVtkLegacy(dir.file("only.vtk"));
+  REQUIRE(only.cellValues().size() == 1);
+  CHECK(only.cellValues()[0] == 7.0);
+}
+
 TEST_CASE("A missing point scalar is an error that lists every available array") {
   const auto path = fixture("two_tets_v3_ascii.vtk");
   const MeshError e = meshErrorOf([&] { readVtkLegacy(path, "density"); });
@@ -214,7 +258,7 @@ TEST_CASE("A missing point scalar is an error that lists every available array")
   CHECK(what.find("'velocity' (3 components") != std::string::npos);
   CHECK(what.find("'pressure'") != std::string::npos);
   CHECK(what.find("'two words'") != std::string::npos);
-  CHECK(what.find("cell data, not usable as a point scalar: 'id'") != std::string::npos);
+  CHECK(what.find("cell arrays (--cell-data constant|to-points): 'id'") != std::string::npos);
   const MeshError k = meshErrorOf([&] { readVtkLegacy(path, "velocity:3"); });
   CHECK(std::string(k.what()).find("component in [0, 3)") != std::string::npos);
 }

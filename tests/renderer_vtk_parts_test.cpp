@@ -151,6 +151,28 @@ TEST_CASE("A binary legacy file read in parts gives the mesh the whole-file read
   CHECK_FALSE(VtkLegacyParts::open(dir / "hex_wedge_pyramid_v51_ascii.vtk").has_value());
 }
 
+TEST_CASE("A binary legacy file whose scalar is a cell array is read whole, not in parts") {
+  const TetMesh box = testBox();
+  const std::vector<std::array<NodeId, 4>> cells(box.cells().begin(), box.cells().end());
+  auto file = writeBinaryVtk(box.positions(), cells, box.values(), "pvr_parts_cells.vtk", false);
+  std::string text;
+  {
+    std::ifstream in(file, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  text += "CELL_DATA " + std::to_string(cells.size()) + "\nSCALARS id int 1\nLOOKUP_TABLE default\n";
+  for (size_t c = 0; c < cells.size(); ++c) putBig<std::int32_t>(text, static_cast<std::int32_t>(c));
+  std::ofstream(file, std::ios::binary) << text;
+  // The cell array is asked for: the average to the points needs every cell, so no parts.
+  CHECK_FALSE(VtkLegacyParts::open(file, "id").has_value());
+  const TetMesh whole = readVtkLegacy(file, "id");
+  REQUIRE(whole.cellValues().size() == cells.size());
+  CHECK(whole.cellValues().back() == static_cast<double>(cells.size() - 1));
+  // The point array still reads in parts.
+  checkAgainstWhole(file, "s", 3);
+  std::filesystem::remove(file);
+}
+
 TEST_CASE("A bad value in a binary legacy file is reported by the part that reads it") {
   const TetMesh box = testBox();
   std::vector<Vec3> positions(box.positions().begin(), box.positions().end());

@@ -207,15 +207,42 @@ TEST_CASE("Every .vtu encoding reads the same mesh") {
   }
 }
 
-TEST_CASE("A missing .vtu point array is an error that lists point and cell arrays") {
+TEST_CASE("A missing .vtu array is an error that lists point and cell arrays") {
   test::TempDir dir;
   const auto path = dir.file("mixed.vtu");
   test::writeFile(path, makeVtu({}));
-  const MeshError e = meshErrorOf([&] { readVtu(path, "EQPS"); });
+  const MeshError e = meshErrorOf([&] { readVtu(path, "EQPX"); });
   const std::string what = e.what();
   CHECK(e.field() == "point data");
   CHECK(what.find("'Nodal Stress', 'VEL' (3 components") != std::string::npos);
-  CHECK(what.find("cell data, not usable as a point scalar: 'EQPS'") != std::string::npos);
+  CHECK(what.find("cell arrays (--cell-data constant|to-points): 'EQPS'") != std::string::npos);
+}
+
+TEST_CASE("A .vtu cell array renders constant over the tetrahedra of each cell, or averaged to the points") {
+  test::TempDir dir;
+  const auto path = dir.file("mixed.vtu");
+  test::writeFile(path, makeVtu({}));
+  // EQPS: hexahedron 0.1, wedge 0.2, pyramid 0.3, quad 0.4 (skipped, no volume).
+  const TetMesh m = readVtu(path, "EQPS");
+  REQUIRE(m.cellValues().size() == static_cast<size_t>(m.numCells()));
+  double volume[3] = {0, 0, 0};
+  for (CellId c = 0; c < m.numCells(); ++c) {
+    const double v = m.cellValues()[c];
+    REQUIRE((v == 0.1 || v == 0.2 || v == 0.3));
+    volume[v == 0.1 ? 0 : v == 0.2 ? 1 : 2] += m.signedVolume(c);
+  }
+  CHECK(volume[0] == doctest::Approx(1.0));
+  CHECK(volume[1] == doctest::Approx(0.25));
+  CHECK(volume[2] == doctest::Approx(1.0 / 6.0));
+  CHECK(m.valueRange().min == 0.1);
+  CHECK(m.valueRange().max == 0.3);
+  const TetMesh a = readVtu(path, "EQPS", nullptr, CellData::kToPoints);
+  CHECK(a.cellValues().empty());
+  CHECK(a.value(0) == doctest::Approx(0.25));        // hexahedron and quad
+  CHECK(a.value(5) == doctest::Approx(0.2));         // hexahedron, wedge and pyramid
+  CHECK(a.value(8) == doctest::Approx(0.2));         // the wedge's roof only
+  CHECK(a.value(10) == doctest::Approx(0.3));        // the pyramid's apex only
+  CHECK(a.scalarName() == "EQPS");
 }
 
 TEST_CASE("Corrupt binary .vtu data gives a MeshError naming the array") {

@@ -22,8 +22,8 @@ std::string meshExtension(const std::filesystem::path& path) {
 TetMesh readMesh(const MeshSource& source, MeshReport* report) {
   if (!source.q_path.empty()) return readPlot3d(source.path, source.q_path, source.scalar, report);
   const std::string ext = meshExtension(source.path);
-  if (ext == ".vtk") return readVtkLegacy(source.path, source.scalar, report);
-  if (ext == ".vtu") return readVtu(source.path, source.scalar, report);
+  if (ext == ".vtk") return readVtkLegacy(source.path, source.scalar, report, source.cell_data);
+  if (ext == ".vtu") return readVtu(source.path, source.scalar, report, source.cell_data);
   if (ext == ".bin" || ext == ".xyz" || ext == ".x" || ext == ".g" || ext == ".grd") {
     throw MeshError(source.path, 0, "file", "looks like a PLOT3D grid: give its Q (solution) file too");
   }

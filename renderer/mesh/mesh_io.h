@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "renderer/mesh/cell_data.h"
 #include "renderer/mesh/face_adjacency.h"
 #include "renderer/mesh/mesh_error.h"
 #include "renderer/mesh/tet_mesh.h"
@@ -20,6 +21,7 @@ struct MeshSource {
   std::filesystem::path path;    // .vtk, .vtu, or the PLOT3D grid (XYZ) file
   std::filesystem::path q_path;  // PLOT3D solution file; non-empty selects the PLOT3D reader
   std::string scalar;            // empty: the reader's default (density; the first point array)
+  CellData cell_data = CellData::kConstant;  // how a cell array becomes the scalar (cell_data.h)
 };
 
 TetMesh readMesh(const MeshSource& source, MeshReport* report = nullptr);

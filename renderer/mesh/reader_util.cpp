@@ -115,55 +115,74 @@ std::optional<size_t> findArray(std::span<const ArrayInfo> arrays, std::string_v
 
 ScalarPick wholeArray(std::span<const ArrayInfo> arrays, size_t i) {
   const ArrayInfo& a = arrays[i];
-  return {true, i, -1, a.components == 1 ? a.name : "|" + a.name + "|"};
+  return {true, false, i, -1, a.components == 1 ? a.name : "|" + a.name + "|"};
 }
 
-std::string listArrays(std::span<const ArrayInfo> arrays, std::span<const std::string> cell_arrays) {
+std::string listArrays(std::span<const ArrayInfo> arrays, std::span<const ArrayInfo> cell_arrays) {
   std::ostringstream s;
+  auto list = [&s](std::span<const ArrayInfo> of) {
+    for (size_t i = 0; i < of.size(); ++i) {
+      s << (i == 0 ? "" : ", ") << "'" << of[i].name << "'";
+      if (of[i].components != 1) s << " (" << of[i].components << " components: NAME, NAME:magnitude or NAME:k)";
+    }
+  };
   if (arrays.empty()) s << "the file has no point arrays";
-  for (size_t i = 0; i < arrays.size(); ++i) {
-    s << (i == 0 ? "available: " : ", ") << "'" << arrays[i].name << "'";
-    if (arrays[i].components != 1) s << " (" << arrays[i].components << " components: NAME, NAME:magnitude or NAME:k)";
-  }
-  for (size_t i = 0; i < cell_arrays.size(); ++i) {
-    s << (i == 0 ? "; cell data, not usable as a point scalar: " : ", ") << "'" << cell_arrays[i] << "'";
-  }
+  else s << "point arrays: ";
+  list(arrays);
+  if (!cell_arrays.empty()) s << "; cell arrays (--cell-data constant|to-points): ";
+  list(cell_arrays);
   return s.str();
+}
+
+// The default array of one kind: `preferred`, else the first floating-point one, else the first.
+ScalarPick defaultPick(std::span<const ArrayInfo> arrays, std::string_view preferred) {
+  if (!preferred.empty()) {
+    if (auto i = findArray(arrays, preferred)) return wholeArray(arrays, *i);
+  }
+  for (size_t i = 0; i < arrays.size(); ++i) {
+    if (arrays[i].floating) return wholeArray(arrays, i);
+  }
+  return wholeArray(arrays, 0);
+}
+
+// "NAME", "NAME:magnitude" or "NAME:k" among arrays of one kind; nullopt when no name matches.
+std::optional<ScalarPick> requestedPick(const std::filesystem::path& file, std::span<const ArrayInfo> arrays,
+                                        std::string_view request, const char* field) {
+  if (auto i = findArray(arrays, request)) return wholeArray(arrays, *i);
+  const size_t colon = request.rfind(':');
+  if (colon == std::string_view::npos) return std::nullopt;
+  const std::string_view base = request.substr(0, colon);
+  const std::string_view suffix = request.substr(colon + 1);
+  const auto i = findArray(arrays, base);
+  if (!i) return std::nullopt;
+  const ArrayInfo& a = arrays[*i];
+  if (equalNoCase(suffix, "magnitude") || equalNoCase(suffix, "mag")) return ScalarPick{true, false, *i, -1, "|" + a.name + "|"};
+  std::int64_t k = -1;
+  if (parseInt64(suffix, k) && k >= 0 && k < a.components) {
+    return ScalarPick{true, false, *i, static_cast<int>(k), a.name + ":" + std::to_string(k)};
+  }
+  throw MeshError(file, 0, field,
+                  "array '" + a.name + "' has " + std::to_string(a.components) + " components; '" + std::string(suffix) +
+                      "' is not 'magnitude' or a component in [0, " + std::to_string(a.components) + ")");
+}
+
+ScalarPick onCells(ScalarPick pick) {
+  pick.cell = true;
+  return pick;
 }
 
 }  // namespace
 
 ScalarPick pickScalar(const std::filesystem::path& file, std::span<const ArrayInfo> arrays, std::string_view request,
-                      std::span<const std::string> cell_arrays, std::string_view preferred) {
+                      std::span<const ArrayInfo> cell_arrays, std::string_view preferred) {
   if (request.empty()) {
-    if (arrays.empty()) return {};
-    if (!preferred.empty()) {
-      if (auto i = findArray(arrays, preferred)) return wholeArray(arrays, *i);
-    }
-    for (size_t i = 0; i < arrays.size(); ++i) {
-      if (arrays[i].floating) return wholeArray(arrays, i);
-    }
-    return wholeArray(arrays, 0);
+    if (!arrays.empty()) return defaultPick(arrays, preferred);
+    if (!cell_arrays.empty()) return onCells(defaultPick(cell_arrays, {}));
+    return {};
   }
-  if (auto i = findArray(arrays, request)) return wholeArray(arrays, *i);
-  const size_t colon = request.rfind(':');
-  if (colon != std::string_view::npos) {
-    const std::string_view base = request.substr(0, colon);
-    const std::string_view suffix = request.substr(colon + 1);
-    if (auto i = findArray(arrays, base)) {
-      const ArrayInfo& a = arrays[*i];
-      if (equalNoCase(suffix, "magnitude") || equalNoCase(suffix, "mag")) return {true, *i, -1, "|" + a.name + "|"};
-      std::int64_t k = -1;
-      if (parseInt64(suffix, k) && k >= 0 && k < a.components) {
-        return {true, *i, static_cast<int>(k), a.name + ":" + std::to_string(k)};
-      }
-      throw MeshError(file, 0, "point data",
-                      "array '" + a.name + "' has " + std::to_string(a.components) + " components; '" +
-                          std::string(suffix) + "' is not 'magnitude' or a component in [0, " +
-                          std::to_string(a.components) + ")");
-    }
-  }
-  throw MeshError(file, 0, "point data", "no point array named '" + std::string(request) + "'; " + listArrays(arrays, cell_arrays));
+  if (auto pick = requestedPick(file, arrays, request, "point data")) return *pick;
+  if (auto pick = requestedPick(file, cell_arrays, request, "cell data")) return onCells(*pick);
+  throw MeshError(file, 0, "point data", "no array named '" + std::string(request) + "'; " + listArrays(arrays, cell_arrays));
 }
 
 std::vector<double> extractScalar(std::span<const double> data, int components, int component, size_t tuples) {
@@ -212,7 +231,8 @@ int checkVtkCell(const SourceLocation& where, std::int64_t cell, std::int64_t ty
 }
 
 TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, const RawCells& cells,
-                        std::vector<double> scalar, std::string scalar_name, MeshReport& report) {
+                        std::vector<double> scalar, std::string scalar_name, MeshReport& report,
+                        const CellScalar* cell_scalar) {
   const auto& file = where.file;
   if (points.size() > static_cast<size_t>(std::numeric_limits<NodeId>::max())) {
     throw MeshError(file, where.points_line, where.points_field, std::to_string(points.size()) + " points exceed 32-bit node ids");
@@ -242,6 +262,20 @@ TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, c
   // Split every volume cell; everything else is counted.
   std::vector<std::array<NodeId, 4>> tets;
   tets.reserve(num_cells * 2);
+  std::vector<double> tet_values;  // cell data rendered constant: the file cell's value per tet
+  const bool constant_cells = cell_scalar && cell_scalar->mode == CellData::kConstant;
+  if (cell_scalar) {
+    if (cell_scalar->values.size() != num_cells) {
+      throw MeshError(file, 0, "cell data",
+                      "scalar '" + scalar_name + "' has " + std::to_string(cell_scalar->values.size()) + " values for " +
+                          std::to_string(num_cells) + " cells");
+    }
+    for (size_t c = 0; c < num_cells; ++c) {
+      if (!std::isfinite(cell_scalar->values[c]))
+        throw MeshError(file, 0, "cell data", "scalar '" + scalar_name + "' is not finite at cell " + std::to_string(c));
+    }
+    if (constant_cells) tet_values.reserve(num_cells * 2);
+  }
   std::vector<NodeId> ids;
   for (size_t c = 0; c < num_cells; ++c) {
     const std::int64_t begin = cells.offsets[c];
@@ -269,7 +303,11 @@ TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, c
       ids.push_back(static_cast<NodeId>(id));
     }
     report.dropped_degenerate_tets += splitVtkCell(linear_type, ids, points, tets);
+    if (constant_cells) tet_values.resize(tets.size(), cell_scalar->values[c]);
   }
+  // Cell data: averaged to the points (to-points; and for constant too, so that whatever reads
+  // node values sees the same field).
+  if (cell_scalar) scalar = cellDataToPoints(cells.offsets, cells.connectivity, cell_scalar->values, points.size());
   if (tets.empty()) {
     throw MeshError(file, where.cells_line, where.cells_field,
                     "no volume cells (" + std::to_string(report.skipped_cells) + " cells without volume skipped)");
@@ -292,6 +330,7 @@ TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, c
   report.unused_nodes = std::count(used.begin(), used.end(), 0);
   if (scalar.empty()) scalar.assign(points.size(), 0.0);
   TetMesh mesh(std::move(points), std::move(tets), std::move(scalar), std::move(scalar_name));
+  if (constant_cells) mesh.setCellValues(std::move(tet_values));
   finishMesh(mesh, report);
   return mesh;
 }

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "renderer/mesh/cell_data.h"
 #include "renderer/mesh/face_adjacency.h"
 #include "renderer/mesh/mesh_error.h"
 #include "renderer/mesh/tet_mesh.h"
@@ -77,18 +78,20 @@ struct ArrayInfo {
 
 // Which array (and how) becomes the mesh scalar.
 struct ScalarPick {
-  bool found = false;   // false: the file has no point arrays; use zeros
+  bool found = false;   // false: the file has no point or cell arrays; use zeros
+  bool cell = false;    // true: `array` indexes the cell arrays
   size_t array = 0;     // index into the arrays given to pickScalar
   int component = -1;   // -1: the value (1 component) or the magnitude (more)
   std::string name;     // "Pressure", "|VEL|", "VEL:1"
 };
 
 // request: "" (default), "NAME", "NAME:magnitude" or "NAME:k" (0-based component). Names match
-// exactly, else case-insensitively when unambiguous. The default is `preferred` if given and
-// present, else the first floating-point array, else the first array. A request that matches
-// nothing throws MeshError(file, 0, "point data", ...) listing every available name.
+// exactly, else case-insensitively when unambiguous; point arrays first, then cell arrays. The
+// default is a point array: `preferred` if given and present, else the first floating-point
+// array, else the first array; in a file without point arrays the same among its cell arrays.
+// A request that matches nothing throws MeshError(file, 0, "point data", ...) listing every name.
 ScalarPick pickScalar(const std::filesystem::path& file, std::span<const ArrayInfo> arrays, std::string_view request,
-                      std::span<const std::string> cell_arrays = {}, std::string_view preferred = {});
+                      std::span<const ArrayInfo> cell_arrays = {}, std::string_view preferred = {});
 
 // tuples values from interleaved data per pick (component or magnitude).
 std::vector<double> extractScalar(std::span<const double> data, int components, int component, size_t tuples);
@@ -126,11 +129,20 @@ struct SourceLocation {
 // (with the type to split them as in `linear_type`), 0 for a cell without volume, which is skipped.
 int checkVtkCell(const SourceLocation& where, std::int64_t cell, std::int64_t type, std::int64_t count, int& linear_type);
 
+// The scalar as one value per file cell, and how the mesh takes it (cell_data.h).
+struct CellScalar {
+  std::vector<double> values;
+  CellData mode = CellData::kConstant;
+};
+
 // Checks points (finite), cells (structure, ids in range, known types), splits volume cells
 // into tets, builds the TetMesh and its face adjacency. `report` receives the reader counts and
-// the adjacency diagnostics; reader warnings already in it are kept.
+// the adjacency diagnostics; reader warnings already in it are kept. With `cell_scalar` the
+// scalar is cell data (one finite value per file cell; `scalar` is then ignored): constant per
+// tetrahedron of each cell (TetMesh::cellValues), or averaged to the points.
 TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, const RawCells& cells,
-                        std::vector<double> scalar, std::string scalar_name, MeshReport& report);
+                        std::vector<double> scalar, std::string scalar_name, MeshReport& report,
+                        const CellScalar* cell_scalar = nullptr);
 
 // Builds adjacency and merges its diagnostics into `report`, keeping the reader fields.
 void finishMesh(TetMesh& mesh, MeshReport& report);

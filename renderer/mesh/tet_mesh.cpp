@@ -74,20 +74,40 @@ double TetMesh::signedVolume(CellId c) const {
   return orient3d(_positions[n[0]], _positions[n[1]], _positions[n[2]], _positions[n[3]]) / 6.0;
 }
 
+namespace {
+
+ValueRange finiteRange(std::span<const double> values, const char* what) {
+  ValueRange range{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i]))
+      throw std::invalid_argument(std::string("TetMesh: scalar at ") + what + " " + std::to_string(i) + " is not finite");
+    range.min = std::min(range.min, values[i]);
+    range.max = std::max(range.max, values[i]);
+  }
+  return values.empty() ? ValueRange{} : range;
+}
+
+}  // namespace
+
 void TetMesh::setScalar(std::vector<double> values, std::string name) {
   if (values.size() != _positions.size()) {
     throw std::invalid_argument("TetMesh: " + std::to_string(values.size()) + " scalar values for " +
                                 std::to_string(_positions.size()) + " nodes");
   }
-  ValueRange range{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  for (size_t n = 0; n < values.size(); ++n) {
-    if (!std::isfinite(values[n])) throw std::invalid_argument("TetMesh: scalar at node " + std::to_string(n) + " is not finite");
-    range.min = std::min(range.min, values[n]);
-    range.max = std::max(range.max, values[n]);
-  }
-  _value_range = values.empty() ? ValueRange{} : range;
+  _value_range = finiteRange(values, "node");
   _values = std::move(values);
   _scalar_name = std::move(name);
+  _cell_values.clear();
+}
+
+
+void TetMesh::setCellValues(std::vector<double> values) {
+  if (values.size() != _walk_cells.size()) {
+    throw std::invalid_argument("TetMesh: " + std::to_string(values.size()) + " cell values for " +
+                                std::to_string(_walk_cells.size()) + " cells");
+  }
+  _value_range = finiteRange(values, "cell");
+  _cell_values = std::move(values);
 }
 
 namespace {
@@ -242,6 +262,11 @@ void TetMesh::renumber(std::span<const CellId> new_cell, std::span<const NodeId>
   }
   _positions = std::move(positions);
   _values = std::move(values);
+  if (!_cell_values.empty()) {
+    std::vector<double> cell_values(_cell_values.size());
+    for (size_t c = 0; c < _cell_values.size(); ++c) cell_values[new_cell[c]] = _cell_values[c];
+    _cell_values = std::move(cell_values);
+  }
   if (_has_adjacency) listBoundaryFaces();
 }
 
@@ -281,6 +306,11 @@ SubMesh extractSubMesh(const TetMesh& mesh, std::span<const CellId> cells) {
   }
   sub.global_cells.assign(cells.begin(), cells.end());
   sub.mesh = TetMesh(std::move(positions), std::move(local_cells), std::move(values), mesh.scalarName());
+  if (!mesh.cellValues().empty()) {
+    std::vector<double> cell_values(cells.size());
+    for (size_t i = 0; i < cells.size(); ++i) cell_values[i] = mesh.cellValues()[cells[i]];
+    sub.mesh.setCellValues(std::move(cell_values));
+  }
   sub.cut_neighbors.assign(cells.size(), {kNoCell, kNoCell, kNoCell, kNoCell});
 
   // Step 4: adjacency. From the parent's table when it has one (cheap, and it keeps the

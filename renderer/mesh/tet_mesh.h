@@ -15,8 +15,9 @@
 //  * neighbor(c, f) is the cell across face f, kNoCell on the boundary; neighborFace(c, f) is the
 //    index of the same triangle inside that neighbour, so neighbor(neighbor(c,f), neighborFace(c,f)) == c.
 //
-// Memory: per cell the 32-byte WalkCell (nodes and face links, nothing else), per node its
-// position (24 bytes) and value (8); boundary and fold faces 8 bytes each.
+// Memory: per cell the 32-byte WalkCell (nodes and face links, nothing else), and 8 bytes more
+// for cell data rendered constant; per node its position (24 bytes) and value (8); boundary and
+// fold faces 8 bytes each.
 //
 // A renderer of one chunk never needs the whole mesh: extractSubMesh copies a list of cells with
 // local ids plus the maps back to the global ids and the global neighbours across cut faces.
@@ -168,9 +169,15 @@ class TetMesh {
   double value(NodeId n) const { return _values[n]; }
   std::span<const double> values() const { return _values; }
   const std::string& scalarName() const { return _scalar_name; }
+  // The range of the scalar the renderer integrates: the cell values when there are any.
   const ValueRange& valueRange() const { return _value_range; }
-  // Replaces the scalar field (same size as positions; finite values).
+  // Replaces the scalar field (same size as positions; finite values); clears cell values.
   void setScalar(std::vector<double> values, std::string name);
+  // Cell data rendered constant per cell: one finite value per cell, which the renderer takes
+  // for the whole cell instead of interpolating the node values (those stay, e.g. the cell
+  // data averaged to the nodes, for whoever reads nodes). Empty when the scalar is per node.
+  std::span<const double> cellValues() const { return _cell_values; }
+  void setCellValues(std::vector<double> values);
 
   const Bounds& bounds() const { return _bounds; }
 
@@ -227,6 +234,7 @@ class TetMesh {
   std::vector<Vec3> _positions;
   std::vector<WalkCell> _walk_cells;  // nodes and face links per cell
   std::vector<double> _values;
+  std::vector<double> _cell_values;  // empty, or one per cell (cell data rendered constant)
   std::string _scalar_name;
   ValueRange _value_range;
   Bounds _bounds;

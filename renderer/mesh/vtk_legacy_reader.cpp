@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <optional>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -315,7 +316,7 @@ void classicCells(Parser& in, const std::vector<std::int64_t>& list, std::int64_
 
 // The whole reader over the file's bytes; with `located`, the sections of a binary file are only
 // found (their data is not decoded) and the mesh returned is empty.
-TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, std::string_view scalar,
+TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, std::string_view scalar, CellData cell_data,
                     MeshReport* report_out, VtkLegacyLayout* located) {
   Parser in(file, bytes);
 
@@ -357,7 +358,8 @@ TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, s
   bool have_types = false;
   io::RawCells cells;
   std::vector<PointArray> arrays;
-  std::vector<std::string> cell_arrays;
+  std::vector<PointArray> cell_arrays;
+  std::vector<std::int64_t> cell_array_tuples;  // the tuple count each cell array claims
   enum class Section { kDataset, kPoint, kCell } section = Section::kDataset;
   std::int64_t section_size = 0;
 
@@ -366,7 +368,9 @@ TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, s
       arrays.push_back({{io::percentDecode(name), components, isFloating(type)}, std::move(data)});
       array_blocks.push_back(in.last_block);
     } else if (section == Section::kCell) {
-      cell_arrays.push_back(io::percentDecode(name));
+      const std::int64_t tuples = static_cast<std::int64_t>(data.size()) / components;
+      cell_arrays.push_back({{io::percentDecode(name), components, isFloating(type)}, std::move(data)});
+      cell_array_tuples.push_back(tuples);
     }
   };
   auto needSection = [&](const std::string& kw) {
@@ -513,12 +517,13 @@ TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, s
   if (!have_types) in.fail("CELL_TYPES", "the file has no CELL_TYPES section");
 
   // ---- scalar, then cells to tets ----
-  std::vector<io::ArrayInfo> infos;
+  std::vector<io::ArrayInfo> infos, cell_infos;
   for (const auto& a : arrays) infos.push_back(a.info);
-  const io::ScalarPick pick = io::pickScalar(file, infos, scalar, cell_arrays);
+  for (const auto& a : cell_arrays) cell_infos.push_back(a.info);
+  const io::ScalarPick pick = io::pickScalar(file, infos, scalar, cell_infos);
   if (located) {
-    located->readable_in_parts = true;
-    if (pick.found) {
+    located->readable_in_parts = !pick.cell;  // cell data: read whole (the average needs every cell)
+    if (pick.found && !pick.cell) {
       located->scalar = array_blocks[pick.array];
       located->scalar_components = arrays[pick.array].info.components;
       located->scalar_component = pick.component;
@@ -530,22 +535,33 @@ TetMesh parseLegacy(const std::filesystem::path& file, std::string_view bytes, s
     return TetMesh();
   }
   std::vector<double> values;
-  if (pick.found) {
+  std::optional<io::CellScalar> cell_scalar;
+  if (pick.found && pick.cell) {
+    const PointArray& a = cell_arrays[pick.array];
+    const std::int64_t tuples = cell_array_tuples[pick.array];
+    if (tuples != static_cast<std::int64_t>(cells.types.size()))
+      throw MeshError(file, 0, "CELL_DATA",
+                      "cell array '" + a.info.name + "' has " + std::to_string(tuples) + " tuples, but the file has " +
+                          std::to_string(cells.types.size()) + " cells");
+    cell_scalar = io::CellScalar{io::extractScalar(a.data, a.info.components, pick.component, static_cast<size_t>(tuples)), cell_data};
+  } else if (pick.found) {
     const PointArray& a = arrays[pick.array];
     values = io::extractScalar(a.data, a.info.components, pick.component, points.size());
   } else {
     report.warnings.push_back(file.string() + ": no point data; the scalar is zero everywhere");
   }
-  TetMesh mesh = io::assembleVtkMesh(where, std::move(points), cells, std::move(values), pick.name, report);
+  TetMesh mesh = io::assembleVtkMesh(where, std::move(points), cells, std::move(values), pick.name, report,
+                                     cell_scalar ? &*cell_scalar : nullptr);
   if (report_out) *report_out = std::move(report);
   return mesh;
 }
 
 }  // namespace
 
-TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar, MeshReport* report_out) {
+TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar, MeshReport* report_out,
+                      CellData cell_data) {
   const std::string bytes = io::readFileBytes(file);
-  return parseLegacy(file, bytes, scalar, report_out, nullptr);
+  return parseLegacy(file, bytes, scalar, cell_data, report_out, nullptr);
 }
 
 }  // namespace pvr
@@ -583,7 +599,7 @@ std::optional<VtkLegacyParts> VtkLegacyParts::open(const std::filesystem::path& 
   }
   VtkLegacyParts parts;
   VtkLegacyLayout& layout = parts._layout;
-  parseLegacy(file, data, scalar, nullptr, &layout);
+  parseLegacy(file, data, scalar, CellData::kConstant, nullptr, &layout);
   if (!layout.readable_in_parts) return std::nullopt;
   parts._file = file;
   parts._map = std::move(map);

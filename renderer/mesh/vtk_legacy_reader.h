@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "renderer/mesh/cell_data.h"
 #include "renderer/mesh/face_adjacency.h"
 #include "renderer/mesh/tet_mesh.h"
 
@@ -31,10 +32,13 @@ struct VtkBlock {
   int line = 0;
 };
 
-// scalar: "" for the first point array, else a name as io::pickScalar takes it ("Pressure",
-// "VEL:magnitude", "VEL:2"). Names are matched after decoding VTK's %XX escapes.
-// Throws MeshError on any bad input. `report` (optional) receives counts and diagnostics.
-TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar = {}, MeshReport* report = nullptr);
+// scalar: "" for the first point array (the first cell array in a file without point data), else
+// a name as io::pickScalar takes it ("Pressure", "VEL:magnitude", "VEL:2"; point arrays first,
+// then cell arrays). Names are matched after decoding VTK's %XX escapes. A cell array becomes the
+// scalar as `cell_data` says (cell_data.h). Throws MeshError on any bad input. `report`
+// (optional) receives counts and diagnostics.
+TetMesh readVtkLegacy(const std::filesystem::path& file, std::string_view scalar = {}, MeshReport* report = nullptr,
+                      CellData cell_data = CellData::kConstant);
 
 // What the reader's locate mode finds in a binary file: where each array lies, the scalar it would
 // pick, the keyword lines for errors. (VtkLegacyParts's state; the reader fills it.)

@@ -6,6 +6,7 @@
 #include "renderer/mesh/vtu_reader.h"
 
 #include <cctype>
+#include <optional>
 #include <stdexcept>
 
 #include "renderer/mesh/reader_util.h"
@@ -281,7 +282,7 @@ const ArrayDesc& findArray(const std::filesystem::path& file, const VtuFile& vtu
 
 }  // namespace
 
-TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, MeshReport* report_out) {
+TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, MeshReport* report_out, CellData cell_data) {
   const std::string bytes = io::readFileBytes(file);
   const VtuFile vtu = scan(file, bytes);
   const Decoder decode(file, bytes, vtu);
@@ -310,21 +311,28 @@ TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, Mesh
   cells.types = decode.ints(typ, num_cells);
 
   // ---- scalar ----
-  std::vector<io::ArrayInfo> infos;
-  std::vector<const ArrayDesc*> point_arrays;
-  std::vector<std::string> cell_arrays;
+  std::vector<io::ArrayInfo> infos, cell_infos;
+  std::vector<const ArrayDesc*> point_arrays, cell_arrays;
   for (const ArrayDesc& a : vtu.arrays) {
+    const io::ArrayInfo info{a.name, a.components, a.type == "Float32" || a.type == "Float64"};
     if (a.place == Place::kPointData) {
-      infos.push_back({a.name, a.components, a.type == "Float32" || a.type == "Float64"});
+      infos.push_back(info);
       point_arrays.push_back(&a);
     } else if (a.place == Place::kCellData) {
-      cell_arrays.push_back(a.name);
+      cell_infos.push_back(info);
+      cell_arrays.push_back(&a);
     }
   }
   MeshReport report;
-  const io::ScalarPick pick = io::pickScalar(file, infos, scalar, cell_arrays, vtu.active_scalars);
+  const io::ScalarPick pick = io::pickScalar(file, infos, scalar, cell_infos, vtu.active_scalars);
   std::vector<double> values;
-  if (pick.found) {
+  std::optional<io::CellScalar> cell_scalar;
+  if (pick.found && pick.cell) {
+    const ArrayDesc& a = *cell_arrays[pick.array];
+    cell_scalar = io::CellScalar{
+        io::extractScalar(decode.reals(a, decode.product(a, vtu.cells, a.components)), a.components, pick.component, num_cells),
+        cell_data};
+  } else if (pick.found) {
     const ArrayDesc& a = *point_arrays[pick.array];
     values = io::extractScalar(decode.reals(a, decode.product(a, vtu.points, a.components)), a.components, pick.component, num_points);
   } else {
@@ -339,7 +347,8 @@ TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, Mesh
   where.cells_field = "Cells";
   where.types_line = typ.line;
   where.types_field = "Cells types";
-  TetMesh mesh = io::assembleVtkMesh(where, std::move(points), cells, std::move(values), pick.name, report);
+  TetMesh mesh = io::assembleVtkMesh(where, std::move(points), cells, std::move(values), pick.name, report,
+                                     cell_scalar ? &*cell_scalar : nullptr);
   if (report_out) *report_out = std::move(report);
   return mesh;
 }
