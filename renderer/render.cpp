@@ -72,11 +72,9 @@ struct FrameContext {
   SharedRecast& recast;
   const double* cell_values;  // cell data rendered constant (TetMesh::cellValues); nullptr: per node
 
-  // A segment's scalar as the integrator takes it: the cell's own value for cell data, else the
-  // node values interpolated at both ends (as the walk found them).
-  void takeCellValue(Segment& segment) const {
-    if (cell_values) segment.s_in = segment.s_out = cell_values[segment.cell];
-  }
+  // Cell data rendered constant: the segment's scalar is its cell's own value at both ends, not
+  // the node values the walk interpolated.
+  void takeCellValue(Segment& segment) const { segment.s_in = segment.s_out = cell_values[segment.cell]; }
 
   // A straight line crosses each convex cell at most once.
   std::int64_t maxSteps() const { return static_cast<std::int64_t>(projected.mesh().numCells()) + 1; }
@@ -117,7 +115,7 @@ void finishPixel(const FrameContext& frame, std::int64_t pixel, const RayColor& 
 // reuse the cells the previous one brought into cache). (Interleaving several rays to overlap
 // their dependent loads was tried and was slower: the meshes fit in cache and the walker's
 // state then lives in memory instead of registers.)
-template <IntegratorSpec::Kind kKind, bool kPerspective>
+template <IntegratorSpec::Kind kKind, bool kPerspective, bool kCellValues>
 void walkOneByOne(const FrameContext& frame, PixelSource& source, RenderResult& result, ThreadTally& tally) {
   RenderStats& stats = tally.stats;
   const int width = frame.camera.width();
@@ -157,7 +155,7 @@ void walkOneByOne(const FrameContext& frame, PixelSource& source, RenderResult& 
           while (walker.next(segment)) {
             ++crossed;
             if constexpr (kPerspective) perspectiveSegment(segment, length_scale);
-            frame.takeCellValue(segment);
+            if constexpr (kCellValues) frame.takeCellValue(segment);
             if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
               going = false;
               ++stats.terminated_rays;
@@ -188,7 +186,7 @@ void walkOneByOne(const FrameContext& frame, PixelSource& source, RenderResult& 
           for (Segment segment : recast_segments) {
             ++crossed;
             if constexpr (kPerspective) perspectiveSegment(segment, length_scale);
-            frame.takeCellValue(segment);
+            if constexpr (kCellValues) frame.takeCellValue(segment);
             ExactCarry carry;  // segments may overlap: none continues another
             if (!frame.integrator.addAs<kKind>(segment, colour, carry)) {
               ++stats.terminated_rays;
@@ -200,6 +198,20 @@ void walkOneByOne(const FrameContext& frame, PixelSource& source, RenderResult& 
         finishPixel(frame, pixel, colour, crossed, walks, result, stats);
       }
     }
+  }
+}
+
+// The walk loop compiled for the frame's integrator, camera and kind of scalar, so that the walk
+// of node data does not test for cell values at every segment.
+template <IntegratorSpec::Kind kKind>
+void walkFor(const FrameContext& frame, bool perspective, PixelSource& source, RenderResult& result, ThreadTally& tally) {
+  const bool cells = frame.cell_values != nullptr;
+  if (perspective) {
+    if (cells) walkOneByOne<kKind, true, true>(frame, source, result, tally);
+    else walkOneByOne<kKind, true, false>(frame, source, result, tally);
+  } else {
+    if (cells) walkOneByOne<kKind, false, true>(frame, source, result, tally);
+    else walkOneByOne<kKind, false, false>(frame, source, result, tally);
   }
 }
 
@@ -315,22 +327,10 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
   PixelSource& source = options.source ? *options.source : tiles;
   auto walk = [&](ThreadTally& tally) {
     switch (integrator.kind()) {
-      case IntegratorSpec::Kind::kMidpoint:
-        if (perspective) walkOneByOne<IntegratorSpec::Kind::kMidpoint, true>(frame, source, result, tally);
-        else walkOneByOne<IntegratorSpec::Kind::kMidpoint, false>(frame, source, result, tally);
-        break;
-      case IntegratorSpec::Kind::kSamples:
-        if (perspective) walkOneByOne<IntegratorSpec::Kind::kSamples, true>(frame, source, result, tally);
-        else walkOneByOne<IntegratorSpec::Kind::kSamples, false>(frame, source, result, tally);
-        break;
-      case IntegratorSpec::Kind::kExact:
-        if (perspective) walkOneByOne<IntegratorSpec::Kind::kExact, true>(frame, source, result, tally);
-        else walkOneByOne<IntegratorSpec::Kind::kExact, false>(frame, source, result, tally);
-        break;
-      case IntegratorSpec::Kind::kAdaptive:
-        if (perspective) walkOneByOne<IntegratorSpec::Kind::kAdaptive, true>(frame, source, result, tally);
-        else walkOneByOne<IntegratorSpec::Kind::kAdaptive, false>(frame, source, result, tally);
-        break;
+      case IntegratorSpec::Kind::kMidpoint: walkFor<IntegratorSpec::Kind::kMidpoint>(frame, perspective, source, result, tally); break;
+      case IntegratorSpec::Kind::kSamples: walkFor<IntegratorSpec::Kind::kSamples>(frame, perspective, source, result, tally); break;
+      case IntegratorSpec::Kind::kExact: walkFor<IntegratorSpec::Kind::kExact>(frame, perspective, source, result, tally); break;
+      case IntegratorSpec::Kind::kAdaptive: walkFor<IntegratorSpec::Kind::kAdaptive>(frame, perspective, source, result, tally); break;
     }
   };
   const int threads = options.source ? 1 : std::clamp(options.threads, 1, std::max(1, height));
