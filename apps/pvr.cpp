@@ -71,7 +71,7 @@ cli::Parser makeParser() {
        "... under mpirun -np K: per frame work load, remap (--model hp1|hp2|jagged [--portfolio]), cluster",
        "    migration and rendering of each rank's region; [--distribution nca|sca] [--scheme S] [--regions PATTERN.png]",
        "--help | --version"});
-  parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, or a PLOT3D grid with --q",
+  parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, .pvtu, or a PLOT3D grid with --q",
                   "the built-in non-convex scene");
   parser.addValue("", "q", "QFILE", "PLOT3D solution file for a PLOT3D --mesh");
   parser.addValue("", "scalar", "NAME", "point or cell array (or PLOT3D quantity) to render", "the reader's default");

@@ -3,6 +3,7 @@
 encoding a reader knows (generated here, so binary layouts are covered without committing binary
 files) and the hand-made inputs of tests/data.  Usage: make_seeds.py OUT"""
 import base64
+import lzma
 import pathlib
 import shutil
 import struct
@@ -50,7 +51,14 @@ def legacy(binary, version):
     return bytes(body)
 
 
-def vtu(fmt, header="UInt32", order="LittleEndian", compress=False):
+# VTK's compressors by the name the file gives them: zlib streams, and LZMA as .xz with a CRC32
+# check (vtkLZMADataCompressor). LZ4 has no module in Python's standard library; the unit tests
+# write LZ4 files.
+COMPRESSORS = {"zlib": ("vtkZLibDataCompressor", zlib.compress),
+               "lzma": ("vtkLZMADataCompressor", lambda raw: lzma.compress(raw, format=lzma.FORMAT_XZ, check=lzma.CHECK_CRC32))}
+
+
+def vtu(fmt, header="UInt32", order="LittleEndian", compress=None):
     e = "<" if order == "LittleEndian" else ">"
     hfmt = "I" if header == "UInt32" else "Q"
     arrays = [
@@ -64,7 +72,7 @@ def vtu(fmt, header="UInt32", order="LittleEndian", compress=False):
     def payload(raw):
         if not compress:
             return struct.pack(e + hfmt, len(raw)) + raw
-        c = zlib.compress(raw)
+        c = COMPRESSORS[compress][1](raw)
         return struct.pack(e + hfmt * 4, 1, len(raw), len(raw), len(c)) + c
 
     appended = b""
@@ -82,7 +90,7 @@ def vtu(fmt, header="UInt32", order="LittleEndian", compress=False):
             xml[place] += f'<DataArray {attrs} format="appended" offset="{len(appended)}"/>\n'
             p = payload(raw)
             appended += base64.b64encode(p) if fmt == "appended-base64" else p
-    comp = ' compressor="vtkZLibDataCompressor"' if compress else ""
+    comp = f' compressor="{COMPRESSORS[compress][0]}"' if compress else ""
     text = (f'<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="1.0" byte_order="{order}" '
             f'header_type="{header}"{comp}>\n<UnstructuredGrid>\n'
             f'<Piece NumberOfPoints="{len(POINTS)}" NumberOfCells="{len(TETS)}">\n'
@@ -116,7 +124,8 @@ for fmt in ("ascii", "binary", "appended", "appended-base64"):
     for header in ("UInt32", "UInt64"):
         put("fuzz_vtu", f"two_tets_{fmt}_{header}.vtu", vtu(fmt, header))
         if fmt != "ascii":
-            put("fuzz_vtu", f"two_tets_{fmt}_{header}_zlib.vtu", vtu(fmt, header, compress=True))
+            for name in COMPRESSORS:
+                put("fuzz_vtu", f"two_tets_{fmt}_{header}_{name}.vtu", vtu(fmt, header, compress=name))
 put("fuzz_vtu", "two_tets_appended_big_endian.vtu", vtu("appended", order="BigEndian"))
 put("fuzz_plot3d", "grid_2x2x2_big.bin", plot3d(2, 2, 2))
 put("fuzz_plot3d", "grid_3x2x2_little.bin", plot3d(3, 2, 2, big=False))

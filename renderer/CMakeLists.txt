@@ -2,6 +2,11 @@
 # the readers), rendering here (camera, transfer functions, the walk, integrators, images). No MPI,
 # no partitioner: chunks of cells come in as TetMesh / SubMesh.
 find_package(ZLIB REQUIRED)
+# VTK XML's two other compressors (vtkLZMADataCompressor, vtkLZ4DataCompressor). Debian's liblz4
+# has no CMake package: the library and header are found directly.
+find_package(LibLZMA REQUIRED)
+find_library(LZ4_LIBRARY NAMES lz4 REQUIRED)
+find_path(LZ4_INCLUDE_DIR lz4.h REQUIRED)
 # ParaView's colour maps are JSON (paraview_transfer.h): nlohmann-json, header only.
 find_package(nlohmann_json REQUIRED)
 
@@ -15,6 +20,7 @@ add_library(renderer
   mesh/plot3d_reader.cpp
   mesh/vtk_legacy_reader.cpp
   mesh/xml_scanner.cpp
+  mesh/pvtu_reader.cpp
   mesh/vtk_binary.cpp
   mesh/vtu_reader.cpp
   mesh/mesh_io.cpp
@@ -35,6 +41,7 @@ add_library(renderer
 add_library(pvr::renderer ALIAS renderer)
 target_include_directories(renderer PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_compile_features(renderer PUBLIC cxx_std_20)
-target_link_libraries(renderer PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json $<BUILD_INTERFACE:pvr_compile_flags>)
+target_include_directories(renderer PRIVATE ${LZ4_INCLUDE_DIR})
+target_link_libraries(renderer PRIVATE ZLIB::ZLIB LibLZMA::LibLZMA ${LZ4_LIBRARY} nlohmann_json::nlohmann_json $<BUILD_INTERFACE:pvr_compile_flags>)
 # stb_image_write for PNG: Debian's libstb ships the compiled implementation.
 target_link_libraries(renderer PRIVATE stb)

@@ -35,6 +35,7 @@ endif()
 # Renderer mesh layer: readers, face adjacency, cell splits, generators.
 if(TARGET renderer)
 find_package(ZLIB REQUIRED)
+find_package(LibLZMA REQUIRED)
 add_executable(renderer_tests
   main.cpp
   renderer_mesh_test.cpp
@@ -53,7 +54,8 @@ add_executable(renderer_tests
   renderer_vtk_parts_test.cpp
   renderer_visibility_test.cpp
 )
-target_link_libraries(renderer_tests PRIVATE renderer error_report ZLIB::ZLIB doctest::doctest pvr_compile_flags)
+target_link_libraries(renderer_tests PRIVATE renderer error_report ZLIB::ZLIB LibLZMA::LibLZMA ${LZ4_LIBRARY} doctest::doctest pvr_compile_flags)
+target_include_directories(renderer_tests PRIVATE ${LZ4_INCLUDE_DIR})
 target_compile_definitions(renderer_tests PRIVATE
   PVR_SHARED_DIR="${PVR_SHARED_DIR}"
   PVR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

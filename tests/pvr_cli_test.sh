@@ -277,6 +277,16 @@ if [ -n "$shared" ] && [ -f "$shared/datasets/unstructured/can.vtu" ]; then
   else
     bad "constant and to-points cell data give different images"
   fi
+  # A .pvtu naming can.vtu as its one piece renders as can.vtu, under mpiexec too (rank 0 reads it).
+  printf '<?xml version="1.0"?>\n<VTKFile type="PUnstructuredGrid" version="1.0"><PUnstructuredGrid>\n<Piece Source="%s"/>\n</PUnstructuredGrid></VTKFile>\n' \
+    "$shared/datasets/unstructured/can.vtu" >"$work/can.pvtu"
+  "$pvr" --mesh "$work/can.pvtu" --scalar EQPS --size 160x160 --view 30,20 --out "$work/pvtu_s.pfm" >/dev/null 2>&1
+  if timeout 200 "$mpiexec" -n 2 "$pvr" --mesh "$work/can.pvtu" --scalar EQPS --size 160x160 --view 30,20 \
+       --out "$work/pvtu_p.pfm" >/dev/null 2>&1 && cmp -s "$work/pvtu_s.pfm" "$work/cell_c.pfm" && cmp -s "$work/pvtu_s.pfm" "$work/pvtu_p.pfm"; then
+    ok ".pvtu of one piece renders as its .vtu, under mpiexec -n 2 too"
+  else
+    bad ".pvtu of one piece renders as its .vtu, under mpiexec -n 2 too"
+  fi
 else
   echo "skip  cell-data runs: no can.vtu under PVR_SHARED_DIR='$shared'"
 fi

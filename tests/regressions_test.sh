@@ -80,7 +80,7 @@ xml = f'''<?xml version="1.0"?>
 _'''.encode()
 open(sys.argv[1], "wb").write(xml + header + block + b"\n </AppendedData>\n</VTKFile>\n")
 PY
-expect "zlib block claiming 540 MB" 1 "zlib_claim.vtu:[0-9]*: DataArray '': zlib block 0 does not inflate" "$work/zlib_claim.vtu" \
+expect "zlib block claiming 540 MB" 1 "zlib_claim.vtu:[0-9]*: DataArray '': zlib block 0 does not decompress" "$work/zlib_claim.vtu" \
   "$base_pvr" "$pvr" --mesh "$work/zlib_claim.vtu" --size 8x8 --out "$work/out.png"
 
 # A transfer function of 70,000 points reads (it took over 20 s when each line re-checked all

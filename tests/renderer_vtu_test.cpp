@@ -4,14 +4,24 @@
 // .vtu reader: a hand-written ASCII fixture, every binary flavour (inline base64, appended raw
 // and base64, UInt32/UInt64 headers, zlib in several blocks, big-endian) written by the test, and
 // one fixture per malformed input.
+#include <lz4.h>
+#include <lzma.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
+#include "renderer/camera.h"
+#include "renderer/generators.h"
 #include "renderer/mesh/mesh_io.h"
 #include "renderer/mesh/vtk_binary.h"
 #include "renderer/mesh/vtu_reader.h"
+#include "renderer/render.h"
+#include "renderer/transfer_function.h"
 #include "renderer_test_util.h"
 
 using namespace pvr;
@@ -26,8 +36,8 @@ struct VtuOptions {
   std::string format = "ascii";  // ascii, binary, appended
   std::string encoding = "raw";  // appended data: raw or base64
   bool uint64_header = false;
-  bool zlib = false;
-  size_t block_size = 64;  // small, so arrays span several zlib blocks
+  std::string compressor;  // "", "zlib", "lz4" or "lzma"
+  size_t block_size = 64;  // small, so arrays span several compressed blocks
   bool big_endian = false;
 };
 
@@ -51,6 +61,32 @@ std::string typedBytes(const Array& a, bool big) {
 }
 
 // Header + data as VTK writes them; `two_streams` base64-encodes header and data separately.
+// One block as VTK's compressor of that name writes it: a zlib stream, a raw LZ4 block, an .xz
+// stream with a CRC32 check.
+std::string compressBlock(const std::string& chunk, const std::string& compressor) {
+  std::string out;
+  if (compressor == "zlib") {
+    uLongf size = compressBound(static_cast<uLong>(chunk.size()));
+    out.resize(size);
+    compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(chunk.data()), static_cast<uLong>(chunk.size()), 6);
+    out.resize(size);
+  } else if (compressor == "lz4") {
+    out.resize(static_cast<size_t>(LZ4_compressBound(static_cast<int>(chunk.size()))));
+    out.resize(static_cast<size_t>(LZ4_compress_default(chunk.data(), out.data(), static_cast<int>(chunk.size()), static_cast<int>(out.size()))));
+  } else {
+    out.resize(chunk.size() + chunk.size() / 4 + 128);
+    size_t used = 0;
+    REQUIRE(lzma_easy_buffer_encode(5, LZMA_CHECK_CRC32, nullptr, reinterpret_cast<const std::uint8_t*>(chunk.data()), chunk.size(),
+                                    reinterpret_cast<std::uint8_t*>(out.data()), &used, out.size()) == LZMA_OK);
+    out.resize(used);
+  }
+  return out;
+}
+
+const char* compressorName(const std::string& compressor) {
+  return compressor == "zlib" ? "vtkZLibDataCompressor" : compressor == "lz4" ? "vtkLZ4DataCompressor" : "vtkLZMADataCompressor";
+}
+
 std::string encodedArray(const Array& a, const VtuOptions& o, bool base64) {
   const std::string data = typedBytes(a, o.big_endian);
   test::Bytes header{{}, o.big_endian};
@@ -59,7 +95,7 @@ std::string encodedArray(const Array& a, const VtuOptions& o, bool base64) {
     else header.put<std::uint32_t>(static_cast<std::uint32_t>(v));
   };
   std::string body;
-  if (!o.zlib) {
+  if (o.compressor.empty()) {
     put(data.size());
     return base64 ? io::encodeBase64(header.data + data) : header.data + data;
   }
@@ -67,11 +103,7 @@ std::string encodedArray(const Array& a, const VtuOptions& o, bool base64) {
   std::vector<std::string> compressed;
   for (size_t b = 0; b < blocks; ++b) {
     const std::string chunk = data.substr(b * o.block_size, o.block_size);
-    uLongf size = compressBound(static_cast<uLong>(chunk.size()));
-    std::string out(size, '\0');
-    compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(chunk.data()), static_cast<uLong>(chunk.size()), 6);
-    out.resize(size);
-    compressed.push_back(out);
+    compressed.push_back(compressBlock(chunk, o.compressor));
   }
   put(blocks);
   put(o.block_size);
@@ -121,7 +153,8 @@ std::string makeVtu(const VtuOptions& o) {
   };
   std::string x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"" +
                   std::string(o.big_endian ? "BigEndian" : "LittleEndian") + "\" header_type=\"" + (o.uint64_header ? "UInt64" : "UInt32") + "\"" +
-                  (o.zlib ? " compressor=\"vtkZLibDataCompressor\"" : "") + ">\n<UnstructuredGrid>\n";
+                  (o.compressor.empty() ? "" : " compressor=\"" + std::string(compressorName(o.compressor)) + "\"") +
+                  ">\n<UnstructuredGrid>\n";
   x += "<FieldData><Array type=\"String\" Name=\"Title\" NumberOfTuples=\"1\" format=\"ascii\">116 0</Array>"
        "<DataArray type=\"Float64\" Name=\"TIME\" NumberOfTuples=\"1\" format=\"ascii\">0.5</DataArray></FieldData>\n";
   x += "<Piece NumberOfPoints=\"11\" NumberOfCells=\"4\">\n<PointData>\n";
@@ -170,7 +203,7 @@ TEST_CASE("Every .vtu encoding reads the same mesh") {
   test::TempDir dir;
   std::vector<VtuOptions> variants;
   for (bool u64 : {false, true}) {
-    for (bool zlib : {false, true}) {
+    for (const char* compressor : {"", "zlib", "lz4", "lzma"}) {
       for (const char* fmt : {"binary", "appended"}) {
         for (const char* enc : {"raw", "base64"}) {
           if (std::string(fmt) == "binary" && std::string(enc) == "base64") continue;  // inline is always base64
@@ -178,7 +211,7 @@ TEST_CASE("Every .vtu encoding reads the same mesh") {
           o.format = fmt;
           o.encoding = enc;
           o.uint64_header = u64;
-          o.zlib = zlib;
+          o.compressor = compressor;
           variants.push_back(o);
         }
       }
@@ -188,13 +221,15 @@ TEST_CASE("Every .vtu encoding reads the same mesh") {
   VtuOptions big;
   big.format = "appended";
   big.big_endian = true;
-  big.zlib = true;
+  big.compressor = "zlib";
+  variants.push_back(big);
+  big.compressor = "lzma";
   variants.push_back(big);
   for (const VtuOptions& o : variants) {
     CAPTURE(o.format);
     CAPTURE(o.encoding);
     CAPTURE(o.uint64_header);
-    CAPTURE(o.zlib);
+    CAPTURE(o.compressor);
     CAPTURE(o.big_endian);
     const auto path = dir.file("mixed.vtu");
     test::writeFile(path, makeVtu(o));
@@ -250,9 +285,38 @@ TEST_CASE("Corrupt binary .vtu data gives a MeshError naming the array") {
   const auto path = dir.file("bad.vtu");
   VtuOptions o;
   o.format = "appended";
-  o.zlib = true;
+  o.compressor = "zlib";
   std::string text = makeVtu(o);
 
+  SUBCASE("a damaged compressed block, for each compressor") {
+    for (const char* compressor : {"zlib", "lz4", "lzma"}) {
+      CAPTURE(compressor);
+      VtuOptions c = o;
+      c.compressor = compressor;
+      std::string t = makeVtu(c);
+      const size_t tail = t.find("\n</AppendedData>");
+      // Flip bytes inside the last array's last block (types, the last one appended).
+      t[tail - 3] = static_cast<char>(t[tail - 3] ^ 0x5a);
+      t[tail - 4] = static_cast<char>(t[tail - 4] ^ 0x5a);
+      test::writeFile(path, t);
+      const MeshError e = meshErrorOf([&] { readVtu(path); });
+      if (std::string(compressor) == "lz4") {
+        // LZ4 blocks carry no checksum: a flipped literal may decode to wrong cell types.
+        CHECK((e.field() == "DataArray 'types'" || e.field() == "Cells types"));
+      } else {
+        CHECK(e.field() == "DataArray 'types'");
+        CHECK(std::string(e.what()).find("does not decompress") != std::string::npos);
+      }
+    }
+  }
+  SUBCASE("an unknown compressor is named") {
+    std::string t = text;
+    t.replace(t.find("vtkZLibDataCompressor"), 21, "vtkZstdDataCompressor");
+    test::writeFile(path, t);
+    const MeshError e = meshErrorOf([&] { readVtu(path); });
+    CHECK(e.field() == "VTKFile");
+    CHECK(std::string(e.what()).find("'vtkZstdDataCompressor' is not supported") != std::string::npos);
+  }
   SUBCASE("a damaged zlib block") {
     const size_t base = text.find('_', text.find("<AppendedData")) + 1;
     const size_t tail = text.find("\n</AppendedData>");
@@ -307,7 +371,7 @@ TEST_CASE("Each malformed .vtu fixture gives a MeshError naming the file and fie
       {"vtu_node_id_out_of_range.vtu", "Cells", "refers to node 5, but there are 5 points"},
       {"vtu_unknown_cell_type.vtu", "Cells types", "unknown cell type id 99"},
       {"vtu_bad_number.vtu", "DataArray 'temperature'", "found 'twelve'"},
-      {"vtu_unsupported_compressor.vtu", "VTKFile", "vtkLZ4DataCompressor"},
+      {"vtu_unsupported_compressor.vtu", "VTKFile", "vtkZstdDataCompressor"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.file);
@@ -333,16 +397,37 @@ TEST_CASE("Base64 decoding accepts padding between separately encoded streams") 
   CHECK_FALSE(source.read(1, more));
 }
 
+TEST_CASE("A compressed block that claims more than it holds fails before the claim is allocated") {
+  // One block of 2^30 bytes from 16 bytes of data: the array header agrees (expected_bytes), the
+  // block cannot. LZ4 refuses the ratio outright; zlib refuses it too; LZMA starts decoding into a
+  // small buffer and fails on the data.
+  test::Bytes header{{}, false};
+  const std::uint64_t claim = std::uint64_t{1} << 30;
+  for (std::uint64_t v : {std::uint64_t{1}, claim, claim, std::uint64_t{16}}) header.put<std::uint32_t>(static_cast<std::uint32_t>(v));
+  const std::string bytes = header.data + std::string(16, '\x5a');
+  for (io::Compressor c : {io::Compressor::kZlib, io::Compressor::kLz4, io::Compressor::kLzma}) {
+    CAPTURE(static_cast<int>(c));
+    io::RawSource source(bytes, 0);
+    io::BlockHeader h;
+    h.compressor = c;
+    CHECK_THROWS_AS(io::readArrayPayload(source, h, claim), std::runtime_error);
+  }
+}
+
 TEST_CASE("A binary .vtu cut at any byte gives a MeshError and never a crash") {
   test::TempDir dir;
   const auto p = dir.file("cut.vtu");
   VtuOptions appended;
   appended.format = "appended";
-  appended.zlib = true;
+  appended.compressor = "zlib";
+  VtuOptions lz4 = appended, lzma = appended;
+  lz4.compressor = "lz4";
+  lzma.compressor = "lzma";
   VtuOptions inline_binary;
   inline_binary.format = "binary";
   inline_binary.uint64_header = true;
-  for (const VtuOptions& o : {appended, inline_binary}) {
+  for (const VtuOptions& o : {appended, lz4, lzma, inline_binary}) {
+    CAPTURE(o.compressor);
     const std::string full = makeVtu(o);
     // Everything before the end of the last array's data must be there.
     const size_t needed = o.format == "appended" ? full.find("\n</AppendedData>") : full.rfind("</DataArray>");
@@ -351,5 +436,152 @@ TEST_CASE("A binary .vtu cut at any byte gives a MeshError and never a crash") {
       test::writeFile(p, full.substr(0, n));
       CHECK_THROWS_AS(readVtu(p), MeshError);
     }
+  }
+}
+
+// ---- .pvtu ----
+
+namespace {
+
+// An ASCII .vtu of the given cells of `mesh`, with only the points they use (numbered in
+// increasing global order, as a parallel writer gives each piece its own points), the node scalar
+// "s", a cell array "c" (the global cell id) and vtkGhostType (1 on the cells listed in `ghosts`).
+void writePiece(const std::filesystem::path& path, const TetMesh& mesh, const std::vector<CellId>& cells,
+                const std::vector<CellId>& ghosts = {}) {
+  std::vector<NodeId> local(static_cast<size_t>(mesh.numNodes()), -1);
+  std::vector<NodeId> used;
+  for (CellId c : cells)
+    for (NodeId n : mesh.cellNodes(c)) local[n] = 0;
+  for (NodeId n = 0; n < mesh.numNodes(); ++n)
+    if (local[n] == 0) {
+      local[n] = static_cast<NodeId>(used.size());
+      used.push_back(n);
+    }
+  auto numbers = [](auto&& values) {
+    std::string s;
+    char buffer[40];
+    for (double v : values) {
+      std::snprintf(buffer, sizeof buffer, "%.17g ", v);
+      s += buffer;
+    }
+    return s;
+  };
+  std::vector<double> xyz, scalar, ids, ghost, connectivity, offsets, types;
+  for (NodeId n : used) {
+    const Vec3& p = mesh.position(n);
+    xyz.insert(xyz.end(), {p.x, p.y, p.z});
+    scalar.push_back(mesh.value(n));
+  }
+  for (CellId c : cells) {
+    for (NodeId n : mesh.cellNodes(c)) connectivity.push_back(local[n]);
+    offsets.push_back(static_cast<double>(connectivity.size()));
+    types.push_back(10);
+    ids.push_back(c);
+    ghost.push_back(std::find(ghosts.begin(), ghosts.end(), c) != ghosts.end() ? 1 : 0);
+  }
+  std::string x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\">\n<UnstructuredGrid>\n";
+  x += "<Piece NumberOfPoints=\"" + std::to_string(used.size()) + "\" NumberOfCells=\"" + std::to_string(cells.size()) + "\">\n";
+  x += "<PointData Scalars=\"s\"><DataArray type=\"Float64\" Name=\"s\" format=\"ascii\">" + numbers(scalar) + "</DataArray></PointData>\n";
+  x += "<CellData><DataArray type=\"Float64\" Name=\"c\" format=\"ascii\">" + numbers(ids) + "</DataArray>\n";
+  x += "<DataArray type=\"UInt8\" Name=\"vtkGhostType\" format=\"ascii\">" + numbers(ghost) + "</DataArray></CellData>\n";
+  x += "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">" + numbers(xyz) + "</DataArray></Points>\n";
+  x += "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">" + numbers(connectivity) + "</DataArray>\n";
+  x += "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">" + numbers(offsets) + "</DataArray>\n";
+  x += "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">" + numbers(types) + "</DataArray></Cells>\n";
+  x += "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  test::writeFile(path, x);
+}
+
+void writePvtu(const std::filesystem::path& path, const std::vector<std::string>& sources) {
+  std::string x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\">\n<PUnstructuredGrid GhostLevel=\"1\">\n";
+  x += "<PPointData Scalars=\"s\"><PDataArray type=\"Float64\" Name=\"s\"/></PPointData>\n";
+  x += "<PPoints><PDataArray type=\"Float64\" NumberOfComponents=\"3\"/></PPoints>\n";
+  for (const std::string& s : sources) x += "<Piece Source=\"" + s + "\"/>\n";
+  x += "</PUnstructuredGrid>\n</VTKFile>\n";
+  test::writeFile(path, x);
+}
+
+}  // namespace
+
+TEST_CASE("A .pvtu reads as the one mesh its pieces were cut from: shared points merged, ghost cells left out") {
+  test::TempDir dir;
+  BoxMeshOptions o;
+  o.nx = 3, o.ny = 2, o.nz = 2;
+  o.scalar = [](const Vec3& p) { return p.x + 0.5 * p.y * p.z; };
+  const TetMesh box = makeBoxMesh(o);
+  const CellId half = box.numCells() / 2;
+  std::vector<CellId> first, second;
+  for (CellId c = 0; c < box.numCells(); ++c) (c < half ? first : second).push_back(c);
+  // The second piece also carries a ghost copy of the first piece's last cells.
+  std::vector<CellId> second_with_ghosts = second, ghosts = {half - 1, half - 2};
+  second_with_ghosts.insert(second_with_ghosts.begin(), ghosts.begin(), ghosts.end());
+  std::filesystem::create_directories(dir.file("box"));
+  writePiece(dir.file("box/box_0.vtu"), box, first);
+  writePiece(dir.file("box/box_1.vtu"), box, second_with_ghosts, ghosts);
+  writePvtu(dir.file("box.pvtu"), {"box/box_0.vtu", "box/box_1.vtu"});
+
+  MeshReport report;
+  const TetMesh m = readMesh({dir.file("box.pvtu"), "", ""}, &report);
+  CHECK(m.numCells() == box.numCells());
+  CHECK(m.numNodes() == box.numNodes());
+  CHECK(report.conforming());
+  CHECK(report.boundary_faces == static_cast<std::int64_t>(box.boundaryFaces().size()));
+  CHECK(test::totalVolume(m) == doctest::Approx(test::totalVolume(box)));
+  CHECK(m.scalarName() == "s");
+  CHECK(m.valueRange().min == box.valueRange().min);
+  CHECK(m.valueRange().max == box.valueRange().max);
+  // The same image as the mesh it was cut from.
+  const Camera camera = Camera::fitted(box.bounds(), 32, 32, {30, 20, 1.0});
+  RenderOptions ro;
+  ro.integrator = IntegratorSpec::parse("exact");
+  const TransferFunction tf = TransferFunction::load("default");
+  const RenderResult a = render(box, camera, tf, ro, PixelSet::fullFrame(32, 32));
+  const RenderResult b = render(m, camera, tf, ro, PixelSet::fullFrame(32, 32));
+  double worst = 0.0;
+  for (size_t i = 0; i < a.image.data().size(); ++i) worst = std::max(worst, std::abs(double(a.image.data()[i]) - b.image.data()[i]));
+  CHECK(worst < 1e-6);
+  // A cell array across the pieces: every cell once, with its own value.
+  const TetMesh cells = readMesh({dir.file("box.pvtu"), "", "c"});
+  REQUIRE(cells.cellValues().size() == static_cast<size_t>(box.numCells()));
+  std::vector<double> seen(cells.cellValues().begin(), cells.cellValues().end());
+  std::sort(seen.begin(), seen.end());
+  for (CellId c = 0; c < box.numCells(); ++c) CHECK(seen[c] == c);
+}
+
+TEST_CASE("A .pvtu whose pieces are missing, disagree or are not pieces gives a MeshError naming the file") {
+  test::TempDir dir;
+  const TetMesh box = makeBoxMesh({});
+  std::vector<CellId> all;
+  for (CellId c = 0; c < box.numCells(); ++c) all.push_back(c);
+  writePiece(dir.file("a.vtu"), box, all);
+  SUBCASE("a missing piece") {
+    writePvtu(dir.file("m.pvtu"), {"a.vtu", "gone.vtu"});
+    const MeshError e = meshErrorOf([&] { readMesh({dir.file("m.pvtu"), "", ""}); });
+    CHECK(std::string(e.what()).find("gone.vtu") != std::string::npos);
+  }
+  SUBCASE("no pieces") {
+    writePvtu(dir.file("m.pvtu"), {});
+    const MeshError e = meshErrorOf([&] { readMesh({dir.file("m.pvtu"), "", ""}); });
+    CHECK(e.field() == "Piece");
+  }
+  SUBCASE("pieces that render different arrays") {
+    // The second piece has no point array 's': its default is the cell array.
+    std::string text;
+    {
+      std::ifstream in(dir.file("a.vtu"));
+      text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const size_t at = text.find("<PointData");
+    text.erase(at, text.find("</PointData>") + 12 - at);
+    test::writeFile(dir.file("b.vtu"), text);
+    writePvtu(dir.file("m.pvtu"), {"a.vtu", "b.vtu"});
+    const MeshError e = meshErrorOf([&] { readMesh({dir.file("m.pvtu"), "", ""}); });
+    CHECK(e.field() == "Piece");
+    CHECK(std::string(e.what()).find("cell array 'c', the first piece point array 's'") != std::string::npos);
+  }
+  SUBCASE("a .vtu given as a .pvtu") {
+    std::filesystem::copy_file(dir.file("a.vtu"), dir.file("x.pvtu"));
+    const MeshError e = meshErrorOf([&] { readMesh({dir.file("x.pvtu"), "", ""}); });
+    CHECK(e.field() == "VTKFile");
   }
 }

@@ -9,6 +9,7 @@
 
 #include "renderer/mesh/plot3d_reader.h"
 #include "renderer/mesh/vtk_legacy_reader.h"
+#include "renderer/mesh/pvtu_reader.h"
 #include "renderer/mesh/vtu_reader.h"
 
 namespace pvr {
@@ -24,10 +25,11 @@ TetMesh readMesh(const MeshSource& source, MeshReport* report) {
   const std::string ext = meshExtension(source.path);
   if (ext == ".vtk") return readVtkLegacy(source.path, source.scalar, report, source.cell_data);
   if (ext == ".vtu") return readVtu(source.path, source.scalar, report, source.cell_data);
+  if (ext == ".pvtu") return readPvtu(source.path, source.scalar, report, source.cell_data);
   if (ext == ".bin" || ext == ".xyz" || ext == ".x" || ext == ".g" || ext == ".grd") {
     throw MeshError(source.path, 0, "file", "looks like a PLOT3D grid: give its Q (solution) file too");
   }
-  throw MeshError(source.path, 0, "file", "unknown mesh format '" + ext + "' (expected .vtk, .vtu, or a PLOT3D xyz + q pair)");
+  throw MeshError(source.path, 0, "file", "unknown mesh format '" + ext + "' (expected .vtk, .vtu, .pvtu, or a PLOT3D xyz + q pair)");
 }
 
 void requireConforming(const MeshSource& source, const MeshReport& report) {

@@ -230,6 +230,23 @@ int checkVtkCell(const SourceLocation& where, std::int64_t cell, std::int64_t ty
   return corners;
 }
 
+void checkCellStructure(const SourceLocation& where, const RawCells& cells) {
+  const size_t num_cells = cells.types.size();
+  if (cells.offsets.size() != num_cells + 1) {
+    throw MeshError(where.file, where.types_line, where.types_field,
+                    std::to_string(num_cells) + " cell types for " + std::to_string(cells.offsets.size() - 1) + " cells");
+  }
+  if (cells.offsets.front() != 0 || cells.offsets.back() != static_cast<std::int64_t>(cells.connectivity.size())) {
+    throw MeshError(where.file, where.cells_line, where.cells_field,
+                    "offsets run from " + std::to_string(cells.offsets.front()) + " to " + std::to_string(cells.offsets.back()) +
+                        ", expected 0 to the connectivity size " + std::to_string(cells.connectivity.size()));
+  }
+  for (size_t c = 0; c < num_cells; ++c) {
+    if (cells.offsets[c + 1] < cells.offsets[c])
+      throw MeshError(where.file, where.cells_line, where.cells_field, "offsets decrease at cell " + std::to_string(c));
+  }
+}
+
 TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, const RawCells& cells,
                         std::vector<double> scalar, std::string scalar_name, MeshReport& report,
                         const CellScalar* cell_scalar) {
@@ -247,17 +264,8 @@ TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, c
     }
   }
 
-  // Structure: one type per cell, offsets non-decreasing inside the connectivity.
+  checkCellStructure(where, cells);
   const size_t num_cells = cells.types.size();
-  if (cells.offsets.size() != num_cells + 1) {
-    throw MeshError(file, where.types_line, where.types_field,
-                    std::to_string(num_cells) + " cell types for " + std::to_string(cells.offsets.size() - 1) + " cells");
-  }
-  if (cells.offsets.front() != 0 || cells.offsets.back() != static_cast<std::int64_t>(cells.connectivity.size())) {
-    throw MeshError(file, where.cells_line, where.cells_field,
-                    "offsets run from " + std::to_string(cells.offsets.front()) + " to " + std::to_string(cells.offsets.back()) +
-                        ", expected 0 to the connectivity size " + std::to_string(cells.connectivity.size()));
-  }
 
   // Split every volume cell; everything else is counted.
   std::vector<std::array<NodeId, 4>> tets;
@@ -280,9 +288,6 @@ TetMesh assembleVtkMesh(const SourceLocation& where, std::vector<Vec3> points, c
   for (size_t c = 0; c < num_cells; ++c) {
     const std::int64_t begin = cells.offsets[c];
     const std::int64_t end = cells.offsets[c + 1];
-    if (end < begin) {
-      throw MeshError(file, where.cells_line, where.cells_field, "offsets decrease at cell " + std::to_string(c));
-    }
     const std::int64_t type = cells.types[c];
     int linear_type = 0;
     const int corners = checkVtkCell(where, static_cast<std::int64_t>(c), type, end - begin, linear_type);

@@ -129,6 +129,10 @@ struct SourceLocation {
 // (with the type to split them as in `linear_type`), 0 for a cell without volume, which is skipped.
 int checkVtkCell(const SourceLocation& where, std::int64_t cell, std::int64_t type, std::int64_t count, int& linear_type);
 
+// The cells' structure: one type per cell, offsets from 0 to the connectivity's size, never
+// decreasing. MeshError naming the field otherwise. (assembleVtkMesh checks it first.)
+void checkCellStructure(const SourceLocation& where, const RawCells& cells);
+
 // The scalar as one value per file cell, and how the mesh takes it (cell_data.h).
 struct CellScalar {
   std::vector<double> values;

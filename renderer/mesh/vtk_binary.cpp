@@ -1,9 +1,12 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// Base64 decoding that tolerates padding between streams, VTK's block header, zlib blocks.
+// Base64 decoding that tolerates padding between streams, VTK's block header, and the blocks of
+// its three compressors (zlib, LZ4, LZMA).
 #include "renderer/mesh/vtk_binary.h"
 
+#include <lz4.h>
+#include <lzma.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -30,26 +33,45 @@ std::uint64_t headerInt(const std::string& bytes, size_t index, const BlockHeade
   return h.header_bytes == 8 ? loadBytes<std::uint64_t>(p, !h.little_endian) : loadBytes<std::uint32_t>(p, !h.little_endian);
 }
 
-// Appends the `usize` bytes that block `b` inflates to. The output grows as zlib fills it, each
-// step at most doubling what is already there, so a block that claims more than it holds fails
-// before the claim is allocated.
+// Appends `usize` bytes to `out` from a decoder, growing the output only as the decoder fills it,
+// each step at most doubling what is already there, so that a block which claims more than it
+// holds fails before the claim is allocated. `decode(to, room)` writes at most `room` bytes at
+// `to`, returns how many, and false in `more` once the stream ended or failed. Returns the bytes
+// appended.
+template <class Decode>
+std::uint64_t appendDecoded(std::string& out, std::uint64_t usize, Decode&& decode) {
+  const size_t start = out.size();
+  std::uint64_t produced = 0;
+  bool more = true;
+  while (produced < usize && more) {
+    constexpr std::uint64_t kFirstStep = std::uint64_t{1} << 16;
+    const std::uint64_t step = std::min<std::uint64_t>({usize - produced, std::max(kFirstStep, produced), std::uint64_t{1} << 30});
+    out.resize(start + produced + step);
+    produced += decode(out.data() + start + produced, static_cast<size_t>(step), more);
+  }
+  out.resize(start + produced);
+  return produced;
+}
+
+[[noreturn]] void blockError(const char* codec, std::uint64_t b, std::uint64_t usize, const std::string& detail) {
+  throw std::runtime_error(std::string(codec) + " block " + std::to_string(b) + " does not decompress to " +
+                           std::to_string(usize) + " bytes (" + detail + ")");
+}
+
+// A zlib stream (vtkZLibDataCompressor).
 void inflateBlock(const std::string& compressed, std::uint64_t usize, std::uint64_t b, std::string& out) {
   z_stream z{};
   if (inflateInit(&z) != Z_OK) throw std::runtime_error("zlib cannot start inflating");
   z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
   z.avail_in = static_cast<uInt>(compressed.size());
-  const size_t start = out.size();
-  std::uint64_t produced = 0;
   int rc = Z_OK;
-  while (produced < usize && rc == Z_OK) {
-    constexpr std::uint64_t kFirstStep = std::uint64_t{1} << 16;
-    const std::uint64_t step = std::min<std::uint64_t>({usize - produced, std::max(kFirstStep, produced), std::uint64_t{1} << 30});
-    out.resize(start + produced + step);
-    z.next_out = reinterpret_cast<Bytef*>(out.data() + start + produced);
-    z.avail_out = static_cast<uInt>(step);
+  const std::uint64_t produced = appendDecoded(out, usize, [&](char* to, size_t room, bool& more) {
+    z.next_out = reinterpret_cast<Bytef*>(to);
+    z.avail_out = static_cast<uInt>(room);
     rc = inflate(&z, Z_NO_FLUSH);
-    produced += step - z.avail_out;
-  }
+    more = rc == Z_OK;
+    return room - z.avail_out;
+  });
   // A complete block ends its stream exactly at usize bytes.
   if (rc == Z_OK && produced == usize) {
     unsigned char probe = 0;
@@ -59,11 +81,61 @@ void inflateBlock(const std::string& compressed, std::uint64_t usize, std::uint6
     if (z.avail_out == 0) rc = Z_DATA_ERROR;  // more bytes than declared
   }
   inflateEnd(&z);
-  out.resize(start + produced);
-  if (rc != Z_STREAM_END || produced != usize) {
-    throw std::runtime_error("zlib block " + std::to_string(b) + " does not inflate to " + std::to_string(usize) +
-                             " bytes (zlib code " + std::to_string(rc) + ", " + std::to_string(produced) + " bytes)");
+  if (rc != Z_STREAM_END || produced != usize)
+    blockError("zlib", b, usize, "zlib code " + std::to_string(rc) + ", " + std::to_string(produced) + " bytes");
+}
+
+// An .xz stream (vtkLZMADataCompressor); the decoder may use at most 256 MiB, since a stream
+// header can ask for a dictionary of gigabytes.
+void lzmaBlock(const std::string& compressed, std::uint64_t usize, std::uint64_t b, std::string& out) {
+  constexpr std::uint64_t kDecoderMemory = std::uint64_t{1} << 28;
+  lzma_stream z = LZMA_STREAM_INIT;
+  if (lzma_stream_decoder(&z, kDecoderMemory, 0) != LZMA_OK) throw std::runtime_error("liblzma cannot start decoding");
+  z.next_in = reinterpret_cast<const std::uint8_t*>(compressed.data());
+  z.avail_in = compressed.size();
+  lzma_ret rc = LZMA_OK;
+  const std::uint64_t produced = appendDecoded(out, usize, [&](char* to, size_t room, bool& more) {
+    z.next_out = reinterpret_cast<std::uint8_t*>(to);
+    z.avail_out = room;
+    rc = lzma_code(&z, LZMA_FINISH);
+    more = rc == LZMA_OK;
+    return room - z.avail_out;
+  });
+  if (rc == LZMA_OK && produced == usize) {  // the stream must end here, not hold more bytes
+    std::uint8_t probe = 0;
+    z.next_out = &probe;
+    z.avail_out = 1;
+    rc = lzma_code(&z, LZMA_FINISH);
+    if (z.avail_out == 0) rc = LZMA_DATA_ERROR;
   }
+  lzma_end(&z);
+  if (rc != LZMA_STREAM_END || produced != usize)
+    blockError("LZMA", b, usize, "liblzma code " + std::to_string(static_cast<int>(rc)) + ", " + std::to_string(produced) + " bytes");
+}
+
+// One raw LZ4 block (vtkLZ4DataCompressor). LZ4 writes the whole output at once; a block expands
+// at most 255:1, so a larger claim is refused before anything is allocated.
+void lz4Block(const std::string& compressed, std::uint64_t usize, std::uint64_t b, std::string& out) {
+  if (usize > 255 * static_cast<std::uint64_t>(compressed.size()) + 16 || usize > static_cast<std::uint64_t>(LZ4_MAX_INPUT_SIZE) ||
+      compressed.size() > static_cast<size_t>(LZ4_MAX_INPUT_SIZE))
+    blockError("LZ4", b, usize, "it claims more than " + std::to_string(compressed.size()) + " compressed bytes can hold");
+  const size_t start = out.size();
+  out.resize(start + usize);
+  const int got = LZ4_decompress_safe(compressed.data(), out.data() + start, static_cast<int>(compressed.size()), static_cast<int>(usize));
+  if (got != static_cast<int>(usize)) {
+    out.resize(start);
+    blockError("LZ4", b, usize, got < 0 ? "corrupt data" : std::to_string(got) + " bytes");
+  }
+}
+
+void decompressBlock(Compressor compressor, const std::string& compressed, std::uint64_t usize, std::uint64_t b, std::string& out) {
+  switch (compressor) {
+    case Compressor::kZlib: return inflateBlock(compressed, usize, b, out);
+    case Compressor::kLz4: return lz4Block(compressed, usize, b, out);
+    case Compressor::kLzma: return lzmaBlock(compressed, usize, b, out);
+    case Compressor::kNone: break;
+  }
+  throw std::logic_error("decompressBlock: data that is not compressed");
 }
 
 }  // namespace
@@ -111,7 +183,7 @@ bool Base64Source::read(size_t n, std::string& out) {
 
 std::string readArrayPayload(ByteSource& source, const BlockHeader& h, std::uint64_t expected_bytes) {
   std::string head;
-  if (!h.zlib) {
+  if (h.compressor == Compressor::kNone) {
     if (!source.read(h.header_bytes, head)) throw std::runtime_error("data ends inside the byte-count header");
     const std::uint64_t n = headerInt(head, 0, h);
     if (n != expected_bytes) {
@@ -148,12 +220,14 @@ std::string readArrayPayload(ByteSource& source, const BlockHeader& h, std::uint
     if (csize > (std::uint64_t{1} << 34) || !source.read(static_cast<size_t>(csize), compressed)) {
       throw std::runtime_error("data ends inside compressed block " + std::to_string(b));
     }
-    // zlib cannot expand by more than about 1032:1; a larger claim is a corrupt header.
-    if (usize > 1100 * csize + 1024) {
+    // zlib cannot expand by more than about 1032:1; a larger claim is a corrupt header. (LZ4
+    // checks its own bound; LZMA's ratio has none worth stating, and its output grows only as it
+    // decodes.)
+    if (h.compressor == Compressor::kZlib && usize > 1100 * csize + 1024) {
       throw std::runtime_error("block " + std::to_string(b) + " claims " + std::to_string(usize) + " bytes from " +
                                std::to_string(csize) + " compressed bytes");
     }
-    inflateBlock(compressed, usize, b, out);
+    decompressBlock(h.compressor, compressed, usize, b, out);
   }
   return out;
 }

@@ -2,9 +2,10 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // Byte-level encodings of VTK XML data arrays: base64 and the block header VTK puts in front of
-// binary data. Uncompressed data is [N][N bytes]; vtkZLibDataCompressor data is
-// [blocks][block size][last block size][compressed size of each block][zlib streams], each header
-// integer UInt32 or UInt64 (header_type) in the file's byte order.
+// binary data. Uncompressed data is [N][N bytes]; compressed data is [blocks][block size][last
+// block size][compressed size of each block][compressed blocks], each header integer UInt32 or
+// UInt64 (header_type) in the file's byte order, each block a zlib stream, a raw LZ4 block or an
+// .xz stream (vtkZLibDataCompressor, vtkLZ4DataCompressor, vtkLZMADataCompressor).
 //
 // VTK base64-encodes the header and the data either in one stream or (compressed) as two streams,
 // each padded. The decoder here accepts padding at any quad boundary, so both layouts decode to
@@ -49,17 +50,21 @@ class Base64Source final : public ByteSource {
   std::string _pending;
 };
 
+// VTK XML's compressors: vtkZLibDataCompressor, vtkLZ4DataCompressor, vtkLZMADataCompressor.
+enum class Compressor { kNone, kZlib, kLz4, kLzma };
+
 struct BlockHeader {
   int header_bytes = 4;  // 4: UInt32, 8: UInt64
   bool little_endian = true;
-  bool zlib = false;
+  Compressor compressor = Compressor::kNone;
 };
 
-// The payload of one array (after its header, inflated when zlib), which must be exactly
+// The payload of one array (after its header, decompressed), which must be exactly
 // `expected_bytes` long (what the array's count and type need). Throws std::runtime_error naming
 // what was short or corrupt. The sizes the headers declare are compared with `expected_bytes`
-// before anything is read or inflated, and inflating grows the output only as zlib produces it:
-// a lying header costs no more memory than the bytes behind it.
+// before anything is read or decompressed; zlib and LZMA output grows only as the decoder
+// produces it, and an LZ4 block may claim at most 255 times its size: a lying header costs no
+// more memory than a small multiple of the bytes behind it.
 std::string readArrayPayload(ByteSource& source, const BlockHeader& header, std::uint64_t expected_bytes);
 
 std::string encodeBase64(std::string_view bytes);  // for writers and tests

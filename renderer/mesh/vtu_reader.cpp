@@ -2,15 +2,18 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // .vtu reading: scan the XML up to <AppendedData>, describe each DataArray, then decode the few
-// that matter. Assembly into tets is shared with the legacy reader (reader_util).
+// that matter (io::readVtuContent, which the .pvtu reader calls per piece). Assembly into tets is
+// shared with the legacy reader (reader_util).
 #include "renderer/mesh/vtu_reader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <optional>
 #include <stdexcept>
 
 #include "renderer/mesh/reader_util.h"
 #include "renderer/mesh/vtk_binary.h"
+#include "renderer/mesh/vtu_content.h"
 #include "renderer/mesh/xml_scanner.h"
 
 namespace pvr {
@@ -211,8 +214,13 @@ VtuFile scan(const std::filesystem::path& file, std::string_view bytes) {
         }
         vtu.header.header_bytes = header && *header == "UInt64" ? 8 : 4;
         if (const std::string* c = tag->attribute("compressor"); c && !c->empty()) {
-          if (*c != "vtkZLibDataCompressor") throw MeshError(file, line, "VTKFile", "compressor '" + *c + "' is not supported (only vtkZLibDataCompressor)");
-          vtu.header.zlib = true;
+          if (*c == "vtkZLibDataCompressor") vtu.header.compressor = io::Compressor::kZlib;
+          else if (*c == "vtkLZ4DataCompressor") vtu.header.compressor = io::Compressor::kLz4;
+          else if (*c == "vtkLZMADataCompressor") vtu.header.compressor = io::Compressor::kLzma;
+          else
+            throw MeshError(file, line, "VTKFile", "compressor '" + *c +
+                                                       "' is not supported (vtkZLibDataCompressor, vtkLZ4DataCompressor or "
+                                                       "vtkLZMADataCompressor)");
         }
       } else if (name == "Piece") {
         if (++pieces > 1) throw MeshError(file, line, "Piece", "files with more than one Piece are not supported");
@@ -282,25 +290,28 @@ const ArrayDesc& findArray(const std::filesystem::path& file, const VtuFile& vtu
 
 }  // namespace
 
-TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, MeshReport* report_out, CellData cell_data) {
-  const std::string bytes = io::readFileBytes(file);
+namespace io {
+
+VtuContent readVtuContent(const std::filesystem::path& file, std::string_view scalar, CellData cell_data) {
+  const std::string bytes = readFileBytes(file);
   const VtuFile vtu = scan(file, bytes);
   const Decoder decode(file, bytes, vtu);
   const auto num_points = static_cast<size_t>(vtu.points);
   const auto num_cells = static_cast<size_t>(vtu.cells);
+  VtuContent out;
 
   // ---- points ----
   const ArrayDesc& pts = findArray(file, vtu, Place::kPoints, {}, "Points");
   if (pts.components != 3) decode.fail(pts, "points need 3 components, found " + std::to_string(pts.components));
   const std::vector<double> xyz = decode.reals(pts, decode.product(pts, 3, vtu.points));
-  std::vector<Vec3> points(num_points);
-  for (size_t p = 0; p < num_points; ++p) points[p] = {xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]};
+  out.points.resize(num_points);
+  for (size_t p = 0; p < num_points; ++p) out.points[p] = {xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]};
 
   // ---- cells: XML offsets are the end of each cell ----
   const ArrayDesc& off = findArray(file, vtu, Place::kCells, "offsets", "Cells");
   const ArrayDesc& con = findArray(file, vtu, Place::kCells, "connectivity", "Cells");
   const ArrayDesc& typ = findArray(file, vtu, Place::kCells, "types", "Cells");
-  io::RawCells cells;
+  RawCells& cells = out.cells;
   const std::vector<std::int64_t> ends = decode.ints(off, num_cells);
   cells.offsets.reserve(num_cells + 1);
   cells.offsets.push_back(0);
@@ -310,45 +321,78 @@ TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, Mesh
   cells.connectivity = decode.ints(con, static_cast<size_t>(total));
   cells.types = decode.ints(typ, num_cells);
 
-  // ---- scalar ----
-  std::vector<io::ArrayInfo> infos, cell_infos;
+  // ---- scalar, and the ghost flags of cells other pieces own ----
+  std::vector<ArrayInfo> infos, cell_infos;
   std::vector<const ArrayDesc*> point_arrays, cell_arrays;
   for (const ArrayDesc& a : vtu.arrays) {
-    const io::ArrayInfo info{a.name, a.components, a.type == "Float32" || a.type == "Float64"};
+    const ArrayInfo info{a.name, a.components, a.type == "Float32" || a.type == "Float64"};
     if (a.place == Place::kPointData) {
       infos.push_back(info);
       point_arrays.push_back(&a);
+    } else if (a.place == Place::kCellData && a.name == "vtkGhostType") {
+      const std::vector<std::int64_t> flags = decode.ints(a, num_cells);
+      out.ghost_cells.assign(flags.begin(), flags.end());
     } else if (a.place == Place::kCellData) {
       cell_infos.push_back(info);
       cell_arrays.push_back(&a);
     }
   }
-  MeshReport report;
-  const io::ScalarPick pick = io::pickScalar(file, infos, scalar, cell_infos, vtu.active_scalars);
-  std::vector<double> values;
-  std::optional<io::CellScalar> cell_scalar;
+  const ScalarPick pick = pickScalar(file, infos, scalar, cell_infos, vtu.active_scalars);
+  out.has_scalar = pick.found;
+  out.scalar_name = pick.name;
   if (pick.found && pick.cell) {
     const ArrayDesc& a = *cell_arrays[pick.array];
-    cell_scalar = io::CellScalar{
-        io::extractScalar(decode.reals(a, decode.product(a, vtu.cells, a.components)), a.components, pick.component, num_cells),
+    out.cell_scalar = CellScalar{
+        extractScalar(decode.reals(a, decode.product(a, vtu.cells, a.components)), a.components, pick.component, num_cells),
         cell_data};
   } else if (pick.found) {
     const ArrayDesc& a = *point_arrays[pick.array];
-    values = io::extractScalar(decode.reals(a, decode.product(a, vtu.points, a.components)), a.components, pick.component, num_points);
-  } else {
-    report.warnings.push_back(file.string() + ": no point data; the scalar is zero everywhere");
+    out.point_scalar = extractScalar(decode.reals(a, decode.product(a, vtu.points, a.components)), a.components, pick.component, num_points);
   }
 
-  io::SourceLocation where;
-  where.file = file;
-  where.points_line = pts.line;
-  where.points_field = "Points";
-  where.cells_line = con.line;
-  where.cells_field = "Cells";
-  where.types_line = typ.line;
-  where.types_field = "Cells types";
-  TetMesh mesh = io::assembleVtkMesh(where, std::move(points), cells, std::move(values), pick.name, report,
-                                     cell_scalar ? &*cell_scalar : nullptr);
+  out.where.file = file;
+  out.where.points_line = pts.line;
+  out.where.points_field = "Points";
+  out.where.cells_line = con.line;
+  out.where.cells_field = "Cells";
+  out.where.types_line = typ.line;
+  out.where.types_field = "Cells types";
+  checkCellStructure(out.where, out.cells);
+  return out;
+}
+
+void dropDuplicateCells(VtuContent& content) {
+  const std::vector<std::uint8_t>& ghost = content.ghost_cells;
+  if (std::none_of(ghost.begin(), ghost.end(), [](std::uint8_t g) { return (g & kDuplicateCell) != 0; })) {
+    content.ghost_cells.clear();
+    return;
+  }
+  RawCells kept;
+  std::vector<double> values;
+  kept.offsets.push_back(0);
+  const RawCells& cells = content.cells;
+  for (size_t c = 0; c + 1 < cells.offsets.size(); ++c) {
+    if (ghost[c] & kDuplicateCell) continue;
+    kept.connectivity.insert(kept.connectivity.end(), cells.connectivity.begin() + cells.offsets[c],
+                             cells.connectivity.begin() + cells.offsets[c + 1]);
+    kept.offsets.push_back(static_cast<std::int64_t>(kept.connectivity.size()));
+    kept.types.push_back(cells.types[c]);
+    if (content.cell_scalar) values.push_back(content.cell_scalar->values[c]);
+  }
+  content.cells = std::move(kept);
+  if (content.cell_scalar) content.cell_scalar->values = std::move(values);
+  content.ghost_cells.clear();
+}
+
+}  // namespace io
+
+TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, MeshReport* report_out, CellData cell_data) {
+  io::VtuContent content = io::readVtuContent(file, scalar, cell_data);
+  io::dropDuplicateCells(content);
+  MeshReport report;
+  if (!content.has_scalar) report.warnings.push_back(file.string() + ": no point data; the scalar is zero everywhere");
+  TetMesh mesh = io::assembleVtkMesh(content.where, std::move(content.points), content.cells, std::move(content.point_scalar),
+                                     content.scalar_name, report, content.cell_scalar ? &*content.cell_scalar : nullptr);
   if (report_out) *report_out = std::move(report);
   return mesh;
 }
