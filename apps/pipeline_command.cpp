@@ -147,7 +147,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     std::string image_name, region_name;
     if (s.out) {
       image_name = frame_names::frameName(*s.out, frame, s.views.size()).string();
-      f.image.write(image_name);
+      f.image.write(image_name, s.background);
     }
     if (s.regions) {
       region_name = frame_names::frameName(*s.regions, frame, s.views.size()).string();

@@ -17,6 +17,7 @@
 #include "apps/cli.h"
 #include "parallel/mpi_session.h"
 #include "renderer/camera.h"
+#include "renderer/image.h"
 #include "renderer/integrator.h"
 #include "renderer/mesh/plot3d_reader.h"
 #include "renderer/mesh/vtk_legacy_reader.h"
@@ -34,6 +35,7 @@ struct Frames {
   std::optional<std::string> out, regions;  // name patterns (frame_names.h)
   bool json = false;
   std::optional<pvr::ValueRange> range;  // --range; default the data's
+  pvr::Background background;            // --background: what the images are written over
 };
 
 // A file every rank reads its own chunk of: a PLOT3D pair or a binary legacy VTK file (one set).

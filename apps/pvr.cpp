@@ -63,7 +63,8 @@ cli::Parser makeParser() {
       "pvr",
       {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--cell-data constant|to-points] [--tf FILE|PRESET] [--size WxH]",
        "    [--view AZ,EL[,ZOOM]] [--fov DEG]",
-       "    [--integrator midpoint|samples:N|exact|adaptive [--tolerance T]] [--ert T] [--out IMG.png|IMG.pfm] [--counts IMG.pfm] [--json]",
+       "    [--integrator midpoint|samples:N|exact|adaptive [--tolerance T]] [--ert T] [--out IMG.png|IMG.pfm|IMG.vti]",
+       "    [--background black|white|transparent|R,G,B] [--counts IMG.pfm] [--json]",
        "--error-report [--report-csv FILE.csv] [--report-repeats N] [--report-ert T] (same mesh/view/size flags)",
        "--simulate K [--frames F] [--rotate DEG] [--model LIST] [--scheme LIST] [--cells N] [--clusters C]",
        "    [--distribution nca|sca] [--eps E] [--no-true-load] [--dump-hypergraph PATTERN.hgr] (same mesh/view/size flags)",
@@ -101,6 +102,9 @@ cli::Parser makeParser() {
   parser.addValue("", "ert", "T", "early ray termination opacity threshold in (0, 1]; 1 = off", "1");
   parser.addValue("", "out", "IMG", "write the image (.png, .pfm, or .vti: VTK image data ParaView opens, RGBA); with several frames a pattern with one integer "
                   "field (out/frame_%04d.pfm), else IMG.<frame>.png", "no image");
+  parser.addValue("", "background", "black|white|transparent|R,G,B",
+                  "what --out's PNG and PFM are written over; transparent: an RGBA PNG whose alpha is the opacity "
+                  "(the .vti always keeps the premultiplied RGBA)", "black");
   parser.addValue("", "regions", "PATTERN.png",
                   "under mpirun or --simulate: write each frame's screen regions, a colour per rank (--simulate adds "
                   "_MODEL_SCHEME to the name)");
@@ -144,6 +148,7 @@ struct Settings {
   pvr::IntegratorSpec integrator;
   double ert = 1.0;
   std::optional<std::string> out;
+  pvr::Background background;
   std::optional<std::string> regions;
   std::optional<std::string> counts;
   bool json = false;
@@ -269,6 +274,13 @@ Settings settingsFrom(const cli::Args& args) {
       throw cli::UsageError("--out: expected a .png, .pfm or .vti name, got '" + *s.out + "'");
     frame_names::checkPattern(*s.out, "--out");
   }
+  if (args.has("background")) {
+    const std::string text = args.string("background", "");
+    const std::optional<pvr::Background> background = pvr::parseBackground(text);
+    if (!background) throw cli::UsageError("--background: expected black, white, transparent or R,G,B in [0, 1], got '" + text + "'");
+    if (!s.out) throw cli::UsageError("--background needs --out");
+    s.background = *background;
+  }
   if (args.has("regions")) {
     s.regions = args.string("regions", "");
     if (std::filesystem::path(*s.regions).extension() != ".png")
@@ -303,7 +315,7 @@ Settings settingsFrom(const cli::Args& args) {
 
 
 pipeline_command::Frames pipelineRun(const Settings& s) {
-  return {s.views, s.width, s.height, s.integrator, s.ert, s.out, s.regions, s.json, s.range};
+  return {s.views, s.width, s.height, s.integrator, s.ert, s.out, s.regions, s.json, s.range, s.background};
 }
 
 // "N cells", or "V of N cells visible" when the transfer function hides some.
@@ -446,7 +458,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     std::string image_name;
     if (s.out) {
       const std::filesystem::path path = frame_names::frameName(*s.out, frame, s.views.size());
-      result.image.write(path);
+      result.image.write(path, s.background);
       image_name = path.string();
     }
     if (s.counts) {

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -63,14 +64,49 @@ std::uint8_t toByte(float v) {
 
 }  // namespace
 
-void Image::writePng(const std::filesystem::path& path) const {
+std::optional<Background> parseBackground(std::string_view text) {
+  if (text == "black") return Background{};
+  if (text == "white") return Background{false, {1.0f, 1.0f, 1.0f}};
+  if (text == "transparent") return Background{true, {0.0f, 0.0f, 0.0f}};
+  Background b;
+  for (int c = 0; c < 3; ++c) {
+    const size_t comma = text.find(',');
+    if ((c < 2) != (comma != std::string_view::npos)) return std::nullopt;
+    const std::string_view part = text.substr(0, comma);
+    float v = 0.0f;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+    if (ec != std::errc() || end != part.data() + part.size() || !(v >= 0.0f && v <= 1.0f)) return std::nullopt;
+    b.rgb[c] = v;
+    text = comma == std::string_view::npos ? std::string_view() : text.substr(comma + 1);
+  }
+  return b;
+}
+
+namespace {
+
+// A pixel's colour over the background, premultiplied colour plus what shows through.
+float over(const float* rgba, int c, const Background& background) {
+  return background.rgb[c] == 0.0f ? rgba[c] : rgba[c] + (1.0f - rgba[3]) * background.rgb[c];
+}
+
+}  // namespace
+
+void Image::writePng(const std::filesystem::path& path, const Background& background) const {
   if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
-  std::vector<std::uint8_t> rgb(static_cast<size_t>(_width) * _height * 3);
+  const int channels = background.transparent ? 4 : 3;
+  std::vector<std::uint8_t> bytes(static_cast<size_t>(_width) * _height * channels);
   for (size_t i = 0, n = static_cast<size_t>(_width) * _height; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = toByte(_rgba[i * 4 + c]);
+    const float* p = &_rgba[i * 4];
+    std::uint8_t* out = &bytes[i * channels];
+    if (background.transparent) {  // PNG's alpha is not premultiplied
+      for (int c = 0; c < 3; ++c) out[c] = p[3] > 0.0f ? toByte(p[c] / p[3]) : 0;
+      out[3] = toByte(p[3]);
+    } else {
+      for (int c = 0; c < 3; ++c) out[c] = toByte(over(p, c, background));
+    }
   }
   const std::filesystem::path tmp = temporaryName(path);
-  if (!stbi_write_png(tmp.c_str(), _width, _height, 3, rgb.data(), _width * 3)) {
+  if (!stbi_write_png(tmp.c_str(), _width, _height, channels, bytes.data(), _width * channels)) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     throw ImageError(path.string() + ": cannot write PNG");
@@ -78,7 +114,7 @@ void Image::writePng(const std::filesystem::path& path) const {
   commit(tmp, path);
 }
 
-void Image::writePfm(const std::filesystem::path& path) const {
+void Image::writePfm(const std::filesystem::path& path, const Background& background) const {
   if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
   writeStream(path, [&](std::ofstream& out) {
     // Negative scale = little-endian samples.
@@ -86,7 +122,7 @@ void Image::writePfm(const std::filesystem::path& path) const {
     std::vector<float> row(static_cast<size_t>(_width) * 3);
     for (int y = _height - 1; y >= 0; --y) {
       for (int x = 0; x < _width; ++x) {
-        for (int c = 0; c < 3; ++c) row[x * 3 + c] = pixel(x, y)[c];
+        for (int c = 0; c < 3; ++c) row[x * 3 + c] = background.transparent ? pixel(x, y)[c] : over(pixel(x, y), c, background);
       }
       if constexpr (std::endian::native == std::endian::big) {
         for (float& f : row) {
@@ -154,11 +190,11 @@ void Image::writeVti(const std::filesystem::path& path) const {
   });
 }
 
-void Image::write(const std::filesystem::path& path) const {
+void Image::write(const std::filesystem::path& path, const Background& background) const {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".png") return writePng(path);
-  if (ext == ".pfm") return writePfm(path);
+  if (ext == ".png") return writePng(path, background);
+  if (ext == ".pfm") return writePfm(path, background);
   if (ext == ".vti") return writeVti(path);
   throw ImageError(path.string() + ": unknown image format '" + ext + "' (expected .png, .pfm or .vti)");
 }

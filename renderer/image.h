@@ -2,14 +2,19 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // The rendered frame: float RGBA per pixel, row 0 at the top, colour premultiplied by alpha
-// (which is also the colour over the black background). Writers: 8-bit RGB PNG (colour clamped to
-// [0, 1], no gamma, like the VTK reference images) and PFM (little-endian float RGB, rows bottom
-// to top as the format requires). Both write to a temporary name beside the target and rename,
-// so a reader never sees half a file; failures throw ImageError naming the file.
+// (which is also the colour over the black background). Writers: 8-bit PNG (colour clamped to
+// [0, 1], no gamma, like the VTK reference images: RGB over a background colour, or RGBA with
+// the colour divided by alpha for a transparent background) and PFM (little-endian float RGB over
+// the background colour, rows bottom to top as the format requires). Both write to a temporary
+// name beside the target and rename, so a reader never sees half a file; failures throw
+// ImageError naming the file.
 #pragma once
 
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
 
 namespace pvr {
@@ -18,6 +23,16 @@ class ImageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// What a frame is written over: a colour (black: the premultiplied colour as it is) or nothing
+// (transparent: a PNG keeps the opacity as its alpha channel).
+struct Background {
+  bool transparent = false;
+  std::array<float, 3> rgb = {0.0f, 0.0f, 0.0f};
+};
+
+// "black", "white", "transparent" or "R,G,B" with each in [0, 1]; nullopt otherwise.
+std::optional<Background> parseBackground(std::string_view text);
 
 class Image {
  public:
@@ -38,13 +53,15 @@ class Image {
   const float* pixel(int x, int y) const { return &_rgba[(static_cast<size_t>(y) * _width + x) * 4]; }
   const std::vector<float>& data() const { return _rgba; }
 
-  void writePng(const std::filesystem::path& path) const;
-  void writePfm(const std::filesystem::path& path) const;
+  void writePng(const std::filesystem::path& path, const Background& background = {}) const;
+  // PFM has no alpha: a transparent background writes the colour over black.
+  void writePfm(const std::filesystem::path& path, const Background& background = {}) const;
   // VTK XML image data that ParaView opens: one point per pixel (y up, as VTK counts rows), the
   // premultiplied colour as the Float32 array "RGBA" (4 components), inline base64.
   void writeVti(const std::filesystem::path& path) const;
-  // By extension: .png, .pfm or .vti (else ImageError).
-  void write(const std::filesystem::path& path) const;
+  // By extension: .png, .pfm or .vti (else ImageError). The .vti keeps the premultiplied RGBA
+  // whatever the background: ParaView composites it over its own.
+  void write(const std::filesystem::path& path, const Background& background = {}) const;
 
  private:
   int _width = 0;

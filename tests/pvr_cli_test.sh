@@ -43,6 +43,17 @@ done
 version=$("$pvr" --version 2>&1)
 if [ $? -eq 0 ] && grep -qE '^pvr [0-9]+\.[0-9]+(\.[0-9]+)?$' <<<"$version"; then ok "--version prints 'pvr X.Y.Z' and exits 0"
 else bad "--version prints 'pvr X.Y.Z' and exits 0 (got: $version)"; fi
+usage_error "--background pink" --background pink --out "$work/bg.png"
+usage_error "--background without --out" --background white
+# A transparent background: an RGBA PNG, the same under mpiexec as without.
+"$pvr" --size 96x80 --view 30,20 --background transparent --out "$work/bg_s.png" >/dev/null 2>&1
+if timeout 120 "$mpiexec" -n 2 "$pvr" --size 96x80 --view 30,20 --background transparent --out "$work/bg_p.png" >/dev/null 2>&1 &&
+   cmp -s "$work/bg_s.png" "$work/bg_p.png" &&
+   python3 -c "import sys; d=open(sys.argv[1],'rb').read(); sys.exit(0 if d[1:4]==b'PNG' and d[25]==6 else 1)" "$work/bg_s.png"; then
+  ok "--background transparent writes an RGBA PNG, the same under mpiexec -n 2"
+else
+  bad "--background transparent writes an RGBA PNG, the same under mpiexec -n 2"
+fi
 usage_error "--tolerance without --integrator adaptive" --tolerance 1e-3
 usage_error "--tolerance 0" --integrator adaptive --tolerance 0
 

@@ -7,6 +7,9 @@
 #include "renderer/render.h"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <cmath>
@@ -23,6 +26,11 @@
 #include "renderer/transfer_function.h"
 #include "renderer/traversal.h"
 #include "renderer_test_util.h"
+
+// stb_image reads the PNGs back; its functions static to this file.
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
 
 using namespace pvr;
 
@@ -631,6 +639,49 @@ TEST_CASE("Images write as PNG and PFM through a temporary name") {
   CHECK(files == 2);
   CHECK_THROWS_AS(image.write(dir.file("a.jpg")), ImageError);
   CHECK_THROWS_AS(image.write(dir.file("missing/a.png")), ImageError);
+}
+
+TEST_CASE("A PNG is written over the background colour, or with the opacity as alpha for a transparent one") {
+  test::TempDir dir;
+  Image image(2, 1);
+  float* p = image.pixel(0, 0);  // premultiplied: red 0.25 at opacity 0.5
+  p[0] = 0.25f;
+  p[3] = 0.5f;
+  struct Want {
+    const char* background;
+    int channels;
+    std::array<int, 4> first, second;  // the two pixels as read back
+  };
+  const Want wants[] = {
+      {"black", 3, {64, 0, 0, 0}, {0, 0, 0, 0}},
+      {"white", 3, {191, 128, 128, 0}, {255, 255, 255, 0}},
+      {"0.2,0.4,1", 3, {89, 51, 128, 0}, {51, 102, 255, 0}},
+      {"transparent", 4, {128, 0, 0, 128}, {0, 0, 0, 0}},
+  };
+  for (const Want& want : wants) {
+    CAPTURE(want.background);
+    const std::optional<Background> background = parseBackground(want.background);
+    REQUIRE(background.has_value());
+    image.write(dir.file("b.png"), *background);
+    int w = 0, h = 0, channels = 0;
+    unsigned char* pixels = stbi_load(dir.file("b.png").c_str(), &w, &h, &channels, 0);
+    REQUIRE(pixels != nullptr);
+    CHECK(w == 2);
+    CHECK(channels == want.channels);
+    for (int c = 0; c < channels; ++c) {
+      CHECK(pixels[c] == want.first[c]);
+      CHECK(pixels[channels + c] == want.second[c]);
+    }
+    stbi_image_free(pixels);
+  }
+  // The PFM takes the colour over the background too; black leaves it as it is.
+  image.write(dir.file("w.pfm"), *parseBackground("white"));
+  const std::string pfm = test::readText(dir.file("w.pfm"));
+  float first[3];
+  std::memcpy(first, pfm.data() + std::string("PF\n2 1\n-1.0\n").size(), sizeof first);
+  CHECK(first[0] == 0.75f);
+  CHECK(first[1] == 0.5f);
+  for (const char* bad : {"pink", "1,1", "1,1,1,1", "0.5,-0.1,0", "2,0,0", ""}) CHECK_FALSE(parseBackground(bad).has_value());
 }
 
 TEST_CASE("A perspective walk agrees with the brute-force locator in distance and scalar") {
