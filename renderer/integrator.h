@@ -191,7 +191,8 @@ inline RayColor Integrator::exactSegment(const Segment& seg, ExactCarry* carry) 
   RayColor out;
   // Step 1: the transfer function at both ends (the entry usually carried over from the last cell).
   const ScalarTransfer::Lookup in = carry && carry->s == seg.s_in ? carry->at : _transfer->lookup(seg.s_in);
-  const ScalarTransfer::Lookup exit = _transfer->lookup(seg.s_out);
+  // A constant segment (cell data) looks the transfer function up once.
+  const ScalarTransfer::Lookup exit = seg.s_out == seg.s_in ? in : _transfer->lookup(seg.s_out);
   if (carry) *carry = {seg.s_out, exit};
   const double length = seg.t_out - seg.t_in;
   if (!(length > 0.0)) return out;
@@ -227,7 +228,7 @@ inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* 
 // (Forced inline, as the walk's other integrators are: called once per cell.)
 [[gnu::always_inline]] inline bool Integrator::addAdaptive(const Segment& seg, RayColor& ray, ExactCarry& carry) const {
   const ScalarTransfer::Lookup in = carry.s == seg.s_in ? carry.at : _transfer->lookup(seg.s_in);
-  const ScalarTransfer::Lookup exit = _transfer->lookup(seg.s_out);
+  const ScalarTransfer::Lookup exit = seg.s_out == seg.s_in ? in : _transfer->lookup(seg.s_out);
   carry = {seg.s_out, exit};
   const double length = seg.t_out - seg.t_in;
   if (!(length > 0.0)) return !(_ert_on && ray.a >= _ert);
