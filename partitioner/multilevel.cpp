@@ -4,8 +4,8 @@
 // Read this first: the V-cycle of one bisection.
 //   0. large nets     — set aside the nets too large to guide a bisection (large_nets.h);
 //   1. coarsening     — cluster and contract until the contraction limit or no progress;
-//   2. initial        — greedy growing + FM on the coarsest level, best of several tries;
-//   3. uncoarsening   — project the sides to each finer level and run FM there;
+//   2. initial        — greedy growing + FM on the coarsest level, the best few of many tries;
+//   3. uncoarsening   — project them to each finer level and refine there, keeping the promising;
 //   4. V-cycles       — coarsen again without crossing sides, refine back up, keep if better;
 //   5. restoring      — FM once more on the input, large nets included.
 #include "partitioner/multilevel.h"
@@ -32,24 +32,67 @@ void refine(const Hypergraph& hg, const BisectionBounds& bounds, std::vector<Sid
   if (flowRefine(hg, bounds, side, flow, rng) > 0) refiner.refine(hg, bounds, side, fm, rng);
 }
 
-// Projects the sides of the coarsest level to the input, refining at every level on the way.
-void uncoarsen(const Hypergraph& hg, const Hierarchy& h, const BisectionBounds& bounds, std::vector<Side>& side,
-               const FmOptions& fm, const Options& options, Random& rng) {
-  TwoWayFm refiner;
-  for (std::size_t i = h.levels.size(); i-- > 0;) {
-    const Hypergraph& finer = i == 0 ? hg : h.levels[i - 1];
-    const auto& map = h.fine_to_coarse[i];
-    std::vector<Side> fine_side(finer.numVertices());
-    for (VertexId v = 0; v < finer.numVertices(); ++v) fine_side[v] = side[map[v]];
-    side = std::move(fine_side);
-    refine(finer, bounds, side, fm, options, refiner, rng);
-  }
-}
-
 BisectionQuality qualityOf(const Hypergraph& hg, const std::vector<Side>& side, const BisectionBounds& bounds) {
   Weight weight[2];
   sideWeights(hg, side, weight);
   return bisectionQuality(bisectionCut(hg, side), weight, bounds);
+}
+
+// How far above the best cut of a level a candidate may be and still go on to the next level: a
+// coarse cut predicts the final one only roughly.
+constexpr double kCandidateSlack = 0.1;
+
+// A bisection on its way up, with the generator its refinement draws from.
+struct Candidate {
+  std::vector<Side> side;
+  Random* rng;
+  bool first;  // the one a single-candidate run would refine: it always stays
+};
+
+// Puts the best candidate first and drops those not within `slack` of its cut on `hg` (slack 0:
+// only the best stays), except the first.
+void pruneCandidates(const Hypergraph& hg, const BisectionBounds& bounds, std::vector<Candidate>& candidates, double slack) {
+  std::vector<BisectionQuality> quality;
+  for (const Candidate& c : candidates) quality.push_back(qualityOf(hg, c.side, bounds));
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < candidates.size(); ++c)
+    if (quality[c] < quality[best]) best = c;
+  std::vector<Candidate> kept;
+  kept.push_back(std::move(candidates[best]));
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+    if (c != best && (candidates[c].first || (slack > 0.0 && quality[c].overload == 0 &&
+                                              static_cast<double>(quality[c].cut) <=
+                                                  static_cast<double>(quality[best].cut) * (1.0 + slack))))
+      kept.push_back(std::move(candidates[c]));
+  candidates = std::move(kept);
+}
+
+// Projects each candidate bisection of the coarsest level to the input, refining it at every
+// level on the way, and returns the best; after each level the candidates far above the best
+// cut there are dropped. The first candidate refines with `rng` itself and the others with
+// generators drawn from a copy of it, and it is never dropped: it ends exactly as it would alone,
+// so more candidates never give a worse bisection.
+std::vector<Side> uncoarsen(const Hypergraph& hg, const Hierarchy& h, const BisectionBounds& bounds,
+                            std::vector<std::vector<Side>> sides, const FmOptions& fm, const Options& options, Random& rng) {
+  Random fork = rng;
+  std::vector<Random> own;
+  for (std::size_t c = 1; c < sides.size(); ++c) own.push_back(fork.split());
+  std::vector<Candidate> candidates;
+  for (std::size_t c = 0; c < sides.size(); ++c) candidates.push_back({std::move(sides[c]), c == 0 ? &rng : &own[c - 1], c == 0});
+  TwoWayFm refiner;
+  for (std::size_t i = h.levels.size(); i-- > 0;) {
+    const Hypergraph& finer = i == 0 ? hg : h.levels[i - 1];
+    const auto& map = h.fine_to_coarse[i];
+    for (Candidate& c : candidates) {
+      std::vector<Side> fine_side(finer.numVertices());
+      for (VertexId v = 0; v < finer.numVertices(); ++v) fine_side[v] = c.side[map[v]];
+      c.side = std::move(fine_side);
+      refine(finer, bounds, c.side, fm, options, refiner, *c.rng);
+    }
+    if (candidates.size() > 1) pruneCandidates(finer, bounds, candidates, kCandidateSlack);
+  }
+  if (candidates.size() > 1) pruneCandidates(hg, bounds, candidates, 0.0);  // the best first
+  return std::move(candidates.front().side);
 }
 
 FmOptions fmOptionsOf(const Options& options) { return FmOptions{options.fm_passes, options.fm_stop_moves}; }
@@ -70,10 +113,11 @@ std::vector<Side> vcycleBisection(const Hypergraph& hg, const BisectionBounds& b
       coarsenHierarchy(hg, limit, max_cluster_weight, communities.empty() ? nullptr : &communities, rng, true);
 
   // 2. initial bisection
-  std::vector<Side> side = initialBisection(h.coarsest(hg), bounds, target0, options.initial_tries, fm, rng);
+  std::vector<std::vector<Side>> candidates =
+      initialBisections(h.coarsest(hg), bounds, target0, options.initial_tries, options.initial_candidates, fm, rng);
 
   // 3. uncoarsening
-  uncoarsen(hg, h, bounds, side, fm, options, rng);
+  std::vector<Side> side = uncoarsen(hg, h, bounds, std::move(candidates), fm, options, rng);
   BisectionQuality quality = qualityOf(hg, side, bounds);
 
   // 4. V-cycles
@@ -84,7 +128,7 @@ std::vector<Side> vcycleBisection(const Hypergraph& hg, const BisectionBounds& b
     const std::vector<PartId>& coarse = again.level_parts.empty() ? parts : again.level_parts.back();
     std::vector<Side> candidate(coarse.begin(), coarse.end());
     refiner.refine(again.coarsest(hg), bounds, candidate, fm, rng);
-    uncoarsen(hg, again, bounds, candidate, fm, options, rng);
+    candidate = uncoarsen(hg, again, bounds, {std::move(candidate)}, fm, options, rng);
     const BisectionQuality q = qualityOf(hg, candidate, bounds);
     if (q < quality) {
       quality = q;

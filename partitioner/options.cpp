@@ -8,7 +8,9 @@
 // and meshes the other), then one multilevel K-way refinement cycle. The bisection's outcome
 // varies far more between runs than between knob settings, so `quality` keeps default's knobs
 // and adds runs (six, alternating the same way), a V-cycle each, a second K-way cycle and
-// pairwise K-way flows: its first runs repeat default's, so it never does worse on a bisection.
+// pairwise K-way flows, and carries the four best initial bisections of each run up through the
+// levels (the best of them is the one default would have kept): it never does worse on a
+// bisection.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -35,17 +37,18 @@ const char* presetName(Preset preset) {
 
 void Options::applyPreset() {
   struct Knobs {
-    int initial_tries, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes, kway_vcycles, flow_rounds,
-        communities, kway_flow_rounds, relabel_start;
+    int initial_tries, initial_candidates, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes, kway_vcycles,
+        flow_rounds, communities, kway_flow_rounds, relabel_start;
     VertexId contraction_limit;
   };
-  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 2, 100, -1, 1, 2, -1, -1, -1, -1, -1, 200}
-                      : preset == Preset::Default ? Knobs{100, 4, 250, -1, 2, 4, 1, 2, 2, -1, 1, 320}
-                                                  : Knobs{100, 4, 250, 1, 6, 4, 2, 2, 2, 2, 1, 320};
+  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 1, 2, 100, -1, 1, 2, -1, -1, -1, -1, -1, 200}
+                      : preset == Preset::Default ? Knobs{100, 1, 4, 250, -1, 2, 4, 1, 2, 2, -1, 1, 320}
+                                                  : Knobs{100, 4, 4, 250, 1, 6, 4, 2, 2, 2, 2, 1, 320};
   auto fill = [](auto& knob, auto value) {
     if (knob == 0) knob = value;
   };
   fill(initial_tries, knobs.initial_tries);
+  fill(initial_candidates, knobs.initial_candidates);
   fill(fm_passes, knobs.fm_passes);
   fill(fm_stop_moves, knobs.fm_stop_moves);
   fill(vcycles, knobs.vcycles);
@@ -64,7 +67,7 @@ void Options::validate() const {
     throw std::invalid_argument("k must be in [1, " + std::to_string(kMaxParts) + "] (got " + std::to_string(k) + ")");
   if (!(epsilon >= 0.0) || !std::isfinite(epsilon))
     throw std::invalid_argument("epsilon must be a finite number >= 0 (got " + std::to_string(epsilon) + ")");
-  if (initial_tries < 0 || fm_passes < 0 || fm_stop_moves < 0 || bisection_runs < 0 || kway_passes < 0 ||
+  if (initial_tries < 0 || initial_candidates < 0 || fm_passes < 0 || fm_stop_moves < 0 || bisection_runs < 0 || kway_passes < 0 ||
       contraction_limit < 0)
     throw std::invalid_argument("partitioner knobs must not be negative");
   if (threads < 1 || threads > 1024) throw std::invalid_argument("threads must be in [1, 1024] (got " + std::to_string(threads) + ")");

@@ -42,6 +42,7 @@ struct Options {
   // Knobs set from the preset by applyPreset() wherever they are left at 0; set them before
   // calling partition() to tune. A negative value turns a knob off.
   int initial_tries = 0;          // greedy-growing starts per coarsest bisection
+  int initial_candidates = 0;     // best distinct initial bisections refined on the way up (pruned per level)
   int fm_passes = 0;              // FM passes per level (a pass without gain ends refinement)
   int fm_stop_moves = 0;          // moves without a new best before an FM pass stops
   int vcycles = 0;                // extra V-cycles per bisection

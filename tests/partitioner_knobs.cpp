@@ -34,7 +34,7 @@ void set(hgp::Options& o, const std::string& key, const std::string& value) {
   }
   const long v = parseLong(key, value);
   const std::map<std::string, int*> knobs = {
-      {"tries", &o.initial_tries},   {"fm", &o.fm_passes},          {"stop", &o.fm_stop_moves},
+      {"tries", &o.initial_tries},   {"candidates", &o.initial_candidates},   {"fm", &o.fm_passes},          {"stop", &o.fm_stop_moves},
       {"vcycles", &o.vcycles},       {"runs", &o.bisection_runs},   {"kpasses", &o.kway_passes},
       {"kvcycles", &o.kway_vcycles}, {"communities", &o.communities}, {"flows", &o.flow_rounds},
       {"kflows", &o.kway_flow_rounds}};

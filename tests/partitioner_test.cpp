@@ -26,6 +26,7 @@
 #include "partitioner/kway_refiner.h"
 #include "partitioner/large_nets.h"
 #include "partitioner/metrics.h"
+#include "partitioner/multilevel.h"
 #include "partitioner/partitioned_hypergraph.h"
 #include "partitioner/partitioner.h"
 #include "partitioner/recursive_bisection.h"
@@ -732,4 +733,34 @@ TEST_CASE("Large nets are left out of a bisection's guide but still count in its
     checkResult(hg, options, r, true);
     CHECK(r.cut == 6);
   }
+}
+
+TEST_CASE("Carrying several initial bisections up never gives a worse bisection than carrying one") {
+  int better = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    CAPTURE(seed);
+    const hgp::Hypergraph hg = hgp::randomHypergraph(3000, 4000, 6, seed);
+    const hgp::Weight w = hg.totalVertexWeight();
+    hgp::BisectionBounds bounds;
+    bounds.max_weight[0] = bounds.max_weight[1] = (w + 1) / 2 + w / 50;
+    hgp::Options one;
+    one.seed = seed;
+    one.initial_candidates = 1;
+    one.applyPreset();
+    hgp::Options four = one;
+    four.initial_candidates = 4;
+    hgp::Random a(seed), b(seed);
+    const std::vector<hgp::Side> single = hgp::multilevelBisection(hg, bounds, w / 2, {}, one, a);
+    const std::vector<hgp::Side> several = hgp::multilevelBisection(hg, bounds, w / 2, {}, four, b);
+    hgp::Weight ws[2], wm[2];
+    hgp::sideWeights(hg, single, ws);
+    hgp::sideWeights(hg, several, wm);
+    CHECK(wm[0] <= bounds.max_weight[0]);
+    CHECK(wm[1] <= bounds.max_weight[1]);
+    const hgp::Weight cut_several = hgp::bisectionCut(hg, several), cut_single = hgp::bisectionCut(hg, single);
+    CHECK(cut_several <= cut_single);
+    better += cut_several < cut_single;
+  }
+  MESSAGE(better << " of 6 seeds better with four candidates");
+  CHECK(better > 0);  // the candidates do something
 }
