@@ -130,12 +130,7 @@ TetMesh readPvtu(const std::filesystem::path& file, std::string_view scalar, Mes
     }
   }
   if (on_cells) merged.cell_scalar = io::CellScalar{std::move(cell_values), cell_data};
-  MeshReport report;
-  if (!merged.has_scalar) report.warnings.push_back(file.string() + ": no point data; the scalar is zero everywhere");
-  TetMesh mesh = io::assembleVtkMesh(merged.where, std::move(merged.points), merged.cells, std::move(merged.point_scalar),
-                                     merged.scalar_name, report, merged.cell_scalar ? &*merged.cell_scalar : nullptr);
-  if (report_out) *report_out = std::move(report);
-  return mesh;
+  return io::assembleContent(std::move(merged), report_out);
 }
 
 }  // namespace pvr

@@ -35,6 +35,10 @@ VtuContent readVtuContent(const std::filesystem::path& file, std::string_view sc
 // vtkGhostType's flag of a cell that another piece owns (vtkDataSetAttributes::DUPLICATECELL).
 inline constexpr std::uint8_t kDuplicateCell = 1;
 
+// The mesh of a content (its cells split into tetrahedra by assembleVtkMesh; a warning naming
+// where.file when it has no scalar). `report` (optional) receives counts and diagnostics.
+TetMesh assembleContent(VtuContent content, MeshReport* report);
+
 // Leaves out the cells flagged kDuplicateCell (ghost copies of another piece's cells, as ParaView
 // leaves them out when it draws), with their cell values; then clears ghost_cells.
 void dropDuplicateCells(VtuContent& content);

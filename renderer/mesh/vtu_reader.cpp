@@ -384,17 +384,22 @@ void dropDuplicateCells(VtuContent& content) {
   content.ghost_cells.clear();
 }
 
+TetMesh assembleContent(VtuContent content, MeshReport* report_out) {
+  MeshReport report;
+  if (!content.has_scalar)
+    report.warnings.push_back(content.where.file.string() + ": no point data; the scalar is zero everywhere");
+  TetMesh mesh = assembleVtkMesh(content.where, std::move(content.points), content.cells, std::move(content.point_scalar),
+                                 content.scalar_name, report, content.cell_scalar ? &*content.cell_scalar : nullptr);
+  if (report_out) *report_out = std::move(report);
+  return mesh;
+}
+
 }  // namespace io
 
 TetMesh readVtu(const std::filesystem::path& file, std::string_view scalar, MeshReport* report_out, CellData cell_data) {
   io::VtuContent content = io::readVtuContent(file, scalar, cell_data);
   io::dropDuplicateCells(content);
-  MeshReport report;
-  if (!content.has_scalar) report.warnings.push_back(file.string() + ": no point data; the scalar is zero everywhere");
-  TetMesh mesh = io::assembleVtkMesh(content.where, std::move(content.points), content.cells, std::move(content.point_scalar),
-                                     content.scalar_name, report, content.cell_scalar ? &*content.cell_scalar : nullptr);
-  if (report_out) *report_out = std::move(report);
-  return mesh;
+  return io::assembleContent(std::move(content), report_out);
 }
 
 }  // namespace pvr
