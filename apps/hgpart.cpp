@@ -51,7 +51,7 @@ cli::Parser makeParser() {
   parser.addValue("o", "objective", "km1|cut",
                   "objective to minimize: km1 = sum of c(n)*(lambda(n)-1), cut = sum of c(n) over cut nets", "km1");
   parser.addValue("m", "mode", "recursive|direct",
-                  "KaHyPar's mode; both run recursive bisection, then direct K-way refinement", "recursive");
+                  "recursive: bisect the input, then each half; direct: coarsen the input once, partition the coarsest level, refine K-way on the way up (faster for large K on large inputs); both end with K-way refinement", "recursive");
   parser.addValue("f", "fixed", "FILE.fix", "fixed vertices: |V| lines of -1 (free) or a part in [0, K)");
   parser.addAlias("fixed", "fix");
   parser.addAlias("fixed", "fixed-vertices");
@@ -77,7 +77,6 @@ struct Settings {
   std::optional<std::string> input;  // empty with --demo
   std::optional<std::string> fix_file;
   std::vector<std::string> partition_files;  // --partition-file, then -w's name
-  std::string mode;
   hgp::Options options;
   bool json = false;
 };
@@ -118,9 +117,10 @@ Settings settingsFrom(const cli::Args& args) {
     throw cli::UsageError("-o: unknown objective '" + objective +
                           "' (expected km1 or cut; -o no longer names the output file: use --partition-file PATH)");
   s.options.objective = *parsed_objective;
-  s.mode = args.string("mode", "recursive");
-  if (s.mode != "recursive" && s.mode != "direct")
-    throw cli::UsageError("-m: unknown mode '" + s.mode + "' (expected recursive or direct)");
+  const std::string mode = args.string("mode", "recursive");
+  const auto parsed_mode = hgp::parseMode(mode);
+  if (!parsed_mode) throw cli::UsageError("-m: unknown mode '" + mode + "' (expected recursive or direct)");
+  s.options.mode = *parsed_mode;
   const std::string preset = args.string("preset-type", "default");
   const auto parsed = hgp::parsePreset(preset);
   if (!parsed) throw cli::UsageError("--preset-type: unknown preset '" + preset + "' (expected fast, default or quality)");
@@ -180,7 +180,7 @@ void printJson(const Settings& s, const Instance& inst, const Report& r) {
   out += ", \"seed\": " + std::to_string(s.options.seed);
   out += ", \"preset\": " + cli::jsonString(hgp::presetName(s.options.preset));
   out += ", \"objective\": " + cli::jsonString(hgp::objectiveName(s.options.objective));
-  out += ", \"mode\": " + cli::jsonString(s.mode);
+  out += ", \"mode\": " + cli::jsonString(hgp::modeName(s.options.mode));
   out += ", \"km1\": " + std::to_string(r.km1);
   out += ", \"cut\": " + std::to_string(r.cut);
   out += ", \"imbalance\": " + cli::jsonNumber(r.imbalance);
@@ -203,7 +203,7 @@ void printSummary(const Settings& s, const Instance& inst, const Report& r) {
               hg.numVertices(), hg.numNets(), static_cast<long long>(hg.numPins()), hg.numFixedVertices());
   std::printf("options    k = %d, eps = %s, seed = %llu, preset = %s, objective = %s, mode = %s\n", s.options.k,
               cli::jsonNumber(s.options.epsilon).c_str(), static_cast<unsigned long long>(s.options.seed),
-              hgp::presetName(s.options.preset), hgp::objectiveName(s.options.objective), s.mode.c_str());
+              hgp::presetName(s.options.preset), hgp::objectiveName(s.options.objective), hgp::modeName(s.options.mode));
   std::printf("km1        %lld\ncut        %lld\n", static_cast<long long>(r.km1), static_cast<long long>(r.cut));
   std::printf("imbalance  %.4f (%s)\n", r.imbalance, r.feasible ? "feasible" : "INFEASIBLE");
   std::printf("time       read %.3f s, partitioning %.3f s\n", r.read_s, r.time_s);

@@ -12,6 +12,7 @@
 #
 #   bench/partitioner_bench.py                           # everything (takes a while)
 #   bench/partitioner_bench.py --presets default --ks 2,4 --seeds 1
+#   bench/partitioner_bench.py --presets default --mode direct
 #   bench/partitioner_bench.py --csv results.csv --runs-csv runs.csv
 import argparse
 import csv
@@ -56,6 +57,8 @@ def parse_args():
     p.add_argument("--presets", type=str_list, default=["fast", "default", "quality"],
                    help="default: fast,default,quality")
     p.add_argument("--eps", type=float, default=0.03, help="default: %(default)s")
+    p.add_argument("--mode", choices=["recursive", "direct"], default="recursive",
+                   help="hgpart -m (default: %(default)s)")
     p.add_argument("--no-fixed", action="store_true", help=f"skip the {FIXED_FILE} run")
     p.add_argument("--timeout", type=float, default=1800.0, help="seconds per run (default: %(default)s)")
     p.add_argument("--csv", help="write one row per preset, instance and k to this file")
@@ -102,7 +105,7 @@ def parse_reference(path):
 
 def run_one(args, instance_path, k, seed, preset, fix_path=None):
     cmd = [args.hgpart, instance_path, "-k", str(k), "-e", str(args.eps), "--seed", str(seed),
-           "--preset", preset, "--json"]
+           "--preset", preset, "-m", args.mode, "--json"]
     if fix_path:
         cmd += ["-f", fix_path]
     start = time.monotonic()

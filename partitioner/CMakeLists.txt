@@ -18,6 +18,7 @@ add_library(partitioner
   kway_refiner.cpp
   annealing.cpp
   kway_vcycle.cpp
+  direct_kway.cpp
   kway_flows.cpp
   community_detection.cpp
   max_flow.cpp

@@ -182,6 +182,10 @@ Hierarchy coarsenHierarchy(const Hypergraph& hg, VertexId contraction_limit, Wei
   return h;
 }
 
+Weight clusterWeightCap(Weight total, VertexId contraction_limit) {
+  return std::max<Weight>(1, total / std::max<VertexId>(1, contraction_limit / 2));
+}
+
 std::vector<PartId> projectToFiner(const Hierarchy& h, std::size_t i, const std::vector<PartId>& coarse_parts) {
   const auto& map = h.fine_to_coarse[i];
   std::vector<PartId> fine(map.size());

@@ -50,6 +50,13 @@ struct Hierarchy {
 Hierarchy coarsenHierarchy(const Hypergraph& hg, VertexId contraction_limit, Weight max_cluster_weight,
                            const std::vector<PartId>* parts, Random& rng, bool soft_parts = false);
 
+// The weight a cluster may reach when coarsening a hypergraph of total weight `total` towards
+// `contraction_limit` vertices: twice the mean weight at the limit. With a cap of exactly the
+// mean, the last levels cannot reach the limit without filling every cluster, so vertices join
+// whichever cluster still has room instead of the one they are connected to, and the coarsest
+// level loses the natural cuts (on netlists with giant nets, most runs then end far from the best).
+Weight clusterWeightCap(Weight total, VertexId contraction_limit);
+
 // Maps a partition of level i of `h` to level i − 1 (or to the input, for i = 0).
 std::vector<PartId> projectToFiner(const Hierarchy& h, std::size_t i, const std::vector<PartId>& coarse_parts);
 

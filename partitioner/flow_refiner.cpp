@@ -37,7 +37,7 @@ class FlowRegions {
  public:
   FlowRegions(const Hypergraph& hg)
       : _region_id(hg.numVertices(), kNotInRegion), _visited(hg.numVertices(), 0),
-        _boundary(hg.numVertices(), 0), _net_stamp(hg.numNets(), 0) {}
+        _boundary(hg.numVertices(), 0), _net_stamp(hg.numNets(), 0), _net_seen(hg.numNets(), 0) {}
 
   // Boundary vertices (free pins of cut nets), each once, in random order.
   std::vector<VertexId> boundary(const Hypergraph& hg, const std::vector<Side>& side, Random& rng) {
@@ -79,7 +79,7 @@ class FlowRegions {
     take(start);
     for (std::size_t head = 0; head < stretch.size(); ++head)
       for (NetId e : hg.nets(stretch[head])) {
-        if (hg.netSize(e) > large_net) continue;
+        if (hg.netSize(e) > large_net || !firstScan(e)) continue;
         for (VertexId u : hg.pins(e))
           if (_visited[u] != _visit_stamp && isBoundary(u) && _region_id[u] == kNotInRegion &&
               2 * taken[side[u]] < limits.vertices && 2 * pins[side[u]] < limits.pins)
@@ -110,7 +110,7 @@ class FlowRegions {
       ++taken;
       pins += static_cast<std::int64_t>(hg.nets(v).size());
       for (NetId e : hg.nets(v)) {
-        if (hg.netSize(e) > large_net) continue;
+        if (hg.netSize(e) > large_net || !firstScan(e)) continue;
         for (VertexId u : hg.pins(e))
           if (_visited[u] != _visit_stamp && side[u] == s && !hg.isFixed(u) && _region_id[u] == kNotInRegion) {
             _visited[u] = _visit_stamp;
@@ -118,6 +118,15 @@ class FlowRegions {
           }
       }
     }
+  }
+
+  // A search scans each net's pins once: what a second scan could add, the first already added
+  // or will never add (the limits only tighten). Without this a net of p pins in the region
+  // costs p² pin visits, which made the searches most of the time on SAT formulas.
+  bool firstScan(NetId e) {
+    if (_net_seen[e] == _visit_stamp) return false;
+    _net_seen[e] = _visit_stamp;
+    return true;
   }
 
   const std::vector<VertexId>& region() const { return _region; }
@@ -138,7 +147,7 @@ class FlowRegions {
   std::vector<VertexId> _region_id;
   std::vector<VertexId> _region;
   std::vector<std::int32_t> _visited, _boundary;
-  std::vector<std::int32_t> _net_stamp;
+  std::vector<std::int32_t> _net_stamp, _net_seen;  // _net_seen: the _visit_stamp of a net's last scan
   std::int32_t _visit_stamp = 0, _boundary_stamp = 0, _net_stamp_value = 0;
 };
 

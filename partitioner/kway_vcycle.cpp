@@ -22,23 +22,24 @@ void refineLevel(const Hypergraph& level, PartId k, std::vector<PartId>& parts, 
 
 }  // namespace
 
+std::vector<PartId> kwayUncoarsen(const Hypergraph& hg, const Hierarchy& h, PartId k, std::vector<PartId> parts,
+                                  Weight max_part_weight, const Options& options, Random& rng) {
+  for (std::size_t i = h.levels.size(); i-- > 0;) {
+    refineLevel(h.levels[i], k, parts, max_part_weight, options, rng);
+    parts = projectToFiner(h, i, parts);
+  }
+  refineLevel(hg, k, parts, max_part_weight, options, rng);
+  return parts;
+}
+
 void kwayVcycle(const Hypergraph& hg, PartId k, std::vector<PartId>& parts, Weight max_part_weight,
                 const Options& options, Random& rng) {
   // Coarse enough that whole regions move, fine enough that every part keeps many vertices.
   const VertexId limit = std::max<VertexId>(options.contraction_limit, 20 * k);
   const Weight max_cluster_weight = std::max<Weight>(1, hg.totalVertexWeight() / limit);
   const Hierarchy h = coarsenHierarchy(hg, limit, max_cluster_weight, &parts, rng);
-  if (h.levels.empty()) {
-    refineLevel(hg, k, parts, max_part_weight, options, rng);
-    return;
-  }
-  std::vector<PartId> level_parts = h.level_parts.back();
-  for (std::size_t i = h.levels.size(); i-- > 0;) {
-    refineLevel(h.levels[i], k, level_parts, max_part_weight, options, rng);
-    level_parts = projectToFiner(h, i, level_parts);
-  }
-  refineLevel(hg, k, level_parts, max_part_weight, options, rng);
-  parts = std::move(level_parts);
+  std::vector<PartId> coarsest = h.levels.empty() ? std::move(parts) : h.level_parts.back();
+  parts = kwayUncoarsen(hg, h, k, std::move(coarsest), max_part_weight, options, rng);
 }
 
 }  // namespace hgp

@@ -102,11 +102,7 @@ std::vector<Side> vcycleBisection(const Hypergraph& hg, const BisectionBounds& b
                                   const std::vector<PartId>& communities, const Options& options, Random& rng) {
   const FmOptions fm = fmOptionsOf(options);
   const VertexId limit = std::max<VertexId>(2, options.contraction_limit);
-  // Clusters may reach twice the mean weight at the contraction limit: with a cap of exactly the
-  // mean, the last levels cannot reach the limit without filling every cluster, so vertices join
-  // whichever cluster still has room instead of the one they are connected to, and the coarsest
-  // level loses the natural cuts (on netlists with giant nets, most runs then end far from the best).
-  const Weight max_cluster_weight = std::max<Weight>(1, hg.totalVertexWeight() / std::max<VertexId>(1, limit / 2));
+  const Weight max_cluster_weight = clusterWeightCap(hg.totalVertexWeight(), limit);
 
   // 1. coarsening, inside communities while that makes progress
   const Hierarchy h =

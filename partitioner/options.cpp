@@ -35,6 +35,14 @@ const char* presetName(Preset preset) {
   return "?";
 }
 
+std::optional<Mode> parseMode(const std::string& name) {
+  if (name == "recursive") return Mode::Recursive;
+  if (name == "direct") return Mode::Direct;
+  return std::nullopt;
+}
+
+const char* modeName(Mode mode) { return mode == Mode::Direct ? "direct" : "recursive"; }
+
 void Options::applyPreset() {
   struct Knobs {
     int initial_tries, initial_candidates, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes, kway_vcycles,

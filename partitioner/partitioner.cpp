@@ -11,6 +11,7 @@
 
 #include "partitioner/assignment.h"
 #include "partitioner/community_detection.h"
+#include "partitioner/direct_kway.h"
 #include "partitioner/isolated_vertices.h"
 #include "partitioner/kway_flows.h"
 #include "partitioner/kway_refiner.h"
@@ -67,7 +68,7 @@ void refineKway(const Hypergraph& hg, const Options& options, const RecursionTar
 }
 
 // Recursive bisection, then the K-way refinement the options ask for.
-std::vector<PartId> partitionKway(const Hypergraph& hg, Options options, const RecursionTargets& targets,
+std::vector<PartId> recursiveKway(const Hypergraph& hg, const Options& options, const RecursionTargets& targets,
                                   Random& rng) {
   const PartId k = options.k;
   std::vector<PartId> parts(hg.numVertices(), 0);
@@ -84,6 +85,30 @@ std::vector<PartId> partitionKway(const Hypergraph& hg, Options options, const R
   // partition is returned as it is (only for K far above |V|, where most parts stay empty).
   if (!kwayStateFits(hg, k)) return parts;
   refineKway(hg, options, targets, refine_rng, parts);
+  return parts;
+}
+
+// The K-way search as options.mode says: recursive bisection of the input, or a direct
+// multilevel K-way run with recursive bisection on its coarsest level (for K > 2 and an input
+// above the direct contraction limit; else the two are the same), then the K-way refinement.
+std::vector<PartId> partitionKway(const Hypergraph& hg, const Options& options, const RecursionTargets& targets,
+                                  Random& rng) {
+  if (options.mode != Mode::Direct || options.k <= 2 || hg.numVertices() <= directContractionLimit(options))
+    return recursiveKway(hg, options, targets, rng);
+  Random refine_rng = rng.split();
+  std::vector<PartId> parts = directKway(
+      hg, options, targets.max_part_weight,
+      [&](const Hypergraph& coarsest, Random& coarse_rng) { return recursiveKway(coarsest, options, targets, coarse_rng); },
+      rng);
+  if (!kwayStateFits(hg, options.k)) return parts;
+  // The direct run's way up is a multilevel K-way cycle already: one fewer follows. It has no
+  // flows, which recursive bisection runs at every level of every bisection: where the options
+  // ask for those, at least one round of pairwise K-way flows takes their place.
+  Options after = options;
+  after.kway_vcycles = std::max(-1, options.kway_vcycles - 1);
+  if (after.kway_vcycles == 0) after.kway_vcycles = -1;
+  if (options.flow_rounds > 0) after.kway_flow_rounds = std::max(1, options.kway_flow_rounds);
+  refineKway(hg, after, targets, refine_rng, parts);
   return parts;
 }
 

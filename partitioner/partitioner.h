@@ -3,7 +3,7 @@
 //
 // The public entry point of the partitioner: a balanced K-way partition minimizing km1
 // (connectivity − 1) or the cut, as Options::objective says, by multilevel recursive bisection
-// followed by direct K-way refinement.
+// (or, with Mode::Direct, a direct multilevel K-way run) followed by direct K-way refinement.
 // Fixed vertices (including zero-weight ones) always end in their part. Deterministic: the same
 // hypergraph, options and seed give the same partition.
 //
@@ -24,6 +24,14 @@ namespace hgp {
 
 enum class Preset { Fast, Default, Quality };
 
+// How the K parts are found (KaHyPar's -m). Recursive: multilevel bisection of the input, then of
+// each half, and so on; every sub-hypergraph is coarsened again, so the work grows with log₂ K.
+// Direct: the input is coarsened once, to a few hundred vertices per part, the coarsest level is
+// partitioned by recursive bisection and the K-way partition is refined on the way up; much
+// faster when the input is far larger than that, at a slightly higher km1 on most classes (see
+// docs/partitioner.md). Both end with the same K-way refinement.
+enum class Mode { Recursive, Direct };
+
 // Part weights and pin counts are kept per part, so K is bounded (a K this large is far beyond
 // any rendering cluster; more parts than vertices are still fine).
 inline constexpr PartId kMaxParts = PartId{1} << 24;
@@ -31,6 +39,9 @@ inline constexpr PartId kMaxParts = PartId{1} << 24;
 // Parses "fast", "default" or "quality"; std::nullopt otherwise.
 std::optional<Preset> parsePreset(const std::string& name);
 const char* presetName(Preset preset);
+// Parses "recursive" or "direct"; std::nullopt otherwise.
+std::optional<Mode> parseMode(const std::string& name);
+const char* modeName(Mode mode);
 
 struct Options {
   PartId k = 2;
@@ -38,6 +49,7 @@ struct Options {
   std::uint64_t seed = 1;
   Preset preset = Preset::Default;
   Objective objective = Objective::Km1;
+  Mode mode = Mode::Recursive;
 
   // Knobs set from the preset by applyPreset() wherever they are left at 0; set them before
   // calling partition() to tune. A negative value turns a knob off.

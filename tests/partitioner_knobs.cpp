@@ -5,7 +5,7 @@
 // hgp::Options settable (the ones hgpart keeps to its presets), printing one line
 // "km1 imbalance seconds feasible". bench/seed_spread.py drives it. Not a test.
 //   partitioner_knobs FILE.hgr K EPS [key=value ...]
-//   keys: seed, preset (fast|default|quality), tries, fm, stop, vcycles, runs, kpasses, kvcycles,
+//   keys: seed, preset (fast|default|quality), mode (recursive|direct), tries, fm, stop, vcycles, runs, kpasses, kvcycles,
 //         limit (contraction), communities, flows, kflows (0 = the preset's value, < 0 = off)
 #include <chrono>
 #include <cstdio>
@@ -30,6 +30,12 @@ void set(hgp::Options& o, const std::string& key, const std::string& value) {
     const auto preset = hgp::parsePreset(value);
     if (!preset) throw std::invalid_argument("preset=" + value + ": expected fast, default or quality");
     o.preset = *preset;
+    return;
+  }
+  if (key == "mode") {
+    const auto mode = hgp::parseMode(value);
+    if (!mode) throw std::invalid_argument("mode=" + value + ": expected recursive or direct");
+    o.mode = *mode;
     return;
   }
   const long v = parseLong(key, value);

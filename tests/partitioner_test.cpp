@@ -15,6 +15,7 @@
 #include "partitioner/assignment.h"
 #include "partitioner/coarsening.h"
 #include "partitioner/community_detection.h"
+#include "partitioner/direct_kway.h"
 #include "partitioner/flow_refiner.h"
 #include "partitioner/max_flow.h"
 #include "partitioner/fm_refiner.h"
@@ -763,4 +764,40 @@ TEST_CASE("Carrying several initial bisections up never gives a worse bisection 
   }
   MESSAGE(better << " of 6 seeds better with four candidates");
   CHECK(better > 0);  // the candidates do something
+}
+
+TEST_CASE("Direct K-way partitions far above its contraction limit: valid, deterministic, fixed vertices home, km1 near recursive") {
+  // A 160 x 160 grid at K = 16 is 25 600 vertices against a direct contraction limit of 160 per part.
+  const Hypergraph grid = gridGraph(160);
+  Options options;
+  options.k = 16;
+  options.mode = Mode::Direct;
+  const Result direct = partition(grid, options);
+  checkResult(grid, options, direct, true);
+  CHECK(partition(grid, options).parts == direct.parts);
+  options.threads = 2;
+  CHECK(partition(grid, options).parts == direct.parts);
+  options.threads = 1;
+  options.mode = Mode::Recursive;
+  const Result recursive = partition(grid, options);
+  INFO("direct km1 " << direct.km1 << ", recursive km1 " << recursive.km1);
+  CHECK(direct.parts != recursive.parts);  // the direct path really ran
+  CHECK(static_cast<double>(direct.km1) <= 1.25 * static_cast<double>(recursive.km1));
+
+  // The one-phase remap model: zero-weight processor vertices fixed to their parts.
+  const Hypergraph remap = remapDemoHypergraph(192, 128, 12, 3);
+  options.k = 12;
+  Options filled = options;
+  filled.applyPreset();
+  REQUIRE(remap.numVertices() > 4 * directContractionLimit(filled));
+  options.epsilon = 0.05;
+  options.mode = Mode::Direct;
+  const Result r = partition(remap, options);
+  checkResult(remap, options, r, true);
+  for (VertexId v = 0; v < remap.numVertices(); ++v)
+    if (remap.isFixed(v)) CHECK(r.parts[v] == remap.fixedPart(v));
+
+  CHECK(parseMode("direct") == Mode::Direct);
+  CHECK(parseMode("recursive") == Mode::Recursive);
+  CHECK(!parseMode("kway"));
 }
