@@ -13,7 +13,12 @@ add_library(error_report STATIC error_report.cpp plot.cpp)
 target_include_directories(error_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(error_report PUBLIC renderer PRIVATE pvr_compile_flags)
 
+# The sequential scene, shared by pvr and the Python module.
+add_library(serial_scene STATIC serial_scene.cpp)
+target_include_directories(serial_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(serial_scene PUBLIC renderer PRIVATE pvr_compile_flags)
+
 # The renderer CLI: sequential, --simulate K, and under mpirun.
-add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp frame_names.cpp serial_scene.cpp heap_pages.cpp)
-target_link_libraries(pvr PRIVATE renderer remap parallel cli error_report pvr_compile_flags)
+add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp frame_names.cpp heap_pages.cpp)
+target_link_libraries(pvr PRIVATE renderer remap parallel cli error_report serial_scene pvr_compile_flags)
 target_compile_definitions(pvr PRIVATE PVR_VERSION="${PROJECT_VERSION}")

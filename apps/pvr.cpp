@@ -205,7 +205,7 @@ Settings settingsFrom(const cli::Args& args) {
                           " needs --mesh (the built-in scene has one scalar)");
   }
   // The built-in scene is one unit across: it gets the denser "scene" ramp unless told otherwise.
-  s.tf = args.string("tf", s.mesh ? "default" : "scene");
+  s.tf = args.string("tf", pvr::defaultTransferName(s.mesh.has_value()));
   if (args.has("range")) {
     const std::string text = args.string("range", "");
     const size_t comma = text.find(',');

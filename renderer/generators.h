@@ -38,6 +38,9 @@ struct DefaultSceneOptions {
 
 // resolution^2 * 8 * resolution hexes, 5 tets each (40,000 tets at the default resolution).
 TetMesh makeDefaultScene(const DefaultSceneOptions& options = {});
+// The transfer function a renderer uses when the user names none: the "scene" preset, made for
+// the default scene, without a mesh; "default" for the user's mesh.
+inline const char* defaultTransferName(bool user_mesh) { return user_mesh ? "default" : "scene"; }
 
 // The scene's scalar at an unscaled point (so tests can compare interpolated values with it).
 double defaultSceneScalar(const Vec3& p);

@@ -32,6 +32,13 @@ if(Python3_FOUND)
   set_tests_properties(bench_scripts PROPERTIES TIMEOUT 120)
 endif()
 
+# The Python module (python/), with Debian's interpreter and numpy.
+if(PVR_PYTHON_BUILT)
+  add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_module_test.py
+    $<TARGET_FILE_DIR:pvr_python> $<TARGET_FILE:pvr>)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT "PVR_SHARED_DIR=${PVR_SHARED_DIR}" TIMEOUT 120)
+endif()
+
 # Renderer mesh layer: readers, face adjacency, cell splits, generators.
 if(TARGET renderer)
 find_package(ZLIB REQUIRED)
