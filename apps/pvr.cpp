@@ -39,6 +39,7 @@
 #include "renderer/camera.h"
 #include "apps/error_report.h"
 #include "renderer/generators.h"
+#include "renderer/paraview_camera.h"
 #include "renderer/image.h"
 #include "renderer/mesh/cell_order.h"
 #include "renderer/mesh/mesh_io.h"
@@ -62,7 +63,7 @@ cli::Parser makeParser() {
   cli::Parser parser(
       "pvr",
       {"[--mesh PATH [--q QFILE]] [--scalar NAME] [--cell-data constant|to-points] [--tf FILE|PRESET] [--size WxH]",
-       "    [--view AZ,EL[,ZOOM]] [--fov DEG]",
+       "    [--view AZ,EL[,ZOOM]] [--fov DEG] [--camera POS;FOCAL;UP[;ANGLE]|FILE.pvcc]",
        "    [--integrator midpoint|samples:N|exact|adaptive [--tolerance T]] [--ert T] [--out IMG.png|IMG.pfm|IMG.vti]",
        "    [--background black|white|transparent|R,G,B] [--counts IMG.pfm] [--json]",
        "--error-report [--report-csv FILE.csv] [--report-repeats N] [--report-ert T] (same mesh/view/size flags)",
@@ -92,6 +93,9 @@ cli::Parser makeParser() {
   parser.addValue("", "size", "WxH", "image size in pixels", "800x800");
   parser.addValue("", "view", "AZ,EL[,ZOOM]", "azimuth, elevation in degrees and zoom; ';' separates frames", "0,0,1");
   parser.addValue("", "fov", "DEG", "perspective camera with this vertical field of view in (0, 170); 0 = orthographic", "0");
+  parser.addValue("", "camera", "POS;FOCAL;UP[;ANGLE]|FILE.pvcc",
+                  "ParaView's camera instead of --view: position, focal point and view-up as x,y,z each, and the vertical "
+                  "view angle (default 30), as its Python shell prints them, or a camera file from its Save Camera");
   parser.addValue("", "integrator", "KIND",
                   "midpoint, samples:N, exact, or adaptive (the cheapest of midpoint and exact per segment that keeps "
                   "every pixel within --tolerance)",
@@ -241,6 +245,17 @@ Settings settingsFrom(const cli::Args& args) {
   if (!(fov == 0.0 || (fov > 0.0 && fov < 170.0)))
     throw cli::UsageError("--fov: DEG must be in (0, 170), or 0 for orthographic, got " + *args.value("fov"));
   for (pvr::ViewAngles& v : s.views) v.fov = fov;
+  if (args.has("camera")) {
+    if (args.has("view") || args.has("fov")) throw cli::UsageError("--camera replaces --view and --fov: give one of them");
+    if (args.has("simulate") || args.has("frames") || args.has("rotate") || args.has("path"))
+      throw cli::UsageError("--camera is one fixed view; --simulate, --frames, --rotate and --path turn the --view angles");
+    const std::string camera = args.string("camera", "");
+    try {
+      s.views = {pvr::ViewAngles{.look_at = pvr::cameraFromUser(camera)}};
+    } catch (const pvr::CameraError& e) {
+      throw cli::UsageError(e.what());
+    }
+  }
   if (!args.has("simulate") && (args.has("frames") || args.has("rotate") || args.has("path"))) {
     // The view path from the first view, as --simulate and mpirun run it (renderer/view_path.h).
     if (s.views.size() != 1) throw cli::UsageError("--frames/--rotate/--path: give one --view to start from");
@@ -549,6 +564,8 @@ int main(int argc, char** argv) {
     return fail(e.what(), cli::kExitFailure);
   } catch (const pvr::ImageError& e) {
     return fail(e.what(), cli::kExitFailure);
+  } catch (const pvr::CameraError& e) {
+    return fail(e.what(), cli::kExitUsage);
   } catch (const std::bad_alloc&) {
     // Most likely a K far beyond the mesh: the K-way tables of the remap hypergraph hold a count per
     // net and part, which grow with K whatever the mesh.

@@ -9,6 +9,7 @@ set(pvr_fuzz_harnesses
   fuzz_plot3d:renderer
   fuzz_transfer_function:renderer
   fuzz_paraview_colormap:renderer
+  fuzz_camera:renderer
   fuzz_cli:cli)
 foreach(entry ${pvr_fuzz_harnesses})
   string(REPLACE ":" ";" parts ${entry})

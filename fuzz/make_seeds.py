@@ -145,6 +145,23 @@ put("fuzz_paraview_colormap", "step.json", b"\0" + b'{"ColorSpace": "Step", "RGB
 put("fuzz_paraview_colormap", "lab.xml", b"\1" + b'<ColorMaps><ColorMap name="l" space="Lab">\n<Point x="0" o="0" r="0" g="0" b="0"/>\n'
     b'<Point x="1" o="1" r="1" g="1" b="1"/>\n</ColorMap></ColorMaps>')
 
+# ParaView cameras: the first byte picks the --camera text (even) or a .pvcc file (odd).
+put("fuzz_camera", "text.txt", b"\0" + b"0,0,8;0,0,0;0,1,0;30")
+put("fuzz_camera", "text_no_angle.txt", b"\0" + b"1.5,-2,3e1;0,0,0;0,0,1")
+put("fuzz_camera", "view.pvcc", b"\1" + b'<?xml version="1.0"?>\n<PVCameraConfiguration description="ParaView camera configuration" '
+    b'version="1.0">\n<Proxy group="views" type="RenderView" id="1" servers="21">\n'
+    b'<Property name="CameraPosition" id="1.CameraPosition" number_of_elements="3">\n'
+    b'<Element index="0" value="0"/>\n<Element index="1" value="0"/>\n<Element index="2" value="8"/>\n</Property>\n'
+    b'<Property name="CameraFocalPoint" id="1.CameraFocalPoint" number_of_elements="3">\n'
+    b'<Element index="0" value="0"/>\n<Element index="1" value="0"/>\n<Element index="2" value="0"/>\n</Property>\n'
+    b'<Property name="CameraViewUp" id="1.CameraViewUp" number_of_elements="3">\n'
+    b'<Element index="0" value="0"/>\n<Element index="1" value="1"/>\n<Element index="2" value="0"/>\n</Property>\n'
+    b'<Property name="CameraViewAngle" id="1.CameraViewAngle" number_of_elements="1">\n<Element index="0" value="30"/>\n'
+    b'</Property>\n<Property name="CameraParallelScale" id="1.CameraParallelScale" number_of_elements="1">\n'
+    b'<Element index="0" value="2.5"/>\n</Property>\n'
+    b'<Property name="CameraParallelProjection" id="1.CameraParallelProjection" number_of_elements="1">\n'
+    b'<Element index="0" value="1"/>\n</Property>\n</Proxy>\n</PVCameraConfiguration>\n')
+
 data = root / "tests" / "data"
 for f in sorted(data.glob("*.hgr")):
     shutil.copy(f, out / "fuzz_hgr" / f.name)

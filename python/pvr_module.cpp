@@ -29,6 +29,7 @@
 #include "renderer/mesh/cell_order.h"
 #include "renderer/generators.h"
 #include "renderer/mesh/mesh_io.h"
+#include "renderer/paraview_camera.h"
 
 namespace py = pybind11;
 
@@ -169,7 +170,7 @@ PartitionResult partition(std::int64_t num_vertices, const py::object& nets, std
 // writes its PNG and PFM files.
 py::array_t<float> render(const std::optional<std::string>& mesh_path, const std::optional<std::string>& q,
                           const std::optional<std::string>& scalar, const std::string& cell_data,
-                          std::pair<double, double> view, double zoom, std::pair<int, int> size, const std::optional<std::string>& tf,
+                          std::pair<double, double> view, double zoom, const std::optional<std::string>& camera, std::pair<int, int> size, const std::optional<std::string>& tf,
                           const std::string& integrator, const std::optional<std::pair<double, double>>& range,
                           int threads) {
   const auto [width, height] = size;
@@ -203,14 +204,16 @@ py::array_t<float> render(const std::optional<std::string>& mesh_path, const std
   }
   pvr::orderAlongCurve(mesh);
   const pvr_app::SerialScene scene(mesh, transfer, value_range);
-  const pvr::Camera camera = scene.camera({view.first, view.second, zoom}, width, height);
+  pvr::ViewAngles angles{view.first, view.second, zoom};
+  if (camera) angles.look_at = pvr::cameraFromUser(*camera);
+  const pvr::Camera fitted = scene.camera(angles, width, height);
   pvr::RenderOptions options = scene.options();
   options.integrator = parsed.integrator;
   options.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   pvr::RenderResult result;
   {
     py::gil_scoped_release release;
-    result = scene.render(camera, options);
+    result = scene.render(fitted, options);
   }
   py::array_t<float> image({height, width, 4});
   float* out = image.mutable_data();
@@ -230,6 +233,8 @@ PYBIND11_MODULE(pvr, m) {
     } catch (const pvr::MeshError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const pvr::TransferFunctionError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const pvr::CameraError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const std::out_of_range& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
@@ -259,12 +264,13 @@ PYBIND11_MODULE(pvr, m) {
         "The same arguments and seed give the same partition for any number of threads.");
 
   m.def("render", &render, py::arg("mesh") = py::none(), py::arg("q") = py::none(), py::arg("scalar") = py::none(),
-        py::arg("cell_data") = "constant", py::arg("view") = std::pair<double, double>{30.0, 20.0}, py::arg("zoom") = 1.0,
+        py::arg("cell_data") = "constant", py::arg("view") = std::pair<double, double>{30.0, 20.0}, py::arg("zoom") = 1.0, py::arg("camera") = py::none(),
         py::arg("size") = std::pair<int, int>{512, 512}, py::arg("tf") = py::none(), py::arg("integrator") = "midpoint",
         py::arg("range") = py::none(), py::arg("threads") = 0,
         "Renders a tetrahedral mesh (.vtk, .vtu, .pvtu, or a PLOT3D grid with q=) or, without one, the\n"
         "embedded default scene; returns a (height, width, 4) float32 array, premultiplied RGBA, row 0 on top.\n"
-        "view: (azimuth, elevation) in degrees; size: (width, height); tf: a preset or a file as pvr --tf\n"
+        "view: (azimuth, elevation) in degrees, or camera: ParaView's 'POS;FOCAL;UP[;ANGLE]' or a .pvcc file;\n"
+        "size: (width, height); tf: a preset or a file as pvr --tf\n"
         "(default: pvr's, 'default' for a mesh, 'scene' for the default scene);\n"
         "integrator: midpoint | samples:N | exact | adaptive:T; range: (min, max) of the transfer function.");
 }

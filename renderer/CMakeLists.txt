@@ -29,6 +29,7 @@ add_library(renderer
   view_path.cpp
   transfer_function.cpp
   paraview_transfer.cpp
+  paraview_camera.cpp
   predicates.cpp
   orientation.cpp
   traversal.cpp

@@ -61,10 +61,50 @@ Vec3 Camera::pointAt(const ScreenPoint& q, double t) const {
   return _vrp + q.u * _right + q.v * _up + (t - _near) * _dir;
 }
 
+namespace {
+
+// ParaView's camera. Orthographic rays start far enough before the focal plane to cross the whole
+// box; a perspective eye must see the whole box in front of it, since the projection divides by
+// the depth (a mesh around or behind the eye has no image on the view plane). Throws CameraError.
+Camera lookingAt(const Bounds& bounds, int width, int height, const LookAt& camera, double zoom) {
+  const Vec3 towards = camera.focal_point - camera.position;
+  const double distance = length(towards);
+  if (!(distance > 0.0) || !std::isfinite(distance))
+    throw CameraError("camera: the position must differ from the focal point");
+  const Vec3 dir = (1.0 / distance) * towards;
+  const double aspect = static_cast<double>(width) / height;
+  const double diagonal = bounds.diagonal();
+  const double floor = diagonal > 0.0 ? 1e-9 * diagonal : 1.0;
+  if (camera.parallel) {
+    if (!(camera.parallel_scale > 0.0) || !std::isfinite(camera.parallel_scale))
+      throw CameraError("camera: the parallel scale must be positive");
+    const Vec3 centre = 0.5 * (bounds.lo + bounds.hi);
+    const double near = std::max(0.0, 0.5 * diagonal * kFitMargin - dot(centre - camera.focal_point, dir)) + floor;
+    const double hv = camera.parallel_scale / zoom;
+    return Camera(camera.focal_point, dir, camera.view_up, hv * aspect, hv, width, height, near);
+  }
+  if (!(camera.view_angle > 0.0 && camera.view_angle < 170.0))
+    throw CameraError("camera: the view angle must be in (0, 170) degrees");
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 p{(corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y,
+                 (corner & 4) ? bounds.hi.z : bounds.lo.z};
+    if (!(dot(p - camera.position, dir) > floor))
+      throw CameraError(
+          "camera: the mesh is not wholly in front of the eye (a perspective view needs the eye outside the mesh's "
+          "bounding box, looking towards it); move the position back or use a parallel projection");
+  }
+  const double hv = distance * std::tan(0.5 * camera.view_angle * std::numbers::pi / 180.0) / zoom;
+  return Camera(camera.focal_point, dir, camera.view_up, hv * aspect, hv, width, height, 0.5 * diagonal * kFitMargin + floor,
+                distance);
+}
+
+}  // namespace
+
 Camera Camera::fitted(const Bounds& bounds, int width, int height, const ViewAngles& view) {
   if (bounds.empty()) throw std::invalid_argument("Camera::fitted: empty bounds");
   if (!(view.zoom > 0.0) || !std::isfinite(view.zoom))
     throw std::invalid_argument("Camera::fitted: zoom must be positive");
+  if (view.look_at) return lookingAt(bounds, width, height, *view.look_at, view.zoom);
   const double az = view.azimuth * std::numbers::pi / 180.0;
   const double el = view.elevation * std::numbers::pi / 180.0;
   // Eye direction (from the centre towards the camera) and its derivative along elevation, which

@@ -10,7 +10,7 @@
 // mesh edges and vertices in tests.
 //
 // Camera::fitted builds the usual view from (azimuth, elevation, zoom) in degrees about the centre
-// of a bounding box: at 0,0 the camera looks down -z with +y up and +x to the right; azimuth turns
+// of a bounding box (or, given a LookAt, ParaView's camera, checked against the box): at 0,0 the camera looks down -z with +y up and +x to the right; azimuth turns
 // it about the y axis (90 looks down -x), elevation tilts it over the top (90 looks down -y). The
 // window fits the box's projected corners with a 2% margin, then shrinks by the zoom factor.
 //
@@ -26,6 +26,8 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
+#include <stdexcept>
 
 #include "renderer/mesh/tet_mesh.h"
 #include "renderer/vec3.h"
@@ -43,11 +45,29 @@ struct ScreenPoint {
   double v = 0.0;
 };
 
+// A camera the user gave that cannot be used (the message says why); see LookAt.
+class CameraError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A camera as ParaView gives it (renderer/paraview_camera.h reads one): the eye at `position`
+// looking at `focal_point`, in perspective with a vertical view angle in degrees, or parallel
+// (orthographic) with `parallel_scale` the half height of the window in world units.
+struct LookAt {
+  Vec3 position, focal_point, view_up;
+  double view_angle = 30.0;
+  bool parallel = false;
+  double parallel_scale = 1.0;
+};
+
 struct ViewAngles {
   double azimuth = 0.0;    // degrees
   double elevation = 0.0;  // degrees
   double zoom = 1.0;       // > 1 magnifies
   double fov = 0.0;        // vertical field of view in degrees, (0, 170); 0 = orthographic
+  // When set, this camera instead of the angles and the field of view (zoom still divides its window).
+  std::optional<LookAt> look_at = std::nullopt;
 };
 
 class Camera {

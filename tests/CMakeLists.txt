@@ -60,6 +60,7 @@ add_executable(renderer_tests
   renderer_paraview_test.cpp
   renderer_vtk_parts_test.cpp
   renderer_visibility_test.cpp
+  renderer_camera_test.cpp
 )
 target_link_libraries(renderer_tests PRIVATE renderer error_report ZLIB::ZLIB LibLZMA::LibLZMA ${LZ4_LIBRARY} doctest::doctest pvr_compile_flags)
 target_include_directories(renderer_tests PRIVATE ${LZ4_INCLUDE_DIR})

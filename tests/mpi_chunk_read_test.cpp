@@ -144,7 +144,7 @@ TEST_CASE("The pipeline over PLOT3D chunks read by every rank renders the sequen
     CHECK(pipeline.valueRange().max == whole.valueRange().max);
     pvr::RenderOptions render_options;
     const std::vector<std::uint8_t> inverted = pvr::invertedCells(whole);
-    for (const pvr::ViewAngles view : {pvr::ViewAngles{25, 15, 1.0}, pvr::ViewAngles{110, -30, 1.0}}) {
+    for (const pvr::ViewAngles& view : {pvr::ViewAngles{25, 15, 1.0}, pvr::ViewAngles{110, -30, 1.0}}) {
       CAPTURE(view.azimuth);
       const par::PipelineFrame frame = pipeline.frame(view, 64, 48, tf, render_options);
       if (worldRank() != 0) continue;
@@ -211,7 +211,7 @@ TEST_CASE("The pipeline over parts of a VTK file of hexes and wedges renders the
   CHECK(pipeline.bounds().hi.z == whole.bounds().hi.z);
   CHECK(pipeline.valueRange().min == whole.valueRange().min);
   CHECK(pipeline.valueRange().max == whole.valueRange().max);
-  for (const pvr::ViewAngles view : {pvr::ViewAngles{25, 15, 1.0}, pvr::ViewAngles{110, -30, 1.0}}) {
+  for (const pvr::ViewAngles& view : {pvr::ViewAngles{25, 15, 1.0}, pvr::ViewAngles{110, -30, 1.0}}) {
     CAPTURE(view.azimuth);
     const par::PipelineFrame frame = pipeline.frame(view, 64, 48, tf, pvr::RenderOptions{});
     if (worldRank() != 0) continue;

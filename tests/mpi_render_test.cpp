@@ -77,7 +77,7 @@ TEST_CASE("The image gather puts every rank's pixels in place on rank 0") {
 TEST_CASE("Rendering row blocks on every rank gives the sequential image bit for bit") {
   const pvr::TetMesh mesh = pvr::makeDefaultScene();
   const pvr::TransferFunction tf = pvr::TransferFunction::load("default");
-  for (const pvr::ViewAngles view : {pvr::ViewAngles{0, 0, 1}, pvr::ViewAngles{35, 20, 1.3}}) {
+  for (const pvr::ViewAngles& view : {pvr::ViewAngles{0, 0, 1}, pvr::ViewAngles{35, 20, 1.3}}) {
     const pvr::Camera camera = pvr::Camera::fitted(mesh.bounds(), 96, 80, view);
     pvr::RenderOptions options;
     const pvr::PixelSet mine = par::rowBlock(worldRank(), worldSize(), 96, 80);

@@ -219,7 +219,7 @@ TEST_CASE("Frames whose shared pixels are all drawn by helpers are the sequentia
     options.share_history = c.history;
     par::RemapPipeline pipeline(MPI_COMM_WORLD, worldRank() == 0 ? &mesh : nullptr, options);
     std::int64_t helped = 0, redrawn = 0;
-    for (const pvr::ViewAngles view : {pvr::ViewAngles{20, 10, 1.0}, pvr::ViewAngles{60, 10, 1.0},
+    for (const pvr::ViewAngles& view : {pvr::ViewAngles{20, 10, 1.0}, pvr::ViewAngles{60, 10, 1.0},
                                        pvr::ViewAngles{60, 10, 1.0}, pvr::ViewAngles{135, -40, 1.3},
                                        pvr::ViewAngles{200, 20, 1.0}}) {
       CAPTURE(view.azimuth);

@@ -511,6 +511,60 @@ usage_error "--dump-hypergraph without hp1" --simulate 3 --model jagged --dump-h
 usage_error "--dump-hypergraph without .hgr" --simulate 3 --dump-hypergraph "$work/x.txt" --size 50x50
 
 usage_error "an unknown flag" --bogus
+
+# ParaView's camera: the text form and a .pvcc file give the same image, under mpiexec too; a
+# camera inside the mesh, a malformed one, or one beside --view exits 2 with the reason.
+camera="0,0,8;0,0,0;0,1,0;30"
+if "$pvr" --size 96x72 --camera "$camera" --out "$work/camera.pfm" >/dev/null 2>&1; then
+  cat >"$work/camera.pvcc" <<'PVCC'
+<?xml version="1.0"?>
+<PVCameraConfiguration description="ParaView camera configuration" version="1.0">
+  <Proxy group="views" type="RenderView" id="4545" servers="21">
+    <Property name="CameraPosition" id="4545.CameraPosition" number_of_elements="3">
+      <Element index="0" value="0"/>
+      <Element index="1" value="0"/>
+      <Element index="2" value="8"/>
+    </Property>
+    <Property name="CameraFocalPoint" id="4545.CameraFocalPoint" number_of_elements="3">
+      <Element index="0" value="0"/>
+      <Element index="1" value="0"/>
+      <Element index="2" value="0"/>
+    </Property>
+    <Property name="CameraViewUp" id="4545.CameraViewUp" number_of_elements="3">
+      <Element index="0" value="0"/>
+      <Element index="1" value="1"/>
+      <Element index="2" value="0"/>
+    </Property>
+    <Property name="CameraViewAngle" id="4545.CameraViewAngle" number_of_elements="1">
+      <Element index="0" value="30"/>
+    </Property>
+    <Property name="CameraParallelProjection" id="4545.CameraParallelProjection" number_of_elements="1">
+      <Element index="0" value="0"/>
+    </Property>
+  </Proxy>
+</PVCameraConfiguration>
+PVCC
+  "$pvr" --size 96x72 --camera "$work/camera.pvcc" --out "$work/camera_file.pfm" >/dev/null 2>&1
+  if cmp -s "$work/camera.pfm" "$work/camera_file.pfm"; then ok "--camera text and .pvcc give the same image"; else bad "--camera text and .pvcc give the same image"; fi
+  if timeout 120 "$mpiexec" -n 2 "$pvr" --size 96x72 --camera "$camera" --out "$work/camera_np2.pfm" >/dev/null 2>&1 &&
+     cmp -s "$work/camera.pfm" "$work/camera_np2.pfm"; then
+    ok "--camera under mpiexec -n 2 gives the sequential image bit for bit"
+  else
+    bad "--camera under mpiexec -n 2 gives the sequential image bit for bit"
+  fi
+else
+  bad "--camera renders"
+fi
+usage_error "--camera with --view" --camera "$camera" --view 30,20
+usage_error "--camera with --simulate" --camera "$camera" --simulate 4
+usage_error "--camera with three numbers missing" --camera "0,0,8;0,0,0"
+usage_error "--camera inside the mesh" --camera "0,0,0;0,0,-1;0,1,0"
+"$pvr" --camera "0,0,8;0,0,0;0,0,1" >/dev/null 2>"$work/camera.err"
+if grep -q "parallel to the view direction" "$work/camera.err" && [ "$(wc -l <"$work/camera.err")" -ge 1 ]; then
+  ok "--camera with view-up along the view direction names the problem"
+else
+  bad "--camera with view-up along the view direction names the problem ($(head -c 200 "$work/camera.err"))"
+fi
 usage_error "--simulate 0" --simulate 0
 
 # Memory exhausted (K far beyond the mesh, in 1.5 GB of address space): one line, exit 1, no crash.

@@ -119,6 +119,14 @@ with tempfile.TemporaryDirectory() as tmp:
         header_end = data.index(b"\n", header_end) + 1
     pfm_rgb = np.frombuffer(data[header_end:], dtype="<f4").reshape(64, 96, 3)[::-1]
     check(np.array_equal(pfm_rgb, image[..., :3]), "render equals pvr's PFM bit for bit")
+    cam_pfm = os.path.join(tmp, "camera.pfm")
+    subprocess.run([PVR, "--camera", "0,0,8;0,0,0;0,1,0;30", "--size", "96x64", "--out", cam_pfm], check=True,
+                   capture_output=True)
+    with open(cam_pfm, "rb") as f:
+        data = f.read()
+    cam_rgb = np.frombuffer(data[header_end:], dtype="<f4").reshape(64, 96, 3)[::-1]
+    cam_image = pvr.render(camera="0,0,8;0,0,0;0,1,0;30", size=(96, 64))
+    check(np.array_equal(cam_rgb, cam_image[..., :3]), "render with ParaView's camera equals pvr --camera")
 exact = pvr.render(size=(48, 32), integrator="exact", tf="Viridis (matplotlib)", range=(0.0, 1.0), threads=2)
 check(exact.shape == (32, 48, 4), "render: exact integrator, a ParaView preset, an absolute range")
 
@@ -127,6 +135,8 @@ raises_value_error("unknown integrator", lambda: pvr.render(integrator="simpson"
 raises_value_error("unknown transfer function", lambda: pvr.render(tf="/nonexistent/tf.json"), "tf.json")
 raises_value_error("zero size", lambda: pvr.render(size=(0, 10)), "size")
 raises_value_error("empty range", lambda: pvr.render(range=(1.0, 1.0)), "range")
+raises_value_error("camera inside the mesh", lambda: pvr.render(camera="0,0,0;0,0,-1;0,1,0"), "in front of the eye")
+raises_value_error("malformed camera", lambda: pvr.render(camera="0,0,8"), "POSITION;FOCAL_POINT")
 raises_value_error("q without a mesh", lambda: pvr.render(q="combq.bin"), "need a mesh path")
 
 shared = os.environ.get("PVR_SHARED_DIR", "")

@@ -106,7 +106,7 @@ TEST_CASE("Adaptive integration stays within its reported bound in every pixel, 
                        Case{"wavy box, smooth", &wavy, &smooth}, Case{"wavy box, extinction 1e6", &wavy, &dense},
                        Case{"wavy box, step", &wavy, &step}, Case{"scene, smooth", &scene, &smooth},
                        Case{"sliver layer, smooth", &slivers, &smooth}, Case{"sliver layer, extinction 1e6", &slivers, &dense}}) {
-    for (const ViewAngles view : {ViewAngles{0, 0, 1}, ViewAngles{35, 25, 1}}) {
+    for (const ViewAngles& view : {ViewAngles{0, 0, 1}, ViewAngles{35, 25, 1}}) {
       const Camera camera = Camera::fitted(c.mesh->bounds(), 40, 32, view);
       const RenderResult reference = renderWith(*c.mesh, camera, *c.tf, IntegratorSpec::parse("exact-reference"));
       for (double tolerance : {1e-2, 1e-4, 1e-6}) {

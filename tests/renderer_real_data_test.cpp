@@ -212,7 +212,7 @@ TEST_CASE("can.vtu, a mesh that folds over itself, renders as all of its cells i
   RenderOptions options;
   options.integrator = IntegratorSpec::parse("midpoint");
   const Integrator integrator(transfer, options.integrator, 1.0);
-  for (const ViewAngles view : {ViewAngles{0, 0, 1}, ViewAngles{90, 45, 1}}) {
+  for (const ViewAngles& view : {ViewAngles{0, 0, 1}, ViewAngles{90, 45, 1}}) {
     CAPTURE(view.azimuth);
     const Camera camera = Camera::fitted(mesh.bounds(), 64, 64, view);
     const RenderResult r = render(mesh, camera, tf, options, PixelSet::fullFrame(64, 64));

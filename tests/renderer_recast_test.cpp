@@ -90,7 +90,7 @@ TEST_CASE("A mesh folded over itself renders as every cell it holds, composited 
     if (std::fabs(p.x - 0.5) < 1e-9 && std::fabs(p.y - 0.5) < 1e-9 && std::fabs(p.z - 0.5) < 1e-9) p.z = 0.9;
   });
   REQUIRE(mesh.flippedCells() > 0);
-  for (const ViewAngles view : {ViewAngles{10, 5, 1}, ViewAngles{15, 70, 1}, ViewAngles{30, 20, 1}, ViewAngles{30, 20, 1, 40}}) {
+  for (const ViewAngles& view : {ViewAngles{10, 5, 1}, ViewAngles{15, 70, 1}, ViewAngles{30, 20, 1}, ViewAngles{30, 20, 1, 40}}) {
     CAPTURE(view.azimuth);
     CAPTURE(view.elevation);
     CAPTURE(view.fov);
@@ -114,7 +114,7 @@ TEST_CASE("Cells and nodes renumbered along the curve give the same image bit fo
     int moved = 0;
     for (CellId c = 0; c < mesh.numCells(); ++c) moved += new_cell[c] != c;
     CHECK(moved > mesh.numCells() / 2);  // the curve's order is not the generator's
-    for (const ViewAngles view : {ViewAngles{10, 5, 1}, ViewAngles{30, 20, 1}, ViewAngles{200, -50, 1.5, 40}}) {
+    for (const ViewAngles& view : {ViewAngles{10, 5, 1}, ViewAngles{30, 20, 1}, ViewAngles{200, -50, 1.5, 40}}) {
       CAPTURE(view.azimuth);
       const Camera camera = Camera::fitted(mesh.bounds(), 40, 36, view);
       for (const std::string kind : {"midpoint", "exact"}) {
@@ -145,7 +145,7 @@ TEST_CASE("Two solids pressed into each other composite their cells in depth ord
   for (double v : b.values()) values.push_back(1.5 - v);  // the other end of the colour map
   TetMesh both(positions, cells, values, "s");
   buildFaceAdjacency(both);
-  for (const ViewAngles view : {ViewAngles{10, 5, 1}, ViewAngles{40, 25, 1}, ViewAngles{40, 25, 1, 30}}) {
+  for (const ViewAngles& view : {ViewAngles{10, 5, 1}, ViewAngles{40, 25, 1}, ViewAngles{40, 25, 1, 30}}) {
     CAPTURE(view.azimuth);
     CAPTURE(view.fov);
     const Camera camera = Camera::fitted(both.bounds(), 48, 48, view);
@@ -160,7 +160,7 @@ TEST_CASE("A conforming mesh is never recast") {
   const TetMesh box = movedBox([](Vec3&) {});
   const TetMesh scene = makeDefaultScene();
   for (const TetMesh* mesh : {&box, &scene}) {
-    for (const ViewAngles view : {ViewAngles{0, 0, 1}, ViewAngles{30, 20, 1}, ViewAngles{30, 20, 1, 40}}) {
+    for (const ViewAngles& view : {ViewAngles{0, 0, 1}, ViewAngles{30, 20, 1}, ViewAngles{30, 20, 1, 40}}) {
       const Camera camera = Camera::fitted(mesh->bounds(), 64, 64, view);
       const RenderResult r = renderWith(*mesh, camera, denseTf(), "midpoint");
       CAPTURE(mesh->numCells());

@@ -688,7 +688,7 @@ TEST_CASE("A perspective walk agrees with the brute-force locator in distance an
   // The walk interpolates -D/z and s·D/z on the screen; the brute force intersects the eye's ray
   // with every cell in world space. Both must give the same cells, distances and scalars.
   const TetMesh mesh = makeDefaultScene({1.0, 4});
-  for (const ViewAngles view : {ViewAngles{20, 70, 1, 60}, ViewAngles{-35, 10, 1.4, 25}}) {
+  for (const ViewAngles& view : {ViewAngles{20, 70, 1, 60}, ViewAngles{-35, 10, 1.4, 25}}) {
     const Camera camera = Camera::fitted(mesh.bounds(), 24, 24, view);
     REQUIRE(camera.perspective());
     const ProjectedMesh projected(mesh, camera);

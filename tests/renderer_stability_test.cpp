@@ -138,7 +138,7 @@ TEST_CASE("A layer of 1e-12-thick slivers inside a regular mesh loses no ray and
   const TetMesh plain = makeBoxMesh(two);
   const TransferFunction tf = TransferFunction::preset("default").scaledExtinction(5.0);
   // Across the layer, obliquely, and along its plane (azimuth 90: rays run along x at fixed z).
-  for (const ViewAngles view : {ViewAngles{0, 0, 1}, ViewAngles{35, 25, 1}, ViewAngles{90, 0, 1}}) {
+  for (const ViewAngles& view : {ViewAngles{0, 0, 1}, ViewAngles{35, 25, 1}, ViewAngles{90, 0, 1}}) {
     CAPTURE(view.azimuth);
     const Camera camera = Camera::fitted(plain.bounds(), 64, 64, view);
     // The upper layer's tets alternate differently in the two meshes, so only the exact
@@ -174,7 +174,7 @@ TEST_CASE("A layer of exactly flat hexes in a mirrored grid, shifted or collapse
     for (CellId c = 0; c < flat.numCells(); ++c) zero += flat.signedVolume(c) == 0.0;
     CHECK(zero == 5 * 4 * 4);
     const TransferFunction tf = TransferFunction::preset("default").scaledExtinction(5.0);
-    for (const ViewAngles view : {ViewAngles{0, 0, 1}, ViewAngles{35, 25, 1}, ViewAngles{160, -40, 1}}) {
+    for (const ViewAngles& view : {ViewAngles{0, 0, 1}, ViewAngles{35, 25, 1}, ViewAngles{160, -40, 1}}) {
       CAPTURE(view.azimuth);
       const Camera camera = Camera::fitted(flat.bounds(), 64, 64, view);
       for (const std::string integrator : {"midpoint", "exact"}) {

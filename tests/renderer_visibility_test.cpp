@@ -46,7 +46,7 @@ TEST_CASE("Rendering only the cells the transfer function can see gives the whol
   REQUIRE(visible.size() > 0);
   REQUIRE(visible.size() < static_cast<size_t>(mesh.numCells()) / 2);
   const SubMesh part = extractSubMesh(mesh, visible);
-  for (const ViewAngles view : {ViewAngles{30, 20, 1}, ViewAngles{200, -50, 1}}) {
+  for (const ViewAngles& view : {ViewAngles{30, 20, 1}, ViewAngles{200, -50, 1}}) {
     CAPTURE(view.azimuth);
     const Camera camera = Camera::fitted(mesh.bounds(), 96, 80, view);
     for (const char* integrator : {"midpoint", "samples:4", "exact"}) {

@@ -76,7 +76,7 @@ TEST_CASE("A cluster's footprint holds every pixel whose ray crosses one of its 
     ClusterOptions co;
     co.clusters_per_chunk = 8;
     const Clustering clustering = buildClusters(mesh, Chunks(mesh.numCells(), k), co);
-    for (const pvr::ViewAngles view : {pvr::ViewAngles{25, 15, 1}, pvr::ViewAngles{110, -30, 1},
+    for (const pvr::ViewAngles& view : {pvr::ViewAngles{25, 15, 1}, pvr::ViewAngles{110, -30, 1},
                                        pvr::ViewAngles{200, 40, 1}, pvr::ViewAngles{290, -60, 1}}) {
       CAPTURE(k);
       CAPTURE(view.azimuth);
