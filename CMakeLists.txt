@@ -93,6 +93,23 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/remap/CMakeLists.txt")
 endif()
 add_subdirectory(apps)
 add_subdirectory(bench)
+
+# cmake --install: find_package(pvr COMPONENTS partitioner renderer) and pkg-config files
+# (pvr-renderer, hgpartitioner) that find the prefix from where they are installed.
+if(TARGET renderer)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/pvrConfig.cmake.in" "${CMAKE_BINARY_DIR}/pvrConfig.cmake"
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pvr)
+  write_basic_package_version_file("${CMAKE_BINARY_DIR}/pvrConfigVersion.cmake" VERSION ${PROJECT_VERSION}
+    COMPATIBILITY SameMajorVersion)
+  install(FILES "${CMAKE_BINARY_DIR}/pvrConfig.cmake" "${CMAKE_BINARY_DIR}/pvrConfigVersion.cmake"
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pvr)
+  foreach(pc pvr-renderer hgpartitioner)
+    configure_file("${PROJECT_SOURCE_DIR}/cmake/${pc}.pc.in" "${CMAKE_BINARY_DIR}/${pc}.pc" @ONLY)
+    install(FILES "${CMAKE_BINARY_DIR}/${pc}.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  endforeach()
+endif()
 # The Python module (pybind11-dev; scripts/setup.sh installs it). Not in sanitizer or fuzz builds:
 # a sanitized extension cannot be loaded by an uninstrumented python3.
 option(PVR_PYTHON "Build the Python module (needs pybind11)" ON)

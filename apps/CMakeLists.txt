@@ -22,3 +22,26 @@ target_link_libraries(serial_scene PUBLIC renderer PRIVATE pvr_compile_flags)
 add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp frame_names.cpp heap_pages.cpp)
 target_link_libraries(pvr PRIVATE renderer remap parallel cli error_report serial_scene pvr_compile_flags)
 target_compile_definitions(pvr PRIVATE PVR_VERSION="${PROJECT_VERSION}")
+install(TARGETS pvr RUNTIME DESTINATION bin)
+
+# Man pages from --help and --version (help2man, Debian's help2man), built with the binaries and
+# installed beside them.
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  foreach(tool hgpart pvr)
+    if(tool STREQUAL "hgpart")
+      set(summary "balanced K-way hypergraph partitioning (km1 or cut), KaHyPar's command line")
+    else()
+      set(summary "ray-cast volume rendering of tetrahedral meshes, sequential or under mpirun")
+    endif()
+    add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${tool}.1
+      COMMAND ${HELP2MAN} --no-info --name=${summary} --output=${CMAKE_CURRENT_BINARY_DIR}/${tool}.1 $<TARGET_FILE:${tool}>
+      DEPENDS ${tool} VERBATIM)
+    list(APPEND man_pages ${CMAKE_CURRENT_BINARY_DIR}/${tool}.1)
+  endforeach()
+  add_custom_target(man_pages ALL DEPENDS ${man_pages})
+  include(GNUInstallDirs)
+  install(FILES ${man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "pvr: no man pages (help2man not found; scripts/setup.sh installs it)")
+endif()

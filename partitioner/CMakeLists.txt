@@ -28,6 +28,8 @@ add_library(partitioner
   partitioner.cpp
 )
 add_library(pvr::partitioner ALIAS partitioner)
+# libhgpartitioner.a when installed: "libpartitioner" is too generic a name for a system directory.
+set_target_properties(partitioner PROPERTIES OUTPUT_NAME hgpartitioner)
 target_include_directories(partitioner PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include>)

@@ -38,11 +38,30 @@ add_library(renderer
   recast.cpp
   render.cpp
   visibility.cpp
+  stb_image_write_impl.cpp
 )
+set_source_files_properties(stb_image_write_impl.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=all")
 add_library(pvr::renderer ALIAS renderer)
 target_include_directories(renderer PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_compile_features(renderer PUBLIC cxx_std_20)
 target_include_directories(renderer PRIVATE ${LZ4_INCLUDE_DIR})
-target_link_libraries(renderer PRIVATE ZLIB::ZLIB LibLZMA::LibLZMA ${LZ4_LIBRARY} nlohmann_json::nlohmann_json $<BUILD_INTERFACE:pvr_compile_flags>)
-# stb_image_write for PNG: Debian's libstb ships the compiled implementation.
-target_link_libraries(renderer PRIVATE stb)
+# nlohmann-json is header only: nothing to link, so an installed renderer does not ask for it.
+target_link_libraries(renderer PRIVATE ZLIB::ZLIB LibLZMA::LibLZMA ${LZ4_LIBRARY}
+  $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:pvr_compile_flags>)
+set_target_properties(renderer PROPERTIES OUTPUT_NAME pvr_renderer)
+
+# cmake --install: the library, the headers of its public API (and those they include) and the
+# pvr package's renderer component (cmake/pvrConfig.cmake.in: find_package(pvr COMPONENTS renderer)).
+include(GNUInstallDirs)
+set(renderer_public_headers
+  render.h camera.h transfer_function.h paraview_transfer.h paraview_camera.h image.h generators.h
+  integrator.h view_path.h visibility.h traversal.h predicates.h exact_series.h fma.h vec3.h
+  mesh/mesh_io.h mesh/tet_mesh.h mesh/cell_order.h mesh/cell_data.h mesh/cell_split.h
+  mesh/face_adjacency.h mesh/mesh_error.h)
+foreach(header ${renderer_public_headers})
+  get_filename_component(subdir ${header} DIRECTORY)
+  install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/renderer/${subdir})
+endforeach()
+target_include_directories(renderer PUBLIC $<INSTALL_INTERFACE:include>)
+install(TARGETS renderer EXPORT pvrRendererTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT pvrRendererTargets NAMESPACE pvr:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pvr)

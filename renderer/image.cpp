@@ -1,8 +1,7 @@
 // Copyright 2026 The pvr authors.
 // SPDX-License-Identifier: Apache-2.0
 //
-// Image writers. stb_image_write's implementation comes compiled in Debian's libstb, so this file
-// only includes the header (defining STB_IMAGE_WRITE_IMPLEMENTATION here would duplicate it).
+// Image writers. stb_image_write's implementation is compiled once, in stb_image_write_impl.cpp.
 #include "renderer/image.h"
 
 #include <stb/stb_image_write.h>

@@ -73,7 +73,7 @@ endif()
 # cmake --install gives a usable CMake package (library, headers, config files). Not under
 # PVR_SANITIZE: the installed library is then instrumented and a plain consumer cannot link it.
 if(NOT PVR_SANITIZE)
-  add_test(NAME partitioner_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
+  add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
     ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
 
