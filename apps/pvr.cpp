@@ -104,7 +104,7 @@ cli::Parser makeParser() {
                   "with --integrator adaptive: the bound on every pixel's error, per premultiplied colour channel, in (0, 1]",
                   "1e-4");
   parser.addValue("", "ert", "T", "early ray termination opacity threshold in (0, 1]; 1 = off", "1");
-  parser.addValue("", "out", "IMG", "write the image (.png, .pfm, or .vti: VTK image data ParaView opens, RGBA); with several frames a pattern with one integer "
+  parser.addValue("", "out", "IMG", "write the image (.png, .pfm, or .vti: VTK image data ParaView opens, RGBA with the arrays intersections and entry_depth); with several frames a pattern with one integer "
                   "field (out/frame_%04d.pfm), else IMG.<frame>.png", "no image");
   parser.addValue("", "background", "black|white|transparent|R,G,B",
                   "what --out's PNG and PFM are written over; transparent: an RGBA PNG whose alpha is the opacity "
@@ -284,7 +284,7 @@ Settings settingsFrom(const cli::Args& args) {
   if (!(s.ert > 0.0 && s.ert <= 1.0)) throw cli::UsageError("--ert: T must be in (0, 1], got " + *args.value("ert"));
   if (args.has("out")) {
     s.out = args.string("out", "");
-    const std::string ext = std::filesystem::path(*s.out).extension().string();
+    const std::string ext = pvr::imageExtension(*s.out);
     if (ext != ".png" && ext != ".pfm" && ext != ".vti")
       throw cli::UsageError("--out: expected a .png, .pfm or .vti name, got '" + *s.out + "'");
     frame_names::checkPattern(*s.out, "--out");
@@ -464,7 +464,10 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     pvr::RenderOptions options = scene.options();
     options.integrator = s.integrator;
     options.ert = s.ert;
-    options.count_intersections = s.counts.has_value();
+    // A .vti carries the per-pixel figures beside the colour, for ParaView.
+    const bool vti = s.out && pvr::imageExtension(*s.out) == ".vti";
+    options.count_intersections = s.counts.has_value() || vti;
+    options.record_depth = vti;
     options.threads = static_cast<int>(threads);
     const auto start = std::chrono::steady_clock::now();
     const pvr::RenderResult result = scene.render(camera, options);
@@ -473,7 +476,14 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     std::string image_name;
     if (s.out) {
       const std::filesystem::path path = frame_names::frameName(*s.out, frame, s.views.size());
-      result.image.write(path, s.background);
+      if (vti) {
+        const std::vector<pvr::PixelArray> arrays{
+            {"intersections", std::vector<float>(result.intersections.begin(), result.intersections.end())},
+            {"entry_depth", result.entry_depth}};
+        result.image.writeVti(path, arrays);
+      } else {
+        result.image.write(path, s.background);
+      }
       image_name = path.string();
     }
     if (s.counts) {

@@ -161,21 +161,32 @@ std::string base64(const std::vector<unsigned char>& bytes) {
 
 }  // namespace
 
-void Image::writeVti(const std::filesystem::path& path) const {
-  if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
-  // The block: a UInt64 byte count, then the floats little-endian, bottom row first.
-  const std::uint64_t count = static_cast<std::uint64_t>(_rgba.size()) * sizeof(float);
+namespace {
+
+// A VTK binary block of `components` floats per pixel of a width x height image whose rows run
+// top to bottom in `values`: a UInt64 byte count, then the floats little-endian, bottom row first.
+std::vector<unsigned char> vtiBlock(const float* values, int width, int height, int components) {
+  const std::uint64_t count = static_cast<std::uint64_t>(width) * height * components * sizeof(float);
   std::vector<unsigned char> block(sizeof(count) + count);
   for (int b = 0; b < 8; ++b) block[b] = static_cast<unsigned char>(count >> (8 * b));
   size_t at = sizeof(count);
-  for (int y = _height - 1; y >= 0; --y) {
-    for (int x = 0; x < _width; ++x) {
-      for (int c = 0; c < 4; ++c) {
-        const std::uint32_t u = std::bit_cast<std::uint32_t>(pixel(x, y)[c]);
-        for (int b = 0; b < 4; ++b) block[at++] = static_cast<unsigned char>(u >> (8 * b));
-      }
+  const size_t row = static_cast<size_t>(width) * components;
+  for (int y = height - 1; y >= 0; --y)
+    for (size_t i = 0; i < row; ++i) {
+      const std::uint32_t u = std::bit_cast<std::uint32_t>(values[static_cast<size_t>(y) * row + i]);
+      for (int b = 0; b < 4; ++b) block[at++] = static_cast<unsigned char>(u >> (8 * b));
     }
-  }
+  return block;
+}
+
+}  // namespace
+
+void Image::writeVti(const std::filesystem::path& path, std::span<const PixelArray> arrays) const {
+  if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
+  for (const PixelArray& a : arrays)
+    if (a.values.size() != static_cast<size_t>(_width) * _height)
+      throw ImageError(path.string() + ": array '" + a.name + "' has " + std::to_string(a.values.size()) +
+                       " values for " + std::to_string(static_cast<size_t>(_width) * _height) + " pixels");
   const std::string extent = "0 " + std::to_string(_width - 1) + " 0 " + std::to_string(_height - 1) + " 0 0";
   writeStream(path, [&](std::ofstream& out) {
     out << "<?xml version=\"1.0\"?>\n"
@@ -184,14 +195,24 @@ void Image::writeVti(const std::filesystem::path& path) const {
         << "    <Piece Extent=\"" << extent << "\">\n"
         << "      <PointData Scalars=\"RGBA\">\n"
         << "        <DataArray type=\"Float32\" Name=\"RGBA\" NumberOfComponents=\"4\" format=\"binary\">\n"
-        << base64(block) << "\n"
-        << "        </DataArray>\n      </PointData>\n    </Piece>\n  </ImageData>\n</VTKFile>\n";
+        << base64(vtiBlock(_rgba.data(), _width, _height, 4)) << "\n"
+        << "        </DataArray>\n";
+    for (const PixelArray& a : arrays)
+      out << "        <DataArray type=\"Float32\" Name=\"" << a.name << "\" NumberOfComponents=\"1\" format=\"binary\">\n"
+          << base64(vtiBlock(a.values.data(), _width, _height, 1)) << "\n"
+          << "        </DataArray>\n";
+    out << "      </PointData>\n    </Piece>\n  </ImageData>\n</VTKFile>\n";
   });
 }
 
-void Image::write(const std::filesystem::path& path, const Background& background) const {
+std::string imageExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+void Image::write(const std::filesystem::path& path, const Background& background) const {
+  const std::string ext = imageExtension(path);
   if (ext == ".png") return writePng(path, background);
   if (ext == ".pfm") return writePfm(path, background);
   if (ext == ".vti") return writeVti(path);

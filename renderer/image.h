@@ -13,7 +13,9 @@
 #include <array>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -23,6 +25,17 @@ class ImageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// A per-pixel scalar written beside the colour in a .vti (ParaView shows it as a point array):
+// one value per pixel, row 0 at the top as in Image.
+struct PixelArray {
+  std::string name;
+  std::vector<float> values;
+};
+
+// The extension of an image path in lower case (".png", ".pfm", ".vti", ...), by which Image::write
+// picks the format.
+std::string imageExtension(const std::filesystem::path& path);
 
 // What a frame is written over: a colour (black: the premultiplied colour as it is) or nothing
 // (transparent: a PNG keeps the opacity as its alpha channel).
@@ -57,8 +70,9 @@ class Image {
   // PFM has no alpha: a transparent background writes the colour over black.
   void writePfm(const std::filesystem::path& path, const Background& background = {}) const;
   // VTK XML image data that ParaView opens: one point per pixel (y up, as VTK counts rows), the
-  // premultiplied colour as the Float32 array "RGBA" (4 components), inline base64.
-  void writeVti(const std::filesystem::path& path) const;
+  // premultiplied colour as the Float32 array "RGBA" (4 components), inline base64, and each of
+  // `arrays` as a one-component Float32 array of its name (ImageError if one has the wrong size).
+  void writeVti(const std::filesystem::path& path, std::span<const PixelArray> arrays = {}) const;
   // By extension: .png, .pfm or .vti (else ImageError). The .vti keeps the premultiplied RGBA
   // whatever the background: ParaView composites it over its own.
   void write(const std::filesystem::path& path, const Background& background = {}) const;

@@ -5,6 +5,7 @@
 #include "renderer/render.h"
 
 #include <algorithm>
+#include <limits>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -67,6 +68,7 @@ struct FrameContext {
   const Integrator& integrator;
   const std::vector<std::uint8_t>& mask;
   bool count_intersections;
+  bool record_depth;
   const std::uint8_t* cut_faces;  // nullptr: the volume is the whole mesh
   const std::vector<std::uint8_t>& fold_pixels;  // foldPixels (recast.h); empty when the mesh does not fold
   SharedRecast& recast;
@@ -195,6 +197,12 @@ void walkOneByOne(const FrameContext& frame, PixelSource& source, RenderResult& 
           }
         }
         if (tally.cut_crossings.size() != cuts_before) tally.cut_pixels.push_back(pixel);
+        // The first entry's t as the walk has it (-1/depth in perspective, traversal.h); the table
+        // keeps no t for a pixel of one entry, so it is recomputed, only when asked for.
+        if (frame.record_depth) {
+          const double t = entryDepth(frame.projected, q, *hits.begin());
+          result.entry_depth[pixel] = static_cast<float>(kPerspective ? length_scale * (-1.0 / t) : t);
+        }
         finishPixel(frame, pixel, colour, crossed, walks, result, stats);
       }
     }
@@ -304,6 +312,7 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
     result.intersections.assign(mask.size(), 0);
     result.segment_counts.assign(mask.size(), 0);
   }
+  if (options.record_depth) result.entry_depth.assign(mask.size(), std::numeric_limits<float>::quiet_NaN());
   stats.setup_s = secondsSince(start);
 
   // ---- 3. per pixel: walk from each entry, front to back, and composite ------------------------
@@ -318,6 +327,7 @@ RenderResult render(const TetMesh& mesh, const Camera& camera, const TransferFun
                            integrator,
                            mask,
                            options.count_intersections,
+                           options.record_depth,
                            options.cut_faces.empty() ? nullptr : options.cut_faces.data(),
                            fold_pixels,
                            recast,

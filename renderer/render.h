@@ -77,6 +77,7 @@ struct RenderOptions {
   double ert = 1.0;                  // early ray termination threshold; 1 = off
   std::optional<ValueRange> range;   // transfer-function range; default: the mesh's value range
   bool count_intersections = false;  // fill RenderResult::intersections and ::segment_counts
+  bool record_depth = false;         // fill RenderResult::entry_depth
   std::optional<bool> convex;        // skip boundaryIsConvex when the caller knows
   // For a volume cut out of a bigger mesh (a rank's clusters): `inverted` replaces
   // invertedCells(mesh), which a cut-out cannot decide alone at its cut faces (give the whole
@@ -128,6 +129,9 @@ struct RenderResult {
   RenderStats stats;
   std::vector<std::uint32_t> intersections;   // ray-cell intersections per pixel, when asked for
   std::vector<std::uint32_t> segment_counts;  // ray segments (walks) per pixel, when asked for
+  // Where each pixel's ray enters the volume, when asked for: its distance from the eye
+  // (perspective) or from the plane the rays start on (orthographic); NaN where it misses.
+  std::vector<float> entry_depth;
   std::vector<float> error_bounds;            // adaptive integration: each pixel's error bound (per channel)
   std::vector<CellFace> cut_crossings;        // distinct cut faces rays entered or left through, sorted
   std::vector<std::int64_t> cut_pixels;       // the pixels (y · width + x) whose rays did, sorted

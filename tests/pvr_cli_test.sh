@@ -512,6 +512,37 @@ usage_error "--dump-hypergraph without .hgr" --simulate 3 --dump-hypergraph "$wo
 
 usage_error "an unknown flag" --bogus
 
+# A .vti carries RGBA (the PFM's colour), intersections (the --counts PFM) and entry_depth (NaN
+# exactly where no ray enters) as point arrays.
+"$pvr" --size 48x40 --view 30,20 --out "$work/arrays.vti" >/dev/null 2>&1 &&
+  "$pvr" --size 48x40 --view 30,20 --out "$work/arrays.pfm" --counts "$work/arrays_counts.pfm" >/dev/null 2>&1
+if python3 - "$work/arrays.vti" "$work/arrays.pfm" "$work/arrays_counts.pfm" <<'PY'
+import base64, math, re, struct, sys
+text = open(sys.argv[1]).read()
+arrays = {}
+for name, comps, data in re.findall(r'Name="(\w+)" NumberOfComponents="(\d)" format="binary">\s*(\S+)\s*<', text):
+    raw = base64.b64decode(data)
+    (count,) = struct.unpack("<Q", raw[:8])
+    arrays[name] = (int(comps), struct.unpack("<%df" % (count // 4), raw[8:8 + count]))
+def pfm(path):
+    d = open(path, "rb").read()
+    end = 0
+    for _ in range(3):
+        end = d.index(b"\n", end) + 1
+    return struct.unpack("<%df" % ((len(d) - end) // 4), d[end:])
+rgb, counts = pfm(sys.argv[2]), pfm(sys.argv[3])  # both bottom row first, as the .vti
+assert set(arrays) == {"RGBA", "intersections", "entry_depth"}, arrays.keys()
+rgba = arrays["RGBA"][1]
+n = 48 * 40
+assert all(rgba[4 * i + c] == rgb[3 * i + c] for i in range(n) for c in range(3)), "RGBA differs from the PFM"
+hits = arrays["intersections"][1]
+assert all(hits[i] == counts[3 * i] for i in range(n)), "intersections differ from --counts"
+depth = arrays["entry_depth"][1]
+assert all(math.isnan(depth[i]) == (hits[i] == 0) for i in range(n)), "entry_depth is NaN elsewhere than where no ray enters"
+assert all(d > 0 for d in depth if not math.isnan(d)), "a non-positive entry depth"
+PY
+then ok "a .vti carries RGBA, intersections and entry_depth"; else bad "a .vti carries RGBA, intersections and entry_depth"; fi
+
 # ParaView's camera: the text form and a .pvcc file give the same image, under mpiexec too; a
 # camera inside the mesh, a malformed one, or one beside --view exits 2 with the reason.
 camera="0,0,8;0,0,0;0,1,0;30"

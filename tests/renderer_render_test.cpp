@@ -774,3 +774,41 @@ TEST_CASE("A perspective eye inside the mesh and a bad field of view are refused
   const Camera ortho = Camera::fitted(mesh.bounds(), 8, 8, {0, 0, 1, 0});
   CHECK_FALSE(ortho.perspective());
 }
+
+TEST_CASE("The entry depth of each pixel is where its ray meets the box, orthographic and perspective") {
+  BoxMeshOptions box;
+  box.nx = box.ny = box.nz = 2;
+  box.scalar = [](const Vec3& p) { return p.x + p.y + p.z; };
+  TetMesh mesh = makeBoxMesh(box);
+  buildFaceAdjacency(mesh);
+  const TransferFunction tf = TransferFunction::preset("default");
+  for (double fov : {0.0, 40.0}) {
+    CAPTURE(fov);
+    // At 0,0 the camera looks down -z: every ray that hits enters through the face z = 1.
+    const Camera camera = Camera::fitted(mesh.bounds(), 24, 20, ViewAngles{0, 0, 1, fov});
+    RenderOptions options;
+    options.record_depth = true;
+    const RenderResult r = render(mesh, camera, tf, options, PixelSet::fullFrame(24, 20));
+    REQUIRE(r.entry_depth.size() == 24u * 20u);
+    int hits = 0, misses = 0;
+    for (int y = 0; y < 20; ++y)
+      for (int x = 0; x < 24; ++x) {
+        const float depth = r.entry_depth[static_cast<size_t>(y) * 24 + x];
+        const Ray ray = camera.ray(x, y);
+        const double t = (1.0 - ray.origin.z) / ray.direction.z;  // the ray parameter at z = 1
+        const Vec3 p = ray.origin + t * ray.direction;
+        const bool inside = p.x > 0.0 && p.x < 1.0 && p.y > 0.0 && p.y < 1.0;
+        if (!inside) {
+          if (std::isnan(depth)) ++misses;
+          continue;
+        }
+        ++hits;
+        // Orthographic: the distance from the plane the rays start on; perspective: from the eye.
+        CHECK(depth == doctest::Approx(t).epsilon(1e-6));
+      }
+    CHECK(hits > 100);
+    CHECK(misses > 50);
+  }
+  RenderOptions off;
+  CHECK(render(mesh, Camera::fitted(mesh.bounds(), 8, 8), tf, off, PixelSet::fullFrame(8, 8)).entry_depth.empty());
+}
