@@ -98,7 +98,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   const std::int64_t history = args.integer("share-history", 1);
   if (history < 0 || history > 64) throw cli::UsageError("--share-history: N must be in 0..64, got " + std::to_string(history));
   o.share_history = static_cast<int>(history);
-  o.pixel_owners = s.regions.has_value();
+  o.pixel_owners = s.regions.has_value() || (s.out && pvr::imageExtension(*s.out) == ".vti");
   // Rank 0 alone says so (it aborts the others, which wait), so the message comes once.
   const std::int64_t cells = chunks.plot3d ? chunks.plot3d->numCells()
                              : chunks.vtk  ? chunks.vtk->numFileCells()
@@ -147,11 +147,17 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     std::string image_name, region_name;
     if (s.out) {
       image_name = frame_names::frameName(*s.out, frame, s.views.size()).string();
-      f.image.write(image_name, s.background);
+      // A .vti gets the rank that rendered each pixel beside the colour.
+      if (pvr::imageExtension(image_name) == ".vti") {
+        const pvr::PixelArray ranks[] = {remap::rankArray(f.pixel_rank)};
+        f.image.writeVti(image_name, ranks);
+      } else {
+        f.image.write(image_name, s.background);
+      }
     }
     if (s.regions) {
       region_name = frame_names::frameName(*s.regions, frame, s.views.size()).string();
-      remap::regionMap(f.pixel_rank, s.width, s.height, f.image).writePng(region_name);
+      remap::writeRegionMap(region_name, f.pixel_rank, s.width, s.height, f.image);
     }
     if (progress) std::cerr << "\rpvr: frame " << frame + 1 << "/" << s.views.size() << std::flush;
     frame_times.push_back(f.t_frame);

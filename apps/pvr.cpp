@@ -109,7 +109,7 @@ cli::Parser makeParser() {
   parser.addValue("", "background", "black|white|transparent|R,G,B",
                   "what --out's PNG and PFM are written over; transparent: an RGBA PNG whose alpha is the opacity "
                   "(the .vti always keeps the premultiplied RGBA)", "black");
-  parser.addValue("", "regions", "PATTERN.png",
+  parser.addValue("", "regions", "PATTERN.png|.vti",
                   "under mpirun or --simulate: write each frame's screen regions, a colour per rank (--simulate adds "
                   "_MODEL_SCHEME to the name)");
   parser.addSwitch("", "portfolio", "under mpirun: every rank partitions with its own seed, the lowest TVoC wins");
@@ -298,8 +298,8 @@ Settings settingsFrom(const cli::Args& args) {
   }
   if (args.has("regions")) {
     s.regions = args.string("regions", "");
-    if (std::filesystem::path(*s.regions).extension() != ".png")
-      throw cli::UsageError("--regions: expected a .png name or pattern, got '" + *s.regions + "'");
+    if (pvr::imageExtension(*s.regions) != ".png" && pvr::imageExtension(*s.regions) != ".vti")
+      throw cli::UsageError("--regions: expected a .png or .vti name or pattern, got '" + *s.regions + "'");
     frame_names::checkPattern(*s.regions, "--regions");
   }
   if (args.has("counts")) {

@@ -223,8 +223,9 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
     if (r.pixel_rank.empty()) continue;
     const std::filesystem::path path = frame_names::frameName(regions, static_cast<size_t>(r.frame), o.frames);
     std::filesystem::path with_model = path.parent_path() / path.stem();
-    with_model += std::string("_") + remap::modelName(r.model) + "_" + remap::workloadSchemeName(r.scheme) + ".png";
-    remap::regionMap(r.pixel_rank, width, height, pvr::Image()).writePng(with_model);
+    with_model += std::string("_") + remap::modelName(r.model) + "_" + remap::workloadSchemeName(r.scheme) +
+                  path.extension().string();
+    remap::writeRegionMap(with_model, r.pixel_rank, width, height, pvr::Image());
     r.pixel_rank = {};
   }
   if (json) {

@@ -45,4 +45,22 @@ pvr::Image regionMap(std::span<const Rank> pixel_rank, int width, int height, co
   return map;
 }
 
+pvr::PixelArray rankArray(std::span<const Rank> pixel_rank) {
+  pvr::PixelArray array{"rank", std::vector<float>(pixel_rank.size())};
+  for (size_t i = 0; i < pixel_rank.size(); ++i)
+    array.values[i] = pixel_rank[i] == kNoRank ? -1.0f : static_cast<float>(pixel_rank[i]);
+  return array;
+}
+
+void writeRegionMap(const std::filesystem::path& path, std::span<const Rank> pixel_rank, int width, int height,
+                    const pvr::Image& shade) {
+  const pvr::Image map = regionMap(pixel_rank, width, height, shade);
+  if (pvr::imageExtension(path) == ".vti") {
+    const pvr::PixelArray ranks[] = {rankArray(pixel_rank)};
+    map.writeVti(path, ranks);
+  } else {
+    map.writePng(path);
+  }
+}
+
 }  // namespace remap

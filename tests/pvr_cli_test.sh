@@ -543,6 +543,28 @@ assert all(d > 0 for d in depth if not math.isnan(d)), "a non-positive entry dep
 PY
 then ok "a .vti carries RGBA, intersections and entry_depth"; else bad "a .vti carries RGBA, intersections and entry_depth"; fi
 
+# Under mpiexec the .vti gets the rank that rendered each pixel; --regions and --simulate's
+# --regions write the map as .vti too.
+if timeout 120 "$mpiexec" -n 2 "$pvr" --size 48x40 --view 30,20 --out "$work/ranks.vti" --regions "$work/ranks_map.vti" \
+     >/dev/null 2>&1 && "$pvr" --simulate 3 --frames 1 --size 48x40 --view 30,20 --regions "$work/sim_map.vti" >/dev/null 2>&1 &&
+   python3 - "$work/ranks.vti" "$work/ranks_map.vti" "$work"/sim_map_hp1_*.vti <<'PY'
+import base64, re, struct, sys
+def arrays(path):
+    out = {}
+    for name, data in re.findall(r'Name="(\w+)" NumberOfComponents="\d" format="binary">\s*(\S+)\s*<', open(path).read()):
+        raw = base64.b64decode(data)
+        (count,) = struct.unpack("<Q", raw[:8])
+        out[name] = struct.unpack("<%df" % (count // 4), raw[8:8 + count])
+    return out
+image, regions, sim = (arrays(p) for p in sys.argv[1:4])
+rank = image["rank"]
+assert set(rank) <= {-1.0, 0.0, 1.0} and {0.0, 1.0} <= set(rank), set(rank)
+assert all(rank[i] >= 0 for i in range(len(rank)) if image["RGBA"][4 * i + 3] > 0), "a drawn pixel without a rank"
+assert regions["rank"] == rank, "--regions and --out disagree on the ranks"
+assert set(sim["rank"]) <= {-1.0, 0.0, 1.0, 2.0} and len(set(sim["rank"]) - {-1.0}) == 3, set(sim["rank"])
+PY
+then ok "the rank per pixel in .vti under mpiexec -n 2 and from --simulate --regions"; else bad "the rank per pixel in .vti under mpiexec -n 2 and from --simulate --regions"; fi
+
 # ParaView's camera: the text form and a .pvcc file give the same image, under mpiexec too; a
 # camera inside the mesh, a malformed one, or one beside --view exits 2 with the reason.
 camera="0,0,8;0,0,0;0,1,0;30"
