@@ -71,7 +71,7 @@ cli::Parser makeParser() {
        "    [--distribution nca|sca] [--eps E] [--no-true-load] [--dump-hypergraph PATTERN.hgr] (same mesh/view/size flags)",
        "[--frames F] [--rotate DEG]: F views, frame f at azimuth AZ + f*DEG (--out takes a pattern: out/f_%04d.png)",
        "... under mpirun -np K: per frame work load, remap (--model hp1|hp2|jagged [--portfolio]), cluster",
-       "    migration and rendering of each rank's region; [--distribution nca|sca] [--scheme S] [--regions PATTERN.png]",
+       "    migration and rendering of each rank's region; [--distribution nca|sca] [--scheme S] [--regions PATTERN.png|.vti]",
        "--help | --version"});
   parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, .pvtu, or a PLOT3D grid with --q",
                   "the built-in non-convex scene");
@@ -110,8 +110,8 @@ cli::Parser makeParser() {
                   "what --out's PNG and PFM are written over; transparent: an RGBA PNG whose alpha is the opacity "
                   "(the .vti always keeps the premultiplied RGBA)", "black");
   parser.addValue("", "regions", "PATTERN.png|.vti",
-                  "under mpirun or --simulate: write each frame's screen regions, a colour per rank (--simulate adds "
-                  "_MODEL_SCHEME to the name)");
+                  "under mpirun or --simulate: write each frame's screen regions, a colour per rank (.vti: also the "
+                  "point array rank; --simulate adds _MODEL_SCHEME to the name)");
   parser.addSwitch("", "portfolio", "under mpirun: every rank partitions with its own seed, the lowest TVoC wins");
   parser.addSwitch("", "adapt-speed",
                    "under mpirun, hp1/hp2: split the load by each rank's measured rendering speed (the partition "
