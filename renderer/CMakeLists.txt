@@ -34,6 +34,7 @@ add_library(renderer
   orientation.cpp
   traversal.cpp
   integrator.cpp
+  output_file.cpp
   image.cpp
   recast.cpp
   render.cpp

@@ -20,41 +20,6 @@
 namespace pvr {
 namespace {
 
-std::filesystem::path temporaryName(const std::filesystem::path& path) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp" + std::to_string(::getpid());
-  return tmp;
-}
-
-void commit(const std::filesystem::path& tmp, const std::filesystem::path& path) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw ImageError(path.string() + ": cannot rename the temporary file into place");
-  }
-}
-
-// Writes `path` through a temporary file that `fill` writes to, renamed into place when every
-// byte is out (a reader never sees half an image).
-template <typename Fill>
-void writeStream(const std::filesystem::path& path, Fill fill) {
-  const std::filesystem::path tmp = temporaryName(path);
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw ImageError(path.string() + ": cannot open for writing");
-    fill(out);
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw ImageError(path.string() + ": write failed");
-    }
-  }
-  commit(tmp, path);
-}
-
 std::uint8_t toByte(float v) {
   if (!(v > 0.0f)) return 0;
   if (v >= 1.0f) return 255;
@@ -104,18 +69,18 @@ void Image::writePng(const std::filesystem::path& path, const Background& backgr
       for (int c = 0; c < 3; ++c) out[c] = toByte(over(p, c, background));
     }
   }
-  const std::filesystem::path tmp = temporaryName(path);
+  const std::filesystem::path tmp = temporaryPath(path);
   if (!stbi_write_png(tmp.c_str(), _width, _height, channels, bytes.data(), _width * channels)) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     throw ImageError(path.string() + ": cannot write PNG");
   }
-  commit(tmp, path);
+  renameIntoPlace(tmp, path);
 }
 
 void Image::writePfm(const std::filesystem::path& path, const Background& background) const {
   if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
-  writeStream(path, [&](std::ofstream& out) {
+  writeAtomically(path, [&](std::ostream& out) {
     // Negative scale = little-endian samples.
     out << "PF\n" << _width << " " << _height << "\n-1.0\n";
     std::vector<float> row(static_cast<size_t>(_width) * 3);
@@ -141,42 +106,18 @@ bool sameBits(const Image& a, const Image& b) {
 
 namespace {
 
-// Base64 (RFC 4648, with padding), as VTK's inline binary arrays take it.
-std::string base64(const std::vector<unsigned char>& bytes) {
-  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    const size_t n = std::min<size_t>(3, bytes.size() - i);
-    std::uint32_t v = static_cast<std::uint32_t>(bytes[i]) << 16;
-    if (n > 1) v |= static_cast<std::uint32_t>(bytes[i + 1]) << 8;
-    if (n > 2) v |= bytes[i + 2];
-    out += kDigits[(v >> 18) & 63];
-    out += kDigits[(v >> 12) & 63];
-    out += n > 1 ? kDigits[(v >> 6) & 63] : '=';
-    out += n > 2 ? kDigits[v & 63] : '=';
-  }
-  return out;
-}
-
 }  // namespace
 
 namespace {
 
-// A VTK binary block of `components` floats per pixel of a width x height image whose rows run
-// top to bottom in `values`: a UInt64 byte count, then the floats little-endian, bottom row first.
-std::vector<unsigned char> vtiBlock(const float* values, int width, int height, int components) {
-  const std::uint64_t count = static_cast<std::uint64_t>(width) * height * components * sizeof(float);
-  std::vector<unsigned char> block(sizeof(count) + count);
-  for (int b = 0; b < 8; ++b) block[b] = static_cast<unsigned char>(count >> (8 * b));
-  size_t at = sizeof(count);
+// The values of a width x height image (rows top to bottom, `components` floats a pixel) in VTK's
+// row order, bottom row first.
+std::vector<float> bottomRowFirst(const float* values, int width, int height, int components) {
   const size_t row = static_cast<size_t>(width) * components;
-  for (int y = height - 1; y >= 0; --y)
-    for (size_t i = 0; i < row; ++i) {
-      const std::uint32_t u = std::bit_cast<std::uint32_t>(values[static_cast<size_t>(y) * row + i]);
-      for (int b = 0; b < 4; ++b) block[at++] = static_cast<unsigned char>(u >> (8 * b));
-    }
-  return block;
+  std::vector<float> out;
+  out.reserve(row * height);
+  for (int y = height - 1; y >= 0; --y) out.insert(out.end(), values + static_cast<size_t>(y) * row, values + (y + 1) * row);
+  return out;
 }
 
 }  // namespace
@@ -188,18 +129,18 @@ void Image::writeVti(const std::filesystem::path& path, std::span<const PixelArr
       throw ImageError(path.string() + ": array '" + a.name + "' has " + std::to_string(a.values.size()) +
                        " values for " + std::to_string(static_cast<size_t>(_width) * _height) + " pixels");
   const std::string extent = "0 " + std::to_string(_width - 1) + " 0 " + std::to_string(_height - 1) + " 0 0";
-  writeStream(path, [&](std::ofstream& out) {
+  writeAtomically(path, [&](std::ostream& out) {
     out << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
         << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
         << "    <Piece Extent=\"" << extent << "\">\n"
         << "      <PointData Scalars=\"RGBA\">\n"
         << "        <DataArray type=\"Float32\" Name=\"RGBA\" NumberOfComponents=\"4\" format=\"binary\">\n"
-        << base64(vtiBlock(_rgba.data(), _width, _height, 4)) << "\n"
+        << vtkBinaryBlock<float>(bottomRowFirst(_rgba.data(), _width, _height, 4)) << "\n"
         << "        </DataArray>\n";
     for (const PixelArray& a : arrays)
       out << "        <DataArray type=\"Float32\" Name=\"" << a.name << "\" NumberOfComponents=\"1\" format=\"binary\">\n"
-          << base64(vtiBlock(a.values.data(), _width, _height, 1)) << "\n"
+          << vtkBinaryBlock<float>(bottomRowFirst(a.values.data(), _width, _height, 1)) << "\n"
           << "        </DataArray>\n";
     out << "      </PointData>\n    </Piece>\n  </ImageData>\n</VTKFile>\n";
   });

@@ -19,12 +19,12 @@
 #include <string_view>
 #include <vector>
 
+#include "renderer/output_file.h"
+
 namespace pvr {
 
-class ImageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// A file that could not be written (output_file.h); also what the image writers throw.
+using ImageError = OutputError;
 
 // A per-pixel scalar written beside the colour in a .vti (ParaView shows it as a point array):
 // one value per pixel, row 0 at the top as in Image.
