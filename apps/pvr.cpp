@@ -39,6 +39,7 @@
 #include "renderer/camera.h"
 #include "apps/error_report.h"
 #include "renderer/generators.h"
+#include "renderer/mesh/vtu_writer.h"
 #include "renderer/paraview_camera.h"
 #include "renderer/image.h"
 #include "renderer/mesh/cell_order.h"
@@ -127,6 +128,9 @@ cli::Parser makeParser() {
                    "whole mesh as pvr without mpirun does (one thread), and the JSON gets t_serial (seconds, per "
                    "rank) and serial_same (the images bit for bit): one rank's time measured seconds from the "
                    "pipeline's, on each core");
+  parser.addValue("", "write-mesh", "FILE.vtu",
+                  "write the mesh as read (the tetrahedra, the scalar) as a .vtu ParaView opens; with --simulate K the "
+                  "cells the transfer function can see, with the cell arrays cluster and owner (the rank that reads it)");
   parser.addValue("", "counts", "IMG.pfm", "write the ray-cell intersections per pixel as a grey PFM (cells the transfer function can see)");
   parser.addSwitch("", "json", "print one JSON object per frame on stdout");
   parser.addSwitch("", "error-report",
@@ -378,8 +382,10 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   const Settings s = settingsFrom(args);
   const bool parallel = session.size() > 1;
   checkFrameMemory(s.width, s.height, session.size());
-  if (parallel && (s.error_report || simulate_command::requested(args) || s.counts))
-    throw cli::UsageError("--error-report, --simulate and --counts run in one process: start pvr without mpirun");
+  if (parallel && (s.error_report || simulate_command::requested(args) || s.counts || args.has("write-mesh")))
+    throw cli::UsageError("--error-report, --simulate, --counts and --write-mesh run in one process: start pvr without mpirun");
+  if (args.has("write-mesh") && pvr::meshExtension(args.string("write-mesh", "")) != ".vtu")
+    throw cli::UsageError("--write-mesh: expected a .vtu name, got '" + args.string("write-mesh", "") + "'");
 
   // Input: the transfer function first (cheap), then the mesh.
   if (!parallel && (args.has("portfolio") || args.has("adapt-speed") || args.has("no-sharing") ||
@@ -440,6 +446,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   // One process renders the mesh it read: cells and nodes in the walk's memory order (the image
   // does not change). --simulate and mpirun keep the file's order, whose cell ranges are the
   // chunks a parallel simulation leaves and which every rank reads alike.
+  if (args.has("write-mesh") && !simulate_command::requested(args)) pvr::writeVtu(args.string("write-mesh", ""), mesh);
   if (!parallel && !simulate_command::requested(args)) pvr::orderAlongCurve(mesh);
   // Reading the transfer function and the mesh, splitting cells, building the adjacency, ordering.
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - read_start).count();

@@ -17,6 +17,7 @@
 #include "partitioner/hmetis_io.h"
 #include "remap/region_map.h"
 #include "remap/simulate.h"
+#include "renderer/mesh/vtu_writer.h"
 #include "renderer/visibility.h"
 
 namespace simulate_command {
@@ -218,6 +219,14 @@ int run(const cli::Args& args, const pvr::TetMesh& whole, const pvr::ViewAngles&
   const pvr::TetMesh* volume = visible_part ? &visible_part->mesh : &whole;
   const pvr::TetMesh& mesh = *volume;
   const remap::SimulationSetup setup = remap::prepareSimulation(mesh, o);
+  if (args.has("write-mesh")) {
+    // The simulated cells with their cluster and the rank whose chunk holds the cluster.
+    std::vector<double> cluster(setup.clustering.cluster_of_cell.begin(), setup.clustering.cluster_of_cell.end());
+    std::vector<double> owner(cluster.size());
+    for (size_t c = 0; c < cluster.size(); ++c) owner[c] = setup.owner[setup.clustering.cluster_of_cell[c]];
+    const pvr::CellArray arrays[] = {{"cluster", std::move(cluster)}, {"owner", std::move(owner)}};
+    pvr::writeVtu(args.string("write-mesh", ""), mesh, arrays);
+  }
   auto records = remap::simulate(mesh, o, setup);
   for (remap::SimulationRecord& r : records) {
     if (r.pixel_rank.empty()) continue;

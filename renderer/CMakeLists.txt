@@ -23,6 +23,7 @@ add_library(renderer
   mesh/pvtu_reader.cpp
   mesh/vtk_binary.cpp
   mesh/vtu_reader.cpp
+  mesh/vtu_writer.cpp
   mesh/mesh_io.cpp
   generators.cpp
   camera.cpp
@@ -57,7 +58,7 @@ include(GNUInstallDirs)
 set(renderer_public_headers
   render.h camera.h transfer_function.h paraview_transfer.h paraview_camera.h image.h generators.h
   integrator.h view_path.h visibility.h traversal.h predicates.h exact_series.h fma.h vec3.h
-  mesh/mesh_io.h mesh/tet_mesh.h mesh/cell_order.h mesh/cell_data.h mesh/cell_split.h
+  mesh/mesh_io.h mesh/vtu_writer.h output_file.h mesh/tet_mesh.h mesh/cell_order.h mesh/cell_data.h mesh/cell_split.h
   mesh/face_adjacency.h mesh/mesh_error.h)
 foreach(header ${renderer_public_headers})
   get_filename_component(subdir ${header} DIRECTORY)

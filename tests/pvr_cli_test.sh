@@ -565,6 +565,24 @@ assert set(sim["rank"]) <= {-1.0, 0.0, 1.0, 2.0} and len(set(sim["rank"]) - {-1.
 PY
 then ok "the rank per pixel in .vti under mpiexec -n 2 and from --simulate --regions"; else bad "the rank per pixel in .vti under mpiexec -n 2 and from --simulate --regions"; fi
 
+# --write-mesh: the mesh as read, which renders the same image when read back; with --simulate the
+# visible cells with the cell arrays cluster and owner, which pvr renders as cell data.
+if "$pvr" --write-mesh "$work/scene.vtu" --size 48x40 --view 30,20 --tf scene --out "$work/scene_a.pfm" >/dev/null 2>&1 &&
+   "$pvr" --mesh "$work/scene.vtu" --size 48x40 --view 30,20 --tf scene --out "$work/scene_b.pfm" >/dev/null 2>&1 &&
+   cmp -s "$work/scene_a.pfm" "$work/scene_b.pfm"; then
+  ok "--write-mesh writes a .vtu that renders the same image"
+else
+  bad "--write-mesh writes a .vtu that renders the same image"
+fi
+if "$pvr" --simulate 3 --frames 1 --size 48x40 --write-mesh "$work/sim.vtu" >/dev/null 2>&1 &&
+   grep -q 'Name="cluster"' "$work/sim.vtu" && grep -q 'Name="owner"' "$work/sim.vtu" &&
+   "$pvr" --mesh "$work/sim.vtu" --scalar owner --size 16x16 --out "$work/owner.png" >/dev/null 2>&1; then
+  ok "--simulate --write-mesh adds the cell arrays cluster and owner"
+else
+  bad "--simulate --write-mesh adds the cell arrays cluster and owner"
+fi
+usage_error "--write-mesh to a .vtk" --write-mesh "$work/mesh.vtk"
+
 # ParaView's camera: the text form and a .pvcc file give the same image, under mpiexec too; a
 # camera inside the mesh, a malformed one, or one beside --view exits 2 with the reason.
 camera="0,0,8;0,0,0;0,1,0;30"

@@ -20,6 +20,7 @@
 #include "renderer/mesh/mesh_io.h"
 #include "renderer/mesh/vtk_binary.h"
 #include "renderer/mesh/vtu_reader.h"
+#include "renderer/mesh/vtu_writer.h"
 #include "renderer/render.h"
 #include "renderer/transfer_function.h"
 #include "renderer_test_util.h"
@@ -584,4 +585,57 @@ TEST_CASE("A .pvtu whose pieces are missing, disagree or are not pieces gives a 
     const MeshError e = meshErrorOf([&] { readMesh({dir.file("x.pvtu"), "", ""}); });
     CHECK(e.field() == "VTKFile");
   }
+}
+
+TEST_CASE("A written .vtu reads back as the same mesh, with its cell arrays as cell data") {
+  BoxMeshOptions box;
+  box.nx = 3;
+  box.ny = 2;
+  box.nz = 2;
+  box.lo = {-1.5, 0.25, 1e-3};
+  box.scalar = [](const Vec3& p) { return std::sin(p.x) + p.y * p.z; };
+  box.scalar_name = "pressure";
+  const TetMesh mesh = makeBoxMesh(box);
+  std::vector<double> ids(static_cast<size_t>(mesh.numCells()));
+  for (size_t c = 0; c < ids.size(); ++c) ids[c] = static_cast<double>(c % 7);
+  const CellArray arrays[] = {{"cluster", ids}};
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "pvr_vtu_writer_test.vtu";
+  writeVtu(path, mesh, arrays);
+
+  MeshSource source;
+  source.path = path;
+  const TetMesh back = readMesh(source);
+  REQUIRE(back.numNodes() == mesh.numNodes());
+  REQUIRE(back.numCells() == mesh.numCells());
+  CHECK(back.scalarName() == "pressure");
+  for (NodeId n = 0; n < mesh.numNodes(); ++n) {
+    CHECK(back.position(n).x == mesh.position(n).x);
+    CHECK(back.position(n).y == mesh.position(n).y);
+    CHECK(back.position(n).z == mesh.position(n).z);
+    CHECK(back.value(n) == mesh.value(n));
+  }
+  for (CellId c = 0; c < mesh.numCells(); ++c) {
+    auto a = mesh.cellNodes(c), b = back.cellNodes(c);
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    CHECK(a == b);
+  }
+  source.scalar = "cluster";
+  const TetMesh by_cluster = readMesh(source);
+  REQUIRE(by_cluster.cellValues().size() == ids.size());
+  CHECK(std::equal(ids.begin(), ids.end(), by_cluster.cellValues().begin()));
+
+  // Cell data rendered constant keeps its cell array under the scalar's name.
+  TetMesh cells = makeBoxMesh(box);
+  std::vector<double> per_cell(static_cast<size_t>(cells.numCells()));
+  for (size_t c = 0; c < per_cell.size(); ++c) per_cell[c] = 0.5 * static_cast<double>(c);
+  cells.setCellValues(per_cell);
+  writeVtu(path, cells);
+  const std::string text = test::readText(path);
+  CHECK(text.find("<CellData>\n        <DataArray type=\"Float64\" Name=\"pressure\"") != std::string::npos);
+
+  const CellArray wrong[] = {{"short", {1.0, 2.0}}};
+  CHECK_THROWS_AS(writeVtu(path, mesh, wrong), OutputError);
+  CHECK_THROWS_AS(writeVtu("/nonexistent/dir/mesh.vtu", mesh), OutputError);
+  std::filesystem::remove(path);
 }
