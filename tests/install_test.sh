@@ -20,6 +20,12 @@ test -f "$pc/pvr-renderer.pc" && test -f "$pc/hgpartitioner.pc" || { echo "insta
 ${CXX:-c++} -std=c++20 -O1 "$src/tests/install_consumer/main.cpp" -o "$work/consumer_pc" \
   $(PKG_CONFIG_PATH="$pc" pkg-config --cflags --libs pvr-renderer hgpartitioner)
 "$work/consumer_pc" >/dev/null || { echo "install test: the pkg-config build fails"; exit 1; }
+# The Python module, where it was built.
+if compgen -G "$work/prefix/lib/python3/dist-packages/pvr.*.so" >/dev/null; then
+  PYTHONPATH="$work/prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
+    "import pvr; assert pvr.partition(4, [[0, 1], [1, 2], [2, 3]], k=2).km1 == 1" ||
+    { echo "install test: the installed Python module does not partition"; exit 1; }
+fi
 # The command-line tools and their man pages.
 "$work/prefix/bin/hgpart" --version | grep -q "^hgpart " || { echo "install test: bin/hgpart"; exit 1; }
 "$work/prefix/bin/pvr" --version | grep -q "^pvr " || { echo "install test: bin/pvr"; exit 1; }
