@@ -93,14 +93,15 @@ std::vector<PartId> recursiveKway(const Hypergraph& hg, const Options& options, 
 // above the direct contraction limit; else the two are the same), then the K-way refinement.
 std::vector<PartId> partitionKway(const Hypergraph& hg, const Options& options, const RecursionTargets& targets,
                                   Random& rng) {
-  if (options.mode != Mode::Direct || options.k <= 2 || hg.numVertices() <= directContractionLimit(options))
+  // Direct refines K-way at every level, so it needs the K-way state (a pin count per net and part).
+  if (options.mode != Mode::Direct || options.k <= 2 || hg.numVertices() <= directContractionLimit(options) ||
+      !kwayStateFits(hg, options.k))
     return recursiveKway(hg, options, targets, rng);
   Random refine_rng = rng.split();
   std::vector<PartId> parts = directKway(
       hg, options, targets.max_part_weight,
       [&](const Hypergraph& coarsest, Random& coarse_rng) { return recursiveKway(coarsest, options, targets, coarse_rng); },
       rng);
-  if (!kwayStateFits(hg, options.k)) return parts;
   // The direct run's way up is a multilevel K-way cycle already: one fewer follows. It has no
   // flows, which recursive bisection runs at every level of every bisection: where the options
   // ask for those, at least one round of pairwise K-way flows takes their place.
