@@ -168,11 +168,11 @@ PartitionResult partition(std::int64_t num_vertices, const py::object& nets, std
 
 // The image as a (height, width, 4) float32 array: premultiplied RGBA, row 0 at the top, as pvr
 // writes its PNG and PFM files.
-py::array_t<float> render(const std::optional<std::string>& mesh_path, const std::optional<std::string>& q,
+py::object render(const std::optional<std::string>& mesh_path, const std::optional<std::string>& q,
                           const std::optional<std::string>& scalar, const std::string& cell_data,
                           std::pair<double, double> view, double zoom, const std::optional<std::string>& camera, std::pair<int, int> size, const std::optional<std::string>& tf,
                           const std::string& integrator, const std::optional<std::pair<double, double>>& range,
-                          int threads) {
+                          int threads, bool arrays) {
   const auto [width, height] = size;
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw std::invalid_argument("size: width and height must be in [1, 16384], got (" + std::to_string(width) + ", " +
@@ -210,6 +210,8 @@ py::array_t<float> render(const std::optional<std::string>& mesh_path, const std
   pvr::RenderOptions options = scene.options();
   options.integrator = parsed.integrator;
   options.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.count_intersections = arrays;
+  options.record_depth = arrays;
   pvr::RenderResult result;
   {
     py::gil_scoped_release release;
@@ -218,7 +220,16 @@ py::array_t<float> render(const std::optional<std::string>& mesh_path, const std
   py::array_t<float> image({height, width, 4});
   float* out = image.mutable_data();
   for (int y = 0; y < height; ++y) std::memcpy(out + static_cast<size_t>(y) * width * 4, result.image.pixel(0, y), sizeof(float) * 4 * width);
-  return image;
+  if (!arrays) return image;
+  // The per-pixel figures pvr writes into a .vti, as (height, width) arrays.
+  py::array_t<std::uint32_t> intersections({height, width});
+  std::memcpy(intersections.mutable_data(), result.intersections.data(), result.intersections.size() * sizeof(std::uint32_t));
+  py::array_t<float> depth({height, width});
+  std::memcpy(depth.mutable_data(), result.entry_depth.data(), result.entry_depth.size() * sizeof(float));
+  py::dict figures;
+  figures["intersections"] = intersections;
+  figures["entry_depth"] = depth;
+  return py::make_tuple(image, figures);
 }
 
 }  // namespace
@@ -266,11 +277,13 @@ PYBIND11_MODULE(pvr, m) {
   m.def("render", &render, py::arg("mesh") = py::none(), py::arg("q") = py::none(), py::arg("scalar") = py::none(),
         py::arg("cell_data") = "constant", py::arg("view") = std::pair<double, double>{30.0, 20.0}, py::arg("zoom") = 1.0, py::arg("camera") = py::none(),
         py::arg("size") = std::pair<int, int>{512, 512}, py::arg("tf") = py::none(), py::arg("integrator") = "midpoint",
-        py::arg("range") = py::none(), py::arg("threads") = 0,
+        py::arg("range") = py::none(), py::arg("threads") = 0, py::arg("arrays") = false,
         "Renders a tetrahedral mesh (.vtk, .vtu, .pvtu, or a PLOT3D grid with q=) or, without one, the\n"
         "embedded default scene; returns a (height, width, 4) float32 array, premultiplied RGBA, row 0 on top.\n"
         "view: (azimuth, elevation) in degrees, or camera: ParaView's 'POS;FOCAL;UP[;ANGLE]' or a .pvcc file;\n"
         "size: (width, height); tf: a preset or a file as pvr --tf\n"
         "(default: pvr's, 'default' for a mesh, 'scene' for the default scene);\n"
-        "integrator: midpoint | samples:N | exact | adaptive:T; range: (min, max) of the transfer function.");
+        "integrator: midpoint | samples:N | exact | adaptive:T; range: (min, max) of the transfer function.\n"
+        "arrays=True returns (image, {'intersections': uint32, 'entry_depth': float32}), each (height, width):\n"
+        "the ray-cell intersections and where the ray enters the volume (NaN where it misses), as pvr's .vti.");
 }

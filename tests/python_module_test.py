@@ -127,6 +127,14 @@ with tempfile.TemporaryDirectory() as tmp:
     cam_rgb = np.frombuffer(data[header_end:], dtype="<f4").reshape(64, 96, 3)[::-1]
     cam_image = pvr.render(camera="0,0,8;0,0,0;0,1,0;30", size=(96, 64))
     check(np.array_equal(cam_rgb, cam_image[..., :3]), "render with ParaView's camera equals pvr --camera")
+    # arrays=True: the figures of pvr's .vti, the same image.
+    image2, figures = pvr.render(view=(30, 20), size=(96, 64), arrays=True)
+    check(np.array_equal(image2, image), "render(arrays=True) gives the same image")
+    hits, depth = figures["intersections"], figures["entry_depth"]
+    check(hits.shape == (64, 96) and hits.dtype == np.uint32 and depth.shape == (64, 96), "arrays: (height, width) each")
+    check(bool(np.all(np.isnan(depth) == (hits == 0))) and bool(np.all(depth[hits > 0] > 0)),
+          "entry_depth is NaN exactly where no ray enters, positive elsewhere")
+    check(bool(np.all(image[..., 3][hits == 0] == 0)), "no colour where no cell is crossed")
 exact = pvr.render(size=(48, 32), integrator="exact", tf="Viridis (matplotlib)", range=(0.0, 1.0), threads=2)
 check(exact.shape == (32, 48, 4), "render: exact integrator, a ParaView preset, an absolute range")
 
