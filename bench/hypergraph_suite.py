@@ -23,6 +23,7 @@
 #   bench/hypergraph_suite.py                      # everything (hours: the main engineer's run)
 #   bench/hypergraph_suite.py --quick              # seed 1, k = 2, a few instances
 #   bench/hypergraph_suite.py --instances 'ISPD98_*,sat_*' --ks 2,8 --seeds 1 --markdown out.md
+#   bench/hypergraph_suite.py --blocks peer --instances stencil7_big --ks 128 --mode direct --no-peer
 import argparse
 import csv
 import fnmatch
@@ -68,6 +69,8 @@ def parse_args():
     p.add_argument("--ks", type=int_list, help="k of the peer block (default: 2,8,32,128)")
     p.add_argument("--seeds", type=int_list, help="default: 1,2,3")
     p.add_argument("--presets", type=str_list, default=["default", "quality"], help="default: default,quality")
+    p.add_argument("--mode", choices=["recursive", "direct"], default="recursive",
+                   help="hgpart -m for every hgpart run (default: %(default)s)")
     p.add_argument("--blocks", type=str_list, default=BLOCKS, help="default: " + ",".join(BLOCKS))
     p.add_argument("--no-peer", action="store_true", help="do not run Zoltan PHG")
     p.add_argument("--timeout", type=float, default=600.0, help="seconds per run (default: %(default)s)")
@@ -224,7 +227,7 @@ class Tools:
             part = os.path.join(tmp, "out.part")
             if tool == "hgpart":
                 cmd = [self.hgpart, inst.path, "-k", str(k), "-e", str(eps), "--seed", str(seed),
-                       self.preset_flag, preset, "--json", self.partition_flag, part]
+                       self.preset_flag, preset, "-m", self.args.mode, "--json", self.partition_flag, part]
             else:
                 cmd = [self.zoltan, inst.path, "-k", str(k), "-e", str(eps), "--seed", str(seed),
                        "--partition-file", part]
@@ -408,6 +411,8 @@ def summary_lines(args, rows):
 
 def target_lines(args, rows):
     lines = ["targets of issue 20 (benchmark figures):"]
+    if args.mode != "recursive":
+        lines.append(f"  (hgpart -m {args.mode} in every hgpart row)")
     if args.instances or args.seeds != [1, 2, 3] or args.ks != [2, 8, 32, 128] or set(args.blocks) != set(BLOCKS):
         lines.append("  (a partial run: --quick, --instances, --seeds, --ks or --blocks; verdicts cover its rows only)")
 
