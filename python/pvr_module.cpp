@@ -184,8 +184,7 @@ py::object render(const std::optional<std::string>& mesh_path, const std::option
     if (!(range->first < range->second)) throw std::invalid_argument("range: expected (min, max) with min < max");
     value_range = pvr::ValueRange{range->first, range->second};
   }
-  pvr::RenderOptions parsed;
-  parsed.integrator = pvr::IntegratorSpec::parse(integrator);
+  const pvr::IntegratorSpec integrator_spec = pvr::IntegratorSpec::parse(integrator);
   const pvr::TransferFunction transfer = pvr::TransferFunction::load(tf.value_or(pvr::defaultTransferName(mesh_path.has_value())));
   pvr::TetMesh mesh;
   if (mesh_path) {
@@ -208,7 +207,7 @@ py::object render(const std::optional<std::string>& mesh_path, const std::option
   if (camera) angles.look_at = pvr::cameraFromUser(*camera);
   const pvr::Camera fitted = scene.camera(angles, width, height);
   pvr::RenderOptions options = scene.options();
-  options.integrator = parsed.integrator;
+  options.integrator = integrator_spec;
   options.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.count_intersections = arrays;
   options.record_depth = arrays;

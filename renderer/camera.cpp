@@ -15,6 +15,11 @@ namespace {
 
 constexpr double kFitMargin = 1.02;
 
+// Corner i (0..7) of a box: bit 0 picks x, bit 1 y, bit 2 z.
+Vec3 boxCorner(const Bounds& b, int i) {
+  return {(i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z};
+}
+
 Vec3 normalized(const Vec3& a, const char* what) {
   const double len = length(a);
   if (!(len > 0.0) || !std::isfinite(len)) throw std::invalid_argument(std::string("Camera: degenerate ") + what);
@@ -86,9 +91,7 @@ Camera lookingAt(const Bounds& bounds, int width, int height, const LookAt& came
   if (!(camera.view_angle > 0.0 && camera.view_angle < 170.0))
     throw CameraError("camera: the view angle must be in (0, 170) degrees");
   for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 p{(corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y,
-                 (corner & 4) ? bounds.hi.z : bounds.lo.z};
-    if (!(dot(p - camera.position, dir) > floor))
+    if (!(dot(boxCorner(bounds, corner) - camera.position, dir) > floor))
       throw CameraError(
           "camera: the mesh is not wholly in front of the eye (a perspective view needs the eye outside the mesh's "
           "bounding box, looking towards it); move the position back or use a parallel projection");
@@ -117,8 +120,7 @@ Camera Camera::fitted(const Bounds& bounds, int width, int height, const ViewAng
 
   double hu = 0.0, hv = 0.0;
   for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 p{(corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y,
-                 (corner & 4) ? bounds.hi.z : bounds.lo.z};
+    const Vec3 p = boxCorner(bounds, corner);
     hu = std::max(hu, std::abs(dot(p - centre, right)));
     hv = std::max(hv, std::abs(dot(p - centre, up)));
   }

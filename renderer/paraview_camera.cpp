@@ -4,15 +4,14 @@
 
 #include <array>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <sstream>
 #include <vector>
 
+#include "renderer/mesh/reader_util.h"
 #include "renderer/mesh/xml_scanner.h"
 
 namespace pvr {
@@ -20,13 +19,7 @@ namespace pvr {
 namespace {
 
 // A finite number, the whole of `text`.
-bool parseFinite(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno == 0 && std::isfinite(value);
-}
+bool parseFinite(const std::string& text, double& value) { return io::parseDouble(text, value) && std::isfinite(value); }
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;

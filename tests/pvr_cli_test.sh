@@ -516,28 +516,35 @@ usage_error "an unknown flag" --bogus
 # exactly where no ray enters) as point arrays.
 "$pvr" --size 48x40 --view 30,20 --out "$work/arrays.vti" >/dev/null 2>&1 &&
   "$pvr" --size 48x40 --view 30,20 --out "$work/arrays.pfm" --counts "$work/arrays_counts.pfm" >/dev/null 2>&1
-if python3 - "$work/arrays.vti" "$work/arrays.pfm" "$work/arrays_counts.pfm" <<'PY'
-import base64, math, re, struct, sys
-text = open(sys.argv[1]).read()
-arrays = {}
-for name, comps, data in re.findall(r'Name="(\w+)" NumberOfComponents="(\d)" format="binary">\s*(\S+)\s*<', text):
-    raw = base64.b64decode(data)
-    (count,) = struct.unpack("<Q", raw[:8])
-    arrays[name] = (int(comps), struct.unpack("<%df" % (count // 4), raw[8:8 + count]))
+# The point arrays of a .vti and the floats of a PFM, both bottom row first, for the checks below.
+cat >"$work/vti_arrays.py" <<'PY'
+import base64, re, struct
+def arrays(path):
+    out = {}
+    for name, data in re.findall(r'Name="(\w+)" NumberOfComponents="\d" format="binary">\s*(\S+)\s*<', open(path).read()):
+        raw = base64.b64decode(data)
+        (count,) = struct.unpack("<Q", raw[:8])
+        out[name] = struct.unpack("<%df" % (count // 4), raw[8:8 + count])
+    return out
 def pfm(path):
     d = open(path, "rb").read()
     end = 0
     for _ in range(3):
         end = d.index(b"\n", end) + 1
     return struct.unpack("<%df" % ((len(d) - end) // 4), d[end:])
-rgb, counts = pfm(sys.argv[2]), pfm(sys.argv[3])  # both bottom row first, as the .vti
+PY
+if PYTHONPATH="$work" python3 - "$work/arrays.vti" "$work/arrays.pfm" "$work/arrays_counts.pfm" <<'PY'
+import math, sys
+from vti_arrays import arrays as read_arrays, pfm
+arrays = read_arrays(sys.argv[1])
+rgb, counts = pfm(sys.argv[2]), pfm(sys.argv[3])
 assert set(arrays) == {"RGBA", "intersections", "entry_depth"}, arrays.keys()
-rgba = arrays["RGBA"][1]
+rgba = arrays["RGBA"]
 n = 48 * 40
 assert all(rgba[4 * i + c] == rgb[3 * i + c] for i in range(n) for c in range(3)), "RGBA differs from the PFM"
-hits = arrays["intersections"][1]
+hits = arrays["intersections"]
 assert all(hits[i] == counts[3 * i] for i in range(n)), "intersections differ from --counts"
-depth = arrays["entry_depth"][1]
+depth = arrays["entry_depth"]
 assert all(math.isnan(depth[i]) == (hits[i] == 0) for i in range(n)), "entry_depth is NaN elsewhere than where no ray enters"
 assert all(d > 0 for d in depth if not math.isnan(d)), "a non-positive entry depth"
 PY
@@ -547,15 +554,9 @@ then ok "a .vti carries RGBA, intersections and entry_depth"; else bad "a .vti c
 # --regions write the map as .vti too.
 if timeout 120 "$mpiexec" -n 2 "$pvr" --size 48x40 --view 30,20 --out "$work/ranks.vti" --regions "$work/ranks_map.vti" \
      >/dev/null 2>&1 && "$pvr" --simulate 3 --frames 1 --size 48x40 --view 30,20 --regions "$work/sim_map.vti" >/dev/null 2>&1 &&
-   python3 - "$work/ranks.vti" "$work/ranks_map.vti" "$work"/sim_map_hp1_*.vti <<'PY'
-import base64, re, struct, sys
-def arrays(path):
-    out = {}
-    for name, data in re.findall(r'Name="(\w+)" NumberOfComponents="\d" format="binary">\s*(\S+)\s*<', open(path).read()):
-        raw = base64.b64decode(data)
-        (count,) = struct.unpack("<Q", raw[:8])
-        out[name] = struct.unpack("<%df" % (count // 4), raw[8:8 + count])
-    return out
+   PYTHONPATH="$work" python3 - "$work/ranks.vti" "$work/ranks_map.vti" "$work"/sim_map_hp1_*.vti <<'PY'
+import sys
+from vti_arrays import arrays
 image, regions, sim = (arrays(p) for p in sys.argv[1:4])
 rank = image["rank"]
 assert set(rank) <= {-1.0, 0.0, 1.0} and {0.0, 1.0} <= set(rank), set(rank)
