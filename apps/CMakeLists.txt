@@ -18,9 +18,22 @@ add_library(serial_scene STATIC serial_scene.cpp)
 target_include_directories(serial_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(serial_scene PUBLIC renderer PRIVATE pvr_compile_flags)
 
+# pvr --serve: the viewer page built into the binary, civetweb (Debian's libcivetweb) for HTTP
+# and the WebSocket, nlohmann-json for the viewer's messages. civetweb's CMake package in Debian
+# names a program the library package lacks, so the library is found directly.
+find_path(CIVETWEB_INCLUDE_DIR civetweb.h REQUIRED)
+find_library(CIVETWEB_LIBRARY civetweb REQUIRED)
+find_package(nlohmann_json REQUIRED)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/viewer.html PVR_VIEWER_PAGE)
+configure_file(viewer_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS viewer.html)
+add_library(viewer STATIC viewer_state.cpp web_server.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp)
+target_include_directories(viewer PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CIVETWEB_INCLUDE_DIR})
+target_link_libraries(viewer PUBLIC renderer PRIVATE ${CIVETWEB_LIBRARY} nlohmann_json::nlohmann_json pvr_compile_flags)
+
 # The renderer CLI: sequential, --simulate K, and under mpirun.
-add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp frame_names.cpp heap_pages.cpp)
-target_link_libraries(pvr PRIVATE renderer remap parallel cli error_report serial_scene pvr_compile_flags)
+add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp serve_command.cpp frame_names.cpp heap_pages.cpp)
+target_link_libraries(pvr PRIVATE renderer remap parallel cli error_report serial_scene viewer pvr_compile_flags)
 target_compile_definitions(pvr PRIVATE PVR_VERSION="${PROJECT_VERSION}")
 install(TARGETS pvr RUNTIME DESTINATION bin)
 

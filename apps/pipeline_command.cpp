@@ -14,6 +14,7 @@
 #include "apps/json.h"
 #include "apps/heap_pages.h"
 #include "apps/serial_scene.h"
+#include "apps/serve_command.h"
 #include "apps/simulate_command.h"
 #include "parallel/remap_pipeline.h"
 #include "remap/region_map.h"
@@ -63,7 +64,53 @@ std::vector<double> serialBaseline(const pvr_app::SerialScene& scene, const Fram
   return times;
 }
 
+template <typename T>
+std::string jsonList(const std::vector<T>& values) {
+  std::string text = "[";
+  for (size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + cli::jsonNumber(static_cast<double>(values[i]));
+  return text + "]";
+}
+
 }  // namespace
+
+std::string frameFields(const FrameLabel& label, const par::PipelineFrame& f, const par::PipelineOptions& o,
+                        const par::RemapPipeline& pipeline) {
+  const pvr::RenderStats& st = f.totals;
+  std::string j = "\"frame\": " + std::to_string(label.frame) + ", \"K\": " + std::to_string(f.k);
+  j += ", \"model\": " + cli::jsonString(remap::modelName(o.plan.model));
+  j += ", \"scheme\": " + cli::jsonString(remap::workloadSchemeName(o.scheme));
+  j += ", \"distribution\": " + cli::jsonString(remap::distributionName(o.distribution));
+  j += ", \"mesh\": " + cli::jsonString(label.mesh_name) + ", \"clusters\": " + std::to_string(pipeline.numClusters());
+  j += ", \"width\": " + std::to_string(label.width) + ", \"height\": " + std::to_string(label.height);
+  j += ", \"view\": [" + cli::jsonNumber(label.view.azimuth) + ", " + cli::jsonNumber(label.view.elevation) + ", " +
+       cli::jsonNumber(label.view.zoom) + "]";
+  j += ", \"integrator\": " + cli::jsonString(label.integrator);
+  j += std::string(", \"remapped\": ") + (f.remapped ? "true" : "false");
+  j += ", \"screen_cells\": " + std::to_string(f.screen_cells) + ", \"nets\": " + std::to_string(f.nets);
+  j += ", \"li_est\": " + cli::jsonNumber(f.li_est) + ", \"li_true\": " + cli::jsonNumber(f.li_true);
+  j += ", \"km1\": " + (f.km1 < 0 ? std::string("null") : std::to_string(f.km1));
+  j += ", \"chosen\": " + (f.chosen.empty() ? std::string("null") : cli::jsonString(f.chosen));
+  j += ", \"li_bound\": " + (f.li_bound < 0.0 ? std::string("null") : cli::jsonNumber(f.li_bound));
+  j += ", \"tvoc_bytes\": " + std::to_string(f.tvoc_bytes) + ", \"migrated_bytes\": " + std::to_string(f.migrated_bytes);
+  j += ", \"missing_cells\": " + std::to_string(f.missing_cells) + ", \"held_cells_max\": " + std::to_string(f.held_cells_max);
+  j += ", \"heap_mb_max\": " + (label.heap_max < 0 ? std::string("null") : cli::jsonNumber(label.heap_max / 1048576.0));
+  j += ", \"samples\": " + std::to_string(st.samples) + ", \"segments\": " + std::to_string(st.segments);
+  j += ", \"rank_samples\": " + jsonList(f.rank_samples) + ", \"rank_segments\": " + jsonList(f.rank_segments);
+  j += ", \"rank_cells\": " + jsonList(f.rank_cells) + ", \"rank_held_bytes\": " + jsonList(f.rank_held_bytes) +
+       ", \"rank_t_lr\": " + jsonList(f.rank_t_lr);
+  j += ", \"rank_t_setup\": " + jsonList(f.rank_t_setup);
+  j += ", \"speeds\": " + jsonList(f.speeds);
+  j += ", \"lost_rays\": " + std::to_string(st.lost_rays) + ", \"recast_rays\": " + std::to_string(st.recast_rays);
+  j += ", \"shared_px\": " + std::to_string(f.shared_pixels) + ", \"helped_px\": " + std::to_string(f.helped_pixels) +
+       ", \"redrawn_px\": " + std::to_string(f.redrawn_pixels);
+  j += ", \"t_share\": " + cli::jsonNumber(f.t_share);
+  j += ", \"t_wlc\": " + cli::jsonNumber(f.t_wlc) + ", \"t_hf\": " + cli::jsonNumber(f.t_hf) +
+       ", \"t_hp\": " + cli::jsonNumber(f.t_hp) + ", \"t_cm\": " + cli::jsonNumber(f.t_cm) +
+       ", \"t_lr\": " + cli::jsonNumber(f.t_lr) + ", \"t_idle\": " + cli::jsonNumber(f.t_idle) +
+       ", \"t_gather\": " + cli::jsonNumber(f.t_gather) + ", \"t_frame\": " + cli::jsonNumber(f.t_frame);
+  return j;
+}
+
 
 int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, pvr::TetMesh* mesh,
         OwnChunks chunks, const std::string& mesh_name, const pvr::TransferFunction& tf,
@@ -82,7 +129,8 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   o.distribution = flags.distribution;
   if (o.plan.partition.threads > 1 && !session.threadsAllowed())
     throw cli::UsageError("--threads: this MPI library does not support threads beside MPI (MPI_THREAD_FUNNELED)");
-  o.visible_under = &tf;  // the frames below use the same transfer function
+  // The frames below use the same transfer function; a viewer may change it, so --serve keeps all cells.
+  o.visible_under = s.serve_port ? nullptr : &tf;
   o.range = s.range;
   o.portfolio = args.has("portfolio");
   o.adapt_speed = args.has("adapt-speed");
@@ -98,7 +146,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
   const std::int64_t history = args.integer("share-history", 1);
   if (history < 0 || history > 64) throw cli::UsageError("--share-history: N must be in 0..64, got " + std::to_string(history));
   o.share_history = static_cast<int>(history);
-  o.pixel_owners = s.regions.has_value() || (s.out && pvr::imageExtension(*s.out) == ".vti");
+  o.pixel_owners = s.serve_port || s.regions.has_value() || (s.out && pvr::imageExtension(*s.out) == ".vti");
   // Rank 0 alone says so (it aborts the others, which wait), so the message comes once.
   const std::int64_t cells = chunks.plot3d ? chunks.plot3d->numCells()
                              : chunks.vtk  ? chunks.vtk->numFileCells()
@@ -122,6 +170,7 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     whole.emplace(whole_mesh());
     serial.emplace(*whole, tf, s.range);
   }
+  if (s.serve_port) return serve_command::serve(s, o, pipeline, session, tf, mesh_name);
   const bool progress = root && s.views.size() > 1 && isatty(fileno(stderr)) && !isatty(fileno(stdout));
   if (root && !s.json) printHeader(s, pipeline, mesh_name, session.size(), o);
   std::vector<double> frame_times;
@@ -165,49 +214,11 @@ int run(const Frames& s, const cli::Args& args, const par::MpiSession& session, 
     predicted += f.tvoc_bytes;
     migrated += f.migrated_bytes;
     missing += f.missing_cells;
-    const pvr::RenderStats& st = f.totals;
     if (s.json) {
-      std::string j = "{\"frame\": " + std::to_string(frame) + ", \"K\": " + std::to_string(f.k);
-      j += ", \"model\": " + cli::jsonString(remap::modelName(o.plan.model));
-      j += ", \"scheme\": " + cli::jsonString(remap::workloadSchemeName(o.scheme));
-      j += ", \"distribution\": " + cli::jsonString(remap::distributionName(o.distribution));
-      j += ", \"mesh\": " + cli::jsonString(mesh_name) + ", \"clusters\": " + std::to_string(pipeline.numClusters());
-      j += ", \"width\": " + std::to_string(s.width) + ", \"height\": " + std::to_string(s.height);
-      j += ", \"view\": [" + cli::jsonNumber(s.views[frame].azimuth) + ", " + cli::jsonNumber(s.views[frame].elevation) +
-           ", " + cli::jsonNumber(s.views[frame].zoom) + "]";
-      j += ", \"integrator\": " + cli::jsonString(s.integrator.name());
-      j += std::string(", \"remapped\": ") + (f.remapped ? "true" : "false");
-      j += ", \"screen_cells\": " + std::to_string(f.screen_cells) + ", \"nets\": " + std::to_string(f.nets);
-      j += ", \"li_est\": " + cli::jsonNumber(f.li_est) + ", \"li_true\": " + cli::jsonNumber(f.li_true);
-      j += ", \"km1\": " + (f.km1 < 0 ? std::string("null") : std::to_string(f.km1));
-      j += ", \"chosen\": " + (f.chosen.empty() ? std::string("null") : cli::jsonString(f.chosen));
-      j += ", \"li_bound\": " + (f.li_bound < 0.0 ? std::string("null") : cli::jsonNumber(f.li_bound));
-      j += ", \"tvoc_bytes\": " + std::to_string(f.tvoc_bytes) + ", \"migrated_bytes\": " + std::to_string(f.migrated_bytes);
-      j += ", \"missing_cells\": " + std::to_string(f.missing_cells) +
-           ", \"held_cells_max\": " + std::to_string(f.held_cells_max);
-      j += ", \"heap_mb_max\": " + (heap_max < 0 ? std::string("null") : cli::jsonNumber(heap_max / 1048576.0));
-      j += ", \"samples\": " + std::to_string(st.samples) + ", \"segments\": " + std::to_string(st.segments);
-      auto list = [](const auto& values) {
-        std::string text = "[";
-        for (size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + cli::jsonNumber(static_cast<double>(values[i]));
-        return text + "]";
-      };
-      j += ", \"rank_samples\": " + list(f.rank_samples) + ", \"rank_segments\": " + list(f.rank_segments);
-      j += ", \"rank_cells\": " + list(f.rank_cells) + ", \"rank_held_bytes\": " + list(f.rank_held_bytes) +
-           ", \"rank_t_lr\": " + list(f.rank_t_lr);
-      j += ", \"rank_t_setup\": " + list(f.rank_t_setup);
-      j += ", \"speeds\": " + list(f.speeds);
-      j += ", \"lost_rays\": " + std::to_string(st.lost_rays) + ", \"recast_rays\": " + std::to_string(st.recast_rays);
-      j += ", \"shared_px\": " + std::to_string(f.shared_pixels) + ", \"helped_px\": " + std::to_string(f.helped_pixels) +
-           ", \"redrawn_px\": " + std::to_string(f.redrawn_pixels);
-      j += ", \"t_share\": " + cli::jsonNumber(f.t_share);
-      j += ", \"t_wlc\": " + cli::jsonNumber(f.t_wlc) + ", \"t_hf\": " + cli::jsonNumber(f.t_hf) +
-           ", \"t_hp\": " + cli::jsonNumber(f.t_hp) + ", \"t_cm\": " + cli::jsonNumber(f.t_cm) +
-           ", \"t_lr\": " + cli::jsonNumber(f.t_lr) + ", \"t_idle\": " + cli::jsonNumber(f.t_idle) +
-           ", \"t_gather\": " + cli::jsonNumber(f.t_gather) +
-           ", \"t_frame\": " + cli::jsonNumber(f.t_frame);
+      std::string j = "{" + frameFields({frame, s.views[frame], s.width, s.height, s.integrator.name(), mesh_name, heap_max}, f, o,
+                                        pipeline);
       if (serial) {
-        j += ", \"t_serial\": " + list(serial_times) + ", \"t_serial_setup\": " + list(serial_setup);
+        j += ", \"t_serial\": " + jsonList(serial_times) + ", \"t_serial_setup\": " + jsonList(serial_setup);
         j += std::string(", \"serial_same\": ") + (pvr::sameBits(serial_image, f.image) ? "true" : "false");
       }
       j += ", \"image\": " + (image_name.empty() ? std::string("null") : cli::jsonString(image_name));

@@ -16,6 +16,7 @@
 
 #include "apps/cli.h"
 #include "parallel/mpi_session.h"
+#include "parallel/remap_pipeline.h"
 #include "renderer/camera.h"
 #include "renderer/image.h"
 #include "renderer/integrator.h"
@@ -36,7 +37,27 @@ struct Frames {
   bool json = false;
   std::optional<pvr::ValueRange> range;  // --range; default the data's
   pvr::Background background;            // --background: what the images are written over
+  // --serve PORT [--bind ADDR]: frames as a browser viewer asks for them (serve_command.h)
+  // instead of `views`, with ParaView colour maps whose opacity is that of this thickness.
+  std::optional<int> serve_port;
+  std::string serve_bind = "127.0.0.1";
+  double opacity_unit_distance = 1.0;
 };
+
+// What a frame's JSON record says about the frame besides the pipeline's figures.
+struct FrameLabel {
+  size_t frame = 0;
+  pvr::ViewAngles view;
+  int width = 0, height = 0;
+  std::string integrator;
+  std::string mesh_name;
+  long long heap_max = -1;  // bytes; -1 unknown
+};
+
+// The per-frame figures as JSON fields without the braces: what --json prints for each frame and
+// what the viewer of --serve shows.
+std::string frameFields(const FrameLabel& label, const par::PipelineFrame& f, const par::PipelineOptions& o,
+                        const par::RemapPipeline& pipeline);
 
 // A file every rank reads its own chunk of: a PLOT3D pair or a binary legacy VTK file (one set).
 struct OwnChunks {

@@ -13,6 +13,8 @@
 // Exceptions are caught only in main.
 #include <unistd.h>
 
+#include <arpa/inet.h>
+
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -73,6 +75,7 @@ cli::Parser makeParser() {
        "[--frames F] [--rotate DEG]: F views, frame f at azimuth AZ + f*DEG (--out takes a pattern: out/f_%04d.png)",
        "... under mpirun -np K: per frame work load, remap (--model hp1|hp2|jagged [--portfolio]), cluster",
        "    migration and rendering of each rank's region; [--distribution nca|sca] [--scheme S] [--regions PATTERN.png|.vti]",
+       "--serve PORT [--bind ADDR]: a browser viewer at http://ADDR:PORT/ (also under mpirun; same mesh/size flags)",
        "--help | --version"});
   parser.addValue("", "mesh", "PATH", "mesh file: .vtk, .vtu, .pvtu, or a PLOT3D grid with --q",
                   "the built-in non-convex scene");
@@ -140,6 +143,12 @@ cli::Parser makeParser() {
                   "beside --out, else ./error_report.csv");
   parser.addValue("", "report-repeats", "N", "renders per setting in --error-report; the time is their median", "3");
   parser.addValue("", "report-ert", "T", "the early-termination threshold --error-report compares with ert 1", "0.99");
+  parser.addValue("", "serve", "PORT",
+                  "interactive exploration: serve a viewer page on PORT (0: any free port, printed) where dragging "
+                  "rotates, the wheel zooms and the transfer function and integrator can be edited; every view is a "
+                  "frame (with its remap under mpirun); --json prints each frame's record");
+  parser.addValue("", "bind", "ADDR", "with --serve: the IPv4 address to listen on (0.0.0.0: every interface)",
+                  "127.0.0.1");
   simulate_command::addFlags(parser);
   parser.addSwitch("h", "help", "print this help and exit");
   parser.addSwitch("", "version", "print the version and exit");
@@ -164,6 +173,8 @@ struct Settings {
   std::filesystem::path report_csv = "error_report.csv";
   int report_repeats = 3;
   double report_ert = 0.99;
+  std::optional<int> serve_port;  // --serve
+  std::string serve_bind = "127.0.0.1";
 };
 
 double parseNumber(const std::string& text, const std::string& flag) {
@@ -328,13 +339,32 @@ Settings settingsFrom(const cli::Args& args) {
   s.report_ert = args.real("report-ert", 0.99);
   if (!(s.report_ert > 0.0 && s.report_ert < 1.0)) throw cli::UsageError("--report-ert: T must be in (0, 1)");
   if (s.error_report && s.views.size() > 1) std::cerr << "pvr: warning: --error-report renders the first view only\n";
+  if (args.has("serve")) {
+    const std::int64_t port = args.integer("serve", 0);
+    if (port < 0 || port > 65535) throw cli::UsageError("--serve: PORT must be in [0, 65535], got " + *args.value("serve"));
+    for (const char* flag : {"out", "regions", "counts", "frames", "rotate", "path", "camera", "simulate", "error-report",
+                             "write-mesh", "serial-baseline"})
+      if (args.has(flag))
+        throw cli::UsageError(std::string("--serve: --") + flag + " does not apply, the viewer asks for the frames");
+    if (s.views.size() != 1) throw cli::UsageError("--serve: give one --view to start from");
+    s.serve_port = static_cast<int>(port);
+  }
+  if (args.has("bind")) {
+    if (!s.serve_port) throw cli::UsageError("--bind needs --serve");
+    s.serve_bind = args.string("bind", "");
+    in_addr address{};
+    if (inet_pton(AF_INET, s.serve_bind.c_str(), &address) != 1)
+      throw cli::UsageError("--bind: expected an IPv4 address such as 127.0.0.1 or 0.0.0.0, got '" + s.serve_bind + "'");
+  }
   return s;
 }
 
 
 
 pipeline_command::Frames pipelineRun(const Settings& s) {
-  return {s.views, s.width, s.height, s.integrator, s.ert, s.out, s.regions, s.json, s.range, s.background};
+  return {s.views,  s.width,      s.height,     s.integrator, s.ert,        s.out,
+          s.regions, s.json,      s.range,      s.background, s.serve_port, s.serve_bind,
+          s.opacity_unit_distance};
 }
 
 // "N cells", or "V of N cells visible" when the transfer function hides some.
@@ -381,6 +411,8 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   }
   const Settings s = settingsFrom(args);
   const bool parallel = session.size() > 1;
+  // The remap pipeline renders under mpirun, and for --serve on any number of ranks.
+  const bool pipeline = parallel || s.serve_port.has_value();
   checkFrameMemory(s.width, s.height, session.size());
   if (parallel && (s.error_report || simulate_command::requested(args) || s.counts || args.has("write-mesh")))
     throw cli::UsageError("--error-report, --simulate, --counts and --write-mesh run in one process: start pvr without mpirun");
@@ -405,7 +437,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   std::string mesh_name = s.mesh ? s.mesh->path.filename().string() : "default-scene";
   // Under mpirun a PLOT3D pair is read by every rank, each its own chunk (rank 0 checks the headers
   // first, so a bad file gives one message); any other mesh rank 0 reads and hands out.
-  if (parallel && s.mesh && !s.mesh->q_path.empty()) {
+  if (pipeline && s.mesh && !s.mesh->q_path.empty()) {
     std::optional<pvr::Plot3dPair> pair;
     if (session.isRoot()) {
       pair.emplace(s.mesh->path, s.mesh->q_path, s.mesh->scalar);
@@ -417,7 +449,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   }
   // A binary legacy VTK file too (rank 0 finds its sections first, so that a bad file gives one
   // message); ASCII files and other formats rank 0 reads whole.
-  if (parallel && s.mesh && s.mesh->q_path.empty() && pvr::meshExtension(s.mesh->path) == ".vtk") {
+  if (pipeline && s.mesh && s.mesh->q_path.empty() && pvr::meshExtension(s.mesh->path) == ".vtk") {
     std::optional<pvr::VtkLegacyParts> parts;
     int in_parts = 0;
     if (session.isRoot()) {
@@ -447,7 +479,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
   // does not change). --simulate and mpirun keep the file's order, whose cell ranges are the
   // chunks a parallel simulation leaves and which every rank reads alike.
   if (args.has("write-mesh") && !simulate_command::requested(args)) pvr::writeVtu(args.string("write-mesh", ""), mesh);
-  if (!parallel && !simulate_command::requested(args)) pvr::orderAlongCurve(mesh);
+  if (!pipeline && !simulate_command::requested(args)) pvr::orderAlongCurve(mesh);
   // Reading the transfer function and the mesh, splitting cells, building the adjacency, ordering.
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - read_start).count();
 
@@ -455,7 +487,7 @@ int run(int argc, char** argv, const par::MpiSession& session) {
     return simulate_command::run(args, mesh, s.views.front(), s.width, s.height, s.json, s.regions.value_or(""), &tf,
                                  s.range);
 
-  if (parallel) return pipeline_command::run(pipelineRun(s), args, session, &mesh, {}, mesh_name, tf, whole_mesh);
+  if (pipeline) return pipeline_command::run(pipelineRun(s), args, session, &mesh, {}, mesh_name, tf, whole_mesh);
 
   // Cells the transfer function makes fully transparent are left out (renderer/visibility.h); the
   // camera keeps the whole mesh's bounds and the transfer function its value range.

@@ -10,6 +10,7 @@ set(pvr_fuzz_harnesses
   fuzz_transfer_function:renderer
   fuzz_paraview_colormap:renderer
   fuzz_camera:renderer
+  fuzz_viewer_message:viewer
   fuzz_cli:cli)
 foreach(entry ${pvr_fuzz_harnesses})
   string(REPLACE ":" ";" parts ${entry})

@@ -162,6 +162,12 @@ put("fuzz_camera", "view.pvcc", b"\1" + b'<?xml version="1.0"?>\n<PVCameraConfig
     b'<Property name="CameraParallelProjection" id="1.CameraParallelProjection" number_of_elements="1">\n'
     b'<Element index="0" value="1"/>\n</Property>\n</Proxy>\n</PVCameraConfiguration>\n')
 
+# The viewer's messages (apps/viewer_state.h), as the page sends them.
+put("fuzz_viewer_message", "drag.json", b'{"seq": 3, "view": [30.5, -12, 1.25], "preview": true}')
+put("fuzz_viewer_message", "transfer.json",
+    b'{"seq": 4, "colormap": "Jet", "opacity": [[0, 0], [0.4, 0.1], [1, 0.8]], "range": [0.2, 0.9]}')
+put("fuzz_viewer_message", "reset.json", b'{"seq": 5, "range": null, "opacity": [], "colormap": "", "integrator": "adaptive:1e-3", "regions": true}')
+
 data = root / "tests" / "data"
 for f in sorted(data.glob("*.hgr")):
     shutil.copy(f, out / "fuzz_hgr" / f.name)

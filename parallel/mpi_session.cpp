@@ -34,6 +34,19 @@ void MpiSession::abort(const std::string& program, const std::string& message, i
   std::_Exit(code);  // MPI_Abort does not return; this keeps the compiler and a broken MPI honest
 }
 
+void broadcastText(MPI_Comm comm, std::string& text, bool idle_wait) {
+  unsigned long long size = text.size();
+  MPI_Request request;
+  MPI_Ibcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, comm, &request);
+  for (int done = 0;;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) break;
+    if (idle_wait) std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  text.resize(size);
+  if (size > 0) MPI_Bcast(text.data(), static_cast<int>(size), MPI_CHAR, 0, comm);
+}
+
 int runOnAllRanks(const MpiSession& session, const std::string& program, const std::function<int()>& body,
                   const std::function<int(const std::exception&)>& code_for) {
   try {

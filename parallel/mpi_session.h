@@ -39,6 +39,11 @@ class MpiSession {
   bool _threads_allowed = false;
 };
 
+// Rank 0's `text`, on every rank (collective). With `idle_wait` the other ranks wait in short
+// sleeps rather than in MPI's busy loop: for ranks that may wait minutes for a viewer's next
+// request, on cores they share with it.
+void broadcastText(MPI_Comm comm, std::string& text, bool idle_wait);
+
 // Runs `body` on every rank; an exception escaping it on any rank aborts the whole run with
 // exit code `code_for(exception)` after printing its message with the rank. Returns body's code.
 int runOnAllRanks(const MpiSession& session, const std::string& program, const std::function<int()>& body,

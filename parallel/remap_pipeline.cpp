@@ -479,7 +479,7 @@ RemapPipeline::LocalRender RemapPipeline::renderRegion(const pvr::Camera& camera
     source.emplace(*_share, *_share_counters, _comm, _options.sharing == PipelineOptions::Sharing::kOn);
     options.source = &*source;
   }
-  options.range = _value_range;
+  if (!options.range) options.range = _value_range;  // a frame may map the colours over another range
   options.convex = false;  // a cut-out is not convex in general; the entry table copes either way
   options.inverted = std::span<const std::uint8_t>(_volume->inverted);
   options.cut_faces = _volume->cut_faces;

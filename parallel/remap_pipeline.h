@@ -135,6 +135,8 @@ class RemapPipeline {
   // reader's mesh has them.
   RemapPipeline(MPI_Comm comm, const pvr::VtkLegacyParts& parts, const PipelineOptions& options);
 
+  // `render_options.range`, when set, is the transfer function's range for this frame (else the
+  // pipeline's: PipelineOptions::range or the data's).
   PipelineFrame frame(const pvr::ViewAngles& view, int width, int height, const pvr::TransferFunction& tf,
                       pvr::RenderOptions render_options);
   // Rank 0: hands a frame's image back when done with it, for the next frame to draw in (its

@@ -55,8 +55,8 @@ float over(const float* rgba, int c, const Background& background) {
 
 }  // namespace
 
-void Image::writePng(const std::filesystem::path& path, const Background& background) const {
-  if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
+std::vector<std::uint8_t> Image::encodePng(const Background& background) const {
+  if (_width < 1 || _height < 1) throw ImageError("cannot encode an empty image as PNG");
   const int channels = background.transparent ? 4 : 3;
   std::vector<std::uint8_t> bytes(static_cast<size_t>(_width) * _height * channels);
   for (size_t i = 0, n = static_cast<size_t>(_width) * _height; i < n; ++i) {
@@ -69,13 +69,20 @@ void Image::writePng(const std::filesystem::path& path, const Background& backgr
       for (int c = 0; c < 3; ++c) out[c] = toByte(over(p, c, background));
     }
   }
-  const std::filesystem::path tmp = temporaryPath(path);
-  if (!stbi_write_png(tmp.c_str(), _width, _height, channels, bytes.data(), _width * channels)) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw ImageError(path.string() + ": cannot write PNG");
-  }
-  renameIntoPlace(tmp, path);
+  std::vector<std::uint8_t> png;
+  const auto append = [](void* context, void* data, int size) {
+    auto* to = static_cast<std::vector<std::uint8_t>*>(context);
+    to->insert(to->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+  };
+  if (!stbi_write_png_to_func(append, &png, _width, _height, channels, bytes.data(), _width * channels))
+    throw ImageError("cannot encode the image as PNG");
+  return png;
+}
+
+void Image::writePng(const std::filesystem::path& path, const Background& background) const {
+  if (_width < 1 || _height < 1) throw ImageError(path.string() + ": empty image");
+  const std::vector<std::uint8_t> png = encodePng(background);
+  writeAtomically(path, [&](std::ostream& out) { out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size())); });
 }
 
 void Image::writePfm(const std::filesystem::path& path, const Background& background) const {

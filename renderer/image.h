@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -67,6 +68,8 @@ class Image {
   const std::vector<float>& data() const { return _rgba; }
 
   void writePng(const std::filesystem::path& path, const Background& background = {}) const;
+  // The PNG file's bytes, in memory (what writePng writes).
+  std::vector<std::uint8_t> encodePng(const Background& background = {}) const;
   // PFM has no alpha: a transparent background writes the colour over black.
   void writePfm(const std::filesystem::path& path, const Background& background = {}) const;
   // VTK XML image data that ParaView opens: one point per pixel (y up, as VTK counts rows), the

@@ -380,6 +380,15 @@ TransferFunction fromParaView(const ParaViewColorMap& map, double unit_distance,
   return TransferFunction(std::move(points));
 }
 
+ParaViewColorMap toParaView(const TransferFunction& tf, double unit_distance) {
+  ParaViewColorMap map;
+  for (const TfPoint& p : tf.points()) {
+    map.rgb_points.insert(map.rgb_points.end(), {p.t, p.r, p.g, p.b});
+    map.opacity_points.insert(map.opacity_points.end(), {p.t, -std::expm1(-p.sigma * unit_distance), 0.5, 0.0});
+  }
+  return map;
+}
+
 namespace {
 
 // The published control points: ParaView's presets (Cool to Warm, Grayscale, Jet) and

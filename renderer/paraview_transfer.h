@@ -40,6 +40,11 @@ ParaViewColorMap readParaViewXml(const std::filesystem::path& path);
 // `where` names the source in errors. Throws TransferFunctionError.
 TransferFunction fromParaView(const ParaViewColorMap& map, double unit_distance, const std::string& where);
 
+// pvr's transfer function as ParaView holds one: its colours as RGB points, its extinction as the
+// opacity of a slab `unit_distance` thick (1 - exp(-sigma * unit_distance)) at its control points
+// (exact there; between them ParaView's curve is linear in opacity, pvr's in sigma).
+ParaViewColorMap toParaView(const TransferFunction& tf, double unit_distance);
+
 // ParaView's presets by name ("Cool to Warm", "Viridis (matplotlib)", "Grayscale", "Jet"), or null.
 const ParaViewColorMap* paraViewPreset(const std::string& name);
 std::vector<std::string> paraViewPresetNames();

@@ -11,7 +11,7 @@ build=${FUZZ_BUILD_DIR:-$root/build-sanitize}
 seconds=${1:-60}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(fuzz_hgr fuzz_part_files fuzz_vtk_legacy fuzz_vtu fuzz_plot3d fuzz_transfer_function fuzz_paraview_colormap fuzz_camera fuzz_cli)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(fuzz_hgr fuzz_part_files fuzz_vtk_legacy fuzz_vtu fuzz_plot3d fuzz_transfer_function fuzz_paraview_colormap fuzz_camera fuzz_viewer_message fuzz_cli)
 
 if [ ! -x "$build/fuzz/${harnesses[0]}" ]; then
   CC=clang CXX=clang++ CMAKE_ARGS="-DCMAKE_CXX_COMPILER=clang++ -DPVR_SANITIZE=ON -DPVR_FUZZ=ON ${CMAKE_ARGS:-}" \

@@ -61,8 +61,9 @@ add_executable(renderer_tests
   renderer_vtk_parts_test.cpp
   renderer_visibility_test.cpp
   renderer_camera_test.cpp
+  viewer_state_test.cpp
 )
-target_link_libraries(renderer_tests PRIVATE renderer error_report ZLIB::ZLIB LibLZMA::LibLZMA ${LZ4_LIBRARY} doctest::doctest pvr_compile_flags)
+target_link_libraries(renderer_tests PRIVATE renderer error_report viewer ZLIB::ZLIB LibLZMA::LibLZMA ${LZ4_LIBRARY} doctest::doctest pvr_compile_flags)
 target_include_directories(renderer_tests PRIVATE ${LZ4_INCLUDE_DIR})
 target_compile_definitions(renderer_tests PRIVATE
   PVR_SHARED_DIR="${PVR_SHARED_DIR}"
@@ -123,6 +124,16 @@ if(Python3_EXECUTABLE)
   add_test(NAME reader_regressions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regressions_test.sh
     $<TARGET_FILE:pvr> $<TARGET_FILE:hgpart> ${Python3_EXECUTABLE})
   set_tests_properties(reader_regressions PROPERTIES TIMEOUT 300)
+endif()
+
+# pvr --serve: the protocol without a browser (robustness, figures equal --json's), then the
+# viewer page in headless Chromium (skipped, exit 77, where Chromium or Selenium is absent).
+if(Python3_EXECUTABLE)
+  add_test(NAME serve_protocol COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serve_protocol_test.py
+    --pvr $<TARGET_FILE:pvr> --mpiexec ${MPIEXEC_EXECUTABLE})
+  add_test(NAME serve_browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serve_browser_test.py
+    --pvr $<TARGET_FILE:pvr> --mpiexec ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(serve_protocol serve_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
 # pvr end to end: mpiexec images equal the sequential image, failures end all ranks, --simulate.
