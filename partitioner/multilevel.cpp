@@ -117,14 +117,8 @@ std::vector<Side> vcycleBisection(const Hypergraph& hg, const BisectionBounds& b
   BisectionQuality quality = qualityOf(hg, side, bounds);
 
   // 4. V-cycles
-  TwoWayFm refiner;
   for (int cycle = 0; cycle < options.vcycles; ++cycle) {
-    const std::vector<PartId> parts(side.begin(), side.end());
-    const Hierarchy again = coarsenHierarchy(hg, limit, max_cluster_weight, &parts, rng);
-    const std::vector<PartId>& coarse = again.level_parts.empty() ? parts : again.level_parts.back();
-    std::vector<Side> candidate(coarse.begin(), coarse.end());
-    refiner.refine(again.coarsest(hg), bounds, candidate, fm, rng);
-    candidate = uncoarsen(hg, again, bounds, {std::move(candidate)}, fm, options, rng);
+    std::vector<Side> candidate = vcycle(hg, bounds, side, side, options, rng);
     const BisectionQuality q = qualityOf(hg, candidate, bounds);
     if (q < quality) {
       quality = q;
@@ -134,22 +128,50 @@ std::vector<Side> vcycleBisection(const Hypergraph& hg, const BisectionBounds& b
   return side;
 }
 
-}  // namespace
-
-std::vector<Side> multilevelBisection(const Hypergraph& hg, const BisectionBounds& bounds, Weight target0,
-                                      const std::vector<PartId>& communities, const Options& options, Random& rng) {
-  // 0. large nets
+// Steps 0 and 5 around `body`, which bisects a hypergraph without large nets.
+template <typename Body>
+std::vector<Side> withLargeNetsSetAside(const Hypergraph& hg, const BisectionBounds& bounds, const Options& options,
+                                        Random& rng, const Body& body) {
   const VertexId threshold = largeNetThreshold(hg);
-  if (!hasLargeNets(hg, threshold)) return vcycleBisection(hg, bounds, target0, communities, options, rng);
+  if (!hasLargeNets(hg, threshold)) return body(hg);
   const Hypergraph guide = withoutLargeNets(hg, threshold);
-
-  // 1-4. on the nets that guide
-  std::vector<Side> side = vcycleBisection(guide, bounds, target0, communities, options, rng);
-
-  // 5. restoring
+  std::vector<Side> side = body(guide);
   TwoWayFm refiner;
   refiner.refine(hg, bounds, side, fmOptionsOf(options), rng);
   return side;
+}
+
+}  // namespace
+
+std::vector<Side> vcycle(const Hypergraph& hg, const BisectionBounds& bounds, const std::vector<Side>& start,
+                         const std::vector<Side>& other, const Options& options, Random& rng) {
+  const FmOptions fm = fmOptionsOf(options);
+  const VertexId limit = std::max<VertexId>(2, options.contraction_limit);
+  // Vertices merge only where both bisections put them on the same side: label 2·start + other.
+  std::vector<PartId> labels(hg.numVertices());
+  for (VertexId v = 0; v < hg.numVertices(); ++v) labels[v] = 2 * start[v] + other[v];
+  const Hierarchy again = coarsenHierarchy(hg, limit, clusterWeightCap(hg.totalVertexWeight(), limit), &labels, rng);
+  const std::vector<PartId>& coarse = again.level_parts.empty() ? labels : again.level_parts.back();
+  std::vector<Side> candidate(coarse.size());
+  for (std::size_t v = 0; v < coarse.size(); ++v) candidate[v] = static_cast<Side>(coarse[v] / 2);
+  TwoWayFm refiner;
+  refiner.refine(again.coarsest(hg), bounds, candidate, fm, rng);
+  return uncoarsen(hg, again, bounds, {std::move(candidate)}, fm, options, rng);
+}
+
+std::vector<Side> recombineBisections(const Hypergraph& hg, const BisectionBounds& bounds, const std::vector<Side>& better,
+                                      const std::vector<Side>& other, const Options& options, Random& rng) {
+  std::vector<Side> side = withLargeNetsSetAside(hg, bounds, options, rng, [&](const Hypergraph& g) {
+    return vcycle(g, bounds, better, other, options, rng);
+  });
+  return qualityOf(hg, side, bounds) < qualityOf(hg, better, bounds) ? side : better;
+}
+
+std::vector<Side> multilevelBisection(const Hypergraph& hg, const BisectionBounds& bounds, Weight target0,
+                                      const std::vector<PartId>& communities, const Options& options, Random& rng) {
+  return withLargeNetsSetAside(hg, bounds, options, rng, [&](const Hypergraph& g) {
+    return vcycleBisection(g, bounds, target0, communities, options, rng);
+  });
 }
 
 }  // namespace hgp

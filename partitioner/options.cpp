@@ -8,9 +8,10 @@
 // and meshes the other), then one multilevel K-way refinement cycle. The bisection's outcome
 // varies far more between runs than between knob settings, so `quality` keeps default's knobs
 // and adds runs (six, alternating the same way), a V-cycle each, a second K-way cycle and
-// pairwise K-way flows, and carries the four best initial bisections of each run up through the
-// levels (the best of them is the one default would have kept): it never does worse on a
-// bisection.
+// pairwise K-way flows, carries the four best initial bisections of each run up through the
+// levels (the best of them is the one default would have kept), and recombines the best run's
+// bisection with each of the five others (a V-cycle coarsening only where both agree): it never
+// does worse on a bisection.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -46,12 +47,12 @@ const char* modeName(Mode mode) { return mode == Mode::Direct ? "direct" : "recu
 void Options::applyPreset() {
   struct Knobs {
     int initial_tries, initial_candidates, fm_passes, fm_stop_moves, vcycles, bisection_runs, kway_passes, kway_vcycles,
-        flow_rounds, communities, kway_flow_rounds, relabel_start;
+        flow_rounds, communities, kway_flow_rounds, relabel_start, recombinations;
     VertexId contraction_limit;
   };
-  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 1, 2, 100, -1, 1, 2, -1, -1, -1, -1, -1, 200}
-                      : preset == Preset::Default ? Knobs{100, 1, 4, 250, -1, 2, 4, 1, 2, 2, -1, 1, 320}
-                                                  : Knobs{100, 4, 4, 250, 1, 6, 4, 2, 2, 2, 2, 1, 320};
+  const Knobs knobs = preset == Preset::Fast      ? Knobs{8, 1, 2, 100, -1, 1, 2, -1, -1, -1, -1, -1, -1, 200}
+                      : preset == Preset::Default ? Knobs{100, 1, 4, 250, -1, 2, 4, 1, 2, 2, -1, 1, -1, 320}
+                                                  : Knobs{100, 4, 4, 250, 1, 6, 4, 2, 2, 2, 2, 1, 5, 320};
   auto fill = [](auto& knob, auto value) {
     if (knob == 0) knob = value;
   };
@@ -68,6 +69,7 @@ void Options::applyPreset() {
   fill(communities, knobs.communities);
   fill(kway_flow_rounds, knobs.kway_flow_rounds);
   fill(relabel_start, knobs.relabel_start);
+  fill(recombinations, knobs.recombinations);
 }
 
 void Options::validate() const {

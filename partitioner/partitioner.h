@@ -59,6 +59,7 @@ struct Options {
   int fm_stop_moves = 0;          // moves without a new best before an FM pass stops
   int vcycles = 0;                // extra V-cycles per bisection
   int bisection_runs = 0;         // independent multilevel runs per bisection, best kept
+  int recombinations = 0;         // V-cycles of the best run's bisection with the next best runs' (recombination)
   int kway_passes = 0;            // passes of K-way label propagation and K-way FM per level
   int kway_vcycles = 0;           // multilevel K-way refinement cycles after recursive bisection
   VertexId contraction_limit = 0; // coarsening stops at this many vertices

@@ -107,10 +107,14 @@ void recursiveBisection(const Hypergraph& hg, const std::vector<VertexId>& to_or
     sideWeights(hg, candidate, weight);
     quality[run] = bisectionQuality(bisectionCut(hg, candidate), weight, bounds);
   });
-  int best_run = 0;
-  for (int run = 1; run < runs; ++run)
-    if (quality[run] < quality[best_run]) best_run = run;
-  const std::vector<Side> side = std::move(candidates[best_run]);
+  std::vector<int> order(static_cast<std::size_t>(runs));
+  for (int run = 0; run < runs; ++run) order[run] = run;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return quality[a] < quality[b]; });
+  std::vector<Side> side = std::move(candidates[order[0]]);
+  // Recombination: the best bisection re-coarsened where it agrees with the next best ones, each in
+  // turn, and refined again (multilevel.h); it only ever gets better.
+  for (int r = 1; r < runs && r <= options.recombinations; ++r)
+    side = recombineBisections(hg, bounds, side, candidates[order[r]], options, run_rng[order[r]]);
   candidates.clear();
 
   // The two halves are independent: each has its own generator (sub_rng, split in side order

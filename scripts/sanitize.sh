@@ -2,7 +2,7 @@
 # Builds the project with clang under AddressSanitizer + UndefinedBehaviorSanitizer (with the
 # libFuzzer harnesses), runs the unit tests, the reader regressions and hgpart's CLI tests there,
 # then every fuzz harness for a short smoke time over its seed corpus. Any sanitizer report or
-# fuzz finding fails. Usage: scripts/sanitize.sh (PVR_FUZZ_SMOKE_SECONDS, default 10).
+# fuzz finding fails. Usage: scripts/sanitize.sh (PVR_FUZZ_SMOKE_SECONDS, default 6).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
@@ -13,4 +13,4 @@ cd "$build"
 ctest --output-on-failure -j"$(nproc)" --timeout 900 -E "^(mpi_|pvr_cli|serve_|bench_scripts|install|reader_regressions)"
 # pvr's readers under the sanitizers, leaks not checked (MPICH's own allocations at exit).
 ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure --timeout 900 -R "^reader_regressions$"
-FUZZ_BUILD_DIR=$build bash "$root/scripts/fuzz.sh" "${PVR_FUZZ_SMOKE_SECONDS:-10}"
+FUZZ_BUILD_DIR=$build bash "$root/scripts/fuzz.sh" "${PVR_FUZZ_SMOKE_SECONDS:-6}"

@@ -6,7 +6,7 @@
 // "km1 imbalance seconds feasible". bench/seed_spread.py drives it. Not a test.
 //   partitioner_knobs FILE.hgr K EPS [key=value ...]
 //   keys: seed, preset (fast|default|quality), mode (recursive|direct), tries, fm, stop, vcycles, runs, kpasses, kvcycles,
-//         limit (contraction), communities, flows, kflows (0 = the preset's value, < 0 = off)
+//         limit (contraction), communities, flows, kflows, recombine (0 = the preset's value, < 0 = off)
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -43,7 +43,7 @@ void set(hgp::Options& o, const std::string& key, const std::string& value) {
       {"tries", &o.initial_tries},   {"candidates", &o.initial_candidates},   {"fm", &o.fm_passes},          {"stop", &o.fm_stop_moves},
       {"vcycles", &o.vcycles},       {"runs", &o.bisection_runs},   {"kpasses", &o.kway_passes},
       {"kvcycles", &o.kway_vcycles}, {"communities", &o.communities}, {"flows", &o.flow_rounds},
-      {"kflows", &o.kway_flow_rounds}};
+      {"kflows", &o.kway_flow_rounds}, {"recombine", &o.recombinations}};
   if (key == "seed") o.seed = static_cast<std::uint64_t>(v);
   else if (key == "limit") o.contraction_limit = static_cast<hgp::VertexId>(v);
   else if (auto it = knobs.find(key); it != knobs.end()) *it->second = static_cast<int>(v);

@@ -766,6 +766,55 @@ TEST_CASE("Carrying several initial bisections up never gives a worse bisection 
   CHECK(better > 0);  // the candidates do something
 }
 
+TEST_CASE("Recombining two runs' bisections never gives a worse one, keeps the bounds and fixed vertices") {
+  int better = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    CAPTURE(seed);
+    const hgp::Hypergraph hg = hgp::randomHypergraph(3000, 4000, 6, seed);
+    const hgp::Weight w = hg.totalVertexWeight();
+    hgp::BisectionBounds bounds;
+    bounds.max_weight[0] = bounds.max_weight[1] = (w + 1) / 2 + w / 50;
+    hgp::Options options;
+    options.seed = seed;
+    options.applyPreset();
+    hgp::Random first(seed), second(seed + 100), again(seed + 200);
+    std::vector<hgp::Side> a = hgp::multilevelBisection(hg, bounds, w / 2, {}, options, first);
+    std::vector<hgp::Side> b = hgp::multilevelBisection(hg, bounds, w / 2, {}, options, second);
+    if (hgp::bisectionCut(hg, b) < hgp::bisectionCut(hg, a)) std::swap(a, b);
+    const std::vector<hgp::Side> mixed = hgp::recombineBisections(hg, bounds, a, b, options, again);
+    hgp::Weight weight[2];
+    hgp::sideWeights(hg, mixed, weight);
+    CHECK(weight[0] <= bounds.max_weight[0]);
+    CHECK(weight[1] <= bounds.max_weight[1]);
+    const hgp::Weight cut = hgp::bisectionCut(hg, mixed);
+    CHECK(cut <= hgp::bisectionCut(hg, a));
+    better += cut < hgp::bisectionCut(hg, a);
+  }
+  MESSAGE(better << " of 6 seeds better after recombination");
+  CHECK(better > 0);  // recombination does something
+  // Fixed vertices stay on their sides: half of the vertices fixed, alternately.
+  hgp::HypergraphBuilder builder(2000);
+  const hgp::Hypergraph loose = hgp::randomHypergraph(2000, 3000, 5, 7);
+  for (hgp::NetId e = 0; e < loose.numNets(); ++e) {
+    std::vector<hgp::VertexId> pins(loose.pins(e).begin(), loose.pins(e).end());
+    builder.addNet(pins);
+  }
+  std::vector<hgp::PartId> fixed_parts(2000, hgp::kInvalidPart);
+  for (hgp::VertexId v = 0; v < 2000; v += 7) fixed_parts[v] = (v / 7) % 2;
+  builder.setFixedParts(std::move(fixed_parts));
+  const hgp::Hypergraph fixed = std::move(builder).build();
+  hgp::BisectionBounds bounds;
+  bounds.max_weight[0] = bounds.max_weight[1] = 1040;
+  hgp::Options options;
+  options.applyPreset();
+  hgp::Random r1(1), r2(2), r3(3);
+  std::vector<hgp::Side> a = hgp::multilevelBisection(fixed, bounds, 1000, {}, options, r1);
+  std::vector<hgp::Side> b = hgp::multilevelBisection(fixed, bounds, 1000, {}, options, r2);
+  if (hgp::bisectionCut(fixed, b) < hgp::bisectionCut(fixed, a)) std::swap(a, b);
+  const std::vector<hgp::Side> mixed = hgp::recombineBisections(fixed, bounds, a, b, options, r3);
+  for (hgp::VertexId v = 0; v < 2000; v += 7) CHECK(mixed[v] == (v / 7) % 2);
+}
+
 TEST_CASE("Direct K-way partitions far above its contraction limit: valid, deterministic, fixed vertices home, km1 near recursive") {
   // A 160 x 160 grid at K = 16 is 25 600 vertices against a direct contraction limit of 160 per part.
   const Hypergraph grid = gridGraph(160);
