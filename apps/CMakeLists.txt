@@ -1,6 +1,7 @@
+find_package(nlohmann_json REQUIRED)
 add_library(cli STATIC cli.cpp json.cpp)
 target_include_directories(cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cli PRIVATE pvr_compile_flags)
+target_link_libraries(cli PRIVATE nlohmann_json::nlohmann_json pvr_compile_flags)
 
 add_executable(hgpart hgpart.cpp)
 target_link_libraries(hgpart PRIVATE partitioner cli pvr_compile_flags)
@@ -9,7 +10,7 @@ target_compile_definitions(hgpart PRIVATE PVR_VERSION="${PROJECT_VERSION}")
 install(TARGETS hgpart RUNTIME DESTINATION bin)
 
 # pvr --error-report: every integrator against the exact reference, as a table, CSV and chart.
-add_library(error_report STATIC error_report.cpp plot.cpp)
+add_library(error_report STATIC error_report.cpp)
 target_include_directories(error_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(error_report PUBLIC renderer PRIVATE pvr_compile_flags)
 
@@ -23,7 +24,6 @@ target_link_libraries(serial_scene PUBLIC renderer PRIVATE pvr_compile_flags)
 # names a program the library package lacks, so the library is found directly.
 find_path(CIVETWEB_INCLUDE_DIR civetweb.h REQUIRED)
 find_library(CIVETWEB_LIBRARY civetweb REQUIRED)
-find_package(nlohmann_json REQUIRED)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/viewer.html PVR_VIEWER_PAGE)
 configure_file(viewer_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS viewer.html)
@@ -36,6 +36,8 @@ add_executable(pvr pvr.cpp simulate_command.cpp pipeline_command.cpp serve_comma
 target_link_libraries(pvr PRIVATE renderer remap parallel cli error_report serial_scene viewer pvr_compile_flags)
 target_compile_definitions(pvr PRIVATE PVR_VERSION="${PROJECT_VERSION}")
 install(TARGETS pvr RUNTIME DESTINATION bin)
+# The chart of --error-report's CSV (matplotlib), beside pvr.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_error_report.py DESTINATION bin RENAME pvr-plot-error-report)
 
 # Man pages from --help and --version (help2man, Debian's help2man), built with the binaries and
 # installed beside them.

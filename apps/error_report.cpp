@@ -11,7 +11,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "apps/plot.h"
 #include "renderer/render.h"
 
 namespace pvr {
@@ -174,26 +173,6 @@ std::string errorReportCsv(const ErrorReport& report) {
   line(report.reference, "reference");
   for (const ErrorRow& row : report.rows) line(row, row.setting.name());
   return out;
-}
-
-Image errorReportPlot(const ErrorReport& report, int width, int height) {
-  // Colour per integrator, filled markers without early termination, hollow with it.
-  const PlotColor palette[] = {{0.85f, 0.1f, 0.1f}, {0.1f, 0.45f, 0.85f}, {0.1f, 0.65f, 0.2f}, {0.9f, 0.55f, 0.0f},
-                               {0.55f, 0.2f, 0.75f}, {0.0f, 0.6f, 0.6f},  {0.45f, 0.3f, 0.1f}, {0.0f, 0.0f, 0.0f}};
-  std::vector<std::string> kinds;
-  std::vector<ScatterPoint> points;
-  for (const ErrorRow& row : report.rows) {
-    // The adaptive rows, one per tolerance, make one curve.
-    const bool adaptive = row.setting.integrator.kind == IntegratorSpec::Kind::kAdaptive;
-    const std::string kind = adaptive ? std::string("adaptive (T = 1e-2 ... 1e-6)") : row.setting.integrator.name();
-    auto it = std::find(kinds.begin(), kinds.end(), kind);
-    const int index = static_cast<int>(it - kinds.begin());
-    if (it == kinds.end()) kinds.push_back(kind);
-    const bool ert = row.setting.ert < 1.0;
-    points.push_back({row.time_s, row.errors.worstRmse(), adaptive ? 4 : index % 5, adaptive ? PlotColor{0.0f, 0.0f, 0.0f} : palette[index % 8],
-                      !ert, kind + (ert ? " ert=" + format("%g", row.setting.ert) : "")});
-  }
-  return logLogScatter(points, "time per frame (s)", "rmse, worst channel", width, height);
 }
 
 }  // namespace pvr

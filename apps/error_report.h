@@ -6,7 +6,7 @@
 // reference: exact integration with the tight-tolerance quadrature of "exact-reference", in double
 // precision, without early ray termination. For each setting the report keeps the median render
 // time of a few renders, the RMSE and the maximum absolute error per channel. Writers give a text
-// table, CSV and a log-log plot (error against time) drawn by plot.h.
+// table and CSV (scripts/plot_error_report.py draws the chart of error against time from it).
 #pragma once
 
 #include <algorithm>
@@ -75,7 +75,5 @@ ErrorReport runErrorReport(const TetMesh& mesh, const Camera& camera, const Tran
 
 std::string errorReportTable(const ErrorReport& report);
 std::string errorReportCsv(const ErrorReport& report);
-// Worst-channel RMSE against time, log-log; zero errors sit on the lower edge.
-Image errorReportPlot(const ErrorReport& report, int width = 900, int height = 560);
 
 }  // namespace pvr

@@ -44,6 +44,7 @@
 #include "renderer/mesh/vtu_writer.h"
 #include "renderer/paraview_camera.h"
 #include "renderer/image.h"
+#include "renderer/output_file.h"
 #include "renderer/mesh/cell_order.h"
 #include "renderer/mesh/mesh_io.h"
 #include "renderer/render.h"
@@ -138,8 +139,8 @@ cli::Parser makeParser() {
   parser.addSwitch("", "json", "print one JSON object per frame on stdout");
   parser.addSwitch("", "error-report",
                    "render the first view with every integrator setting and print time and error against the "
-                   "exact-reference image (also as CSV and a log-log PNG plot beside it)");
-  parser.addValue("", "report-csv", "FILE.csv", "where --error-report writes its CSV; the plot goes to FILE.png",
+                   "exact-reference image (also as CSV, which pvr-plot-error-report charts)");
+  parser.addValue("", "report-csv", "FILE.csv", "where --error-report writes its CSV",
                   "beside --out, else ./error_report.csv");
   parser.addValue("", "report-repeats", "N", "renders per setting in --error-report; the time is their median", "3");
   parser.addValue("", "report-ert", "T", "the early-termination threshold --error-report compares with ert 1", "0.99");
@@ -373,7 +374,7 @@ std::string cellsText(const pvr::TetMesh& mesh, const pvr::TetMesh& volume) {
   return std::to_string(volume.numCells()) + " of " + std::to_string(mesh.numCells()) + " cells visible";
 }
 
-// --error-report: table on stdout, CSV and plot beside each other.
+// --error-report: the table on stdout and the CSV (scripts/plot_error_report.py charts it).
 // `volume`: the cells of `mesh` the transfer function can see (or `mesh` itself).
 int errorReport(const Settings& s, const pvr::TetMesh& mesh, const pvr::TetMesh& volume, const std::string& mesh_name,
                 const pvr::TransferFunction& tf, bool convex) {
@@ -381,20 +382,13 @@ int errorReport(const Settings& s, const pvr::TetMesh& mesh, const pvr::TetMesh&
   const auto settings = pvr::defaultErrorSettings(s.report_ert);
   const pvr::ErrorReport report =
       pvr::runErrorReport(volume, camera, tf, settings, s.report_repeats, convex, s.range.value_or(mesh.valueRange()));
-  std::filesystem::path plot = s.report_csv;
-  plot.replace_extension(".png");
-  const std::string tmp = s.report_csv.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << pvr::errorReportCsv(report);
-    if (!out.flush()) throw pvr::ImageError(s.report_csv.string() + ": cannot write the CSV");
-  }
-  std::filesystem::rename(tmp, s.report_csv);
-  pvr::errorReportPlot(report).writePng(plot);
+  const std::string csv = pvr::errorReportCsv(report);
+  pvr::writeAtomically(s.report_csv, [&](std::ostream& out) { out << csv; });
   std::cout << "error report: " << mesh_name << " " << cellsText(mesh, volume) << ", " << s.width << "x" << s.height
             << ", view " << s.views.front().azimuth << "," << s.views.front().elevation << ", median of "
             << s.report_repeats << " renders; errors against " << report.reference.setting.name() << "\n"
-            << pvr::errorReportTable(report) << "wrote " << s.report_csv.string() << " and " << plot.string() << "\n";
+            << pvr::errorReportTable(report) << "wrote " << s.report_csv.string()
+            << " (chart: pvr-plot-error-report " << s.report_csv.string() << ", or scripts/plot_error_report.py)\n";
   return cli::kExitOk;
 }
 

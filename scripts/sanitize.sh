@@ -10,7 +10,7 @@ CMAKE_ARGS="-DCMAKE_CXX_COMPILER=clang++ -DPVR_SANITIZE=ON -DPVR_FUZZ=ON" "$root
 cd "$build"
 # The MPI tests and those that start pvr (which starts MPI) run in the main build only: under
 # ASan they take minutes, and MPICH leaves allocations that LeakSanitizer reports.
-ctest --output-on-failure -j"$(nproc)" --timeout 900 -E "^(mpi_|pvr_cli|serve_|bench_scripts|install|reader_regressions)"
+ctest --output-on-failure -j"$(nproc)" --timeout 900 -E "^(mpi_|pvr_cli|serve_|plot_error_report|bench_scripts|install|reader_regressions)"
 # pvr's readers under the sanitizers, leaks not checked (MPICH's own allocations at exit).
 ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure --timeout 900 -R "^reader_regressions$"
 FUZZ_BUILD_DIR=$build bash "$root/scripts/fuzz.sh" "${PVR_FUZZ_SMOKE_SECONDS:-6}"

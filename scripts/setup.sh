@@ -8,7 +8,7 @@ build=${1:-$root/build}
 
 # Debian packages the project needs; each one is a dependency named in the README.
 packages=(g++ cmake make mpich libmpich-dev libmetis-dev libglm-dev libstb-dev doctest-dev zlib1g-dev liblz4-dev liblzma-dev nlohmann-json3-dev pybind11-dev python3-numpy help2man pkg-config time
-          libcivetweb-dev chromium chromium-driver python3-selenium)
+          libcivetweb-dev chromium chromium-driver python3-selenium python3-matplotlib)
 # The sanitizer and fuzz build (scripts/sanitize.sh, scripts/fuzz.sh) compiles with clang and
 # links its ASan, UBSan and libFuzzer runtimes.
 if [[ "${CMAKE_ARGS:-}" == *clang* ]]; then packages+=(clang libclang-rt-dev); fi

@@ -126,6 +126,13 @@ if(Python3_EXECUTABLE)
   set_tests_properties(reader_regressions PROPERTIES TIMEOUT 300)
 endif()
 
+# The chart of --error-report's CSV (scripts/plot_error_report.py, matplotlib; skipped without it).
+if(Python3_EXECUTABLE)
+  add_test(NAME plot_error_report COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot_error_report_test.py
+    $<TARGET_FILE:pvr>)
+  set_tests_properties(plot_error_report PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
+
 # pvr --serve: the protocol without a browser (robustness, figures equal --json's), then the
 # viewer page in headless Chromium (skipped, exit 77, where Chromium or Selenium is absent).
 if(Python3_EXECUTABLE)

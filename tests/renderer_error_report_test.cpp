@@ -11,7 +11,6 @@
 #include <string>
 
 #include "renderer/generators.h"
-#include "apps/plot.h"
 #include "renderer/render.h"
 
 using namespace pvr;
@@ -78,9 +77,6 @@ TEST_CASE("The error report's reference has zero error against itself and sample
   const std::string csv = errorReportCsv(report);
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 21);  // header, reference, 19 settings
   CHECK(csv.rfind("setting,integrator,ert,", 0) == 0);
-  const Image plot = errorReportPlot(report, 400, 300);
-  CHECK(plot.width() == 400);
-  CHECK(std::all_of(plot.data().begin(), plot.data().end(), [](float v) { return v >= 0.0f && v <= 1.0f; }));
 }
 
 TEST_CASE("The exact integrator's series for thin pieces agrees with the reference quadrature") {
