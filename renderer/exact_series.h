@@ -15,7 +15,7 @@ namespace pvr::detail {
 // 1 - exp(-tau) without expm1's cost: the Taylor series to tau^7 where it is accurate to a
 // relative 1e-11 or better (tau < 1/16, the common case: thin cells, faint transfer functions),
 // and 1 - exp(-tau) above, where the subtraction loses nothing that matters.
-inline double opacityOf(double tau) {
+[[gnu::always_inline]] inline double opacityOf(double tau) {
   if (tau < 0.0625) {
     // tau * q(tau), q = sum_k (-tau)^k / (k + 1)!, evaluated in Estrin form: this sits on the
     // per-cell critical path and a Horner chain of seven dependent steps shows in profiles.

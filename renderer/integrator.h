@@ -142,7 +142,7 @@ class Integrator {
 };
 
 
-inline void Integrator::compositePiece(double r, double g, double b, double alpha, RayColor& ray) const {
+[[gnu::always_inline]] inline void Integrator::compositePiece(double r, double g, double b, double alpha, RayColor& ray) const {
   const double w = (1.0 - ray.a) * alpha;
   ray.r = mulAdd(w, r, ray.r);
   ray.g = mulAdd(w, g, ray.g);
@@ -166,7 +166,7 @@ inline bool Integrator::add(const Segment& segment, RayColor& ray) const {
   return true;
 }
 
-inline bool Integrator::addMidpoint(const Segment& seg, RayColor& ray) const {
+[[gnu::always_inline]] inline bool Integrator::addMidpoint(const Segment& seg, RayColor& ray) const {
   const double dt = seg.t_out - seg.t_in;
   if (dt > 0.0) {
     const TfSample c = _transfer->at(0.5 * (seg.s_in + seg.s_out));
@@ -187,7 +187,8 @@ inline bool Integrator::addSamples(const Segment& seg, RayColor& ray) const {
   return true;
 }
 
-inline RayColor Integrator::exactSegment(const Segment& seg, ExactCarry* carry) const {
+// (Forced inline, as the walk's other steps are: called once per cell.)
+[[gnu::always_inline]] inline RayColor Integrator::exactSegment(const Segment& seg, ExactCarry* carry) const {
   RayColor out;
   // Step 1: the transfer function at both ends (the entry usually carried over from the last cell).
   const ScalarTransfer::Lookup in = carry && carry->s == seg.s_in ? carry->at : _transfer->lookup(seg.s_in);
@@ -210,7 +211,7 @@ inline RayColor Integrator::exactSegment(const Segment& seg, ExactCarry* carry) 
   return exactSegmentSplit(seg, in.c);
 }
 
-inline void Integrator::compositeSegment(const RayColor& c, RayColor& ray) {
+[[gnu::always_inline]] inline void Integrator::compositeSegment(const RayColor& c, RayColor& ray) {
   if (c.a > 0.0) {
     const double w = 1.0 - ray.a;
     ray.r = mulAdd(w, c.r, ray.r);
@@ -220,7 +221,7 @@ inline void Integrator::compositeSegment(const RayColor& c, RayColor& ray) {
   }
 }
 
-inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* carry) const {
+[[gnu::always_inline]] inline bool Integrator::addExact(const Segment& seg, RayColor& ray, ExactCarry* carry) const {
   compositeSegment(exactSegment(seg, carry), ray);
   return !(_ert_on && ray.a >= _ert);
 }

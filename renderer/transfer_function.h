@@ -97,7 +97,8 @@ class ScalarTransfer {
     TfSample c;
     int below = -1;
   };
-  Lookup lookup(double s) const {
+  // Forced inline (with lerp): once or twice per cell of every ray, inside the walk's loop.
+  [[gnu::always_inline]] Lookup lookup(double s) const {
     const double t = normalize(s);
     const size_t k = fineBucket(t);
     const std::int16_t piece = _fine_piece[k];
@@ -122,7 +123,7 @@ class ScalarTransfer {
   struct PieceLine {
     double t0, r0, g0, b0, s0, dr, dg, db, ds;
   };
-  TfSample lerp(size_t i, double t) const {
+  [[gnu::always_inline]] TfSample lerp(size_t i, double t) const {
     const PieceLine& p = _lines[i];
     const double w = t - p.t0;
     return {mulAdd(w, p.dr, p.r0), mulAdd(w, p.dg, p.g0), mulAdd(w, p.db, p.b0), mulAdd(w, p.ds, p.s0)};

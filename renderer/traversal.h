@@ -244,7 +244,9 @@ inline void interpolate(const ProjectedNode& a, const ProjectedNode& b, const Pr
 
 }  // namespace detail
 
-inline bool CellWalker::next(Segment& segment) {
+// Forced inline: the walk's loop is this and the integrator's step, and with a larger integrator
+// (exact, adaptive) the compiler otherwise calls it, and the walker's state leaves the registers.
+[[gnu::always_inline]] inline bool CellWalker::next(Segment& segment) {
   if (_done) return false;
   if (_steps >= _max_steps) {
     _lost = _done = true;
