@@ -736,14 +736,24 @@ TEST_CASE("Large nets are left out of a bisection's guide but still count in its
   }
 }
 
+namespace {
+
+// Both sides at most 2% of the weight above half of it.
+hgp::BisectionBounds twoPercentBounds(hgp::Weight w) {
+  hgp::BisectionBounds bounds;
+  bounds.max_weight[0] = bounds.max_weight[1] = (w + 1) / 2 + w / 50;
+  return bounds;
+}
+
+}  // namespace
+
 TEST_CASE("Carrying several initial bisections up never gives a worse bisection than carrying one") {
   int better = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     CAPTURE(seed);
     const hgp::Hypergraph hg = hgp::randomHypergraph(3000, 4000, 6, seed);
     const hgp::Weight w = hg.totalVertexWeight();
-    hgp::BisectionBounds bounds;
-    bounds.max_weight[0] = bounds.max_weight[1] = (w + 1) / 2 + w / 50;
+    const hgp::BisectionBounds bounds = twoPercentBounds(w);
     hgp::Options one;
     one.seed = seed;
     one.initial_candidates = 1;
@@ -772,8 +782,7 @@ TEST_CASE("Recombining two runs' bisections never gives a worse one, keeps the b
     CAPTURE(seed);
     const hgp::Hypergraph hg = hgp::randomHypergraph(3000, 4000, 6, seed);
     const hgp::Weight w = hg.totalVertexWeight();
-    hgp::BisectionBounds bounds;
-    bounds.max_weight[0] = bounds.max_weight[1] = (w + 1) / 2 + w / 50;
+    const hgp::BisectionBounds bounds = twoPercentBounds(w);
     hgp::Options options;
     options.seed = seed;
     options.applyPreset();
