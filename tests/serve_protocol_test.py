@@ -57,6 +57,16 @@ def main():
     args = p.parse_args()
     work = tempfile.mkdtemp(prefix="pvr_serve_")
 
+    # Flags that do not go with --serve, and bad ports and addresses: exit 2 with one line naming the flag.
+    for flags, named in ((["--serve", "70000"], "--serve"), (["--serve", "x"], "--serve"), (["--bind", "127.0.0.1"], "--bind"),
+                         (["--serve", "0", "--bind", "localhost"], "--bind"), (["--serve", "0", "--bind", "::1"], "--bind"),
+                         (["--serve", "0", "--out", "x.png"], "--out"), (["--serve", "0", "--frames", "3"], "--frames"),
+                         (["--serve", "0", "--simulate", "4"], "--simulate"), (["--serve", "0", "--view", "0,0;10,0"], "--view")):
+        run = subprocess.run([args.pvr] + flags, capture_output=True, text=True, timeout=60)
+        first = run.stderr.splitlines()[0] if run.stderr else ""
+        check(run.returncode == 2 and named in first, f"pvr {' '.join(flags)}: exit {run.returncode}, {first!r}")
+    print("usage errors: exit 2 naming the flag")
+
     proc, port = start_server([args.mpiexec, "-n", "2", args.pvr, "--serve", "0", "--size", SIZE])
     served = []
     try:
@@ -131,6 +141,12 @@ def main():
             record, _, _ = c.frame()
             check(record["seq"] == 1000, "a new viewer gets the current state's frame")
         print("a viewer that went away leaves the ranks serving the next one")
+
+        # A port already taken: a one-line error naming the address, exit 1.
+        run = subprocess.run([args.pvr, "--serve", str(port)], capture_output=True, text=True, timeout=60)
+        check(run.returncode == 1 and f"127.0.0.1:{port}" in run.stderr and len(run.stderr.strip().splitlines()) == 1,
+              f"a taken port: exit {run.returncode}, {run.stderr!r}")
+        print("a taken port: exit 1 naming the address")
     finally:
         proc.send_signal(signal.SIGINT)
         try:
