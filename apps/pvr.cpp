@@ -37,6 +37,7 @@
 #include "apps/pipeline_command.h"
 #include "apps/serial_scene.h"
 #include "apps/simulate_command.h"
+#include "apps/web_server.h"
 #include "parallel/mpi_session.h"
 #include "renderer/camera.h"
 #include "apps/error_report.h"
@@ -609,6 +610,8 @@ int main(int argc, char** argv) {
     return fail(e.what(), cli::kExitFailure);
   } catch (const pvr::CameraError& e) {
     return fail(e.what(), cli::kExitUsage);
+  } catch (const pvr_app::WebServerError& e) {
+    return fail(e.what(), cli::kExitFailure);
   } catch (const std::bad_alloc&) {
     // Most likely a K far beyond the mesh: the K-way tables of the remap hypergraph hold a count per
     // net and part, which grow with K whatever the mesh.

@@ -144,7 +144,8 @@ def main():
 
         # A port already taken: a one-line error naming the address, exit 1.
         run = subprocess.run([args.pvr, "--serve", str(port)], capture_output=True, text=True, timeout=60)
-        check(run.returncode == 1 and f"127.0.0.1:{port}" in run.stderr and len(run.stderr.strip().splitlines()) == 1,
+        check(run.returncode == 1 and f"127.0.0.1:{port}" in run.stderr and "internal" not in run.stderr
+              and len(run.stderr.strip().splitlines()) == 1,
               f"a taken port: exit {run.returncode}, {run.stderr!r}")
         print("a taken port: exit 1 naming the address")
     finally:
