@@ -164,7 +164,7 @@ int serve(const pipeline_command::Frames& s, const par::PipelineOptions& o, par:
     } else {
       appendBlock(message, nullptr, 0);
     }
-    server->sendBinary(message);
+    server->sendLatest(std::move(message));
     pipeline.recycleImage(std::move(f.image));
   }
   if (root) std::cout << "pvr: stopped serving" << std::endl;

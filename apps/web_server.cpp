@@ -41,9 +41,40 @@ WebServer::WebServer(const std::string& bind, int port, std::string page, Handle
   _port = ports[0].port;
   mg_set_request_handler(_context, "/$", onPage, this);
   mg_set_websocket_handler(_context, "/ws", onConnect, onReady, onData, onClose, this);
+  _sender = std::thread([this] { sendQueued(); });
 }
 
-WebServer::~WebServer() { mg_stop(_context); }
+WebServer::~WebServer() {
+  {
+    std::lock_guard lock(_queue_mutex);
+    _stopping = true;
+  }
+  _queue_wake.notify_one();
+  _sender.join();
+  mg_stop(_context);
+}
+
+void WebServer::sendLatest(std::vector<std::uint8_t> message) {
+  {
+    std::lock_guard lock(_queue_mutex);
+    _queued = std::move(message);
+  }
+  _queue_wake.notify_one();
+}
+
+void WebServer::sendQueued() {
+  for (;;) {
+    std::vector<std::uint8_t> message;
+    {
+      std::unique_lock lock(_queue_mutex);
+      _queue_wake.wait(lock, [this] { return _stopping || _queued; });
+      if (_stopping) return;
+      message = std::move(*_queued);
+      _queued.reset();
+    }
+    send(MG_WEBSOCKET_OPCODE_BINARY, message.data(), message.size());
+  }
+}
 
 int WebServer::onPage(mg_connection* conn, void* self) {
   const std::string& page = static_cast<WebServer*>(self)->_page;
@@ -113,10 +144,6 @@ bool WebServer::send(int opcode, const void* data, std::size_t size) {
   std::lock_guard lock(_mutex);
   if (!_viewer) return false;
   return mg_websocket_write(_viewer, opcode, static_cast<const char*>(data), size) > 0;
-}
-
-bool WebServer::sendBinary(std::span<const std::uint8_t> bytes) {
-  return send(MG_WEBSOCKET_OPCODE_BINARY, bytes.data(), bytes.size());
 }
 
 bool WebServer::sendText(std::string_view text) { return send(MG_WEBSOCKET_OPCODE_TEXT, text.data(), text.size()); }

@@ -9,15 +9,23 @@
 // civetweb runs its own threads; the callbacks below run on them. Text messages from the viewer
 // over kMaxMessageBytes, binary ones and ones the callback rejects are logged (one line each, at
 // most kMaxLogLines per connection) and ignored: the connection stays open.
+//
+// Frames go out from a thread of their own (sendLatest): the caller never waits for the network,
+// and a frame not yet sent when a newer one comes is dropped, so a slow or stalled viewer gets
+// the newest frame when it reads again, never a backlog. A write that cannot go on gives up after
+// civetweb's request timeout (10 s).
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <mutex>
-#include <span>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <thread>
+#include <vector>
 
 struct mg_context;
 struct mg_connection;
@@ -51,8 +59,9 @@ class WebServer {
   WebServer& operator=(const WebServer&) = delete;
 
   int port() const { return _port; }
-  // To the connected viewer; false when there is none (the message is dropped).
-  bool sendBinary(std::span<const std::uint8_t> bytes);
+  // Queues a binary message for the viewer, replacing one still queued; returns at once.
+  void sendLatest(std::vector<std::uint8_t> message);
+  // To the connected viewer now; false when there is none (the message is dropped).
   bool sendText(std::string_view text);
 
  private:
@@ -63,6 +72,8 @@ class WebServer {
   static void onClose(const mg_connection* conn, void* self);
   bool send(int opcode, const void* data, std::size_t size);
   void log(const std::string& line);
+  void sendQueued();  // the sender thread's loop
+
 
   std::string _page;
   Handlers _handlers;
@@ -71,6 +82,11 @@ class WebServer {
   std::mutex _mutex;                  // guards _viewer and every write to it
   mg_connection* _viewer = nullptr;  // the one viewer, once its WebSocket is ready
   int _log_lines = 0;                 // lines logged for the current viewer
+  std::mutex _queue_mutex;            // guards the three below
+  std::condition_variable _queue_wake;
+  std::optional<std::vector<std::uint8_t>> _queued;
+  bool _stopping = false;
+  std::thread _sender;
 };
 
 }  // namespace pvr_app
