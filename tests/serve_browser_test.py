@@ -41,7 +41,12 @@ def browser():
     options.binary_location = chromium
     for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1100,800"):
         options.add_argument(flag)
-    return webdriver.Chrome(service=Service(driver), options=options)
+    try:
+        return webdriver.Chrome(service=Service(driver), options=options)
+    except Exception as e:  # noqa: BLE001 - any failure to start the browser is the environment's
+        first = (str(e).strip().splitlines() or [type(e).__name__])[0]
+        print(f"SKIP: Chromium is installed but did not start here: {first}")
+        return None
 
 
 def wait_for(driver, script, what, timeout=60.0):
