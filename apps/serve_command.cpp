@@ -151,7 +151,9 @@ int serve(const pipeline_command::Frames& s, const par::PipelineOptions& o, par:
     if (!root) continue;
     std::string record = "{\"type\": \"frame\", \"seq\": " + std::to_string(state.seq) +
                          ", \"preview\": " + (state.preview ? "true" : "false") + ", ";
-    record += pipeline_command::frameFields({frame, view, width, height, state.integrator, mesh_name, -1}, f, o, pipeline);
+    // The integrator as --json names it (the viewer may spell it otherwise: "adaptive:1e-4").
+    record += pipeline_command::frameFields({frame, view, width, height, options.integrator.name(), mesh_name, -1}, f, o,
+                                            pipeline);
     record += "}";
     if (s.json) std::cout << record << std::endl;
     std::vector<std::uint8_t> message;
